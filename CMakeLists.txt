@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(revolver VERSION 0.1.0 LANGUAGES C CXX)
+
+# Debian's libsystemc was built as C++17: its link-time symbol sc_api_version_2_3_4_cxx201703L
+# only resolves when the model is compiled as C++17 (docs/design.md).
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(REVOLVER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(REVOLVER_BUILD_TESTS "Build the tests" ON)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SystemC REQUIRED IMPORTED_TARGET GLOBAL systemc>=2.3.4)
+add_library(SystemC::systemc ALIAS PkgConfig::SystemC)
+find_package(glm CONFIG REQUIRED)
+find_package(OpenEXR 3.1 CONFIG REQUIRED)
+find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+# Project code builds warning-free; dependencies come in as system headers.
+add_library(revolver_warnings INTERFACE)
+target_compile_options(revolver_warnings INTERFACE -Wall -Wextra)
+if(REVOLVER_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                        -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(driver)
+add_subdirectory(model)
+add_subdirectory(host)
+if(REVOLVER_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()

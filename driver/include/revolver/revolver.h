@@ -1,0 +1,126 @@
+/* SPDX-License-Identifier: MIT
+ * ReVolver driver API (C11). Host programs use only this header (and a HAL port).
+ * Every call validates its arguments and the device state, returns an rv_status, prints
+ * nothing and leaves the device usable after an error. */
+#ifndef REVOLVER_REVOLVER_H
+#define REVOLVER_REVOLVER_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "revolver/revolver_hal.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** Result of every driver call. 0 is success; each misuse has its own code. */
+typedef enum rv_status {
+    RV_OK = 0,
+    RV_ERR_NULL = 1,           /**< a required pointer argument is NULL */
+    RV_ERR_BAD_HAL = 2,        /**< the HAL lacks an operation */
+    RV_ERR_NO_DEVICE = 3,      /**< the ID register did not read 'RVLV' */
+    RV_ERR_BUS = 4,            /**< a bus access failed */
+    RV_ERR_TIMEOUT = 5,        /**< the device did not finish within the timeout */
+    RV_ERR_BAD_DIMS = 6,       /**< a volume side is 0 or above the node count (512) */
+    RV_ERR_BAD_FORMAT = 7,     /**< unknown voxel format */
+    RV_ERR_BAD_SIZE = 8,       /**< a buffer's size does not match what the call needs */
+    RV_ERR_LUT_SIZE = 9,       /**< a LUT is neither 256 nor 65536 entries */
+    RV_ERR_LUT_MISMATCH = 10,  /**< the LUT's size does not match the volume's voxel format */
+    RV_ERR_BAD_VALUE = 11,     /**< a number is out of range or not finite */
+    RV_ERR_BAD_VIEW = 12,      /**< an image side out of 1..8192, or a degenerate camera */
+    RV_ERR_NO_VOLUME = 13,     /**< render before a volume was uploaded */
+    RV_ERR_NO_LUT = 14,        /**< render before a LUT was loaded */
+    RV_ERR_NO_VIEW = 15,       /**< render before a view was set */
+    RV_ERR_BUSY = 16,          /**< a command while a render is running: call rv_wait first */
+    RV_ERR_NOT_STARTED = 17,   /**< rv_wait with no render started */
+    RV_ERR_NO_FRAME = 18,      /**< read a frame that was never rendered */
+    RV_ERR_DEVICE = 19,        /**< the device reported an error (see rv_device_error) */
+    RV_ERR_UNSUPPORTED = 20,   /**< the device does not implement the requested mode */
+    RV_ERR_NO_MEMORY = 21,     /**< the driver could not allocate its state */
+} rv_status;
+
+/** Opaque device handle. */
+typedef struct rv_device rv_device;
+
+/** Voxel formats, as the device's VOL_FORMAT register. */
+typedef enum rv_voxel_format {
+    RV_VOXEL_U8 = 0,  /**< 1 byte per voxel; LUT of 256 entries */
+    RV_VOXEL_U16 = 1, /**< 2 bytes per voxel, little-endian; LUT of 65536 entries */
+} rv_voxel_format;
+
+/** A volume in host memory: x varies fastest, index = x + nx (y + ny z). */
+typedef struct rv_volume_desc {
+    uint32_t nx, ny, nz;
+    rv_voxel_format format;
+} rv_volume_desc;
+
+/** One LUT entry as the user gives it: colour, opacity (the driver converts to the
+ *  hardware's transparency alpha = 1 - opacity), refractive index. */
+typedef struct rv_lut_entry {
+    float r, g, b;
+    float opacity;
+    float refractive_index;
+} rv_lut_entry;
+
+typedef enum rv_projection { RV_PARALLEL = 0, RV_PERSPECTIVE = 1 } rv_projection;
+
+/** Camera as gluLookAt, plus the image size (docs/coordinates.md). */
+typedef struct rv_view {
+    rv_projection projection;
+    float eye[3], center[3], up[3];
+    float fov_deg;     /**< perspective: vertical field of view, in (0, 180) */
+    float view_height; /**< parallel: height of the view in world units, > 0 */
+    uint32_t width, height;
+    float background[3];
+} rv_view;
+
+typedef enum rv_model { RV_DISCRETE = 0, RV_CONTINUOUS = 1 } rv_model;
+typedef enum rv_lut_index { RV_INDEX_VALUE = 0, RV_INDEX_DIFFERENCE = 1 } rv_lut_index;
+
+/** Rendering mode and parameters. */
+typedef struct rv_mode {
+    rv_model model;
+    rv_lut_index lut_index;
+    int depth_gradient_shading; /**< 0 off, 1 on */
+} rv_mode;
+
+/** What the device reports about the last frame. */
+typedef struct rv_frame_info {
+    uint64_t simulated_ns; /**< device time of the frame, upload excluded */
+    uint32_t rays;
+    uint64_t samples;
+} rv_frame_info;
+
+/** Open the device behind hal: reset it, check its ID, mask interrupts, then enable them. */
+rv_status rv_open(rv_device **dev, const rv_hal *hal);
+/** Close the handle (NULL is accepted). The device is left idle. */
+void rv_close(rv_device *dev);
+/** Upload a volume through the SCU's stream window; bytes must be nx*ny*nz*(1 or 2).
+ *  Returns when the volume is in the VMU banks. */
+rv_status rv_upload_volume(rv_device *dev, const rv_volume_desc *desc, const void *voxels,
+                           size_t bytes);
+/** Load the c/alpha-LUT: count must be 256 or 65536; opacities in [0, 1]. */
+rv_status rv_load_lut(rv_device *dev, const rv_lut_entry *entries, size_t count);
+/** Set the camera and image size. */
+rv_status rv_set_view(rv_device *dev, const rv_view *view);
+/** Set the rendering mode. */
+rv_status rv_set_mode(rv_device *dev, const rv_mode *mode);
+/** Start rendering one frame; returns at once. */
+rv_status rv_render_start(rv_device *dev);
+/** Wait for the frame started by rv_render_start (timeout in device microseconds). */
+rv_status rv_wait(rv_device *dev, uint32_t timeout_us);
+/** Copy the last frame (RGBA float, row 0 at the top) into rgba, count = 4 * width * height. */
+rv_status rv_read_frame(rv_device *dev, float *rgba, size_t count);
+/** Figures of the last frame. */
+rv_status rv_frame_info_get(rv_device *dev, rv_frame_info *info);
+/** The device's own error code (RV_SCU_ERR_*) after RV_ERR_DEVICE. */
+uint32_t rv_device_error(const rv_device *dev);
+/** A short English text for a status code. */
+const char *rv_status_str(rv_status status);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* REVOLVER_REVOLVER_H */

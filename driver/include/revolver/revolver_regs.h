@@ -1,0 +1,278 @@
+/* SPDX-License-Identifier: MIT
+ * ReVolver register map: the one header shared by the SystemC model and the C driver.
+ * Plain C11 that also compiles as C++17. docs/register-map.md is generated from this file. */
+#ifndef REVOLVER_REVOLVER_REGS_H
+#define REVOLVER_REVOLVER_REGS_H
+
+#include <stdint.h>
+
+/* ---------------------------------------------------------------------------------------------
+ * Machine constants
+ * ------------------------------------------------------------------------------------------- */
+#define RV_ID_VALUE 0x52564C56u   /* "RVLV" in every unit's ID register */
+#define RV_VERSION_VALUE 0x00010000u /* register-map version 1.0 */
+#define RV_MAX_NODES 512u         /* VMU nodes in the full machine: one per slice (s.4.2.2) */
+#define RV_MAX_SIDE 512u          /* largest volume side: one node holds one slice */
+#define RV_MAX_IMAGE_SIDE 8192u   /* largest image side */
+#define RV_LUT_ENTRY_BYTES 20u    /* one LUT entry as streamed: 5 x IEEE-754 float32, LE */
+#define RV_LUT_ENTRIES_8BIT 256u  /* an 8-bit volume indexes a 256-entry table */
+#define RV_LUT_ENTRIES_16BIT 65536u /* a 16-bit volume indexes a 65536-entry table directly */
+#define RV_FB_PIXEL_BYTES 16u     /* frame buffer pixel: RGBA float32 */
+
+/* ---------------------------------------------------------------------------------------------
+ * Host bus address map (what the host sees; every range belongs to the SCU, s.4.1)
+ * ------------------------------------------------------------------------------------------- */
+#define RV_HOST_SCU_REGS_BASE 0x00000000u   /* SCU registers */
+#define RV_HOST_SCU_REGS_SIZE 0x00001000u
+#define RV_HOST_STREAM_BASE 0x00100000u     /* stream window: volume and LUT data, write-only */
+#define RV_HOST_STREAM_SIZE 0x00100000u
+#define RV_HOST_FRAME_BASE 0x10000000u      /* frame window: frame buffer pixels, read-only */
+#define RV_HOST_FRAME_SIZE 0x40000000u
+
+/* ---------------------------------------------------------------------------------------------
+ * Internal bus address map (the SCU is the initiator; the units are targets)
+ * ------------------------------------------------------------------------------------------- */
+#define RV_RAYGEN_BASE 0x01000000u      /* ray generator registers */
+#define RV_RAYGEN_SIZE 0x00001000u
+#define RV_LUT_BASE 0x02000000u         /* c/alpha-LUT registers */
+#define RV_LUT_SIZE 0x00001000u
+#define RV_LUT_TABLE_BASE 0x02100000u   /* c/alpha-LUT table memory, RV_LUT_ENTRY_BYTES per entry */
+#define RV_LUT_TABLE_SIZE 0x00140000u   /* 65536 x 20 bytes */
+#define RV_VCP_BASE 0x03000000u         /* VCP tree registers */
+#define RV_VCP_SIZE 0x00001000u
+#define RV_SHADE_BASE 0x04000000u       /* shading unit registers */
+#define RV_SHADE_SIZE 0x00001000u
+#define RV_FB_BASE 0x08000000u          /* frame buffer registers */
+#define RV_FB_SIZE 0x00001000u
+#define RV_FB_MEM_BASE 0x40000000u      /* frame buffer pixel memory */
+#define RV_FB_MEM_SIZE 0x40000000u
+#define RV_VMU_BASE 0x80000000u         /* VMU node 0; node i at RV_VMU_NODE_BASE(i) */
+#define RV_VMU_NODE_STRIDE 0x00400000u  /* 4 MiB per node */
+#define RV_VMU_NODE_BASE(i) (RV_VMU_BASE + (uint32_t)(i) * RV_VMU_NODE_STRIDE)
+#define RV_VMU_REGS_OFFSET 0x00000000u  /* node registers */
+#define RV_VMU_REGS_SIZE 0x00001000u
+#define RV_VMU_BANK_X_OFFSET 0x00100000u /* X bank: slice x = i, voxel (y, z) at y + ny z */
+#define RV_VMU_BANK_Y_OFFSET 0x00200000u /* Y bank: slice y = i, voxel (x, z) at x + nx z */
+#define RV_VMU_BANK_Z_OFFSET 0x00300000u /* Z bank: slice z = i, voxel (x, y) at x + nx y */
+#define RV_VMU_BANK_SIZE 0x00080000u    /* 512 x 512 voxels x 2 bytes */
+
+/* ---------------------------------------------------------------------------------------------
+ * Register offsets, relative to the unit's base
+ * ------------------------------------------------------------------------------------------- */
+/* SCU (host bus) */
+#define RV_SCU_ID 0x000u
+#define RV_SCU_VERSION 0x004u
+#define RV_SCU_CTRL 0x008u
+#define RV_SCU_STATUS 0x00Cu
+#define RV_SCU_IRQ_STATUS 0x010u
+#define RV_SCU_ERROR 0x014u
+#define RV_SCU_CMD 0x018u
+#define RV_SCU_CMD_FREE 0x01Cu
+#define RV_SCU_NODES 0x020u
+#define RV_SCU_VOL_DIM_X 0x030u
+#define RV_SCU_VOL_DIM_Y 0x034u
+#define RV_SCU_VOL_DIM_Z 0x038u
+#define RV_SCU_VOL_FORMAT 0x03Cu
+#define RV_SCU_LUT_ENTRIES 0x040u
+#define RV_SCU_STREAM_LEFT 0x044u
+#define RV_SCU_IMG_WIDTH 0x050u
+#define RV_SCU_IMG_HEIGHT 0x054u
+#define RV_SCU_RENDER_MODE 0x058u
+#define RV_SCU_EYE_X 0x060u
+#define RV_SCU_EYE_Y 0x064u
+#define RV_SCU_EYE_Z 0x068u
+#define RV_SCU_CENTER_X 0x06Cu
+#define RV_SCU_CENTER_Y 0x070u
+#define RV_SCU_CENTER_Z 0x074u
+#define RV_SCU_UP_X 0x078u
+#define RV_SCU_UP_Y 0x07Cu
+#define RV_SCU_UP_Z 0x080u
+#define RV_SCU_FOV_DEG 0x084u
+#define RV_SCU_VIEW_HEIGHT 0x088u
+#define RV_SCU_BG_R 0x08Cu
+#define RV_SCU_BG_G 0x090u
+#define RV_SCU_BG_B 0x094u
+#define RV_SCU_FRAME_NS_LO 0x0A0u
+#define RV_SCU_FRAME_NS_HI 0x0A4u
+#define RV_SCU_FRAME_RAYS 0x0A8u
+#define RV_SCU_FRAME_SAMPLES_LO 0x0ACu
+#define RV_SCU_FRAME_SAMPLES_HI 0x0B0u
+
+/* VMU node (internal bus, per node) */
+#define RV_VMU_ID 0x000u
+#define RV_VMU_INDEX 0x004u
+#define RV_VMU_DIM_X 0x008u
+#define RV_VMU_DIM_Y 0x00Cu
+#define RV_VMU_DIM_Z 0x010u
+#define RV_VMU_FORMAT 0x014u
+#define RV_VMU_BANK_CTRL 0x018u
+#define RV_VMU_BANK_STATUS 0x01Cu
+
+/* c/alpha-LUT */
+#define RV_LUT_ID 0x000u
+#define RV_LUT_ENTRIES 0x004u
+#define RV_LUT_INDEX_MODE 0x008u
+
+/* Ray generator */
+#define RV_RAYGEN_ID 0x000u
+#define RV_RAYGEN_CTRL 0x004u
+#define RV_RAYGEN_STATUS 0x008u
+
+/* VCP tree */
+#define RV_VCP_ID 0x000u
+#define RV_VCP_LEVELS 0x004u
+
+/* Shading unit */
+#define RV_SHADE_ID 0x000u
+#define RV_SHADE_CTRL 0x004u
+
+/* Frame buffer */
+#define RV_FB_ID 0x000u
+#define RV_FB_WIDTH 0x004u
+#define RV_FB_HEIGHT 0x008u
+#define RV_FB_CTRL 0x00Cu
+
+/* ---------------------------------------------------------------------------------------------
+ * Register values
+ * ------------------------------------------------------------------------------------------- */
+/* --- RV_SCU_CTRL values --- */
+#define RV_SCU_CTRL_RESET (1u << 0)      /* write 1: reset the machine (self-clearing) */
+#define RV_SCU_CTRL_IRQ_EN (1u << 1)     /* raise the host interrupt on DONE/ERROR */
+
+/* --- RV_SCU_STATUS values --- */
+#define RV_SCU_STATUS_BUSY (1u << 0)         /* a command is executing or queued */
+#define RV_SCU_STATUS_VOLUME_VALID (1u << 1) /* a complete volume is in the banks */
+#define RV_SCU_STATUS_LUT_VALID (1u << 2)    /* a complete LUT is loaded */
+#define RV_SCU_STATUS_FRAME_VALID (1u << 3)  /* the frame buffer holds a finished frame */
+#define RV_SCU_STATUS_STREAM (1u << 4)       /* the stream window expects data */
+#define RV_SCU_STATUS_ERROR (1u << 5)        /* the last command failed: see RV_SCU_ERROR */
+
+/* --- RV_SCU_IRQ_STATUS values (write 1 to clear) --- */
+#define RV_SCU_IRQ_DONE (1u << 0)   /* a command finished */
+#define RV_SCU_IRQ_ERROR (1u << 1)  /* a command failed */
+
+/* --- RV_SCU_CMD values --- */
+#define RV_SCU_CMD_NOP 0x00u
+#define RV_SCU_CMD_UPLOAD_VOLUME 0x01u /* take nx*ny*nz voxels through the stream window */
+#define RV_SCU_CMD_LOAD_LUT 0x02u      /* take LUT_ENTRIES entries through the stream window */
+#define RV_SCU_CMD_RENDER 0x03u        /* render one frame with the current parameters */
+#define RV_SCU_CMD_FIFO_DEPTH 16u
+
+/* --- RV_SCU_ERROR values --- */
+#define RV_SCU_ERR_NONE 0x00u
+#define RV_SCU_ERR_BAD_COMMAND 0x01u  /* unknown command code */
+#define RV_SCU_ERR_BAD_DIMS 0x02u     /* a volume side is 0 or above the node count */
+#define RV_SCU_ERR_BAD_FORMAT 0x03u   /* VOL_FORMAT is not a known voxel format */
+#define RV_SCU_ERR_BAD_LUT_SIZE 0x04u /* LUT_ENTRIES is neither 256 nor 65536 */
+#define RV_SCU_ERR_NO_VOLUME 0x05u    /* render without a complete volume */
+#define RV_SCU_ERR_NO_LUT 0x06u       /* render without a complete LUT */
+#define RV_SCU_ERR_LUT_MISMATCH 0x07u /* LUT size does not match the voxel format */
+#define RV_SCU_ERR_STRAY_DATA 0x08u   /* stream data with no stream command active */
+#define RV_SCU_ERR_FIFO_FULL 0x09u    /* command written while the FIFO was full */
+#define RV_SCU_ERR_BAD_VIEW 0x0Au     /* image size or view parameters out of range */
+#define RV_SCU_ERR_INTERNAL_BUS 0x0Bu /* a unit answered an internal transaction with an error */
+#define RV_SCU_ERR_UNSUPPORTED 0x0Cu  /* the command or mode is not implemented */
+
+/* --- RV_SCU_VOL_FORMAT values --- */
+#define RV_VOL_FORMAT_U8 0u  /* 1 byte per voxel */
+#define RV_VOL_FORMAT_U16 1u /* 2 bytes per voxel, little-endian */
+
+/* --- RV_SCU_RENDER_MODE fields --- */
+#define RV_MODE_MODEL_SHIFT 0u
+#define RV_MODE_MODEL_MASK (0x1u << RV_MODE_MODEL_SHIFT)
+#define RV_MODE_MODEL_DISCRETE 0u
+#define RV_MODE_MODEL_CONTINUOUS 1u
+#define RV_MODE_PROJ_SHIFT 1u
+#define RV_MODE_PROJ_MASK (0x1u << RV_MODE_PROJ_SHIFT)
+#define RV_MODE_PROJ_PARALLEL 0u
+#define RV_MODE_PROJ_PERSPECTIVE 1u
+#define RV_MODE_INDEX_SHIFT 2u
+#define RV_MODE_INDEX_MASK (0x3u << RV_MODE_INDEX_SHIFT)
+#define RV_MODE_INDEX_VALUE 0u
+#define RV_MODE_INDEX_DIFFERENCE 1u
+#define RV_MODE_SHADING_SHIFT 4u
+#define RV_MODE_SHADING_MASK (0x1u << RV_MODE_SHADING_SHIFT)
+
+/* --- RV_VMU_BANK_CTRL values --- */
+#define RV_VMU_BANK_CTRL_CONFIGURE (1u << 0) /* (re)allocate the banks for DIM_X/Y/Z, FORMAT */
+
+/* --- RV_VMU_BANK_STATUS values --- */
+#define RV_VMU_BANK_X_PRESENT (1u << 0)
+#define RV_VMU_BANK_Y_PRESENT (1u << 1)
+#define RV_VMU_BANK_Z_PRESENT (1u << 2)
+
+/* --- RV_FB_CTRL values --- */
+#define RV_FB_CTRL_CONFIGURE (1u << 0) /* (re)allocate WIDTH x HEIGHT pixels */
+
+/* ---------------------------------------------------------------------------------------------
+ * Register list: X(UNIT, NAME, ACCESS, RESET, "description"), offset RV_<UNIT>_<NAME>.
+ * The model builds its register tables from it; docs/register-map.md is generated from it.
+ * ACCESS: RO read-only, RW read-write, WO write-only, W1C write 1 to clear.
+ * ------------------------------------------------------------------------------------------- */
+#define RV_ACCESS_RO 0
+#define RV_ACCESS_RW 1
+#define RV_ACCESS_WO 2
+#define RV_ACCESS_W1C 3
+
+#define RV_REGISTER_LIST(X)                                                                  \
+    X(SCU, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56 ('RVLV')")                 \
+    X(SCU, VERSION, RO, RV_VERSION_VALUE, "Register-map version, major << 16 | minor")      \
+    X(SCU, CTRL, RW, 0, "bit 0 RESET (self-clearing), bit 1 IRQ_EN")                         \
+    X(SCU, STATUS, RO, 0, "bit 0 BUSY, 1 VOLUME_VALID, 2 LUT_VALID, 3 FRAME_VALID, 4 STREAM, 5 ERROR") \
+    X(SCU, IRQ_STATUS, W1C, 0, "bit 0 DONE, bit 1 ERROR; write 1 to clear")                   \
+    X(SCU, ERROR, RO, 0, "Code of the last failed command (RV_SCU_ERR_*)")                   \
+    X(SCU, CMD, WO, 0, "Command FIFO: write a RV_SCU_CMD_* code")                           \
+    X(SCU, CMD_FREE, RO, RV_SCU_CMD_FIFO_DEPTH, "Free entries in the command FIFO")          \
+    X(SCU, NODES, RO, RV_MAX_NODES, "Number of VMU nodes (largest volume side)")             \
+    X(SCU, VOL_DIM_X, RW, 0, "Volume size along x, 1..NODES")                                 \
+    X(SCU, VOL_DIM_Y, RW, 0, "Volume size along y, 1..NODES")                                 \
+    X(SCU, VOL_DIM_Z, RW, 0, "Volume size along z, 1..NODES")                                 \
+    X(SCU, VOL_FORMAT, RW, 0, "Voxel format: 0 uint8, 1 uint16 little-endian")              \
+    X(SCU, LUT_ENTRIES, RW, 0, "Entries of the next LUT stream: 256 or 65536")               \
+    X(SCU, STREAM_LEFT, RO, 0, "Bytes the active stream still expects")                     \
+    X(SCU, IMG_WIDTH, RW, 0, "Image width in pixels, 1..8192")                               \
+    X(SCU, IMG_HEIGHT, RW, 0, "Image height in pixels, 1..8192")                             \
+    X(SCU, RENDER_MODE, RW, 0, "bit 0 model, bit 1 projection, bits 2-3 LUT index, bit 4 shading") \
+    X(SCU, EYE_X, RW, 0, "Eye x, float32 bits")                                             \
+    X(SCU, EYE_Y, RW, 0, "Eye y, float32 bits")                                             \
+    X(SCU, EYE_Z, RW, 0, "Eye z, float32 bits")                                             \
+    X(SCU, CENTER_X, RW, 0, "Look-at centre x, float32 bits")                                \
+    X(SCU, CENTER_Y, RW, 0, "Look-at centre y, float32 bits")                                \
+    X(SCU, CENTER_Z, RW, 0, "Look-at centre z, float32 bits")                                \
+    X(SCU, UP_X, RW, 0, "Up vector x, float32 bits")                                        \
+    X(SCU, UP_Y, RW, 0, "Up vector y, float32 bits")                                        \
+    X(SCU, UP_Z, RW, 0, "Up vector z, float32 bits")                                        \
+    X(SCU, FOV_DEG, RW, 0, "Vertical field of view in degrees (perspective), float32 bits")  \
+    X(SCU, VIEW_HEIGHT, RW, 0, "View height in voxels (parallel), float32 bits")             \
+    X(SCU, BG_R, RW, 0, "Background red, float32 bits")                                     \
+    X(SCU, BG_G, RW, 0, "Background green, float32 bits")                                   \
+    X(SCU, BG_B, RW, 0, "Background blue, float32 bits")                                    \
+    X(SCU, FRAME_NS_LO, RO, 0, "Simulated time of the last frame in ns, low word")           \
+    X(SCU, FRAME_NS_HI, RO, 0, "Simulated time of the last frame in ns, high word")          \
+    X(SCU, FRAME_RAYS, RO, 0, "Rays issued for the last frame")                              \
+    X(SCU, FRAME_SAMPLES_LO, RO, 0, "Samples composited in the last frame, low word")        \
+    X(SCU, FRAME_SAMPLES_HI, RO, 0, "Samples composited in the last frame, high word")       \
+    X(VMU, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                          \
+    X(VMU, INDEX, RO, 0, "This node's number i: it holds slice i of each axis")              \
+    X(VMU, DIM_X, RW, 0, "Volume size along x")                                              \
+    X(VMU, DIM_Y, RW, 0, "Volume size along y")                                              \
+    X(VMU, DIM_Z, RW, 0, "Volume size along z")                                              \
+    X(VMU, FORMAT, RW, 0, "Voxel format, as RV_SCU_VOL_FORMAT")                              \
+    X(VMU, BANK_CTRL, WO, 0, "bit 0 CONFIGURE: allocate the banks this node needs")         \
+    X(VMU, BANK_STATUS, RO, 0, "bit 0/1/2: X/Y/Z bank present")                              \
+    X(LUT, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                          \
+    X(LUT, ENTRIES, RW, 0, "Entries in the table: 256 or 65536")                             \
+    X(LUT, INDEX_MODE, RW, 0, "Index mode, as RENDER_MODE bits 2-3")                         \
+    X(RAYGEN, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                       \
+    X(RAYGEN, CTRL, RW, 0, "Ray generator control")                                          \
+    X(RAYGEN, STATUS, RO, 0, "Ray generator status")                                         \
+    X(VCP, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                          \
+    X(VCP, LEVELS, RO, 9, "Tree levels, log2 of the node count")                             \
+    X(SHADE, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                        \
+    X(SHADE, CTRL, RW, 0, "bit 0: depth-gradient shading on")                                \
+    X(FB, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                           \
+    X(FB, WIDTH, RW, 0, "Frame width in pixels")                                             \
+    X(FB, HEIGHT, RW, 0, "Frame height in pixels")                                           \
+    X(FB, CTRL, WO, 0, "bit 0 CONFIGURE: allocate WIDTH x HEIGHT RGBA float32 pixels")
+
+#endif /* REVOLVER_REVOLVER_REGS_H */

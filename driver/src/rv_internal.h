@@ -1,0 +1,47 @@
+/* SPDX-License-Identifier: MIT
+ * Driver-private state and helpers shared by the rv_*.c files. */
+#ifndef REVOLVER_DRIVER_RV_INTERNAL_H
+#define REVOLVER_DRIVER_RV_INTERNAL_H
+
+#include <stdbool.h>
+
+#include "revolver/revolver.h"
+#include "revolver/revolver_regs.h"
+
+/* Device time allowed for a command the driver waits for itself (upload, LUT load):
+ * a 512^3 16-bit upload takes about 2 s at the default 132 MB/s host bus. */
+#define RV_COMMAND_TIMEOUT_US 600000000u
+/* The driver streams in chunks no larger than the window. */
+#define RV_STREAM_CHUNK_BYTES 65536u
+
+struct rv_device {
+    rv_hal hal;          /* fixed after open */
+    /* state: what the device holds, as far as the driver has seen it complete */
+    bool volume_valid;
+    rv_volume_desc volume;
+    bool lut_valid;
+    uint32_t lut_entries;
+    bool view_valid;
+    rv_view view;
+    rv_mode mode;
+    bool render_running;
+    bool frame_valid;
+    uint32_t frame_width, frame_height;
+    rv_frame_info frame_info;
+    uint32_t device_error; /* RV_SCU_ERR_* of the last failed command */
+};
+
+rv_status rv_reg_read(rv_device *dev, uint32_t offset, uint32_t *value);
+rv_status rv_reg_write(rv_device *dev, uint32_t offset, uint32_t value);
+/* Push one command into the SCU's FIFO; fails with the device's error if it refuses it. */
+rv_status rv_command(rv_device *dev, uint32_t command);
+/* Stream bytes through the SCU's stream window. */
+rv_status rv_stream(rv_device *dev, const void *data, size_t bytes);
+/* Wait for the command in flight to finish; acknowledges the interrupt. */
+rv_status rv_wait_done(rv_device *dev, uint32_t timeout_us);
+/* Translate an RV_SCU_ERR_* code into the driver's status. */
+rv_status rv_status_from_device(uint32_t device_error);
+/* Write RENDER_MODE from the view's projection and the mode. */
+rv_status rv_write_render_mode(rv_device *dev);
+
+#endif /* REVOLVER_DRIVER_RV_INTERNAL_H */

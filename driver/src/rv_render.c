@@ -1,0 +1,224 @@
+/* SPDX-License-Identifier: MIT
+ * View, mode, render start/wait and frame read-back. */
+#include <math.h>
+#include <string.h>
+
+#include "rv_internal.h"
+
+static uint32_t f32_bits(float value)
+{
+    uint32_t bits;
+    memcpy(&bits, &value, sizeof(bits));
+    return bits;
+}
+
+static bool finite3(const float v[3])
+{
+    return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
+}
+
+/* A camera is degenerate when eye == center or up is (nearly) parallel to the view direction. */
+static bool camera_is_degenerate(const rv_view *v)
+{
+    double f[3], len2 = 0.0, up2 = 0.0, c2 = 0.0;
+    for (int i = 0; i < 3; ++i) {
+        f[i] = (double)v->center[i] - (double)v->eye[i];
+        len2 += f[i] * f[i];
+        up2 += (double)v->up[i] * v->up[i];
+    }
+    if (len2 == 0.0 || up2 == 0.0) {
+        return true;
+    }
+    double c[3] = {f[1] * v->up[2] - f[2] * v->up[1], f[2] * v->up[0] - f[0] * v->up[2],
+                   f[0] * v->up[1] - f[1] * v->up[0]};
+    for (int i = 0; i < 3; ++i) {
+        c2 += c[i] * c[i];
+    }
+    /* sin^2 of the angle between f and up below 1e-8: under 0.006 degrees apart */
+    return c2 <= 1e-8 * len2 * up2;
+}
+
+rv_status rv_write_render_mode(rv_device *dev)
+{
+    uint32_t mode = ((uint32_t)dev->mode.model << RV_MODE_MODEL_SHIFT) |
+                    ((uint32_t)dev->view.projection << RV_MODE_PROJ_SHIFT) |
+                    ((uint32_t)dev->mode.lut_index << RV_MODE_INDEX_SHIFT) |
+                    ((dev->mode.depth_gradient_shading ? 1u : 0u) << RV_MODE_SHADING_SHIFT);
+    return rv_reg_write(dev, RV_SCU_RENDER_MODE, mode);
+}
+
+rv_status rv_set_view(rv_device *dev, const rv_view *view)
+{
+    if (dev == NULL || view == NULL) {
+        return RV_ERR_NULL;
+    }
+    if (dev->render_running) {
+        return RV_ERR_BUSY;
+    }
+    if (view->width == 0 || view->height == 0 || view->width > RV_MAX_IMAGE_SIDE ||
+        view->height > RV_MAX_IMAGE_SIDE) {
+        return RV_ERR_BAD_VIEW;
+    }
+    if (view->projection != RV_PARALLEL && view->projection != RV_PERSPECTIVE) {
+        return RV_ERR_BAD_VALUE;
+    }
+    if (!finite3(view->eye) || !finite3(view->center) || !finite3(view->up) ||
+        !finite3(view->background) || !isfinite(view->fov_deg) || !isfinite(view->view_height)) {
+        return RV_ERR_BAD_VALUE;
+    }
+    if (view->projection == RV_PERSPECTIVE && !(view->fov_deg > 0.0f && view->fov_deg < 180.0f)) {
+        return RV_ERR_BAD_VIEW;
+    }
+    if (view->projection == RV_PARALLEL && !(view->view_height > 0.0f)) {
+        return RV_ERR_BAD_VIEW;
+    }
+    if (camera_is_degenerate(view)) {
+        return RV_ERR_BAD_VIEW;
+    }
+    static const uint32_t vec_regs[3][3] = {
+        {RV_SCU_EYE_X, RV_SCU_EYE_Y, RV_SCU_EYE_Z},
+        {RV_SCU_CENTER_X, RV_SCU_CENTER_Y, RV_SCU_CENTER_Z},
+        {RV_SCU_UP_X, RV_SCU_UP_Y, RV_SCU_UP_Z},
+    };
+    const float *vecs[3] = {view->eye, view->center, view->up};
+    dev->view_valid = false;
+    rv_status st = RV_OK;
+    for (int v = 0; v < 3 && st == RV_OK; ++v) {
+        for (int i = 0; i < 3 && st == RV_OK; ++i) {
+            st = rv_reg_write(dev, vec_regs[v][i], f32_bits(vecs[v][i]));
+        }
+    }
+    if (st != RV_OK || (st = rv_reg_write(dev, RV_SCU_IMG_WIDTH, view->width)) != RV_OK ||
+        (st = rv_reg_write(dev, RV_SCU_IMG_HEIGHT, view->height)) != RV_OK ||
+        (st = rv_reg_write(dev, RV_SCU_FOV_DEG, f32_bits(view->fov_deg))) != RV_OK ||
+        (st = rv_reg_write(dev, RV_SCU_VIEW_HEIGHT, f32_bits(view->view_height))) != RV_OK ||
+        (st = rv_reg_write(dev, RV_SCU_BG_R, f32_bits(view->background[0]))) != RV_OK ||
+        (st = rv_reg_write(dev, RV_SCU_BG_G, f32_bits(view->background[1]))) != RV_OK ||
+        (st = rv_reg_write(dev, RV_SCU_BG_B, f32_bits(view->background[2]))) != RV_OK) {
+        return st;
+    }
+    dev->view = *view;
+    if ((st = rv_write_render_mode(dev)) != RV_OK) {
+        return st;
+    }
+    dev->view_valid = true;
+    return RV_OK;
+}
+
+rv_status rv_set_mode(rv_device *dev, const rv_mode *mode)
+{
+    if (dev == NULL || mode == NULL) {
+        return RV_ERR_NULL;
+    }
+    if (dev->render_running) {
+        return RV_ERR_BUSY;
+    }
+    if ((mode->model != RV_DISCRETE && mode->model != RV_CONTINUOUS) ||
+        (mode->lut_index != RV_INDEX_VALUE && mode->lut_index != RV_INDEX_DIFFERENCE) ||
+        (mode->depth_gradient_shading != 0 && mode->depth_gradient_shading != 1)) {
+        return RV_ERR_BAD_VALUE;
+    }
+    rv_mode previous = dev->mode;
+    dev->mode = *mode;
+    rv_status st = rv_write_render_mode(dev);
+    if (st != RV_OK) {
+        dev->mode = previous;
+    }
+    return st;
+}
+
+rv_status rv_render_start(rv_device *dev)
+{
+    if (dev == NULL) {
+        return RV_ERR_NULL;
+    }
+    if (dev->render_running) {
+        return RV_ERR_BUSY;
+    }
+    if (!dev->volume_valid) {
+        return RV_ERR_NO_VOLUME;
+    }
+    if (!dev->lut_valid) {
+        return RV_ERR_NO_LUT;
+    }
+    uint32_t needed = dev->volume.format == RV_VOXEL_U16 ? RV_LUT_ENTRIES_16BIT : RV_LUT_ENTRIES_8BIT;
+    if (dev->lut_entries != needed) {
+        return RV_ERR_LUT_MISMATCH;
+    }
+    if (!dev->view_valid) {
+        return RV_ERR_NO_VIEW;
+    }
+    rv_status st = rv_command(dev, RV_SCU_CMD_RENDER);
+    if (st != RV_OK) {
+        return st;
+    }
+    dev->render_running = true;
+    return RV_OK;
+}
+
+rv_status rv_wait(rv_device *dev, uint32_t timeout_us)
+{
+    if (dev == NULL) {
+        return RV_ERR_NULL;
+    }
+    if (!dev->render_running) {
+        return RV_ERR_NOT_STARTED;
+    }
+    rv_status st = rv_wait_done(dev, timeout_us);
+    if (st == RV_ERR_TIMEOUT) {
+        return st; /* still running: the caller may wait again */
+    }
+    dev->render_running = false;
+    if (st != RV_OK) {
+        return st;
+    }
+    uint32_t ns_lo = 0, ns_hi = 0, rays = 0, s_lo = 0, s_hi = 0;
+    if ((st = rv_reg_read(dev, RV_SCU_FRAME_NS_LO, &ns_lo)) != RV_OK ||
+        (st = rv_reg_read(dev, RV_SCU_FRAME_NS_HI, &ns_hi)) != RV_OK ||
+        (st = rv_reg_read(dev, RV_SCU_FRAME_RAYS, &rays)) != RV_OK ||
+        (st = rv_reg_read(dev, RV_SCU_FRAME_SAMPLES_LO, &s_lo)) != RV_OK ||
+        (st = rv_reg_read(dev, RV_SCU_FRAME_SAMPLES_HI, &s_hi)) != RV_OK) {
+        return st;
+    }
+    dev->frame_info.simulated_ns = ((uint64_t)ns_hi << 32) | ns_lo;
+    dev->frame_info.rays = rays;
+    dev->frame_info.samples = ((uint64_t)s_hi << 32) | s_lo;
+    dev->frame_width = dev->view.width;
+    dev->frame_height = dev->view.height;
+    dev->frame_valid = true;
+    return RV_OK;
+}
+
+rv_status rv_read_frame(rv_device *dev, float *rgba, size_t count)
+{
+    if (dev == NULL || rgba == NULL) {
+        return RV_ERR_NULL;
+    }
+    if (dev->render_running) {
+        return RV_ERR_BUSY;
+    }
+    if (!dev->frame_valid) {
+        return RV_ERR_NO_FRAME;
+    }
+    if (count != (size_t)4 * dev->frame_width * dev->frame_height) {
+        return RV_ERR_BAD_SIZE;
+    }
+    /* Pixels are little-endian float32 on the bus, as on the hosts this driver targets. */
+    if (dev->hal.read_block(dev->hal.ctx, RV_HOST_FRAME_BASE, rgba, count * sizeof(float)) !=
+        RV_HAL_OK) {
+        return RV_ERR_BUS;
+    }
+    return RV_OK;
+}
+
+rv_status rv_frame_info_get(rv_device *dev, rv_frame_info *info)
+{
+    if (dev == NULL || info == NULL) {
+        return RV_ERR_NULL;
+    }
+    if (!dev->frame_valid) {
+        return RV_ERR_NO_FRAME;
+    }
+    *info = dev->frame_info;
+    return RV_OK;
+}

@@ -1,0 +1,12 @@
+add_library(revolver_host STATIC revolver/phantom.cpp)
+target_include_directories(revolver_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/revolver)
+target_link_libraries(revolver_host PRIVATE revolver_warnings)
+
+add_executable(revolver revolver/main.cpp)
+target_link_libraries(revolver PRIVATE revolver_host revolver_driver revolver_vp
+    revolver_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# The smallest host program: C, driver API only.
+add_executable(render_minimal examples/render_minimal.c)
+target_link_libraries(render_minimal PRIVATE revolver_driver revolver_vp revolver_warnings)
+set_target_properties(render_minimal PROPERTIES LINKER_LANGUAGE CXX)

@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: MIT
+#include "phantom.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rv::host {
+
+namespace {
+
+struct ellipsoid {
+    double intensity;
+    double a, b, c;    // semi-axes along x, y, z (the phantom fills [-1, 1]^3)
+    double x0, y0, z0; // centre
+    double phi_deg;    // rotation about z
+};
+
+// Intensity, semi-axes, centre, rotation: the 3D Shepp-Logan table (Kak & Slaney, "Principles of
+// Computerized Tomographic Imaging", 1988, Table 3.1 extended to 3D), modified intensities.
+constexpr ellipsoid k_table[] = {
+    {1.0, 0.6900, 0.920, 0.810, 0.00, 0.0000, 0.00, 0.0},
+    {-0.8, 0.6624, 0.874, 0.780, 0.00, -0.0184, 0.00, 0.0},
+    {-0.2, 0.1100, 0.310, 0.220, 0.22, 0.0000, 0.00, -18.0},
+    {-0.2, 0.1600, 0.410, 0.280, -0.22, 0.0000, 0.00, 18.0},
+    {0.1, 0.2100, 0.250, 0.410, 0.00, 0.3500, -0.15, 0.0},
+    {0.1, 0.0460, 0.046, 0.050, 0.00, 0.1000, 0.25, 0.0},
+    {0.1, 0.0460, 0.046, 0.050, 0.00, -0.1000, 0.25, 0.0},
+    {0.1, 0.0460, 0.023, 0.050, -0.08, -0.6050, 0.00, 0.0},
+    {0.1, 0.0230, 0.023, 0.020, 0.00, -0.6060, 0.00, 0.0},
+    {0.1, 0.0230, 0.046, 0.020, 0.06, -0.6050, 0.00, 0.0},
+};
+
+} // namespace
+
+std::vector<uint8_t> shepp_logan(uint32_t nx, uint32_t ny, uint32_t nz)
+{
+    std::vector<uint8_t> v(static_cast<size_t>(nx) * ny * nz);
+    const double pi = std::acos(-1.0);
+    for (uint32_t k = 0; k < nz; ++k) {
+        // Voxel centres mapped onto [-1, 1].
+        const double z = (2.0 * k + 1.0) / nz - 1.0;
+        for (uint32_t j = 0; j < ny; ++j) {
+            const double y = (2.0 * j + 1.0) / ny - 1.0;
+            for (uint32_t i = 0; i < nx; ++i) {
+                const double x = (2.0 * i + 1.0) / nx - 1.0;
+                double value = 0.0;
+                for (const ellipsoid& e : k_table) {
+                    const double phi = e.phi_deg * pi / 180.0;
+                    const double dx = x - e.x0, dy = y - e.y0, dz = z - e.z0;
+                    const double u = std::cos(phi) * dx + std::sin(phi) * dy;
+                    const double w = -std::sin(phi) * dx + std::cos(phi) * dy;
+                    const double r = (u * u) / (e.a * e.a) + (w * w) / (e.b * e.b) +
+                                     (dz * dz) / (e.c * e.c);
+                    if (r <= 1.0) {
+                        value += e.intensity;
+                    }
+                }
+                const double scaled = std::clamp(value, 0.0, 1.0) * 255.0;
+                v[i + static_cast<size_t>(nx) * (j + static_cast<size_t>(ny) * k)] =
+                    static_cast<uint8_t>(std::lround(scaled));
+            }
+        }
+    }
+    return v;
+}
+
+} // namespace rv::host

@@ -1,0 +1,28 @@
+# The SystemC TLM-2.0 model: one file pair per hardware unit, folders by stage (Fig. 2).
+add_library(revolver_model STATIC
+    common/reg.cpp
+    common/mmio_unit.cpp
+    common/trace.cpp
+    common/perfetto_writer.cpp
+    bus/system_bus.cpp
+    control/scu.cpp
+    raygen/ray_generator.cpp
+    voxel/vmu_node.cpp
+    voxel/c_alpha_lut.cpp
+    pixel/vcp_tree.cpp
+    shading/shading_unit.cpp
+    frame/frame_buffer.cpp
+    host_link/host_bridge.cpp
+    platform.cpp
+    sc_main.cpp)
+target_include_directories(revolver_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(revolver_model
+    PUBLIC revolver_regs SystemC::systemc glm::glm
+    PRIVATE revolver_warnings nlohmann_json::nlohmann_json)
+# libsystemc.so's main() needs an sc_main; pull ours (sc_main.cpp) into every program.
+target_link_options(revolver_model INTERFACE "LINKER:-u,sc_main")
+
+# The virtual platform's HAL port (C API in host_link/revolver/revolver_vp.h).
+add_library(revolver_vp STATIC host_link/vp_hal.cpp)
+target_include_directories(revolver_vp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/host_link)
+target_link_libraries(revolver_vp PUBLIC revolver_model PRIVATE revolver_warnings)

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+// The host side of the host bus: a TLM initiator driven from the host program's own thread
+// (outside any SystemC process). Simulated time advances with sc_start(): the bridge runs ahead
+// by its local offset only over stream writes and synchronises before every other access.
+#ifndef RV_MODEL_HOST_LINK_HOST_BRIDGE_H
+#define RV_MODEL_HOST_LINK_HOST_BRIDGE_H
+
+#include <cstdint>
+
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_initiator_socket.h>
+
+#include "common/bus_config.h"
+
+namespace rv {
+
+class host_bridge : public sc_core::sc_module {
+public:
+    tlm_utils::simple_initiator_socket<host_bridge> out;
+
+    host_bridge(sc_core::sc_module_name name, const bus_config& bus);
+
+    bool read32(uint32_t address, uint32_t& value);
+    bool write32(uint32_t address, uint32_t value);
+    // Split into bursts of at most max_burst_bytes at consecutive addresses.
+    bool write_block(uint32_t address, const void* data, size_t len);
+    bool read_block(uint32_t address, void* data, size_t len);
+    // Runs the simulation until the interrupt line is high or `timeout` passes.
+    bool wait_irq(const sc_core::sc_time& timeout);
+    // The interrupt line from the SCU.
+    void irq(bool level);
+    // Simulated time as the host sees it (kernel time plus the local offset).
+    sc_core::sc_time now() const { return sc_core::sc_time_stamp() + m_local; }
+    // Brings the kernel up to the host's local time.
+    void sync();
+
+private:
+    bool transport(tlm::tlm_command cmd, uint32_t address, unsigned char* data, unsigned len);
+
+    const unsigned m_max_burst;
+    sc_core::sc_time m_local = sc_core::SC_ZERO_TIME;
+    bool m_irq = false;
+};
+
+} // namespace rv
+
+#endif

@@ -1,0 +1,48 @@
+/* SPDX-License-Identifier: MIT
+ * The virtual platform as a device: creates the SystemC model of the machine and hands out the
+ * HAL port (revolver_hal.h) through which the driver reaches it. C-callable. */
+#ifndef REVOLVER_REVOLVER_VP_H
+#define REVOLVER_REVOLVER_VP_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "revolver/revolver_hal.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct rv_vp rv_vp;
+
+typedef struct rv_vp_config {
+    uint32_t nodes;               /**< VMU nodes, 1..512 (default 512) */
+    uint32_t host_bus_width;      /**< host bus width in bytes (default 4) */
+    double host_bus_mhz;          /**< host bus clock (default 33) */
+    uint32_t internal_bus_width;  /**< internal bus width in bytes (default 8) */
+    double internal_bus_mhz;      /**< internal bus clock (default 66) */
+} rv_vp_config;
+
+/** Fill a configuration with the defaults. */
+void rv_vp_config_default(rv_vp_config *config);
+/** Build a virtual platform (a fresh SystemC kernel each time). NULL on failure, with the
+ *  reason in error (if not NULL). */
+rv_vp *rv_vp_create(const rv_vp_config *config, char *error, size_t error_size);
+/** The HAL port of this platform, valid until rv_vp_destroy. */
+const rv_hal *rv_vp_hal(rv_vp *vp);
+/** Simulated time now, in picoseconds. */
+uint64_t rv_vp_time_ps(const rv_vp *vp);
+/** Start recording every bus transaction (clears an earlier recording). */
+void rv_vp_trace_start(rv_vp *vp);
+/** Write the recording as Perfetto / Chrome trace-event JSON; 0 on success. */
+int rv_vp_trace_write(rv_vp *vp, const char *path);
+/** Transactions recorded per serving unit, as "unit=count" lines (for reports); the caller
+ *  frees the string with free(). */
+char *rv_vp_trace_counts(rv_vp *vp);
+void rv_vp_destroy(rv_vp *vp);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* REVOLVER_REVOLVER_VP_H */

@@ -1,0 +1,228 @@
+// SPDX-License-Identifier: MIT
+// The virtual platform's HAL port. No C++ exception crosses into C: every entry point catches.
+#include "host_link/vp_hal.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "common/perfetto_writer.h"
+
+struct rv_vp {
+    std::unique_ptr<rv::platform> machine;
+    rv::trace_recorder recorder;
+    rv_hal hal{};
+};
+
+namespace {
+
+rv::host_bridge& bridge(void* ctx)
+{
+    return static_cast<rv_vp*>(ctx)->machine->host;
+}
+
+int hal_read32(void* ctx, uint32_t addr, uint32_t* value)
+{
+    try {
+        return bridge(ctx).read32(addr, *value) ? RV_HAL_OK : RV_HAL_BUS_ERROR;
+    } catch (...) {
+        return RV_HAL_BUS_ERROR;
+    }
+}
+
+int hal_write32(void* ctx, uint32_t addr, uint32_t value)
+{
+    try {
+        return bridge(ctx).write32(addr, value) ? RV_HAL_OK : RV_HAL_BUS_ERROR;
+    } catch (...) {
+        return RV_HAL_BUS_ERROR;
+    }
+}
+
+int hal_write_block(void* ctx, uint32_t addr, const void* data, size_t len)
+{
+    try {
+        return bridge(ctx).write_block(addr, data, len) ? RV_HAL_OK : RV_HAL_BUS_ERROR;
+    } catch (...) {
+        return RV_HAL_BUS_ERROR;
+    }
+}
+
+int hal_read_block(void* ctx, uint32_t addr, void* data, size_t len)
+{
+    try {
+        return bridge(ctx).read_block(addr, data, len) ? RV_HAL_OK : RV_HAL_BUS_ERROR;
+    } catch (...) {
+        return RV_HAL_BUS_ERROR;
+    }
+}
+
+int hal_wait_irq(void* ctx, uint32_t timeout_us)
+{
+    try {
+        return bridge(ctx).wait_irq(sc_core::sc_time(timeout_us, sc_core::SC_US)) ? RV_HAL_OK
+                                                                                   : RV_HAL_TIMEOUT;
+    } catch (...) {
+        return RV_HAL_BUS_ERROR;
+    }
+}
+
+void set_error(char* error, size_t size, const char* text)
+{
+    if (error != nullptr && size > 0) {
+        std::snprintf(error, size, "%s", text);
+    }
+}
+
+} // namespace
+
+namespace rv {
+
+platform& vp_platform(rv_vp* vp)
+{
+    return *vp->machine;
+}
+
+trace_recorder& vp_recorder(rv_vp* vp)
+{
+    return vp->recorder;
+}
+
+} // namespace rv
+
+extern "C" {
+
+void rv_vp_config_default(rv_vp_config* config)
+{
+    if (config == nullptr) {
+        return;
+    }
+    const rv::platform_config d;
+    config->nodes = d.nodes;
+    config->host_bus_width = d.host_bus.width_bytes;
+    config->host_bus_mhz = d.host_bus.clock_hz / 1e6;
+    config->internal_bus_width = d.internal_bus.width_bytes;
+    config->internal_bus_mhz = d.internal_bus.clock_hz / 1e6;
+}
+
+rv_vp* rv_vp_create(const rv_vp_config* config, char* error, size_t error_size)
+{
+    try {
+        rv_vp_config c;
+        rv_vp_config_default(&c);
+        if (config != nullptr) {
+            c = *config;
+        }
+        rv::platform_config pc;
+        pc.nodes = c.nodes;
+        pc.host_bus.width_bytes = c.host_bus_width;
+        pc.host_bus.clock_hz = c.host_bus_mhz * 1e6;
+        pc.internal_bus.width_bytes = c.internal_bus_width;
+        pc.internal_bus.clock_hz = c.internal_bus_mhz * 1e6;
+        pc.validate();
+
+        // One elaboration per SystemC kernel: every platform gets a fresh one. The previous
+        // context is left allocated on purpose: deleting a context crashes SystemC 2.3 at exit.
+        setenv("SC_COPYRIGHT_MESSAGE", "DISABLE", 0);
+        sc_core::sc_curr_simcontext = new sc_core::sc_simcontext();
+        sc_core::sc_default_global_context = sc_core::sc_curr_simcontext;
+        // Elaborating a model with nothing to run yet is expected, not worth a warning.
+        sc_core::sc_report_handler::set_actions(sc_core::SC_ID_NO_SC_START_ACTIVITY_,
+                                                sc_core::SC_DO_NOTHING);
+
+        auto vp = std::make_unique<rv_vp>();
+        vp->machine = std::make_unique<rv::platform>("revolver", pc);
+        sc_core::sc_start(sc_core::SC_ZERO_TIME); // finish elaboration, run initialisation
+        vp->hal = rv_hal{vp.get(), hal_read32, hal_write32, hal_write_block, hal_read_block,
+                         hal_wait_irq};
+        return vp.release();
+    } catch (const std::exception& e) {
+        set_error(error, error_size, e.what());
+    } catch (...) {
+        set_error(error, error_size, "unknown error building the virtual platform");
+    }
+    return nullptr;
+}
+
+const rv_hal* rv_vp_hal(rv_vp* vp)
+{
+    return vp == nullptr ? nullptr : &vp->hal;
+}
+
+uint64_t rv_vp_time_ps(const rv_vp* vp)
+{
+    if (vp == nullptr) {
+        return 0;
+    }
+    return static_cast<uint64_t>(vp->machine->host.now().to_seconds() * 1e12 + 0.5);
+}
+
+void rv_vp_trace_start(rv_vp* vp)
+{
+    if (vp == nullptr) {
+        return;
+    }
+    vp->recorder.clear();
+    vp->machine->set_trace(&vp->recorder);
+}
+
+int rv_vp_trace_write(rv_vp* vp, const char* path)
+{
+    if (vp == nullptr || path == nullptr) {
+        return -1;
+    }
+    try {
+        std::ofstream out(path, std::ios::binary);
+        if (!out) {
+            return -1;
+        }
+        rv::write_perfetto_json(out, vp->recorder.events());
+        return out.good() ? 0 : -1;
+    } catch (...) {
+        return -1;
+    }
+}
+
+char* rv_vp_trace_counts(rv_vp* vp)
+{
+    if (vp == nullptr) {
+        return nullptr;
+    }
+    try {
+        std::map<std::string, unsigned long long> counts;
+        for (const rv::trace_event& e : vp->recorder.events()) {
+            // Group the 512 nodes under one name: a report wants the unit, not the instance.
+            std::string unit = e.target.rfind("vmu", 0) == 0 ? "vmu" : e.target;
+            ++counts[unit];
+        }
+        std::ostringstream s;
+        for (const auto& [unit, n] : counts) {
+            s << unit << '=' << n << '\n';
+        }
+        return strdup(s.str().c_str());
+    } catch (...) {
+        return nullptr;
+    }
+}
+
+void rv_vp_destroy(rv_vp* vp)
+{
+    if (vp == nullptr) {
+        return;
+    }
+    try {
+        vp->machine->set_trace(nullptr);
+    } catch (...) {
+    }
+    // The modules stay with their kernel (destroying a SystemC module tree after simulation
+    // is unsafe in 2.3); only the host-side state is released.
+    vp->machine.release();
+    delete vp;
+}
+
+} // extern "C"

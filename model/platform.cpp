@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: MIT
+#include "platform.h"
+
+#include <stdexcept>
+
+#include "revolver/revolver_regs.h"
+
+namespace rv {
+
+void platform_config::validate() const
+{
+    if (nodes == 0 || nodes > RV_MAX_NODES) {
+        throw std::invalid_argument("platform: nodes must be 1.." + std::to_string(RV_MAX_NODES));
+    }
+    host_bus.validate("platform.host_bus");
+    internal_bus.validate("platform.internal_bus");
+}
+
+static const platform_config& validated(const platform_config& c)
+{
+    c.validate();
+    return c;
+}
+
+platform::platform(sc_core::sc_module_name name, const platform_config& config)
+    : sc_module(name),
+      host("host", validated(config).host_bus),         // the host computer's bus interface
+      host_bus("host_bus", config.host_bus),             // host <-> SCU
+      control("scu", config.nodes, config.host_bus),     // System Control Unit (s.4.1)
+      internal_bus("internal_bus", config.internal_bus), // SCU <-> units
+      raygen("raygen"),                                  // ray generation stage
+      nodes("vmu", config.nodes,
+            [](const char* n, size_t i) { return new vmu_node(n, static_cast<unsigned>(i)); }),
+      lut("lut"),                                        // c/alpha-LUT
+      vcp("vcp"),                                        // VCP tree
+      shading("shading"),                                // shading stage
+      frame("frame"),                                    // frame buffer
+      debug_port("debug_port"),
+      m_config(config)
+{
+    // Host bus: the host sees only the SCU.
+    host.out.bind(host_bus.in);
+    host_bus.name_initiator(0, "host");
+    host_bus.out.bind(control.host_in);
+    host_bus.map(0, RV_HOST_SCU_REGS_BASE, RV_HOST_FRAME_BASE + RV_HOST_FRAME_SIZE, "scu");
+    control.set_irq_handler([this](bool level) { host.irq(level); });
+
+    // Internal bus, in the order of Fig. 2: ray generation, VMU, LUT, VCP tree, shading, frame.
+    control.bus_out.bind(internal_bus.in);
+    internal_bus.name_initiator(0, "scu");
+    debug_port.bind(internal_bus.in);
+    internal_bus.name_initiator(1, "debug");
+    unsigned t = 0;
+    internal_bus.out.bind(raygen.in);
+    internal_bus.map(t++, RV_RAYGEN_BASE, RV_RAYGEN_SIZE, "raygen");
+    for (unsigned i = 0; i < config.nodes; ++i) {
+        internal_bus.out.bind(nodes[i].in);
+        internal_bus.map(t++, RV_VMU_NODE_BASE(i), RV_VMU_NODE_STRIDE, "vmu" + std::to_string(i));
+    }
+    internal_bus.out.bind(lut.in);
+    internal_bus.map(t++, RV_LUT_BASE, RV_LUT_TABLE_BASE + RV_LUT_TABLE_SIZE - RV_LUT_BASE, "lut");
+    internal_bus.out.bind(vcp.in);
+    internal_bus.map(t++, RV_VCP_BASE, RV_VCP_SIZE, "vcp");
+    internal_bus.out.bind(shading.in);
+    internal_bus.map(t++, RV_SHADE_BASE, RV_SHADE_SIZE, "shading");
+    internal_bus.out.bind(frame.in);
+    internal_bus.map(t++, RV_FB_BASE, RV_FB_MEM_BASE + RV_FB_MEM_SIZE - RV_FB_BASE, "frame");
+}
+
+unsigned platform::debug_access(tlm::tlm_command command, uint64_t address, void* data,
+                                unsigned len)
+{
+    tlm::tlm_generic_payload gp;
+    gp.set_command(command);
+    gp.set_address(address);
+    gp.set_data_ptr(static_cast<unsigned char*>(data));
+    gp.set_data_length(len);
+    gp.set_streaming_width(len);
+    gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+    return debug_port->transport_dbg(gp);
+}
+
+void platform::set_trace(trace_sink* sink)
+{
+    host_bus.set_trace(sink);
+    internal_bus.set_trace(sink);
+}
+
+std::string platform::describe_address_map() const
+{
+    return "host bus:\n" + host_bus.describe_map() + "internal bus:\n" + internal_bus.describe_map();
+}
+
+} // namespace rv

@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: MIT
+// The whole machine (Fig. 2): host bridge -> host bus -> SCU -> internal bus -> units.
+#ifndef RV_MODEL_PLATFORM_H
+#define RV_MODEL_PLATFORM_H
+
+#include <string>
+
+#include <systemc>
+#include <tlm_utils/simple_initiator_socket.h>
+
+#include "bus/system_bus.h"
+#include "common/bus_config.h"
+#include "common/trace.h"
+#include "control/scu.h"
+#include "frame/frame_buffer.h"
+#include "host_link/host_bridge.h"
+#include "pixel/vcp_tree.h"
+#include "raygen/ray_generator.h"
+#include "shading/shading_unit.h"
+#include "voxel/c_alpha_lut.h"
+#include "voxel/vmu_node.h"
+
+namespace rv {
+
+struct platform_config {
+    unsigned nodes = 512;     // VMU nodes: the largest volume side
+    bus_config host_bus{};    // default: 32-bit, 33 MHz, 4 KiB bursts
+    bus_config internal_bus{8, 66.0e6, 1, 4096}; // 64-bit, 66 MHz
+    void validate() const;
+};
+
+class platform : public sc_core::sc_module {
+public:
+    host_bridge host;
+    system_bus host_bus;
+    scu control;
+    system_bus internal_bus;
+    ray_generator raygen;
+    sc_core::sc_vector<vmu_node> nodes;
+    c_alpha_lut lut;
+    vcp_tree vcp;
+    shading_unit shading;
+    frame_buffer frame;
+
+    // Debug port on the internal bus (transport_dbg only: no time, no side effects).
+    tlm_utils::simple_initiator_socket<platform> debug_port;
+
+    platform(sc_core::sc_module_name name, const platform_config& config);
+
+    // transport_dbg through the internal bus; returns the bytes transferred (0 on error).
+    unsigned debug_access(tlm::tlm_command command, uint64_t address, void* data, unsigned len);
+
+    // Record every bus transaction into `sink` (nullptr stops recording).
+    void set_trace(trace_sink* sink);
+    // Both address maps, as printed at start.
+    std::string describe_address_map() const;
+    const platform_config& config() const { return m_config; }
+
+private:
+    const platform_config m_config;
+};
+
+} // namespace rv
+
+#endif

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+#include "voxel/c_alpha_lut.h"
+
+#include "revolver/revolver_regs.h"
+
+namespace rv {
+
+c_alpha_lut::c_alpha_lut(sc_core::sc_module_name name) : mmio_unit(name, "LUT", RV_LUT_SIZE)
+{
+    m_regs.on_write(RV_LUT_ENTRIES, [this](uint32_t entries) {
+        m_table.assign(entries <= RV_LUT_ENTRIES_16BIT ? entries : 0, lut_entry{});
+    });
+}
+
+// The table memory is streamed as RV_LUT_ENTRY_BYTES per entry, little-endian float32 words;
+// accesses must be word-aligned.
+tlm::tlm_response_status c_alpha_lut::serve_memory(bool is_write, uint64_t addr,
+                                                   unsigned char* data, unsigned len, bool)
+{
+    const uint64_t table_offset = RV_LUT_TABLE_BASE - RV_LUT_BASE;
+    if (addr < table_offset || addr % 4 != 0 || len % 4 != 0) {
+        return addr < table_offset ? tlm::TLM_ADDRESS_ERROR_RESPONSE
+                                   : tlm::TLM_BURST_ERROR_RESPONSE;
+    }
+    const uint64_t word0 = (addr - table_offset) / 4;
+    const uint64_t words_per_entry = RV_LUT_ENTRY_BYTES / 4;
+    if (word0 + len / 4 > m_table.size() * words_per_entry) {
+        return tlm::TLM_ADDRESS_ERROR_RESPONSE;
+    }
+    for (unsigned i = 0; i < len / 4; ++i) {
+        const uint64_t w = word0 + i;
+        float* field = &m_table[w / words_per_entry].r + w % words_per_entry;
+        if (is_write) {
+            *field = bits_to_float(load_le32(data + 4 * i));
+        } else {
+            store_le32(data + 4 * i, float_to_bits(*field));
+        }
+    }
+    return tlm::TLM_OK_RESPONSE;
+}
+
+} // namespace rv

@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: MIT
+// c/alpha-LUT (s.4.2.3, Fig. 6): colour, transparency and refractive index per voxel value.
+#ifndef RV_MODEL_VOXEL_C_ALPHA_LUT_H
+#define RV_MODEL_VOXEL_C_ALPHA_LUT_H
+
+#include <vector>
+
+#include "common/mmio_unit.h"
+
+namespace rv {
+
+// One table entry as the hardware holds it (alpha is transparency, 1 = clear).
+struct lut_entry {
+    float r, g, b, alpha, refractive_index;
+};
+
+class c_alpha_lut : public mmio_unit {
+public:
+    explicit c_alpha_lut(sc_core::sc_module_name name);
+
+    const std::vector<lut_entry>& table() const { return m_table; }
+
+private:
+    tlm::tlm_response_status serve_memory(bool is_write, uint64_t offset, unsigned char* data,
+                                          unsigned len, bool debug) override;
+    std::vector<lut_entry> m_table; // ENTRIES entries, allocated when ENTRIES is written
+};
+
+} // namespace rv
+
+#endif

@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: MIT
+#include "voxel/vmu_node.h"
+
+#include <cstring>
+
+#include "revolver/revolver_regs.h"
+
+namespace rv {
+
+vmu_node::vmu_node(sc_core::sc_module_name name, unsigned index)
+    : mmio_unit(name, "VMU", RV_VMU_REGS_SIZE), m_index(index)
+{
+    m_regs.set(RV_VMU_INDEX, index);
+    m_regs.on_write(RV_VMU_BANK_CTRL, [this](uint32_t v) {
+        if (v & RV_VMU_BANK_CTRL_CONFIGURE) {
+            configure();
+        }
+    });
+    m_regs.on_read(RV_VMU_BANK_STATUS, [this] {
+        return (m_banks[axis_x].empty() ? 0u : RV_VMU_BANK_X_PRESENT) |
+               (m_banks[axis_y].empty() ? 0u : RV_VMU_BANK_Y_PRESENT) |
+               (m_banks[axis_z].empty() ? 0u : RV_VMU_BANK_Z_PRESENT);
+    });
+}
+
+// Node i holds slice i of every axis that is longer than i: the triple storage of s.4.2.2.
+void vmu_node::configure()
+{
+    m_dims = {m_regs.get(RV_VMU_DIM_X), m_regs.get(RV_VMU_DIM_Y), m_regs.get(RV_VMU_DIM_Z)};
+    m_voxel_bytes = m_regs.get(RV_VMU_FORMAT) == RV_VOL_FORMAT_U16 ? 2u : 1u;
+    for (unsigned a = 0; a < 3; ++a) {
+        size_t slice_voxels = static_cast<size_t>(m_dims[(a + 1) % 3]) * m_dims[(a + 2) % 3];
+        std::vector<uint8_t> bank;
+        if (m_index < m_dims[a]) {
+            bank.assign(slice_voxels * m_voxel_bytes, 0);
+        }
+        m_banks[a].swap(bank); // frees what the previous volume needed
+    }
+}
+
+uint32_t vmu_node::voxel(axis a, uint32_t u, uint32_t v) const
+{
+    const unsigned lo = a == axis_x ? axis_y : axis_x;
+    const size_t offset = (u + static_cast<size_t>(m_dims[lo]) * v) * m_voxel_bytes;
+    const uint8_t* p = m_banks[a].data() + offset;
+    return m_voxel_bytes == 2 ? static_cast<uint32_t>(p[0] | (p[1] << 8)) : p[0];
+}
+
+tlm::tlm_response_status vmu_node::serve_memory(bool is_write, uint64_t addr,
+                                                unsigned char* data, unsigned len, bool)
+{
+    static const uint64_t bank_base[3] = {RV_VMU_BANK_X_OFFSET, RV_VMU_BANK_Y_OFFSET,
+                                          RV_VMU_BANK_Z_OFFSET};
+    // Bank writes take no time of their own: the bus's transfer time covers the page-mode
+    // DRAM writes, which keep up with the bus.
+    for (unsigned a = 0; a < 3; ++a) {
+        if (addr >= bank_base[a] && addr < bank_base[a] + RV_VMU_BANK_SIZE) {
+            std::vector<uint8_t>& bank = m_banks[a];
+            const uint64_t off = addr - bank_base[a];
+            if (off + len > bank.size()) {
+                return tlm::TLM_ADDRESS_ERROR_RESPONSE; // beyond what this volume allocated
+            }
+            if (is_write) {
+                std::memcpy(bank.data() + off, data, len);
+            } else {
+                std::memcpy(data, bank.data() + off, len);
+            }
+            return tlm::TLM_OK_RESPONSE;
+        }
+    }
+    return tlm::TLM_ADDRESS_ERROR_RESPONSE;
+}
+
+} // namespace rv

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+// One VMU node (s.4.2.2, Figs. 4-5): banks X, Y, Z holding slice i of each axis.
+#ifndef RV_MODEL_VOXEL_VMU_NODE_H
+#define RV_MODEL_VOXEL_VMU_NODE_H
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "common/mmio_unit.h"
+
+namespace rv {
+
+enum axis : unsigned { axis_x = 0, axis_y = 1, axis_z = 2 };
+
+class vmu_node : public mmio_unit {
+public:
+    vmu_node(sc_core::sc_module_name name, unsigned index);
+
+    unsigned index() const { return m_index; }
+    // Bytes held in the bank of `a` (0 when this node holds no slice of that axis).
+    size_t bank_bytes(axis a) const { return m_banks[a].size(); }
+    // Voxel (u, v) of this node's slice of axis a; u is the lower-numbered other axis.
+    // Layout (the shared header's RV_VMU_BANK_*_OFFSET): offset = u + n_u * v.
+    uint32_t voxel(axis a, uint32_t u, uint32_t v) const;
+    uint32_t dim(axis a) const { return m_dims[a]; }
+    unsigned voxel_bytes() const { return m_voxel_bytes; }
+
+private:
+    tlm::tlm_response_status serve_memory(bool is_write, uint64_t offset, unsigned char* data,
+                                          unsigned len, bool debug) override;
+    void configure();
+
+    const unsigned m_index;
+    std::array<uint32_t, 3> m_dims{};
+    unsigned m_voxel_bytes = 1;
+    std::array<std::vector<uint8_t>, 3> m_banks; // allocated only for the slices this node holds
+};
+
+} // namespace rv
+
+#endif

@@ -1,0 +1,39 @@
+find_package(GTest CONFIG REQUIRED)
+include(GoogleTest)
+
+# Shared harness: our own main() (SystemC's libsystemc.so also defines one; an object file wins).
+add_library(rv_test_support STATIC support/test_main.cpp support/fake_hal.cpp)
+target_include_directories(rv_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rv_test_support PUBLIC GTest::gtest revolver_driver revolver_vp
+    PRIVATE revolver_warnings)
+
+set(RV_SOURCE_DIR ${PROJECT_SOURCE_DIR})
+
+# rv_add_test(<name> LABEL <label> SOURCES <files...>)
+function(rv_add_test name)
+    cmake_parse_arguments(T "" "LABEL" "SOURCES" ${ARGN})
+    add_executable(${name} ${T_SOURCES})
+    target_link_libraries(${name} PRIVATE rv_test_support revolver_warnings)
+    target_compile_definitions(${name} PRIVATE RV_SOURCE_DIR="${RV_SOURCE_DIR}")
+    gtest_discover_tests(${name}
+        DISCOVERY_TIMEOUT 60
+        PROPERTIES LABELS ${T_LABEL} TIMEOUT 300 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+endfunction()
+
+# The register header compiles as C11 and as C++17, and the docs are generated from it.
+add_executable(regmap_doc regs/regmap_doc.cpp)
+target_link_libraries(regmap_doc PRIVATE revolver_model revolver_warnings)
+add_custom_target(update-docs
+    COMMAND regmap_doc > ${PROJECT_SOURCE_DIR}/docs/register-map.md
+    COMMENT "Regenerating docs/register-map.md from revolver_regs.h")
+rv_add_test(regs_test LABEL unit SOURCES regs/regs_c11.c regs/regs_cxx17_test.cpp
+    regs/docs_match_header_test.cpp)
+target_link_libraries(regs_test PRIVATE revolver_model)
+target_compile_definitions(regs_test PRIVATE RV_REGMAP_DOC_EXE="$<TARGET_FILE:regmap_doc>")
+add_dependencies(regs_test regmap_doc)
+
+rv_add_test(model_scu_test LABEL model SOURCES model/scu_test.cpp)
+rv_add_test(model_bus_test LABEL model SOURCES model/system_bus_test.cpp)
+rv_add_test(model_vmu_node_test LABEL model SOURCES model/vmu_node_test.cpp)
+rv_add_test(driver_test LABEL driver SOURCES driver/open_test.cpp driver/misuse_test.cpp)
+rv_add_test(e2e_upload_test LABEL e2e SOURCES e2e/upload_trace_test.cpp)

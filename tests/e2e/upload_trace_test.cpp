@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: MIT
+// The bus transactions of a 4 x 4 x 4 upload, against the sequence documented in docs/tracing.md.
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "common/perfetto_writer.h"
+#include "support/vp_device.h"
+
+namespace {
+
+using rv::test::vp_device;
+
+// The fenced block after the line "<!-- golden: NAME -->" in a markdown file.
+std::vector<std::string> golden_block(const std::string& path, const std::string& name)
+{
+    std::ifstream in(path);
+    std::vector<std::string> lines;
+    std::string line;
+    bool found = false, inside = false;
+    while (std::getline(in, line)) {
+        if (!found) {
+            found = line == "<!-- golden: " + name + " -->";
+            continue;
+        }
+        if (line.rfind("```", 0) == 0) {
+            if (inside) break;
+            inside = true;
+            continue;
+        }
+        if (inside) lines.push_back(line);
+    }
+    return lines;
+}
+
+std::vector<std::string> record_upload_4x4x4(vp_device& d)
+{
+    std::vector<uint8_t> volume(4 * 4 * 4 * 2);
+    for (size_t i = 0; i < volume.size(); ++i) volume[i] = static_cast<uint8_t>(i);
+    rv_vp_trace_start(d.vp());
+    const rv_volume_desc desc{4, 4, 4, RV_VOXEL_U16};
+    EXPECT_EQ(rv_upload_volume(d.dev(), &desc, volume.data(), volume.size()), RV_OK);
+    std::vector<std::string> lines;
+    for (const rv::trace_event& e : d.recorder().events()) lines.push_back(rv::format_event(e));
+    return lines;
+}
+
+TEST(UploadTrace, MatchesTheSequenceInTheDocs)
+{
+    vp_device d;
+    const std::vector<std::string> actual = record_upload_4x4x4(d);
+    const std::vector<std::string> expected =
+        golden_block(std::string(RV_SOURCE_DIR) + "/docs/tracing.md", "upload-4x4x4");
+    ASSERT_FALSE(expected.empty()) << "docs/tracing.md lacks the golden block";
+    std::ostringstream got;
+    for (const auto& l : actual) got << l << '\n';
+    ASSERT_EQ(actual.size(), expected.size()) << "recorded:\n" << got.str();
+    for (size_t i = 0; i < actual.size(); ++i) {
+        EXPECT_EQ(actual[i], expected[i]) << "transaction " << i;
+    }
+}
+
+TEST(UploadTrace, IsTheSameOnEveryRun)
+{
+    vp_device a;
+    const auto first = record_upload_4x4x4(a);
+    vp_device b;
+    EXPECT_EQ(record_upload_4x4x4(b), first);
+}
+
+TEST(UploadTrace, ExportsPerfettoJsonWithOneTrackPerUnit)
+{
+    vp_device d;
+    record_upload_4x4x4(d);
+    std::ostringstream json;
+    rv::write_perfetto_json(json, d.recorder().events());
+    const std::string s = json.str();
+    EXPECT_NE(s.find("\"traceEvents\""), std::string::npos);
+    for (const char* unit : {"\"scu\"", "\"vmu0\"", "\"vmu3\""}) {
+        EXPECT_NE(s.find(std::string("\"name\":") + unit), std::string::npos) << unit;
+    }
+    EXPECT_NE(s.find("\"ph\":\"X\""), std::string::npos);
+}
+
+} // namespace

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+// Bus decode, holes, latency and tracing.
+#include <gtest/gtest.h>
+
+#include "support/vp_device.h"
+
+namespace {
+
+using rv::test::vp_device;
+
+TEST(SystemBus, TransferTimeFollowsWidthAndClock)
+{
+    rv::bus_config c; // 32-bit, 33 MHz, 1 address cycle
+    EXPECT_EQ(c.period_ps(), 30303u);
+    EXPECT_EQ(c.transfer_time(4), sc_core::sc_time(2 * 30303.0, sc_core::SC_PS));
+    EXPECT_EQ(c.transfer_time(4096), sc_core::sc_time(1025 * 30303.0, sc_core::SC_PS));
+    EXPECT_EQ(c.transfer_time(5), sc_core::sc_time(3 * 30303.0, sc_core::SC_PS));
+}
+
+TEST(SystemBus, HolesAnswerAddressErrorAndAreTraced)
+{
+    vp_device d;
+    rv_vp_trace_start(d.vp());
+    uint32_t v = 0;
+    EXPECT_EQ(d.machine().debug_access(tlm::TLM_READ_COMMAND, 0x05000000, &v, 4), 0u);
+    EXPECT_EQ(d.machine().debug_access(tlm::TLM_READ_COMMAND, RV_LUT_BASE + RV_LUT_ID, &v, 4), 4u);
+    EXPECT_EQ(v, RV_ID_VALUE);
+    EXPECT_FALSE(d.machine().host.read32(0x0FFFFFF0, v)) << "inside the SCU's range, a hole";
+    EXPECT_FALSE(d.machine().host.read32(0x60000000, v)) << "outside every range";
+    const auto& events = d.recorder().events();
+    ASSERT_EQ(events.size(), 2u) << "debug accesses are not traced; the host reads are";
+    EXPECT_EQ(events[0].target, "scu");
+    EXPECT_EQ(events[0].response, tlm::TLM_ADDRESS_ERROR_RESPONSE);
+    EXPECT_EQ(events[1].target, "unmapped");
+    EXPECT_EQ(events[1].response, tlm::TLM_ADDRESS_ERROR_RESPONSE);
+}
+
+TEST(SystemBus, EveryUnitAnswersAtItsBaseWithItsId)
+{
+    vp_device d;
+    const uint64_t bases[] = {RV_RAYGEN_BASE, RV_LUT_BASE, RV_VCP_BASE, RV_SHADE_BASE,
+                              RV_FB_BASE, RV_VMU_NODE_BASE(0), RV_VMU_NODE_BASE(511)};
+    for (uint64_t base : bases) {
+        uint32_t v = 0;
+        EXPECT_EQ(d.machine().debug_access(tlm::TLM_READ_COMMAND, base, &v, 4), 4u) << base;
+        EXPECT_EQ(v, RV_ID_VALUE) << std::hex << base;
+    }
+    uint32_t index = 0;
+    d.machine().debug_access(tlm::TLM_READ_COMMAND, RV_VMU_NODE_BASE(300) + RV_VMU_INDEX, &index,
+                             4);
+    EXPECT_EQ(index, 300u);
+}
+
+TEST(SystemBus, OverlappingRangesAreRejected)
+{
+    vp_device d;
+    EXPECT_THROW(d.machine().internal_bus.map(0, RV_LUT_BASE + 0x10, 0x10, "clash"),
+                 std::invalid_argument);
+}
+
+} // namespace
