@@ -1,6 +1,6 @@
-add_library(revolver_host STATIC revolver/phantom.cpp)
+add_library(revolver_host STATIC revolver/phantom.cpp revolver/image_writer.cpp)
 target_include_directories(revolver_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/revolver)
-target_link_libraries(revolver_host PRIVATE revolver_warnings)
+target_link_libraries(revolver_host PRIVATE revolver_warnings OpenEXR::OpenEXR PNG::PNG)
 
 add_executable(revolver revolver/main.cpp)
 target_link_libraries(revolver PRIVATE revolver_host revolver_driver revolver_vp

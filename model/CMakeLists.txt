@@ -8,6 +8,7 @@ add_library(revolver_model STATIC
     control/scu.cpp
     raygen/ray_generator.cpp
     voxel/vmu_node.cpp
+    voxel/vmu_array.cpp
     voxel/c_alpha_lut.cpp
     pixel/vcp_tree.cpp
     shading/shading_unit.cpp

@@ -31,6 +31,7 @@ platform::platform(sc_core::sc_module_name name, const platform_config& config)
       raygen("raygen"),                                  // ray generation stage
       nodes("vmu", config.nodes,
             [](const char* n, size_t i) { return new vmu_node(n, static_cast<unsigned>(i)); }),
+      vmu("vmu_beam", nodes),                            // the beam read over all nodes
       lut("lut"),                                        // c/alpha-LUT
       vcp("vcp"),                                        // VCP tree
       shading("shading"),                                // shading stage
@@ -65,6 +66,16 @@ platform::platform(sc_core::sc_module_name name, const platform_config& config)
     internal_bus.map(t++, RV_SHADE_BASE, RV_SHADE_SIZE, "shading");
     internal_bus.out.bind(frame.in);
     internal_bus.map(t++, RV_FB_BASE, RV_FB_MEM_BASE + RV_FB_MEM_SIZE - RV_FB_BASE, "frame");
+
+    // The pipeline's links (s.4.1, Fig. 2): one transaction per batch of rays.
+    raygen.out.bind(vmu.rays_in);         // rays -> every node reads its slice
+    vmu.values_out.bind(lut.values_in);   // voxel values -> colour and transparency
+    lut.leaves_out.bind(vcp.leaves_in);   // (K, alpha) leaves -> eq. (4) tree
+    vcp.pixels_out.bind(shading.pixels_in); // composited rays -> pixels
+    shading.frame_out.bind(frame.pixels_in);
+    shading.set_frame_done([this](const sc_core::sc_time& when, uint64_t rays, uint64_t samples) {
+        control.frame_done(when, rays, samples);
+    });
 }
 
 unsigned platform::debug_access(tlm::tlm_command command, uint64_t address, void* data,

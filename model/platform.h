@@ -18,6 +18,7 @@
 #include "raygen/ray_generator.h"
 #include "shading/shading_unit.h"
 #include "voxel/c_alpha_lut.h"
+#include "voxel/vmu_array.h"
 #include "voxel/vmu_node.h"
 
 namespace rv {
@@ -37,6 +38,7 @@ public:
     system_bus internal_bus;
     ray_generator raygen;
     sc_core::sc_vector<vmu_node> nodes;
+    vmu_array vmu;
     c_alpha_lut lut;
     vcp_tree vcp;
     shading_unit shading;

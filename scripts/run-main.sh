@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# README command 1: install what is missing, build, run the main job on the virtual platform.
+# README command 1: install what is missing, build, and run the main job: the built-in default
+# scene through the virtual platform (EXR, PNG and report in out/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash .ci/deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build
 mkdir -p out
-./build/host/revolver upload --report out/report.json --trace out/trace.json
+./build/host/revolver render -o out/default.exr --png out/default.png --report out/report.json

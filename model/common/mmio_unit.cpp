@@ -31,8 +31,9 @@ tlm::tlm_response_status mmio_unit::serve(tlm::tlm_generic_payload& gp, bool deb
     return serve_memory(is_write, addr, gp.get_data_ptr(), gp.get_data_length(), debug);
 }
 
-void mmio_unit::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&)
+void mmio_unit::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay)
 {
+    m_access_time = sc_core::sc_time_stamp() + delay;
     gp.set_response_status(serve(gp, false));
 }
 

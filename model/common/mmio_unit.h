@@ -27,6 +27,9 @@ protected:
     virtual tlm::tlm_response_status serve_memory(bool is_write, uint64_t offset,
                                                   unsigned char* data, unsigned len, bool debug);
     reg_bank m_regs;
+    // Simulated time of the access being served (kernel time plus the annotated delay), for
+    // register hooks that start something.
+    sc_core::sc_time m_access_time;
 
 private:
     tlm::tlm_response_status serve(tlm::tlm_generic_payload& gp, bool debug);

@@ -80,7 +80,7 @@ void scu::reset()
     m_plane.clear();
     m_plane_fill = 0;
     m_lut_carry.clear();
-    m_volume_valid = m_lut_valid = m_frame_valid = false;
+    m_volume_valid = m_lut_valid = m_frame_valid = m_rendering = false;
     m_engine_time = m_now;
 }
 
@@ -283,7 +283,57 @@ void scu::start_render()
         fail(RV_SCU_ERR_BAD_VIEW);
         return;
     }
-    fail(RV_SCU_ERR_UNSUPPORTED); // the rendering pipeline is not modelled yet
+    const uint32_t mode = m_regs.get(RV_SCU_RENDER_MODE);
+    if (mode & RV_MODE_SHADING_MASK) {
+        fail(RV_SCU_ERR_UNSUPPORTED); // depth-gradient shading is not modelled yet
+        return;
+    }
+    m_frame_valid = false;
+    // Pass the parameters on to the units, then start the ray generator (s.4.1).
+    const bool continuous = ((mode & RV_MODE_MODEL_MASK) >> RV_MODE_MODEL_SHIFT) ==
+                            RV_MODE_MODEL_CONTINUOUS;
+    // Machine cycle = voxel read time (s.4.4): 1 random access (discrete); 4 reads as two
+    // page-mode pairs (continuous).
+    const uint32_t cycle_ps = continuous ? 2 * (RV_DRAM_ACCESS_PS + RV_DRAM_PAGE_PS)
+                                         : RV_DRAM_ACCESS_PS;
+    auto reg = [this](uint32_t offset) { return m_regs.get(offset); };
+    const bool ok =
+        internal_write32s(RV_FB_BASE + RV_FB_WIDTH, {w, h, RV_FB_CTRL_CONFIGURE}) &&
+        internal_write32s(RV_LUT_BASE + RV_LUT_INDEX_MODE, {mode & RV_MODE_INDEX_MASK}) &&
+        internal_write32s(RV_SHADE_BASE + RV_SHADE_CTRL,
+                          {0, reg(RV_SCU_BG_R), reg(RV_SCU_BG_G), reg(RV_SCU_BG_B)}) &&
+        internal_write32s(RV_RAYGEN_BASE + RV_RAYGEN_MODE,
+                          {mode, w, h, m_dims[0], m_dims[1], m_dims[2], cycle_ps}) &&
+        internal_write32s(RV_RAYGEN_BASE + RV_RAYGEN_EYE_X,
+                          {reg(RV_SCU_EYE_X), reg(RV_SCU_EYE_Y), reg(RV_SCU_EYE_Z),
+                           reg(RV_SCU_CENTER_X), reg(RV_SCU_CENTER_Y), reg(RV_SCU_CENTER_Z),
+                           reg(RV_SCU_UP_X), reg(RV_SCU_UP_Y), reg(RV_SCU_UP_Z),
+                           reg(RV_SCU_FOV_DEG), reg(RV_SCU_VIEW_HEIGHT)}) &&
+        internal_write32s(RV_RAYGEN_BASE + RV_RAYGEN_CTRL, {RV_RAYGEN_CTRL_START});
+    if (!ok) {
+        fail(RV_SCU_ERR_INTERNAL_BUS);
+        return;
+    }
+    m_frame_start = m_engine_time;
+    m_rendering = true;
+    m_activity = activity::draining;
+}
+
+void scu::frame_done(const sc_time& when, uint64_t rays, uint64_t samples)
+{
+    if (!m_rendering) {
+        return;
+    }
+    m_rendering = false;
+    const uint64_t ns = static_cast<uint64_t>((when - m_frame_start).to_seconds() * 1e9 + 0.5);
+    m_regs.set(RV_SCU_FRAME_NS_LO, static_cast<uint32_t>(ns));
+    m_regs.set(RV_SCU_FRAME_NS_HI, static_cast<uint32_t>(ns >> 32));
+    m_regs.set(RV_SCU_FRAME_RAYS, static_cast<uint32_t>(rays));
+    m_regs.set(RV_SCU_FRAME_SAMPLES_LO, static_cast<uint32_t>(samples));
+    m_regs.set(RV_SCU_FRAME_SAMPLES_HI, static_cast<uint32_t>(samples >> 32));
+    m_frame_valid = true;
+    m_engine_time = std::max(m_engine_time, when);
+    complete_at(when);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -32,6 +32,8 @@ public:
     bool irq() const { return m_irq; }
     void set_irq_handler(std::function<void(bool)> handler) { m_irq_handler = std::move(handler); }
     reg_bank& regs() { return m_regs; }
+    // The frame-done wire from the shading unit.
+    void frame_done(const sc_core::sc_time& when, uint64_t rays, uint64_t samples);
 
 private:
     enum class activity { idle, volume_stream, lut_stream, draining };
@@ -91,6 +93,8 @@ private:
     std::vector<unsigned char> m_lut_carry;
 
     bool m_frame_valid = false;
+    bool m_rendering = false;
+    sc_core::sc_time m_frame_start;
     bool m_irq = false;
     std::function<void(bool)> m_irq_handler;
 };

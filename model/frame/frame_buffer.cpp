@@ -7,8 +7,10 @@
 
 namespace rv {
 
-frame_buffer::frame_buffer(sc_core::sc_module_name name) : mmio_unit(name, "FB", RV_FB_SIZE)
+frame_buffer::frame_buffer(sc_core::sc_module_name name)
+    : mmio_unit(name, "FB", RV_FB_SIZE), pixels_in("pixels_in")
 {
+    pixels_in.register_b_transport(this, &frame_buffer::pixel_transport);
     m_regs.on_write(RV_FB_CTRL, [this](uint32_t v) {
         if (!(v & RV_FB_CTRL_CONFIGURE)) {
             return;
@@ -21,6 +23,13 @@ frame_buffer::frame_buffer(sc_core::sc_module_name name) : mmio_unit(name, "FB",
         m_height = h;
         m_pixels.assign(static_cast<size_t>(w) * h * 4, 0.0f);
     });
+}
+
+// The shading unit's link addresses the pixel memory from 0.
+void frame_buffer::pixel_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&)
+{
+    gp.set_response_status(serve_memory(true, gp.get_address() + (RV_FB_MEM_BASE - RV_FB_BASE),
+                                        gp.get_data_ptr(), gp.get_data_length(), false));
 }
 
 tlm::tlm_response_status frame_buffer::serve_memory(bool is_write, uint64_t addr,

@@ -5,12 +5,16 @@
 
 #include <vector>
 
+#include <tlm_utils/simple_target_socket.h>
+
 #include "common/mmio_unit.h"
 
 namespace rv {
 
 class frame_buffer : public mmio_unit {
 public:
+    tlm_utils::simple_target_socket<frame_buffer> pixels_in; // from the shading unit
+
     explicit frame_buffer(sc_core::sc_module_name name);
 
     uint32_t width() const { return m_width; }
@@ -19,6 +23,7 @@ public:
     const std::vector<float>& data() const { return m_pixels; }
 
 private:
+    void pixel_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
     tlm::tlm_response_status serve_memory(bool is_write, uint64_t offset, unsigned char* data,
                                           unsigned len, bool debug) override;
     uint32_t m_width = 0, m_height = 0;

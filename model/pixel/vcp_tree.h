@@ -1,15 +1,32 @@
 // SPDX-License-Identifier: MIT
-// VCP tree (s.4.3, Fig. 7): log2(n) levels of eq. (4) nodes.
+// VCP tree (s.4.3, Fig. 7): log2(n) levels of nodes, each evaluating eq. (4) once, pairwise.
 #ifndef RV_MODEL_PIXEL_VCP_TREE_H
 #define RV_MODEL_PIXEL_VCP_TREE_H
 
+#include <vector>
+
+#include <tlm_utils/simple_initiator_socket.h>
+#include <tlm_utils/simple_target_socket.h>
+
 #include "common/mmio_unit.h"
+#include "common/ray_packet.h"
 
 namespace rv {
 
+// The tree over `leaves` (a power of two), level by level: leaf pairs (2l, 2l+1) join, nearer
+// first. Slices a ray does not sample are clear leaves (K = 0, alpha = 1).
+eq::ka vcp_reduce(std::vector<eq::ka>& leaves);
+
 class vcp_tree : public mmio_unit {
 public:
+    tlm_utils::simple_target_socket<vcp_tree> leaves_in;    // from the LUT
+    tlm_utils::simple_initiator_socket<vcp_tree> pixels_out; // to the shading unit
+
     explicit vcp_tree(sc_core::sc_module_name name);
+
+private:
+    void link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
+    std::vector<eq::ka> m_level; // the leaves of one ray
 };
 
 } // namespace rv

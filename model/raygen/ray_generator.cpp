@@ -5,6 +5,81 @@
 
 namespace rv {
 
-ray_generator::ray_generator(sc_core::sc_module_name name) : mmio_unit(name, "RAYGEN", RV_RAYGEN_SIZE) {}
+ray_generator::ray_generator(sc_core::sc_module_name name)
+    : mmio_unit(name, "RAYGEN", RV_RAYGEN_SIZE), out("out")
+{
+    m_regs.on_write(RV_RAYGEN_CTRL, [this](uint32_t v) {
+        if ((v & RV_RAYGEN_CTRL_START) && !m_busy) {
+            m_busy = true;
+            m_start.notify(m_access_time - sc_core::sc_time_stamp());
+        }
+        m_regs.set(RV_RAYGEN_CTRL, 0);
+    });
+    m_regs.on_read(RV_RAYGEN_STATUS, [this] { return m_busy ? RV_RAYGEN_STATUS_BUSY : 0u; });
+    SC_THREAD(run);
+}
+
+eq::camera ray_generator::camera() const
+{
+    auto f = [this](uint32_t reg) { return static_cast<double>(bits_to_float(m_regs.get(reg))); };
+    eq::camera c;
+    c.perspective = ((m_regs.get(RV_RAYGEN_MODE) & RV_MODE_PROJ_MASK) >> RV_MODE_PROJ_SHIFT) ==
+                    RV_MODE_PROJ_PERSPECTIVE;
+    c.eye = {f(RV_RAYGEN_EYE_X), f(RV_RAYGEN_EYE_Y), f(RV_RAYGEN_EYE_Z)};
+    c.center = {f(RV_RAYGEN_CENTER_X), f(RV_RAYGEN_CENTER_Y), f(RV_RAYGEN_CENTER_Z)};
+    c.up = {f(RV_RAYGEN_UP_X), f(RV_RAYGEN_UP_Y), f(RV_RAYGEN_UP_Z)};
+    c.fov_deg = f(RV_RAYGEN_FOV_DEG);
+    c.view_height = f(RV_RAYGEN_VIEW_HEIGHT);
+    c.width = m_regs.get(RV_RAYGEN_WIDTH);
+    c.height = m_regs.get(RV_RAYGEN_HEIGHT);
+    return c;
+}
+
+void ray_generator::run()
+{
+    for (;;) {
+        sc_core::wait(m_start);
+        generate_frame();
+        m_busy = false;
+    }
+}
+
+// One batch per image row: the row's rays enter the pipeline one per machine cycle, so the row
+// is handed on when its last ray has entered.
+void ray_generator::generate_frame()
+{
+    const eq::camera cam = camera();
+    const sc_core::sc_time cycle(static_cast<double>(m_regs.get(RV_RAYGEN_CYCLE_PS)),
+                                 sc_core::SC_PS);
+    ray_batch batch;
+    batch.continuous = ((m_regs.get(RV_RAYGEN_MODE) & RV_MODE_MODEL_MASK) >>
+                        RV_MODE_MODEL_SHIFT) == RV_MODE_MODEL_CONTINUOUS;
+    batch.dims[0] = m_regs.get(RV_RAYGEN_DIM_X);
+    batch.dims[1] = m_regs.get(RV_RAYGEN_DIM_Y);
+    batch.dims[2] = m_regs.get(RV_RAYGEN_DIM_Z);
+    for (uint32_t row = 0; row < cam.height; ++row) {
+        batch.rays.clear();
+        uint32_t samples = 0;
+        for (uint32_t col = 0; col < cam.width; ++col) {
+            ray_record r;
+            r.pixel = col + cam.width * row;
+            r.geom = eq::camera_ray(cam, col, row);
+            r.slices = eq::sample_slices(r.geom, batch.dims);
+            r.first_value = samples;
+            samples += static_cast<uint32_t>(r.slices.count);
+            batch.rays.push_back(r);
+        }
+        batch.values.assign(samples, 0.0f);
+        batch.last = row + 1 == cam.height;
+        sc_core::wait(cycle * static_cast<double>(cam.width));
+        tlm::tlm_generic_payload gp;
+        gp.set_command(tlm::TLM_WRITE_COMMAND);
+        gp.set_data_ptr(reinterpret_cast<unsigned char*>(&batch));
+        gp.set_data_length(sizeof batch);
+        gp.set_streaming_width(sizeof batch);
+        sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
+        out->b_transport(gp, delay);
+    }
+}
 
 } // namespace rv

@@ -1,15 +1,58 @@
 // SPDX-License-Identifier: MIT
 #include "voxel/c_alpha_lut.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "revolver/revolver_regs.h"
 
 namespace rv {
 
-c_alpha_lut::c_alpha_lut(sc_core::sc_module_name name) : mmio_unit(name, "LUT", RV_LUT_SIZE)
+c_alpha_lut::c_alpha_lut(sc_core::sc_module_name name)
+    : mmio_unit(name, "LUT", RV_LUT_SIZE), values_in("values_in"), leaves_out("leaves_out")
 {
+    values_in.register_b_transport(this, &c_alpha_lut::link_transport);
     m_regs.on_write(RV_LUT_ENTRIES, [this](uint32_t entries) {
         m_table.assign(entries <= RV_LUT_ENTRIES_16BIT ? entries : 0, lut_entry{});
     });
+}
+
+lut_entry c_alpha_lut::lookup(float index) const
+{
+    const float top = static_cast<float>(m_table.size() - 1);
+    const float x = std::clamp(index, 0.0f, top);
+    const size_t i0 = static_cast<size_t>(std::floor(x));
+    const size_t i1 = std::min(i0 + 1, m_table.size() - 1);
+    const float f = x - static_cast<float>(i0);
+    const lut_entry& a = m_table[i0];
+    const lut_entry& b = m_table[i1];
+    if (f == 0.0f) {
+        return a;
+    }
+    auto mix = [f](float p, float q) { return p + f * (q - p); };
+    return lut_entry{mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b), mix(a.alpha, b.alpha),
+                     mix(a.refractive_index, b.refractive_index)};
+}
+
+// s.4.2.3: index by the sample's value, or by |v_i - v_(i-1)| along the ray (0 for the first).
+// Each entry becomes the leaf of eq. (1): K_i = c_i (1 - alpha_i), alpha_i.
+void c_alpha_lut::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay)
+{
+    ray_batch& batch = *batch_of(gp.get_data_ptr());
+    const bool by_difference = ((m_regs.get(RV_LUT_INDEX_MODE) & RV_MODE_INDEX_MASK) >>
+                                RV_MODE_INDEX_SHIFT) == RV_MODE_INDEX_DIFFERENCE;
+    batch.leaves.resize(batch.values.size());
+    for (const ray_record& ray : batch.rays) {
+        const float* v = &batch.values[ray.first_value];
+        eq::ka* leaf = &batch.leaves[ray.first_value];
+        for (int j = 0; j < ray.slices.count; ++j) {
+            const float index = by_difference ? (j == 0 ? 0.0f : std::fabs(v[j] - v[j - 1])) : v[j];
+            const lut_entry e = lookup(index);
+            const float opacity = 1.0f - e.alpha;
+            leaf[j] = eq::ka{e.r * opacity, e.g * opacity, e.b * opacity, e.alpha};
+        }
+    }
+    leaves_out->b_transport(gp, delay);
 }
 
 // The table memory is streamed as RV_LUT_ENTRY_BYTES per entry, little-endian float32 words;

@@ -5,7 +5,11 @@
 
 #include <vector>
 
+#include <tlm_utils/simple_initiator_socket.h>
+#include <tlm_utils/simple_target_socket.h>
+
 #include "common/mmio_unit.h"
+#include "common/ray_packet.h"
 
 namespace rv {
 
@@ -16,11 +20,18 @@ struct lut_entry {
 
 class c_alpha_lut : public mmio_unit {
 public:
+    tlm_utils::simple_target_socket<c_alpha_lut> values_in;     // from the VMU
+    tlm_utils::simple_initiator_socket<c_alpha_lut> leaves_out; // to the VCP tree
+
     explicit c_alpha_lut(sc_core::sc_module_name name);
 
     const std::vector<lut_entry>& table() const { return m_table; }
+    // The entry at a fractional index: linear between the two neighbours, clamped to the table.
+    lut_entry lookup(float index) const;
 
 private:
+    void link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
+
     tlm::tlm_response_status serve_memory(bool is_write, uint64_t offset, unsigned char* data,
                                           unsigned len, bool debug) override;
     std::vector<lut_entry> m_table; // ENTRIES entries, allocated when ENTRIES is written

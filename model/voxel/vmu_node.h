@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/mmio_unit.h"
+#include "common/ray_packet.h"
 
 namespace rv {
 
@@ -25,6 +26,9 @@ public:
     uint32_t voxel(axis a, uint32_t u, uint32_t v) const;
     uint32_t dim(axis a) const { return m_dims[a]; }
     unsigned voxel_bytes() const { return m_voxel_bytes; }
+    // This node's sample of a ray on its slice of the ray's principal axis (s.4.2.2): 1 voxel
+    // in the discrete model, the 4 grid values around the point, bilinear, in the continuous.
+    float sample(const ray_record& ray, bool continuous) const;
 
 private:
     tlm::tlm_response_status serve_memory(bool is_write, uint64_t offset, unsigned char* data,

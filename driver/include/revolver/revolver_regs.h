@@ -117,6 +117,24 @@
 #define RV_RAYGEN_ID 0x000u
 #define RV_RAYGEN_CTRL 0x004u
 #define RV_RAYGEN_STATUS 0x008u
+#define RV_RAYGEN_MODE 0x00Cu
+#define RV_RAYGEN_WIDTH 0x010u
+#define RV_RAYGEN_HEIGHT 0x014u
+#define RV_RAYGEN_DIM_X 0x018u
+#define RV_RAYGEN_DIM_Y 0x01Cu
+#define RV_RAYGEN_DIM_Z 0x020u
+#define RV_RAYGEN_CYCLE_PS 0x024u
+#define RV_RAYGEN_EYE_X 0x040u
+#define RV_RAYGEN_EYE_Y 0x044u
+#define RV_RAYGEN_EYE_Z 0x048u
+#define RV_RAYGEN_CENTER_X 0x04Cu
+#define RV_RAYGEN_CENTER_Y 0x050u
+#define RV_RAYGEN_CENTER_Z 0x054u
+#define RV_RAYGEN_UP_X 0x058u
+#define RV_RAYGEN_UP_Y 0x05Cu
+#define RV_RAYGEN_UP_Z 0x060u
+#define RV_RAYGEN_FOV_DEG 0x064u
+#define RV_RAYGEN_VIEW_HEIGHT 0x068u
 
 /* VCP tree */
 #define RV_VCP_ID 0x000u
@@ -125,6 +143,9 @@
 /* Shading unit */
 #define RV_SHADE_ID 0x000u
 #define RV_SHADE_CTRL 0x004u
+#define RV_SHADE_BG_R 0x008u
+#define RV_SHADE_BG_G 0x00Cu
+#define RV_SHADE_BG_B 0x010u
 
 /* Frame buffer */
 #define RV_FB_ID 0x000u
@@ -192,6 +213,14 @@
 #define RV_MODE_INDEX_DIFFERENCE 1u
 #define RV_MODE_SHADING_SHIFT 4u
 #define RV_MODE_SHADING_MASK (0x1u << RV_MODE_SHADING_SHIFT)
+
+/* --- RV_RAYGEN_CTRL / STATUS values --- */
+#define RV_RAYGEN_CTRL_START (1u << 0) /* write 1: generate the frame's rays */
+#define RV_RAYGEN_STATUS_BUSY (1u << 0)
+
+/* --- Machine cycle (s.4.4): the voxel read time of a VMU node's DRAM --- */
+#define RV_DRAM_ACCESS_PS 160000u /* random access, 160 ns */
+#define RV_DRAM_PAGE_PS 80000u    /* fast-page-mode cycle, 80 ns */
 
 /* --- RV_VMU_BANK_CTRL values --- */
 #define RV_VMU_BANK_CTRL_CONFIGURE (1u << 0) /* (re)allocate the banks for DIM_X/Y/Z, FORMAT */
@@ -264,12 +293,33 @@
     X(LUT, ENTRIES, RW, 0, "Entries in the table: 256 or 65536")                             \
     X(LUT, INDEX_MODE, RW, 0, "Index mode, as RENDER_MODE bits 2-3")                         \
     X(RAYGEN, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                       \
-    X(RAYGEN, CTRL, RW, 0, "Ray generator control")                                          \
-    X(RAYGEN, STATUS, RO, 0, "Ray generator status")                                         \
+    X(RAYGEN, CTRL, RW, 0, "bit 0 START: generate the frame's rays")                         \
+    X(RAYGEN, STATUS, RO, 0, "bit 0 BUSY")                                                   \
+    X(RAYGEN, MODE, RW, 0, "As RV_SCU_RENDER_MODE")                                          \
+    X(RAYGEN, WIDTH, RW, 0, "Image width")                                                   \
+    X(RAYGEN, HEIGHT, RW, 0, "Image height")                                                 \
+    X(RAYGEN, DIM_X, RW, 0, "Volume size along x")                                           \
+    X(RAYGEN, DIM_Y, RW, 0, "Volume size along y")                                           \
+    X(RAYGEN, DIM_Z, RW, 0, "Volume size along z")                                           \
+    X(RAYGEN, CYCLE_PS, RW, 0, "Machine cycle in picoseconds: one ray enters per cycle")    \
+    X(RAYGEN, EYE_X, RW, 0, "Eye x, float32 bits")                                          \
+    X(RAYGEN, EYE_Y, RW, 0, "Eye y, float32 bits")                                          \
+    X(RAYGEN, EYE_Z, RW, 0, "Eye z, float32 bits")                                          \
+    X(RAYGEN, CENTER_X, RW, 0, "Centre x, float32 bits")                                    \
+    X(RAYGEN, CENTER_Y, RW, 0, "Centre y, float32 bits")                                    \
+    X(RAYGEN, CENTER_Z, RW, 0, "Centre z, float32 bits")                                    \
+    X(RAYGEN, UP_X, RW, 0, "Up x, float32 bits")                                            \
+    X(RAYGEN, UP_Y, RW, 0, "Up y, float32 bits")                                            \
+    X(RAYGEN, UP_Z, RW, 0, "Up z, float32 bits")                                            \
+    X(RAYGEN, FOV_DEG, RW, 0, "Field of view, float32 bits")                                \
+    X(RAYGEN, VIEW_HEIGHT, RW, 0, "Parallel view height, float32 bits")                     \
     X(VCP, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                          \
     X(VCP, LEVELS, RO, 9, "Tree levels, log2 of the node count")                             \
     X(SHADE, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                        \
     X(SHADE, CTRL, RW, 0, "bit 0: depth-gradient shading on")                                \
+    X(SHADE, BG_R, RW, 0, "Background red, float32 bits")                                   \
+    X(SHADE, BG_G, RW, 0, "Background green, float32 bits")                                 \
+    X(SHADE, BG_B, RW, 0, "Background blue, float32 bits")                                  \
     X(FB, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                           \
     X(FB, WIDTH, RW, 0, "Frame width in pixels")                                             \
     X(FB, HEIGHT, RW, 0, "Frame height in pixels")                                           \

@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: MIT
+#include "image_writer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfOutputFile.h>
+#include <ImfStringAttribute.h>
+#include <png.h>
+
+namespace rv::host {
+
+void write_exr(const std::string& path, const std::vector<float>& rgba, uint32_t width,
+               uint32_t height, const std::map<std::string, std::string>& attributes)
+{
+    try {
+        Imf::Header header(static_cast<int>(width), static_cast<int>(height));
+        for (const char* c : {"R", "G", "B", "A"}) {
+            header.channels().insert(c, Imf::Channel(Imf::FLOAT));
+        }
+        for (const auto& [key, value] : attributes) {
+            header.insert(key, Imf::StringAttribute(value));
+        }
+        Imf::OutputFile file(path.c_str(), header);
+        Imf::FrameBuffer fb;
+        const size_t xs = 4 * sizeof(float), ys = xs * width;
+        char* base = reinterpret_cast<char*>(const_cast<float*>(rgba.data()));
+        const char* names[4] = {"R", "G", "B", "A"};
+        for (int c = 0; c < 4; ++c) {
+            fb.insert(names[c], Imf::Slice(Imf::FLOAT, base + c * sizeof(float), xs, ys));
+        }
+        file.setFrameBuffer(fb);
+        file.writePixels(static_cast<int>(height));
+    } catch (const std::exception& e) {
+        throw std::runtime_error("cannot write " + path + ": " + e.what());
+    }
+}
+
+// Linear to sRGB, 8 bits.
+static uint8_t srgb8(float linear)
+{
+    const float x = std::clamp(linear, 0.0f, 1.0f);
+    const float s = x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
+    return static_cast<uint8_t>(std::lround(s * 255.0f));
+}
+
+void write_png(const std::string& path, const std::vector<float>& rgba, uint32_t width,
+               uint32_t height)
+{
+    std::vector<uint8_t> pixels(static_cast<size_t>(width) * height * 3);
+    for (size_t i = 0; i < pixels.size() / 3; ++i) {
+        for (int c = 0; c < 3; ++c) pixels[3 * i + c] = srgb8(rgba[4 * i + c]);
+    }
+    png_image image{};
+    image.version = PNG_IMAGE_VERSION;
+    image.width = width;
+    image.height = height;
+    image.format = PNG_FORMAT_RGB;
+    if (!png_image_write_to_file(&image, path.c_str(), 0, pixels.data(), 0, nullptr)) {
+        throw std::runtime_error("cannot write " + path + ": " + image.message);
+    }
+}
+
+} // namespace rv::host

@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: MIT
+// What one link transaction carries between the pipeline stages: a batch of rays (one image
+// row), each stage filling in its part. The hardware takes one ray per machine cycle with all of
+// its voxels in parallel, so the model moves rays, never single voxels.
+#ifndef RV_MODEL_COMMON_RAY_PACKET_H
+#define RV_MODEL_COMMON_RAY_PACKET_H
+
+#include <cstdint>
+#include <vector>
+
+#include "common/equations.h"
+
+namespace rv {
+
+struct ray_record {
+    uint32_t pixel;        // x + width * y
+    eq::ray_geometry geom; // voxel-index space
+    eq::slice_range slices;
+    uint32_t first_value;  // offset of this ray's samples in ray_batch::values / leaves
+};
+
+struct ray_batch {
+    std::vector<ray_record> rays;
+    bool continuous = false;
+    uint32_t dims[3] = {0, 0, 0};
+    // Filled by the VMU nodes: one value per sample, in depth order.
+    std::vector<float> values;
+    // Filled by the LUT: (K, alpha) per sample.
+    std::vector<eq::ka> leaves;
+    // Filled by the VCP tree: the composited (K, alpha) of each ray.
+    std::vector<eq::ka> composited;
+    bool last = false;     // the frame's last batch
+};
+
+// The payload of a link transaction points at the batch.
+inline ray_batch* batch_of(unsigned char* data)
+{
+    return reinterpret_cast<ray_batch*>(data);
+}
+
+} // namespace rv
+
+#endif

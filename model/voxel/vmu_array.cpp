@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: MIT
+#include "voxel/vmu_array.h"
+
+namespace rv {
+
+vmu_array::vmu_array(sc_core::sc_module_name name, sc_core::sc_vector<vmu_node>& nodes)
+    : sc_module(name), rays_in("rays_in"), values_out("values_out"), m_nodes(nodes)
+{
+    rays_in.register_b_transport(this, &vmu_array::b_transport);
+}
+
+void vmu_array::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay)
+{
+    ray_batch& batch = *batch_of(gp.get_data_ptr());
+    for (const ray_record& ray : batch.rays) {
+        const eq::slice_range& s = ray.slices;
+        for (int j = 0; j < s.count; ++j) {
+            const int k = s.first + j * s.step; // depth order: reversed for a negative direction
+            batch.values[ray.first_value + j] = m_nodes[k].sample(ray, batch.continuous);
+        }
+    }
+    values_out->b_transport(gp, delay);
+}
+
+} // namespace rv
