@@ -43,8 +43,8 @@ void c_alpha_lut::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&
                                 RV_MODE_INDEX_SHIFT) == RV_MODE_INDEX_DIFFERENCE;
     batch.leaves.resize(batch.values.size());
     for (const ray_record& ray : batch.rays) {
-        const float* v = &batch.values[ray.first_value];
-        eq::ka* leaf = &batch.leaves[ray.first_value];
+        const float* v = batch.values.data() + ray.first_value;
+        eq::ka* leaf = batch.leaves.data() + ray.first_value;
         for (int j = 0; j < ray.slices.count; ++j) {
             const float index = by_difference ? (j == 0 ? 0.0f : std::fabs(v[j] - v[j - 1])) : v[j];
             const lut_entry e = lookup(index);

@@ -53,9 +53,17 @@ TEST(SystemBus, EveryUnitAnswersAtItsBaseWithItsId)
 
 TEST(SystemBus, OverlappingRangesAreRejected)
 {
-    vp_device d;
-    EXPECT_THROW(d.machine().internal_bus.map(0, RV_LUT_BASE + 0x10, 0x10, "clash"),
-                 std::invalid_argument);
+    // A bus of its own in a fresh kernel, checked before any simulation runs (an exception
+    // after SystemC's coroutines have run confuses AddressSanitizer's stack bookkeeping).
+    sc_core::sc_curr_simcontext = new sc_core::sc_simcontext();
+    sc_core::sc_default_global_context = sc_core::sc_curr_simcontext;
+    rv::system_bus bus("bus", rv::bus_config{});
+    bus.map(0, 0x1000, 0x100, "a");
+    EXPECT_THROW(bus.map(1, 0x10F0, 0x10, "overlaps a"), std::invalid_argument);
+    EXPECT_THROW(bus.map(1, 0x0F80, 0x100, "runs into a"), std::invalid_argument);
+    EXPECT_THROW(bus.map(1, 0x2000, 0, "empty"), std::invalid_argument);
+    EXPECT_NO_THROW(bus.map(1, 0x1100, 0x100, "b"));
+    EXPECT_EQ(bus.describe_map(), "0x00001000-0x000010ff a\n0x00001100-0x000011ff b\n");
 }
 
 } // namespace
