@@ -93,6 +93,17 @@ nlohmann::json unit_counts(rv_vp* vp)
     return counts;
 }
 
+// A virtual platform with the default configuration; prints why when it cannot be built.
+rv_vp* make_platform()
+{
+    char error[256] = "";
+    rv_vp* vp = rv_vp_create(nullptr, error, sizeof error);
+    if (vp == nullptr) {
+        std::cerr << "revolver: cannot build the virtual platform: " << error << '\n';
+    }
+    return vp;
+}
+
 int fail(const std::string& what, rv_status st)
 {
     std::cerr << "revolver: " << what << ": " << rv_status_str(st) << '\n';
@@ -103,10 +114,8 @@ int fail(const std::string& what, rv_status st)
 int run_upload(const upload_options& opt)
 {
     const auto wall_start = std::chrono::steady_clock::now();
-    char error[256] = "";
-    rv_vp* vp = rv_vp_create(nullptr, error, sizeof error);
+    rv_vp* vp = make_platform();
     if (vp == nullptr) {
-        std::cerr << "revolver: cannot build the virtual platform: " << error << '\n';
         return 1;
     }
     rv_vp_trace_start(vp);
@@ -160,10 +169,8 @@ int run_upload(const upload_options& opt)
 int run_render(const render_options& opt)
 {
     const auto wall_start = std::chrono::steady_clock::now();
-    char error[256] = "";
-    rv_vp* vp = rv_vp_create(nullptr, error, sizeof error);
+    rv_vp* vp = make_platform();
     if (vp == nullptr) {
-        std::cerr << "revolver: cannot build the virtual platform: " << error << '\n';
         return 1;
     }
     if (!opt.volume.trace_path.empty()) rv_vp_trace_start(vp);

@@ -46,7 +46,6 @@ void vcp_tree::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& de
         }
         batch.composited[r] = vcp_reduce(m_level);
     }
-    m_regs.set(RV_VCP_LEVELS, 0);
     pixels_out->b_transport(gp, delay);
 }
 
