@@ -243,7 +243,8 @@ int run_render(const render_options& opt)
             {"simulated_ns", info.simulated_ns},
             {"upload_ns", static_cast<double>(t_upload) / 1e3},
             {"lut_load_ns", static_cast<double>(t_lut) / 1e3},
-            {"machine_cycle_ns", opt.model == "discrete" ? 160 : 480},
+            // One ray enters per machine cycle, so the device's own figures give the cycle.
+            {"machine_cycle_ns", info.rays ? static_cast<double>(info.simulated_ns) / info.rays : 0.0},
             {"rays", info.rays},
             {"samples", info.samples},
             {"render_wall_seconds", render_wall},

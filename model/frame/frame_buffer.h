@@ -19,8 +19,6 @@ public:
 
     uint32_t width() const { return m_width; }
     uint32_t height() const { return m_height; }
-    float* pixels() { return m_pixels.data(); }
-    const std::vector<float>& data() const { return m_pixels; }
 
 private:
     void pixel_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);

@@ -25,7 +25,6 @@ public:
 
     explicit c_alpha_lut(sc_core::sc_module_name name);
 
-    const std::vector<lut_entry>& table() const { return m_table; }
     // The entry at a fractional index: linear between the two neighbours, clamped to the table.
     lut_entry lookup(float index) const;
 
