@@ -27,3 +27,8 @@ target_link_options(revolver_model INTERFACE "LINKER:-u,sc_main")
 add_library(revolver_vp STATIC host_link/vp_hal.cpp)
 target_include_directories(revolver_vp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/host_link)
 target_link_libraries(revolver_vp PUBLIC revolver_model PRIVATE revolver_warnings)
+
+# The plain renderer: the same algorithm with no SystemC (functional oracle and speed baseline).
+add_library(revolver_plain STATIC plain/plain_renderer.cpp)
+target_include_directories(revolver_plain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(revolver_plain PUBLIC revolver_regs PRIVATE revolver_warnings)

@@ -5,6 +5,7 @@ include(GoogleTest)
 add_library(rv_test_support STATIC support/test_main.cpp support/fake_hal.cpp)
 target_include_directories(rv_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rv_test_support PUBLIC GTest::gtest revolver_driver revolver_vp
+    revolver_plain
     PRIVATE revolver_warnings)
 
 set(RV_SOURCE_DIR ${PROJECT_SOURCE_DIR})
@@ -38,3 +39,4 @@ rv_add_test(model_vmu_node_test LABEL model SOURCES model/vmu_node_test.cpp)
 rv_add_test(driver_test LABEL driver SOURCES driver/open_test.cpp driver/misuse_test.cpp)
 rv_add_test(e2e_upload_test LABEL e2e SOURCES e2e/upload_trace_test.cpp)
 rv_add_test(e2e_render_test LABEL e2e SOURCES e2e/render_test.cpp)
+rv_add_test(e2e_vp_vs_plain_test LABEL e2e SOURCES e2e/vp_vs_plain_test.cpp)

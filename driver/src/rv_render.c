@@ -118,9 +118,21 @@ rv_status rv_set_mode(rv_device *dev, const rv_mode *mode)
         (mode->depth_gradient_shading != 0 && mode->depth_gradient_shading != 1)) {
         return RV_ERR_BAD_VALUE;
     }
+    if (mode->depth_gradient_shading &&
+        (!isfinite(mode->shading_ambient) || !isfinite(mode->shading_diffuse) ||
+         mode->shading_ambient < 0.0f || mode->shading_diffuse < 0.0f)) {
+        return RV_ERR_BAD_VALUE;
+    }
     rv_mode previous = dev->mode;
     dev->mode = *mode;
-    rv_status st = rv_write_render_mode(dev);
+    rv_status st = RV_OK;
+    if (mode->depth_gradient_shading &&
+        ((st = rv_reg_write(dev, RV_SCU_SHADE_AMBIENT, f32_bits(mode->shading_ambient))) != RV_OK ||
+         (st = rv_reg_write(dev, RV_SCU_SHADE_DIFFUSE, f32_bits(mode->shading_diffuse))) != RV_OK)) {
+        dev->mode = previous;
+        return st;
+    }
+    st = rv_write_render_mode(dev);
     if (st != RV_OK) {
         dev->mode = previous;
     }

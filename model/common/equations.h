@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace rv::eq {
 
@@ -166,6 +168,189 @@ inline slice_range sample_slices(const ray_geometry& ray, const uint32_t dims[3]
     s.count = k_hi - k_lo + 1;
     s.first = s.step > 0 ? k_lo : k_hi;
     return s;
+}
+
+// ---------------------------------------------------------------------------------------------
+// VMU node read (s.4.2.2): the sample of a ray on one slice, from that slice's voxels.
+// `voxel(iu, iv)` returns the slice's value at (iu, iv); nu, nv are the slice's sides.
+// ---------------------------------------------------------------------------------------------
+template <class Fetch>
+inline float slice_sample(const Fetch& voxel, double pu, double pv, int nu, int nv,
+                          bool continuous)
+{
+    if (!continuous) {
+        // The voxel whose cell [i, i+1) holds the point; the far face belongs to the last cell.
+        const int iu = std::clamp(static_cast<int>(std::floor(pu)), 0, nu - 1);
+        const int iv = std::clamp(static_cast<int>(std::floor(pv)), 0, nv - 1);
+        return static_cast<float>(voxel(iu, iv));
+    }
+    // Grid value (i, j) sits at (i + 0.5, j + 0.5); at the edge the nearest grid values repeat.
+    const double gu = pu - 0.5, gv = pv - 0.5;
+    const double fu_floor = std::floor(gu), fv_floor = std::floor(gv);
+    const float fu = static_cast<float>(gu - fu_floor), fv = static_cast<float>(gv - fv_floor);
+    const int u0 = std::clamp(static_cast<int>(fu_floor), 0, nu - 1);
+    const int u1 = std::clamp(static_cast<int>(fu_floor) + 1, 0, nu - 1);
+    const int v0 = std::clamp(static_cast<int>(fv_floor), 0, nv - 1);
+    const int v1 = std::clamp(static_cast<int>(fv_floor) + 1, 0, nv - 1);
+    return bilinear(static_cast<float>(voxel(u0, v0)), static_cast<float>(voxel(u1, v0)),
+                    static_cast<float>(voxel(u0, v1)), static_cast<float>(voxel(u1, v1)), fu, fv);
+}
+
+// ---------------------------------------------------------------------------------------------
+// c/alpha-LUT (s.4.2.3)
+// ---------------------------------------------------------------------------------------------
+// One table entry as the hardware holds it (alpha is transparency, 1 = clear).
+struct lut_entry {
+    float r, g, b, alpha, refractive_index;
+};
+
+// The table index of sample j: its value, or |v_j - v_(j-1)| along the ray (0 for the first).
+inline float lut_index(bool by_difference, const float* values, int j)
+{
+    if (!by_difference) return values[j];
+    return j == 0 ? 0.0f : std::fabs(values[j] - values[j - 1]);
+}
+
+// The entry at a fractional index: linear between the two neighbours, clamped to the table.
+inline lut_entry lut_lookup(const lut_entry* table, size_t entries, float index)
+{
+    const float top = static_cast<float>(entries - 1);
+    const float x = std::clamp(index, 0.0f, top);
+    const size_t i0 = static_cast<size_t>(std::floor(x));
+    const size_t i1 = std::min(i0 + 1, entries - 1);
+    const float f = x - static_cast<float>(i0);
+    const lut_entry& a = table[i0];
+    const lut_entry& b = table[i1];
+    if (f == 0.0f) return a;
+    auto mix = [f](float p, float q) { return p + f * (q - p); };
+    return lut_entry{mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b), mix(a.alpha, b.alpha),
+                     mix(a.refractive_index, b.refractive_index)};
+}
+
+// The leaf of eq. (1): K_i = c_i (1 - alpha_i), alpha_i.
+inline ka leaf_of(const lut_entry& e)
+{
+    const float opacity = 1.0f - e.alpha;
+    return ka{e.r * opacity, e.g * opacity, e.b * opacity, e.alpha};
+}
+
+// ---------------------------------------------------------------------------------------------
+// VCP tree (s.4.3): eq. (4) pairwise, level by level. With depth-gradient shading each node also
+// carries the opacity-weighted depth D, which eq. (4) joins exactly as it joins colour:
+// D = D_front + alpha_front D_back, with the leaf D_i = t_i (1 - alpha_i).
+// ---------------------------------------------------------------------------------------------
+struct kad {
+    ka c;
+    float d;
+};
+inline kad combine(const kad& front, const kad& back)
+{
+    return kad{combine(front.c, back.c), front.d + front.c.alpha * back.d};
+}
+constexpr kad clear_depth_leaf{clear_leaf, 0.0f};
+
+// The depth-channel leaf of sample j: its ray parameter weighted by its opacity.
+inline kad depth_leaf(const ka& leaf, const ray_geometry& ray, const slice_range& s, int j)
+{
+    const double t = slice_t(ray, s.axis, s.first + j * s.step);
+    return kad{leaf, static_cast<float>(t) * (1.0f - leaf.alpha)};
+}
+
+// Leaves of the tree for a principal axis with n slices: the next power of two >= n.
+inline size_t tree_leaves(int n)
+{
+    size_t leaves = 1;
+    while (leaves < static_cast<size_t>(n)) leaves *= 2;
+    return leaves;
+}
+
+// The tree over `level` (a power of two of leaves), in place: pairs (2l, 2l+1) join, nearer first.
+template <class Leaf>
+inline Leaf tree_reduce(std::vector<Leaf>& level)
+{
+    for (size_t width = level.size(); width > 1; width /= 2) {
+        for (size_t l = 0; l < width / 2; ++l) {
+            level[l] = combine(level[2 * l], level[2 * l + 1]);
+        }
+    }
+    return level[0];
+}
+
+// Leaf position of a ray's first sample among all n slices in depth order.
+inline int first_leaf(const slice_range& s, int n)
+{
+    return s.step > 0 ? s.first : n - 1 - s.first;
+}
+
+// One ray through the tree: its `count` samples at leaves first_leaf.., the rest clear.
+template <class Leaf>
+inline Leaf tree_composite(const Leaf* samples, const slice_range& s, int n, const Leaf& clear,
+                           std::vector<Leaf>& scratch)
+{
+    if (s.count == 0) return clear;
+    scratch.assign(tree_leaves(n), clear);
+    const int first = first_leaf(s, n);
+    for (int j = 0; j < s.count; ++j) scratch[static_cast<size_t>(first + j)] = samples[j];
+    return tree_reduce(scratch);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Shading stage (s.4.1): depth-gradient shading (docs/design.md, "Depth-gradient shading").
+// A pixel's depth is its opacity-weighted mean ray parameter t = D / (1 - A); its surface point
+// is origin + t direction. The normal is the cross product of that point's differences to the
+// neighbouring pixels' points (central where both neighbours have a depth, one-sided where one
+// has), and the diffuse term uses a light at the eye: factor = ambient + diffuse |n . d|.
+// ---------------------------------------------------------------------------------------------
+constexpr float k_depth_min_opacity = 1.0f / 256.0f; // below this a pixel has no depth
+
+struct surface_point {
+    bool valid;
+    vec3 p, dir;
+};
+
+inline surface_point surface_of(const ray_geometry& ray, const kad& composited)
+{
+    const float opacity = 1.0f - composited.c.alpha;
+    if (!(opacity >= k_depth_min_opacity)) return surface_point{false, ray.origin, ray.direction};
+    const double t = static_cast<double>(composited.d) / opacity;
+    return surface_point{true, add(ray.origin, scale(ray.direction, t)), ray.direction};
+}
+
+inline bool tangent(const surface_point& before, const surface_point& centre,
+                    const surface_point& after, vec3& out)
+{
+    if (before.valid && after.valid) out = sub(after.p, before.p);
+    else if (after.valid) out = sub(after.p, centre.p);
+    else if (before.valid) out = sub(centre.p, before.p);
+    else return false;
+    return true;
+}
+
+// The factor the pixel's colour K is multiplied by; 1 (unshaded) when shading is off.
+inline float shade_factor(const surface_point& centre, const surface_point& left,
+                          const surface_point& right, const surface_point& up,
+                          const surface_point& down, float ambient, float diffuse)
+{
+    if (!centre.valid) return 1.0f; // nothing opaque: the pixel is background, left untouched
+    vec3 du, dv;
+    if (!tangent(left, centre, right, du) || !tangent(up, centre, down, dv)) {
+        return ambient + diffuse; // no neighbour in one direction: facing the viewer
+    }
+    const vec3 n = cross(du, dv);
+    const double len = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+    if (!(len > 0.0)) return ambient + diffuse;
+    const double cos_angle =
+        std::fabs(n.x * centre.dir.x + n.y * centre.dir.y + n.z * centre.dir.z) / len;
+    return ambient + diffuse * static_cast<float>(cos_angle);
+}
+
+// The pixel (s.4.1, docs/design.md): RGB = factor K + A background, alpha = 1 - A.
+inline void pixel_of(const ka& p, float factor, const float background[3], float out[4])
+{
+    out[0] = factor * p.r + p.alpha * background[0];
+    out[1] = factor * p.g + p.alpha * background[1];
+    out[2] = factor * p.b + p.alpha * background[2];
+    out[3] = 1.0f - p.alpha;
 }
 
 } // namespace rv::eq

@@ -29,6 +29,8 @@ struct ray_batch {
     std::vector<eq::ka> leaves;
     // Filled by the VCP tree: the composited (K, alpha) of each ray.
     std::vector<eq::ka> composited;
+    // Filled by the VCP tree when its DEPTH bit is set: the opacity-weighted depth D of each ray.
+    std::vector<float> depth;
     bool last = false;     // the frame's last batch
 };
 

@@ -284,10 +284,7 @@ void scu::start_render()
         return;
     }
     const uint32_t mode = m_regs.get(RV_SCU_RENDER_MODE);
-    if (mode & RV_MODE_SHADING_MASK) {
-        fail(RV_SCU_ERR_UNSUPPORTED); // depth-gradient shading is not modelled yet
-        return;
-    }
+    const bool shaded = (mode & RV_MODE_SHADING_MASK) != 0;
     m_frame_valid = false;
     // Pass the parameters on to the units, then start the ray generator (s.4.1).
     const bool continuous = ((mode & RV_MODE_MODEL_MASK) >> RV_MODE_MODEL_SHIFT) ==
@@ -300,8 +297,12 @@ void scu::start_render()
     const bool ok =
         internal_write32s(RV_FB_BASE + RV_FB_WIDTH, {w, h, RV_FB_CTRL_CONFIGURE}) &&
         internal_write32s(RV_LUT_BASE + RV_LUT_INDEX_MODE, {mode & RV_MODE_INDEX_MASK}) &&
+        // The depth channel is composited only when the shading stage needs it.
+        internal_write32s(RV_VCP_BASE + RV_VCP_CTRL, {shaded ? RV_VCP_CTRL_DEPTH : 0u}) &&
         internal_write32s(RV_SHADE_BASE + RV_SHADE_CTRL,
-                          {0, reg(RV_SCU_BG_R), reg(RV_SCU_BG_G), reg(RV_SCU_BG_B)}) &&
+                          {shaded ? RV_SHADE_CTRL_DEPTH_GRADIENT : 0u, reg(RV_SCU_BG_R),
+                           reg(RV_SCU_BG_G), reg(RV_SCU_BG_B), reg(RV_SCU_SHADE_AMBIENT),
+                           reg(RV_SCU_SHADE_DIFFUSE)}) &&
         internal_write32s(RV_RAYGEN_BASE + RV_RAYGEN_MODE,
                           {mode, w, h, m_dims[0], m_dims[1], m_dims[2], cycle_ps}) &&
         internal_write32s(RV_RAYGEN_BASE + RV_RAYGEN_EYE_X,

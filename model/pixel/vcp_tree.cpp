@@ -5,17 +5,6 @@
 
 namespace rv {
 
-eq::ka vcp_reduce(std::vector<eq::ka>& level)
-{
-    // eq. (4): K(m,l) = K(m+1,2l) + alpha(m+1,2l) K(m+1,2l+1), alpha(m,l) = product.
-    for (size_t width = level.size(); width > 1; width /= 2) {
-        for (size_t l = 0; l < width / 2; ++l) {
-            level[l] = eq::combine(level[2 * l], level[2 * l + 1]);
-        }
-    }
-    return level[0];
-}
-
 vcp_tree::vcp_tree(sc_core::sc_module_name name)
     : mmio_unit(name, "VCP", RV_VCP_SIZE), leaves_in("leaves_in"), pixels_out("pixels_out")
 {
@@ -23,28 +12,31 @@ vcp_tree::vcp_tree(sc_core::sc_module_name name)
 }
 
 // Leaf j is the j-th slice of the principal axis in depth order, so the tree has as many leaves
-// as the next power of two above the volume's side along that axis.
+// as the next power of two above the volume's side along that axis; slices a ray does not
+// sample are clear leaves (eq::tree_composite).
 void vcp_tree::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay)
 {
     ray_batch& batch = *batch_of(gp.get_data_ptr());
+    const bool with_depth = (m_regs.get(RV_VCP_CTRL) & RV_VCP_CTRL_DEPTH) != 0;
     batch.composited.resize(batch.rays.size());
+    batch.depth.assign(with_depth ? batch.rays.size() : 0, 0.0f);
     for (size_t r = 0; r < batch.rays.size(); ++r) {
         const ray_record& ray = batch.rays[r];
         const eq::slice_range& s = ray.slices;
-        if (s.count == 0) {
-            batch.composited[r] = eq::clear_leaf;
+        const int n = static_cast<int>(batch.dims[s.axis]);
+        const eq::ka* leaves = batch.leaves.data() + ray.first_value;
+        if (!with_depth) {
+            batch.composited[r] = eq::tree_composite(leaves, s, n, eq::clear_leaf, m_level);
             continue;
         }
-        const int n = static_cast<int>(batch.dims[s.axis]);
-        size_t leaves = 1;
-        while (leaves < static_cast<size_t>(n)) leaves *= 2;
-        m_level.assign(leaves, eq::clear_leaf);
-        // Depth position of the first sampled slice among all n slices in depth order.
-        const int first_leaf = s.step > 0 ? s.first : n - 1 - s.first;
+        m_depth_leaves.resize(static_cast<size_t>(s.count));
         for (int j = 0; j < s.count; ++j) {
-            m_level[static_cast<size_t>(first_leaf + j)] = batch.leaves[ray.first_value + j];
+            m_depth_leaves[j] = eq::depth_leaf(leaves[j], ray.geom, s, j);
         }
-        batch.composited[r] = vcp_reduce(m_level);
+        const eq::kad out = eq::tree_composite(m_depth_leaves.data(), s, n, eq::clear_depth_leaf,
+                                               m_depth_level);
+        batch.composited[r] = out.c;
+        batch.depth[r] = out.d;
     }
     pixels_out->b_transport(gp, delay);
 }

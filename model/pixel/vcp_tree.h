@@ -13,10 +13,6 @@
 
 namespace rv {
 
-// The tree over `leaves` (a power of two), level by level: leaf pairs (2l, 2l+1) join, nearer
-// first. Slices a ray does not sample are clear leaves (K = 0, alpha = 1).
-eq::ka vcp_reduce(std::vector<eq::ka>& leaves);
-
 class vcp_tree : public mmio_unit {
 public:
     tlm_utils::simple_target_socket<vcp_tree> leaves_in;    // from the LUT
@@ -26,7 +22,9 @@ public:
 
 private:
     void link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
-    std::vector<eq::ka> m_level; // the leaves of one ray
+    std::vector<eq::ka> m_level;       // the leaves of one ray
+    std::vector<eq::kad> m_depth_level; // the same with the depth channel
+    std::vector<eq::kad> m_depth_leaves;
 };
 
 } // namespace rv

@@ -11,33 +11,45 @@ shading_unit::shading_unit(sc_core::sc_module_name name)
     pixels_in.register_b_transport(this, &shading_unit::link_transport);
 }
 
-// Pixel = P + (prod alpha) x background, alpha channel = 1 - prod alpha (docs/design.md).
+// Without shading a row is written as it arrives. With depth-gradient shading the unit holds a
+// line buffer: row w is shaded when row w + 1 (its lower neighbour) has arrived.
 void shading_unit::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay)
 {
     const ray_batch& batch = *batch_of(gp.get_data_ptr());
-    const float bg[3] = {bits_to_float(m_regs.get(RV_SHADE_BG_R)),
-                         bits_to_float(m_regs.get(RV_SHADE_BG_G)),
-                         bits_to_float(m_regs.get(RV_SHADE_BG_B))};
-    m_row.resize(batch.rays.size() * 4);
-    for (size_t r = 0; r < batch.rays.size(); ++r) {
-        const eq::ka& p = batch.composited[r];
-        m_row[4 * r + 0] = p.r + p.alpha * bg[0];
-        m_row[4 * r + 1] = p.g + p.alpha * bg[1];
-        m_row[4 * r + 2] = p.b + p.alpha * bg[2];
-        m_row[4 * r + 3] = 1.0f - p.alpha;
-        m_samples += static_cast<uint64_t>(batch.rays[r].slices.count);
+    const bool shaded = (m_regs.get(RV_SHADE_CTRL) & RV_SHADE_CTRL_DEPTH_GRADIENT) != 0;
+    for (const ray_record& ray : batch.rays) {
+        m_samples += static_cast<uint64_t>(ray.slices.count);
     }
     m_rays += batch.rays.size();
     if (!batch.rays.empty()) {
-        // A batch is one image row: its pixels are contiguous in the frame buffer.
-        tlm::tlm_generic_payload wr;
-        const unsigned bytes = static_cast<unsigned>(m_row.size() * sizeof(float));
-        wr.set_command(tlm::TLM_WRITE_COMMAND);
-        wr.set_address(static_cast<uint64_t>(batch.rays.front().pixel) * RV_FB_PIXEL_BYTES);
-        wr.set_data_ptr(reinterpret_cast<unsigned char*>(m_row.data()));
-        wr.set_data_length(bytes);
-        wr.set_streaming_width(bytes);
-        frame_out->b_transport(wr, delay);
+        row r;
+        r.first_pixel = batch.rays.front().pixel;
+        r.composited = batch.composited;
+        if (shaded) {
+            r.points.resize(batch.rays.size());
+            for (size_t i = 0; i < batch.rays.size(); ++i) {
+                r.points[i] = eq::surface_of(batch.rays[i].geom,
+                                             eq::kad{batch.composited[i], batch.depth[i]});
+            }
+        }
+        m_window.push_back(std::move(r));
+    }
+    if (!shaded) {
+        while (!m_window.empty()) {
+            emit_row(nullptr, m_window.front(), nullptr, delay);
+            m_window.pop_front();
+        }
+    } else if (m_window.size() >= 2) {
+        const size_t n = m_window.size();
+        emit_row(n >= 3 ? &m_window[n - 3] : nullptr, m_window[n - 2], &m_window[n - 1], delay);
+        if (n == 3) m_window.pop_front();
+    }
+    if (batch.last) {
+        if (shaded && !m_window.empty()) {
+            const size_t n = m_window.size();
+            emit_row(n >= 2 ? &m_window[n - 2] : nullptr, m_window[n - 1], nullptr, delay);
+        }
+        m_window.clear();
     }
     gp.set_response_status(tlm::TLM_OK_RESPONSE);
     if (batch.last) {
@@ -46,6 +58,38 @@ void shading_unit::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time
         }
         m_rays = m_samples = 0;
     }
+}
+
+void shading_unit::emit_row(const row* up, const row& cur, const row* down,
+                            sc_core::sc_time& delay)
+{
+    const float bg[3] = {bits_to_float(m_regs.get(RV_SHADE_BG_R)),
+                         bits_to_float(m_regs.get(RV_SHADE_BG_G)),
+                         bits_to_float(m_regs.get(RV_SHADE_BG_B))};
+    const float ambient = bits_to_float(m_regs.get(RV_SHADE_AMBIENT));
+    const float diffuse = bits_to_float(m_regs.get(RV_SHADE_DIFFUSE));
+    const size_t width = cur.composited.size();
+    const eq::surface_point none{false, {0, 0, 0}, {0, 0, 0}};
+    m_out.resize(width * 4);
+    for (size_t c = 0; c < width; ++c) {
+        float factor = 1.0f;
+        if (!cur.points.empty()) {
+            factor = eq::shade_factor(cur.points[c], c > 0 ? cur.points[c - 1] : none,
+                                      c + 1 < width ? cur.points[c + 1] : none,
+                                      up ? up->points[c] : none, down ? down->points[c] : none,
+                                      ambient, diffuse);
+        }
+        eq::pixel_of(cur.composited[c], factor, bg, m_out.data() + 4 * c);
+    }
+    // A row's pixels are contiguous in the frame buffer.
+    tlm::tlm_generic_payload wr;
+    const unsigned bytes = static_cast<unsigned>(m_out.size() * sizeof(float));
+    wr.set_command(tlm::TLM_WRITE_COMMAND);
+    wr.set_address(static_cast<uint64_t>(cur.first_pixel) * RV_FB_PIXEL_BYTES);
+    wr.set_data_ptr(reinterpret_cast<unsigned char*>(m_out.data()));
+    wr.set_data_length(bytes);
+    wr.set_streaming_width(bytes);
+    frame_out->b_transport(wr, delay);
 }
 
 } // namespace rv

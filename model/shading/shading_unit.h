@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
-// Shading stage (s.4.1): turns each ray's composited (K, alpha) into a pixel over the background
-// and writes it to the frame buffer; reports the end of the frame to the SCU.
+// Shading stage (s.4.1): turns each ray's composited (K, alpha) into a pixel over the background,
+// with depth-gradient shading when it is on, writes the pixels to the frame buffer and reports
+// the end of the frame to the SCU.
 #ifndef RV_MODEL_SHADING_SHADING_UNIT_H
 #define RV_MODEL_SHADING_SHADING_UNIT_H
 
+#include <deque>
 #include <functional>
 #include <vector>
 
@@ -30,9 +32,20 @@ public:
     }
 
 private:
+    // One image row as the line buffer holds it.
+    struct row {
+        uint32_t first_pixel = 0;
+        std::vector<eq::ka> composited;
+        std::vector<eq::surface_point> points; // only with depth-gradient shading
+    };
+
     void link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
+    // Shade `cur` (with its neighbour rows, either may be null) and write it to the frame.
+    void emit_row(const row* up, const row& cur, const row* down, sc_core::sc_time& delay);
+
     std::function<void(const sc_core::sc_time&, uint64_t, uint64_t)> m_frame_done;
-    std::vector<float> m_row;
+    std::deque<row> m_window; // depth-gradient shading needs the rows above and below
+    std::vector<float> m_out;
     uint64_t m_rays = 0, m_samples = 0;
 };
 

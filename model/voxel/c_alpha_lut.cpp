@@ -1,9 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "voxel/c_alpha_lut.h"
 
-#include <algorithm>
-#include <cmath>
-
 #include "revolver/revolver_regs.h"
 
 namespace rv {
@@ -19,19 +16,7 @@ c_alpha_lut::c_alpha_lut(sc_core::sc_module_name name)
 
 lut_entry c_alpha_lut::lookup(float index) const
 {
-    const float top = static_cast<float>(m_table.size() - 1);
-    const float x = std::clamp(index, 0.0f, top);
-    const size_t i0 = static_cast<size_t>(std::floor(x));
-    const size_t i1 = std::min(i0 + 1, m_table.size() - 1);
-    const float f = x - static_cast<float>(i0);
-    const lut_entry& a = m_table[i0];
-    const lut_entry& b = m_table[i1];
-    if (f == 0.0f) {
-        return a;
-    }
-    auto mix = [f](float p, float q) { return p + f * (q - p); };
-    return lut_entry{mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b), mix(a.alpha, b.alpha),
-                     mix(a.refractive_index, b.refractive_index)};
+    return eq::lut_lookup(m_table.data(), m_table.size(), index);
 }
 
 // s.4.2.3: index by the sample's value, or by |v_i - v_(i-1)| along the ray (0 for the first).
@@ -46,10 +31,7 @@ void c_alpha_lut::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&
         const float* v = batch.values.data() + ray.first_value;
         eq::ka* leaf = batch.leaves.data() + ray.first_value;
         for (int j = 0; j < ray.slices.count; ++j) {
-            const float index = by_difference ? (j == 0 ? 0.0f : std::fabs(v[j] - v[j - 1])) : v[j];
-            const lut_entry e = lookup(index);
-            const float opacity = 1.0f - e.alpha;
-            leaf[j] = eq::ka{e.r * opacity, e.g * opacity, e.b * opacity, e.alpha};
+            leaf[j] = eq::leaf_of(lookup(eq::lut_index(by_difference, v, j)));
         }
     }
     leaves_out->b_transport(gp, delay);

@@ -13,10 +13,7 @@
 
 namespace rv {
 
-// One table entry as the hardware holds it (alpha is transparency, 1 = clear).
-struct lut_entry {
-    float r, g, b, alpha, refractive_index;
-};
+using eq::lut_entry;
 
 class c_alpha_lut : public mmio_unit {
 public:

@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "voxel/vmu_node.h"
 
-#include <algorithm>
-#include <cmath>
 #include <cstring>
 
 #include "revolver/revolver_regs.h"
@@ -54,24 +52,9 @@ float vmu_node::sample(const ray_record& ray, bool continuous) const
     const axis a = static_cast<axis>(s.axis);
     double pu, pv;
     eq::slice_point(ray.geom, s, static_cast<int>(m_index), pu, pv);
-    const int nu = static_cast<int>(m_dims[s.u]), nv = static_cast<int>(m_dims[s.v]);
-    if (!continuous) {
-        // The voxel whose cell [i, i+1) holds the point; the far face belongs to the last cell.
-        const int iu = std::clamp(static_cast<int>(std::floor(pu)), 0, nu - 1);
-        const int iv = std::clamp(static_cast<int>(std::floor(pv)), 0, nv - 1);
-        return static_cast<float>(voxel(a, iu, iv));
-    }
-    // Grid value (i, j) sits at (i + 0.5, j + 0.5); at the edge the nearest grid values repeat.
-    const double gu = pu - 0.5, gv = pv - 0.5;
-    const double fu_floor = std::floor(gu), fv_floor = std::floor(gv);
-    const float fu = static_cast<float>(gu - fu_floor), fv = static_cast<float>(gv - fv_floor);
-    const int u0 = std::clamp(static_cast<int>(fu_floor), 0, nu - 1);
-    const int u1 = std::clamp(static_cast<int>(fu_floor) + 1, 0, nu - 1);
-    const int v0 = std::clamp(static_cast<int>(fv_floor), 0, nv - 1);
-    const int v1 = std::clamp(static_cast<int>(fv_floor) + 1, 0, nv - 1);
-    return eq::bilinear(static_cast<float>(voxel(a, u0, v0)), static_cast<float>(voxel(a, u1, v0)),
-                        static_cast<float>(voxel(a, u0, v1)), static_cast<float>(voxel(a, u1, v1)),
-                        fu, fv);
+    return eq::slice_sample([this, a](int u, int v) { return voxel(a, u, v); }, pu, pv,
+                            static_cast<int>(m_dims[s.u]), static_cast<int>(m_dims[s.v]),
+                            continuous);
 }
 
 tlm::tlm_response_status vmu_node::serve_memory(bool is_write, uint64_t addr,

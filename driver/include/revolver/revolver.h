@@ -82,7 +82,9 @@ typedef enum rv_lut_index { RV_INDEX_VALUE = 0, RV_INDEX_DIFFERENCE = 1 } rv_lut
 typedef struct rv_mode {
     rv_model model;
     rv_lut_index lut_index;
-    int depth_gradient_shading; /**< 0 off, 1 on */
+    int depth_gradient_shading; /**< 0 off, 1 on (docs/design.md, "Depth-gradient shading") */
+    float shading_ambient;      /**< with shading: ambient term, finite, >= 0 (e.g. 0.3) */
+    float shading_diffuse;      /**< with shading: diffuse term, finite, >= 0 (e.g. 0.7) */
 } rv_mode;
 
 /** What the device reports about the last frame. */

@@ -92,6 +92,8 @@
 #define RV_SCU_BG_R 0x08Cu
 #define RV_SCU_BG_G 0x090u
 #define RV_SCU_BG_B 0x094u
+#define RV_SCU_SHADE_AMBIENT 0x098u
+#define RV_SCU_SHADE_DIFFUSE 0x09Cu
 #define RV_SCU_FRAME_NS_LO 0x0A0u
 #define RV_SCU_FRAME_NS_HI 0x0A4u
 #define RV_SCU_FRAME_RAYS 0x0A8u
@@ -139,6 +141,7 @@
 /* VCP tree */
 #define RV_VCP_ID 0x000u
 #define RV_VCP_LEVELS 0x004u
+#define RV_VCP_CTRL 0x008u
 
 /* Shading unit */
 #define RV_SHADE_ID 0x000u
@@ -146,6 +149,8 @@
 #define RV_SHADE_BG_R 0x008u
 #define RV_SHADE_BG_G 0x00Cu
 #define RV_SHADE_BG_B 0x010u
+#define RV_SHADE_AMBIENT 0x014u
+#define RV_SHADE_DIFFUSE 0x018u
 
 /* Frame buffer */
 #define RV_FB_ID 0x000u
@@ -214,6 +219,10 @@
 #define RV_MODE_SHADING_SHIFT 4u
 #define RV_MODE_SHADING_MASK (0x1u << RV_MODE_SHADING_SHIFT)
 
+/* --- RV_VCP_CTRL and RV_SHADE_CTRL values --- */
+#define RV_VCP_CTRL_DEPTH (1u << 0)    /* composite the depth channel too */
+#define RV_SHADE_CTRL_DEPTH_GRADIENT (1u << 0) /* depth-gradient shading on */
+
 /* --- RV_RAYGEN_CTRL / STATUS values --- */
 #define RV_RAYGEN_CTRL_START (1u << 0) /* write 1: generate the frame's rays */
 #define RV_RAYGEN_STATUS_BUSY (1u << 0)
@@ -276,6 +285,8 @@
     X(SCU, BG_R, RW, 0, "Background red, float32 bits")                                     \
     X(SCU, BG_G, RW, 0, "Background green, float32 bits")                                   \
     X(SCU, BG_B, RW, 0, "Background blue, float32 bits")                                    \
+    X(SCU, SHADE_AMBIENT, RW, 0, "Depth-gradient shading: ambient term, float32 bits")        \
+    X(SCU, SHADE_DIFFUSE, RW, 0, "Depth-gradient shading: diffuse term, float32 bits")        \
     X(SCU, FRAME_NS_LO, RO, 0, "Simulated time of the last frame in ns, low word")           \
     X(SCU, FRAME_NS_HI, RO, 0, "Simulated time of the last frame in ns, high word")          \
     X(SCU, FRAME_RAYS, RO, 0, "Rays issued for the last frame")                              \
@@ -315,11 +326,14 @@
     X(RAYGEN, VIEW_HEIGHT, RW, 0, "Parallel view height, float32 bits")                     \
     X(VCP, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                          \
     X(VCP, LEVELS, RO, 9, "Tree levels, log2 of the node count")                             \
+    X(VCP, CTRL, RW, 0, "bit 0 DEPTH: also composite the opacity-weighted depth")             \
     X(SHADE, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                        \
     X(SHADE, CTRL, RW, 0, "bit 0: depth-gradient shading on")                                \
     X(SHADE, BG_R, RW, 0, "Background red, float32 bits")                                   \
     X(SHADE, BG_G, RW, 0, "Background green, float32 bits")                                 \
     X(SHADE, BG_B, RW, 0, "Background blue, float32 bits")                                  \
+    X(SHADE, AMBIENT, RW, 0, "Ambient term of the shading factor, float32 bits")              \
+    X(SHADE, DIFFUSE, RW, 0, "Diffuse term of the shading factor, float32 bits")              \
     X(FB, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                           \
     X(FB, WIDTH, RW, 0, "Frame width in pixels")                                             \
     X(FB, HEIGHT, RW, 0, "Frame height in pixels")                                           \

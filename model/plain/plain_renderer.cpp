@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: MIT
+#include "plain/plain_renderer.h"
+
+#include <stdexcept>
+
+namespace rv::plain {
+
+settings settings_from(const rv_view& view, const rv_mode& mode)
+{
+    settings s;
+    s.camera.perspective = view.projection == RV_PERSPECTIVE;
+    s.camera.eye = {view.eye[0], view.eye[1], view.eye[2]};
+    s.camera.center = {view.center[0], view.center[1], view.center[2]};
+    s.camera.up = {view.up[0], view.up[1], view.up[2]};
+    s.camera.fov_deg = view.fov_deg;
+    s.camera.view_height = view.view_height;
+    s.camera.width = view.width;
+    s.camera.height = view.height;
+    s.continuous = mode.model == RV_CONTINUOUS;
+    s.by_difference = mode.lut_index == RV_INDEX_DIFFERENCE;
+    s.depth_gradient = mode.depth_gradient_shading != 0;
+    s.ambient = mode.shading_ambient;
+    s.diffuse = mode.shading_diffuse;
+    for (int i = 0; i < 3; ++i) s.background[i] = view.background[i];
+    return s;
+}
+
+std::vector<eq::lut_entry> hardware_table(const rv_lut_entry* entries, size_t count)
+{
+    std::vector<eq::lut_entry> table(count);
+    for (size_t i = 0; i < count; ++i) {
+        const rv_lut_entry& e = entries[i];
+        table[i] = eq::lut_entry{e.r, e.g, e.b, 1.0f - e.opacity, e.refractive_index};
+    }
+    return table;
+}
+
+frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
+             const settings& s)
+{
+    if (table.empty()) throw std::invalid_argument("plain renderer: empty LUT");
+    const uint32_t* dims = volume.dims;
+    const eq::camera& cam = s.camera;
+    frame out;
+    out.width = cam.width;
+    out.height = cam.height;
+    out.rgba.assign(4 * static_cast<size_t>(cam.width) * cam.height, 0.0f);
+    const size_t pixels = static_cast<size_t>(cam.width) * cam.height;
+    std::vector<eq::kad> composited(pixels);
+    std::vector<eq::surface_point> points(s.depth_gradient ? pixels : 0);
+    std::vector<float> values;
+    std::vector<eq::ka> leaves;
+    std::vector<eq::kad> depth_leaves;
+    std::vector<eq::ka> scratch;
+    std::vector<eq::kad> depth_scratch;
+    auto voxel_at = [&](size_t index) -> uint32_t {
+        const uint8_t* p = volume.data + index * volume.voxel_bytes;
+        return volume.voxel_bytes == 2 ? static_cast<uint32_t>(p[0] | (p[1] << 8)) : p[0];
+    };
+    for (uint32_t w = 0; w < cam.height; ++w) {
+        for (uint32_t c = 0; c < cam.width; ++c) {
+            const size_t pixel = c + static_cast<size_t>(cam.width) * w;
+            const eq::ray_geometry ray = eq::camera_ray(cam, c, w);
+            const eq::slice_range sl = eq::sample_slices(ray, dims);
+            ++out.rays;
+            out.samples += static_cast<uint64_t>(sl.count);
+            values.resize(static_cast<size_t>(sl.count));
+            leaves.resize(values.size());
+            for (int j = 0; j < sl.count; ++j) {
+                const int k = sl.first + j * sl.step;
+                double pu, pv;
+                eq::slice_point(ray, sl, k, pu, pv);
+                auto fetch = [&](int iu, int iv) {
+                    uint32_t at[3];
+                    at[sl.axis] = static_cast<uint32_t>(k);
+                    at[sl.u] = static_cast<uint32_t>(iu);
+                    at[sl.v] = static_cast<uint32_t>(iv);
+                    return voxel_at(at[0] + static_cast<size_t>(dims[0]) *
+                                                (at[1] + static_cast<size_t>(dims[1]) * at[2]));
+                };
+                values[j] = eq::slice_sample(fetch, pu, pv, static_cast<int>(dims[sl.u]),
+                                             static_cast<int>(dims[sl.v]), s.continuous);
+            }
+            for (int j = 0; j < sl.count; ++j) {
+                leaves[j] = eq::leaf_of(eq::lut_lookup(table.data(), table.size(),
+                                                       eq::lut_index(s.by_difference,
+                                                                     values.data(), j)));
+            }
+            const int n = static_cast<int>(dims[sl.axis]);
+            if (!s.depth_gradient) {
+                composited[pixel] = eq::kad{
+                    eq::tree_composite(leaves.data(), sl, n, eq::clear_leaf, scratch), 0.0f};
+                continue;
+            }
+            depth_leaves.resize(leaves.size());
+            for (int j = 0; j < sl.count; ++j) {
+                depth_leaves[j] = eq::depth_leaf(leaves[j], ray, sl, j);
+            }
+            composited[pixel] = eq::tree_composite(depth_leaves.data(), sl, n,
+                                                   eq::clear_depth_leaf, depth_scratch);
+            points[pixel] = eq::surface_of(ray, composited[pixel]);
+        }
+    }
+    const eq::surface_point none{false, {0, 0, 0}, {0, 0, 0}};
+    for (uint32_t w = 0; w < cam.height; ++w) {
+        for (uint32_t c = 0; c < cam.width; ++c) {
+            const size_t pixel = c + static_cast<size_t>(cam.width) * w;
+            float factor = 1.0f;
+            if (s.depth_gradient) {
+                factor = eq::shade_factor(points[pixel], c > 0 ? points[pixel - 1] : none,
+                                          c + 1 < cam.width ? points[pixel + 1] : none,
+                                          w > 0 ? points[pixel - cam.width] : none,
+                                          w + 1 < cam.height ? points[pixel + cam.width] : none,
+                                          s.ambient, s.diffuse);
+            }
+            eq::pixel_of(composited[pixel].c, factor, s.background, out.rgba.data() + 4 * pixel);
+        }
+    }
+    return out;
+}
+
+} // namespace rv::plain

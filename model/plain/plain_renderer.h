@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: MIT
+// The plain renderer: the machine's algorithm (same sampling, same LUT, same tree order, same
+// shading) as one C++ loop, with no SystemC. It is the functional oracle the virtual platform is
+// tested against and the speed baseline the model is measured against (docs/results.md). It is
+// not a high-accuracy reference: it reproduces the hardware's approximations on purpose.
+#ifndef RV_MODEL_PLAIN_PLAIN_RENDERER_H
+#define RV_MODEL_PLAIN_PLAIN_RENDERER_H
+
+#include <cstdint>
+#include <vector>
+
+#include "common/equations.h"
+#include "revolver/revolver.h"
+
+namespace rv::plain {
+
+// A volume as the host uploads it: index = x + nx (y + ny z), little-endian 16-bit voxels.
+struct volume_view {
+    uint32_t dims[3];
+    unsigned voxel_bytes; // 1 or 2
+    const uint8_t* data;
+};
+
+struct settings {
+    eq::camera camera;
+    bool continuous = false;
+    bool by_difference = false;
+    bool depth_gradient = false;
+    float ambient = 0.0f, diffuse = 0.0f;
+    float background[3] = {0.0f, 0.0f, 0.0f};
+};
+
+struct frame {
+    uint32_t width = 0, height = 0;
+    std::vector<float> rgba; // row 0 at the top
+    uint64_t rays = 0, samples = 0;
+};
+
+// The settings the device would run with after rv_set_view and rv_set_mode (its registers hold
+// float32, so the camera is taken from the same floats).
+settings settings_from(const rv_view& view, const rv_mode& mode);
+
+// The table the LUT holds after rv_load_lut: transparency = 1 - opacity, as the driver stores it.
+std::vector<eq::lut_entry> hardware_table(const rv_lut_entry* entries, size_t count);
+
+frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
+             const settings& s);
+
+} // namespace rv::plain
+
+#endif

@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: MIT
+// Rendering one scene through the virtual platform (driver calls only) and through the plain
+// renderer, for the tests that compare them.
+#ifndef RV_TESTS_SUPPORT_RENDER_SUPPORT_H
+#define RV_TESTS_SUPPORT_RENDER_SUPPORT_H
+
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "plain/plain_renderer.h"
+#include "support/vp_device.h"
+
+namespace rv::test {
+
+struct scene {
+    rv_volume_desc desc{};
+    std::vector<uint8_t> voxels;
+    std::vector<rv_lut_entry> lut;
+    rv_view view{};
+    rv_mode mode{};
+};
+
+inline void check(rv_status st, const char* what)
+{
+    if (st != RV_OK) throw std::runtime_error(std::string(what) + ": " + rv_status_str(st));
+}
+
+// The scene through the driver and the virtual platform; returns RGBA float, row 0 at the top.
+inline std::vector<float> render_vp(vp_device& d, const scene& s, rv_frame_info* info = nullptr)
+{
+    check(rv_upload_volume(d.dev(), &s.desc, s.voxels.data(), s.voxels.size()), "upload");
+    check(rv_load_lut(d.dev(), s.lut.data(), s.lut.size()), "lut");
+    check(rv_set_view(d.dev(), &s.view), "view");
+    check(rv_set_mode(d.dev(), &s.mode), "mode");
+    check(rv_render_start(d.dev()), "start");
+    check(rv_wait(d.dev(), 0xFFFFFFFFu), "wait");
+    std::vector<float> frame(4 * static_cast<size_t>(s.view.width) * s.view.height);
+    check(rv_read_frame(d.dev(), frame.data(), frame.size()), "read");
+    if (info != nullptr) check(rv_frame_info_get(d.dev(), info), "info");
+    return frame;
+}
+
+inline plain::frame render_plain(const scene& s)
+{
+    const plain::volume_view v{{s.desc.nx, s.desc.ny, s.desc.nz},
+                               s.desc.format == RV_VOXEL_U16 ? 2u : 1u, s.voxels.data()};
+    return plain::render(v, plain::hardware_table(s.lut.data(), s.lut.size()),
+                         plain::settings_from(s.view, s.mode));
+}
+
+// A smooth volume with structure on every axis (so that every index mode sees varied values).
+inline std::vector<uint8_t> smooth_volume(uint32_t nx, uint32_t ny, uint32_t nz, unsigned bytes)
+{
+    std::vector<uint8_t> v(static_cast<size_t>(nx) * ny * nz * bytes);
+    const double top = bytes == 2 ? 65535.0 : 255.0;
+    for (uint32_t z = 0; z < nz; ++z)
+        for (uint32_t y = 0; y < ny; ++y)
+            for (uint32_t x = 0; x < nx; ++x) {
+                const double f = 0.5 + 0.25 * std::sin(0.41 * x + 0.2 * z) +
+                                 0.25 * std::cos(0.33 * y - 0.17 * x + 0.05 * z * z);
+                const uint32_t q = static_cast<uint32_t>(std::lround(f * top));
+                const size_t i = (x + static_cast<size_t>(nx) * (y + static_cast<size_t>(ny) * z)) * bytes;
+                v[i] = static_cast<uint8_t>(q);
+                if (bytes == 2) v[i + 1] = static_cast<uint8_t>(q >> 8);
+            }
+    return v;
+}
+
+// Translucent ramp: colour varies with the value, opacity up to `max_opacity`.
+inline std::vector<rv_lut_entry> ramp_lut(size_t entries, float max_opacity)
+{
+    std::vector<rv_lut_entry> lut(entries);
+    for (size_t i = 0; i < entries; ++i) {
+        const float f = static_cast<float>(i) / static_cast<float>(entries - 1);
+        lut[i] = rv_lut_entry{f, 1.0f - f, 0.5f * f, max_opacity * f * f, 1.0f + 0.5f * f};
+    }
+    return lut;
+}
+
+} // namespace rv::test
+
+#endif
