@@ -36,6 +36,11 @@ platform::platform(sc_core::sc_module_name name, const platform_config& config)
       vcp("vcp"),                                        // VCP tree
       shading("shading"),                                // shading stage
       frame("frame"),                                    // frame buffer
+      link_rays("link_rays", "raygen", "vmu_beam", true),
+      link_values("link_values", "vmu_beam", "lut", true),
+      link_leaves("link_leaves", "lut", "vcp", true),
+      link_pixels("link_pixels", "vcp", "shading", true),
+      link_frame("link_frame", "shading", "frame", false),
       debug_port("debug_port"),
       m_config(config)
 {
@@ -68,11 +73,16 @@ platform::platform(sc_core::sc_module_name name, const platform_config& config)
     internal_bus.map(t++, RV_FB_BASE, RV_FB_MEM_BASE + RV_FB_MEM_SIZE - RV_FB_BASE, "frame");
 
     // The pipeline's links (s.4.1, Fig. 2): one transaction per batch of rays.
-    raygen.out.bind(vmu.rays_in);         // rays -> every node reads its slice
-    vmu.values_out.bind(lut.values_in);   // voxel values -> colour and transparency
-    lut.leaves_out.bind(vcp.leaves_in);   // (K, alpha) leaves -> eq. (4) tree
-    vcp.pixels_out.bind(shading.pixels_in); // composited rays -> pixels
-    shading.frame_out.bind(frame.pixels_in);
+    raygen.out.bind(link_rays.in);        // rays -> every node reads its slice
+    link_rays.out.bind(vmu.rays_in);
+    vmu.values_out.bind(link_values.in);  // voxel values -> colour and transparency
+    link_values.out.bind(lut.values_in);
+    lut.leaves_out.bind(link_leaves.in);  // (K, alpha) leaves -> eq. (4) tree
+    link_leaves.out.bind(vcp.leaves_in);
+    vcp.pixels_out.bind(link_pixels.in);  // composited rays -> pixels
+    link_pixels.out.bind(shading.pixels_in);
+    shading.frame_out.bind(link_frame.in); // shaded rows -> frame memory
+    link_frame.out.bind(frame.pixels_in);
     shading.set_frame_done([this](const sc_core::sc_time& when, uint64_t rays, uint64_t samples) {
         control.frame_done(when, rays, samples);
     });
@@ -95,6 +105,27 @@ void platform::set_trace(trace_sink* sink)
 {
     host_bus.set_trace(sink);
     internal_bus.set_trace(sink);
+    for (link_monitor* l : {&link_rays, &link_values, &link_leaves, &link_pixels, &link_frame}) {
+        l->set_trace(sink);
+    }
+}
+
+std::map<std::string, uint64_t> platform::transaction_counts() const
+{
+    std::map<std::string, uint64_t> by_range;
+    host_bus.add_counts(by_range);
+    internal_bus.add_counts(by_range);
+    for (const link_monitor* l :
+         {&link_rays, &link_values, &link_leaves, &link_pixels, &link_frame}) {
+        if (l->transactions() != 0) by_range[l->target()] += l->transactions();
+    }
+    std::map<std::string, uint64_t> by_unit;
+    for (const auto& [name, n] : by_range) {
+        const bool node = name.rfind("vmu", 0) == 0 && name.size() > 3 &&
+                          name.find_first_not_of("0123456789", 3) == std::string::npos;
+        by_unit[node ? "vmu" : name] += n;
+    }
+    return by_unit;
 }
 
 std::string platform::describe_address_map() const

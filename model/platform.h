@@ -3,6 +3,7 @@
 #ifndef RV_MODEL_PLATFORM_H
 #define RV_MODEL_PLATFORM_H
 
+#include <map>
 #include <string>
 
 #include <systemc>
@@ -17,6 +18,7 @@
 #include "pixel/vcp_tree.h"
 #include "raygen/ray_generator.h"
 #include "shading/shading_unit.h"
+#include "common/link_monitor.h"
 #include "voxel/c_alpha_lut.h"
 #include "voxel/vmu_array.h"
 #include "voxel/vmu_node.h"
@@ -43,6 +45,8 @@ public:
     vcp_tree vcp;
     shading_unit shading;
     frame_buffer frame;
+    // The pipeline's point-to-point links, in the order of Fig. 2.
+    link_monitor link_rays, link_values, link_leaves, link_pixels, link_frame;
 
     // Debug port on the internal bus (transport_dbg only: no time, no side effects).
     tlm_utils::simple_initiator_socket<platform> debug_port;
@@ -54,6 +58,9 @@ public:
 
     // Record every bus transaction into `sink` (nullptr stops recording).
     void set_trace(trace_sink* sink);
+    // Transactions served per unit since the platform was built, bus and link ones together
+    // (the 512 nodes count as one unit, "vmu"). Always counted, traced or not.
+    std::map<std::string, uint64_t> transaction_counts() const;
     // Both address maps, as printed at start.
     std::string describe_address_map() const;
     const platform_config& config() const { return m_config; }

@@ -74,7 +74,7 @@ std::vector<rv_lut_entry> default_lut()
 nlohmann::json unit_counts(rv_vp* vp)
 {
     nlohmann::json counts = nlohmann::json::object();
-    char* text = rv_vp_trace_counts(vp);
+    char* text = rv_vp_transaction_counts(vp);
     if (text == nullptr) {
         return counts;
     }

@@ -38,6 +38,7 @@ void system_bus::map(unsigned target_index, uint64_t base, uint64_t size,
                                     " overlaps another");
     }
     m_ranges.emplace(base, range{base, size, target_index, target_name});
+    if (m_served.size() <= target_index) m_served.resize(target_index + 1, 0);
 }
 
 void system_bus::name_initiator(unsigned initiator_index, const std::string& name)
@@ -92,9 +93,11 @@ void system_bus::b_transport(int id, tlm::tlm_generic_payload& gp, sc_core::sc_t
                                               begin, begin, tlm::TLM_INCOMPLETE_RESPONSE});
     }
     if (r == nullptr) {
+        ++m_unmapped;
         gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
         delay += m_config.transfer_time(0); // the address phase still happens
     } else {
+        ++m_served[r->target];
         delay += m_config.transfer_time(gp.get_data_length());
         gp.set_address(address - r->base);
         out[r->target]->b_transport(gp, delay);
@@ -103,6 +106,16 @@ void system_bus::b_transport(int id, tlm::tlm_generic_payload& gp, sc_core::sc_t
     if (m_trace != nullptr) {
         m_trace->end(trace_id, sc_core::sc_time_stamp() + delay, gp.get_response_status());
     }
+}
+
+void system_bus::add_counts(std::map<std::string, uint64_t>& counts) const
+{
+    std::vector<bool> seen(m_served.size(), false); // a target may serve several ranges
+    for (const auto& [base, r] : m_ranges) {
+        if (!seen[r.target] && m_served[r.target] != 0) counts[r.name] += m_served[r.target];
+        seen[r.target] = true;
+    }
+    if (m_unmapped != 0) counts["unmapped"] += m_unmapped;
 }
 
 unsigned system_bus::transport_dbg(int, tlm::tlm_generic_payload& gp)

@@ -31,6 +31,8 @@ public:
     void name_initiator(unsigned initiator_index, const std::string& name);
     void set_trace(trace_sink* sink) { m_trace = sink; }
     const bus_config& config() const { return m_config; }
+    // Transactions served so far, added to `counts` by target name ("unmapped" for holes).
+    void add_counts(std::map<std::string, uint64_t>& counts) const;
     // The address map, one line per range.
     std::string describe_map() const;
 
@@ -50,6 +52,8 @@ private:
     std::map<uint64_t, range> m_ranges; // by base
     std::vector<std::string> m_initiators;
     trace_sink* m_trace = nullptr;
+    std::vector<uint64_t> m_served;   // per target index
+    uint64_t m_unmapped = 0;
 };
 
 } // namespace rv

@@ -188,20 +188,14 @@ int rv_vp_trace_write(rv_vp* vp, const char* path)
     }
 }
 
-char* rv_vp_trace_counts(rv_vp* vp)
+char* rv_vp_transaction_counts(rv_vp* vp)
 {
     if (vp == nullptr) {
         return nullptr;
     }
     try {
-        std::map<std::string, unsigned long long> counts;
-        for (const rv::trace_event& e : vp->recorder.events()) {
-            // Group the 512 nodes under one name: a report wants the unit, not the instance.
-            std::string unit = e.target.rfind("vmu", 0) == 0 ? "vmu" : e.target;
-            ++counts[unit];
-        }
         std::ostringstream s;
-        for (const auto& [unit, n] : counts) {
+        for (const auto& [unit, n] : vp->machine->transaction_counts()) {
             s << unit << '=' << n << '\n';
         }
         return strdup(s.str().c_str());

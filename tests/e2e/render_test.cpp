@@ -62,6 +62,40 @@ TEST(Render, HomogeneousBlockAlongAnAxisGivesTheClosedForm)
     EXPECT_EQ(info.simulated_ns, n * n * 160u) << "one ray per 160 ns machine cycle";
 }
 
+// The pipeline moves rays, not voxels: each stage hands on one transaction per image row, and
+// the recorded sequence of a row is raygen -> vmu_beam -> lut -> vcp -> shading -> frame.
+TEST(RenderTrace, OneLinkTransactionPerRowAndStage)
+{
+    vp_device d;
+    const uint32_t n = 8, width = 6, height = 5;
+    load_block(d, n);
+    rv_view view = axis_view(n, width);
+    view.height = height;
+    ASSERT_EQ(rv_set_view(d.dev(), &view), RV_OK);
+    const auto before = d.machine().transaction_counts();
+    rv_vp_trace_start(d.vp());
+    ASSERT_EQ(rv_render_start(d.dev()), RV_OK);
+    ASSERT_EQ(rv_wait(d.dev(), 1000000), RV_OK);
+    auto after = d.machine().transaction_counts();
+    const uint64_t beam_before = before.count("vmu_beam") ? before.at("vmu_beam") : 0;
+    EXPECT_EQ(after["vmu_beam"] - beam_before, height) << "one beam read per row";
+    std::vector<std::string> links;
+    for (const rv::trace_event& e : d.recorder().events()) {
+        if (e.initiator == "raygen" || e.initiator == "vmu_beam" || e.initiator == "lut" ||
+            e.initiator == "vcp" || e.initiator == "shading") {
+            links.push_back(e.initiator + "->" + e.target + " " + std::to_string(e.length));
+        }
+    }
+    std::vector<std::string> expected;
+    for (uint32_t row = 0; row < height; ++row) {
+        for (const char* l : {"raygen->vmu_beam", "vmu_beam->lut", "lut->vcp", "vcp->shading"}) {
+            expected.push_back(std::string(l) + " " + std::to_string(width)); // rays per batch
+        }
+        expected.push_back("shading->frame " + std::to_string(width * 16)); // RGBA float row
+    }
+    EXPECT_EQ(links, expected);
+}
+
 TEST(Render, RaysMissingTheVolumeGiveTheBackground)
 {
     vp_device d;

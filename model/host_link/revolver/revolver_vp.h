@@ -32,13 +32,14 @@ rv_vp *rv_vp_create(const rv_vp_config *config, char *error, size_t error_size);
 const rv_hal *rv_vp_hal(rv_vp *vp);
 /** Simulated time now, in picoseconds. */
 uint64_t rv_vp_time_ps(const rv_vp *vp);
-/** Start recording every bus transaction (clears an earlier recording). */
+/** Start recording every bus and link transaction (clears an earlier recording). */
 void rv_vp_trace_start(rv_vp *vp);
 /** Write the recording as Perfetto / Chrome trace-event JSON; 0 on success. */
 int rv_vp_trace_write(rv_vp *vp, const char *path);
-/** Transactions recorded per serving unit, as "unit=count" lines (for reports); the caller
- *  frees the string with free(). */
-char *rv_vp_trace_counts(rv_vp *vp);
+/** Transactions served per unit since the platform was built (bus and pipeline links; counted
+ *  whether or not a trace is recording), as "unit=count" lines; the caller frees the string
+ *  with free(). NULL on failure. */
+char *rv_vp_transaction_counts(rv_vp *vp);
 void rv_vp_destroy(rv_vp *vp);
 
 #ifdef __cplusplus
