@@ -1,10 +1,13 @@
-add_library(revolver_host STATIC revolver/phantom.cpp revolver/image_writer.cpp)
+add_library(revolver_host STATIC revolver/phantom.cpp revolver/image_writer.cpp
+    revolver/volume_io.cpp revolver/scene.cpp)
 target_include_directories(revolver_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/revolver)
-target_link_libraries(revolver_host PRIVATE revolver_warnings OpenEXR::OpenEXR PNG::PNG)
+target_link_libraries(revolver_host
+    PUBLIC revolver_regs nlohmann_json::nlohmann_json
+    PRIVATE revolver_warnings OpenEXR::OpenEXR PNG::PNG ZLIB::ZLIB)
 
 add_executable(revolver revolver/main.cpp)
 target_link_libraries(revolver PRIVATE revolver_host revolver_driver revolver_vp
-    revolver_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+    revolver_plain revolver_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The smallest host program: C, driver API only.
 add_executable(render_minimal examples/render_minimal.c)

@@ -3,12 +3,12 @@
 // driver API (revolver.h) and the virtual platform's HAL port (revolver_vp.h).
 #include <algorithm>
 #include <chrono>
-#include <iterator>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
-#include <map>
 #include <iostream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -17,253 +17,354 @@
 
 #include "image_writer.h"
 #include "phantom.h"
+#include "plain/plain_renderer.h"
 #include "revolver/revolver.h"
 #include "revolver/revolver_regs.h"
 #include "revolver/revolver_vp.h"
+#include "scene.h"
 
 namespace {
 
-constexpr uint32_t k_default_side = 256;
+using rv::host::scene;
+using rv::host::volume;
+using clock_type = std::chrono::steady_clock;
 
-struct upload_options {
-    uint32_t side = k_default_side;
-    std::string report_path;
-    std::string trace_path;
-};
-
-struct render_options {
-    upload_options volume;
-    std::string exr_path = "out/default.exr";
-    std::string png_path;
-    std::string model = "continuous";
-    std::string projection = "perspective";
-    uint32_t image = 512;
-};
-
-// The default scene's transfer function, piecewise linear between points
-// (value, r, g, b, opacity), sampled at every integer value: the phantom's ventricles (0) clear,
-// brain (51) a faint blue-grey, the small features (76) orange, the skull (255) ivory.
-std::vector<rv_lut_entry> default_lut()
+double seconds_since(clock_type::time_point t)
 {
-    struct point {
-        float value, r, g, b, opacity;
-    };
-    const point points[] = {{0, 0, 0, 0, 0},
-                            {40, 0.2f, 0.3f, 0.5f, 0.0f},
-                            {51, 0.35f, 0.5f, 0.9f, 0.004f},
-                            {64, 0.5f, 0.5f, 0.7f, 0.004f},
-                            {76, 1.0f, 0.45f, 0.1f, 0.06f},
-                            {120, 1.0f, 0.6f, 0.2f, 0.06f},
-                            {200, 0.9f, 0.85f, 0.75f, 0.02f},
-                            {255, 1.0f, 0.95f, 0.85f, 0.03f}};
-    std::vector<rv_lut_entry> lut(RV_LUT_ENTRIES_8BIT);
-    size_t seg = 0;
-    for (size_t i = 0; i < lut.size(); ++i) {
-        const float v = static_cast<float>(i);
-        while (seg + 2 < std::size(points) && v > points[seg + 1].value) ++seg;
-        const point& a = points[seg];
-        const point& b = points[seg + 1];
-        const float f = std::clamp((v - a.value) / (b.value - a.value), 0.0f, 1.0f);
-        auto mix = [f](float p, float q) { return p + f * (q - p); };
-        lut[i] = rv_lut_entry{mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b),
-                              mix(a.opacity, b.opacity), 1.0f};
-    }
-    return lut;
+    return std::chrono::duration<double>(clock_type::now() - t).count();
 }
 
-nlohmann::json unit_counts(rv_vp* vp)
+// A failure with a message for the user; main() prints it and exits with 1.
+struct run_error : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+void check(rv_status st, const std::string& what)
 {
-    nlohmann::json counts = nlohmann::json::object();
+    if (st != RV_OK) throw run_error(what + ": " + rv_status_str(st));
+}
+
+std::map<std::string, uint64_t> unit_counts(rv_vp* vp)
+{
+    std::map<std::string, uint64_t> counts;
     char* text = rv_vp_transaction_counts(vp);
-    if (text == nullptr) {
-        return counts;
-    }
-    std::string lines(text);
+    if (text == nullptr) return counts;
+    const std::string lines(text);
     std::free(text);
     size_t pos = 0;
     while (pos < lines.size()) {
-        size_t end = lines.find('\n', pos);
-        std::string line = lines.substr(pos, end - pos);
-        size_t eq = line.find('=');
-        if (eq != std::string::npos) {
-            counts[line.substr(0, eq)] = std::stoull(line.substr(eq + 1));
-        }
+        const size_t end = lines.find('\n', pos);
+        const std::string line = lines.substr(pos, end - pos);
+        const size_t eq = line.find('=');
+        if (eq != std::string::npos) counts[line.substr(0, eq)] = std::stoull(line.substr(eq + 1));
         pos = end == std::string::npos ? lines.size() : end + 1;
     }
     return counts;
 }
 
-// A virtual platform with the default configuration; prints why when it cannot be built.
-rv_vp* make_platform()
+nlohmann::json count_difference(const std::map<std::string, uint64_t>& before,
+                                const std::map<std::string, uint64_t>& after)
 {
-    char error[256] = "";
-    rv_vp* vp = rv_vp_create(nullptr, error, sizeof error);
-    if (vp == nullptr) {
-        std::cerr << "revolver: cannot build the virtual platform: " << error << '\n';
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& [unit, n] : after) {
+        const auto it = before.find(unit);
+        const uint64_t d = n - (it == before.end() ? 0 : it->second);
+        if (d != 0) out[unit] = d;
     }
-    return vp;
+    return out;
 }
 
-int fail(const std::string& what, rv_status st)
-{
-    std::cerr << "revolver: " << what << ": " << rv_status_str(st) << '\n';
-    return 1;
-}
-
-// The main job until the rendering pipeline lands: the default volume into the banks.
-int run_upload(const upload_options& opt)
-{
-    const auto wall_start = std::chrono::steady_clock::now();
-    rv_vp* vp = make_platform();
-    if (vp == nullptr) {
-        return 1;
-    }
-    rv_vp_trace_start(vp);
-    rv_device* dev = nullptr;
-    rv_status st = rv_open(&dev, rv_vp_hal(vp));
-    if (st != RV_OK) {
-        rv_vp_destroy(vp);
-        return fail("open", st);
-    }
-    const std::vector<uint8_t> volume = rv::host::shepp_logan(opt.side, opt.side, opt.side);
-    const rv_volume_desc desc{opt.side, opt.side, opt.side, RV_VOXEL_U8};
-    const uint64_t t0 = rv_vp_time_ps(vp);
-    st = rv_upload_volume(dev, &desc, volume.data(), volume.size());
-    const uint64_t t1 = rv_vp_time_ps(vp);
-    if (st == RV_OK) {
-        const std::vector<rv_lut_entry> lut = default_lut();
-        st = rv_load_lut(dev, lut.data(), lut.size());
-    }
-    const uint64_t t2 = rv_vp_time_ps(vp);
-    int rc = 0;
-    if (st != RV_OK) {
-        rc = fail("upload", st);
-    } else {
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                                          wall_start).count();
-        nlohmann::json report = {
-            {"volume", {{"phantom", "shepp-logan"}, {"dims", {opt.side, opt.side, opt.side}},
-                        {"type", "uint8"}}},
-            {"upload_bytes", volume.size()},
-            {"upload_ns", static_cast<double>(t1 - t0) / 1e3},
-            {"lut_load_ns", static_cast<double>(t2 - t1) / 1e3},
-            {"wall_seconds", wall},
-            {"transactions", unit_counts(vp)},
-        };
-        std::cout << report.dump(2) << '\n';
-        if (!opt.report_path.empty()) {
-            std::ofstream(opt.report_path) << report.dump(2) << '\n';
-        }
-        if (!opt.trace_path.empty() && rv_vp_trace_write(vp, opt.trace_path.c_str()) != 0) {
-            std::cerr << "revolver: cannot write trace " << opt.trace_path << '\n';
-            rc = 1;
+// A platform with an opened driver handle; closes both on scope exit.
+class session {
+public:
+    session()
+    {
+        char error[256] = "";
+        m_vp = rv_vp_create(nullptr, error, sizeof error);
+        if (m_vp == nullptr) throw run_error(std::string("cannot build the virtual platform: ") + error);
+        const rv_status st = rv_open(&m_dev, rv_vp_hal(m_vp));
+        if (st != RV_OK) {
+            rv_vp_destroy(m_vp);
+            throw run_error(std::string("open: ") + rv_status_str(st));
         }
     }
-    rv_close(dev);
-    rv_vp_destroy(vp);
-    return rc;
+    ~session()
+    {
+        rv_close(m_dev);
+        rv_vp_destroy(m_vp);
+    }
+    session(const session&) = delete;
+    session& operator=(const session&) = delete;
+    rv_device* dev() { return m_dev; }
+    rv_vp* vp() { return m_vp; }
+    double now_ns() const { return static_cast<double>(rv_vp_time_ps(m_vp)) / 1e3; }
+
+private:
+    rv_vp* m_vp = nullptr;
+    rv_device* m_dev = nullptr;
+};
+
+struct loaded_scene {
+    scene s;
+    volume v;
+    std::vector<rv_lut_entry> lut;
+};
+
+// Upload, LUT, view and mode through the driver; returns the simulated upload and LUT times.
+void prepare(session& m, const loaded_scene& l, double& upload_ns, double& lut_ns)
+{
+    const rv_volume_desc desc{l.v.dims[0], l.v.dims[1], l.v.dims[2],
+                              l.v.voxel_bytes == 2 ? RV_VOXEL_U16 : RV_VOXEL_U8};
+    double t0 = m.now_ns();
+    check(rv_upload_volume(m.dev(), &desc, l.v.voxels.data(), l.v.voxels.size()), "upload");
+    upload_ns = m.now_ns() - t0;
+    t0 = m.now_ns();
+    check(rv_load_lut(m.dev(), l.lut.data(), l.lut.size()), "LUT load");
+    lut_ns = m.now_ns() - t0;
+    check(rv_set_view(m.dev(), &l.s.view), "view");
+    check(rv_set_mode(m.dev(), &l.s.mode), "mode");
 }
 
-// The built-in default scene through the virtual platform: Shepp-Logan phantom, continuous
-// model, perspective, 512 x 512.
+std::vector<float> render_frame(session& m, const loaded_scene& l, rv_frame_info& info)
+{
+    check(rv_render_start(m.dev()), "render");
+    check(rv_wait(m.dev(), 0xFFFFFFFFu), "render");
+    std::vector<float> frame(4 * static_cast<size_t>(l.s.view.width) * l.s.view.height);
+    check(rv_read_frame(m.dev(), frame.data(), frame.size()), "frame read");
+    check(rv_frame_info_get(m.dev(), &info), "frame info");
+    return frame;
+}
+
+struct scene_options {
+    std::string path; // empty: the built-in default scene
+    std::string model, projection;
+    uint32_t size = 0;
+};
+
+scene scene_of(const scene_options& o)
+{
+    scene s = o.path.empty()
+                  ? rv::host::parse_scene(rv::host::default_scene_json(), ".", "default scene")
+                  : rv::host::load_scene(o.path);
+    if (!o.model.empty()) rv::host::set_model(s, o.model);
+    if (!o.projection.empty()) rv::host::set_projection(s, o.projection);
+    if (o.size != 0) s.view.width = s.view.height = o.size;
+    return s;
+}
+
+loaded_scene load(const scene_options& o)
+{
+    loaded_scene l;
+    l.s = scene_of(o);
+    l.v = rv::host::load_volume(l.s);
+    l.lut = rv::host::build_lut(l.s, l.v);
+    return l;
+}
+
+// Writes all outputs under temporary names and renames them only when every one succeeded, so
+// that a failure leaves no partial output and no earlier file is clobbered.
+class output_set {
+public:
+    std::string temp_for(const std::string& path)
+    {
+        if (path.empty()) return {};
+        const std::string temp = path + ".partial";
+        m_files.emplace_back(temp, path);
+        return temp;
+    }
+    void commit()
+    {
+        for (const auto& [temp, final_path] : m_files) std::filesystem::rename(temp, final_path);
+        m_files.clear();
+    }
+    ~output_set()
+    {
+        for (const auto& [temp, final_path] : m_files) std::remove(temp.c_str());
+    }
+
+private:
+    std::vector<std::pair<std::string, std::string>> m_files;
+};
+
+struct render_options {
+    scene_options scene;
+    std::string exr_path = "out/default.exr";
+    std::string png_path, report_path, trace_path;
+};
+
 int run_render(const render_options& opt)
 {
-    const auto wall_start = std::chrono::steady_clock::now();
-    rv_vp* vp = make_platform();
-    if (vp == nullptr) {
+    const auto wall_start = clock_type::now();
+    const loaded_scene l = load(opt.scene);
+    session m;
+    if (!opt.trace_path.empty()) rv_vp_trace_start(m.vp());
+    double upload_ns = 0, lut_ns = 0;
+    prepare(m, l, upload_ns, lut_ns);
+    const auto counts_before = unit_counts(m.vp());
+    const auto render_start = clock_type::now();
+    rv_frame_info info{};
+    const std::vector<float> frame = render_frame(m, l, info);
+    const double render_wall = seconds_since(render_start);
+    const auto counts_after = unit_counts(m.vp());
+
+    output_set out;
+    const uint32_t w = l.s.view.width, h = l.s.view.height;
+    rv::host::write_exr(out.temp_for(opt.exr_path), frame, w, h,
+                        {{"revolver:scene", l.s.name},
+                         {"revolver:mode", "volume"},
+                         {"revolver:model", l.s.model_name},
+                         {"revolver:simulated_ns", std::to_string(info.simulated_ns)}});
+    if (!opt.png_path.empty()) rv::host::write_png(out.temp_for(opt.png_path), frame, w, h);
+    if (!opt.trace_path.empty() && rv_vp_trace_write(m.vp(), out.temp_for(opt.trace_path).c_str()) != 0) {
+        throw run_error("cannot write the trace " + opt.trace_path);
+    }
+    const nlohmann::json report = {
+        {"scene", l.s.name},
+        {"mode", "volume"},
+        {"model", l.s.model_name},
+        {"projection", l.s.projection},
+        {"lut_index", l.s.index_name},
+        {"depth_gradient_shading", l.s.mode.depth_gradient_shading != 0},
+        {"volume", {{"dims", l.v.dims}, {"type", rv::host::voxel_type_name(l.v.file_type)}}},
+        {"image", {{"width", w}, {"height", h}}},
+        {"simulated_ns", info.simulated_ns},
+        {"upload_ns", upload_ns},
+        {"lut_load_ns", lut_ns},
+        // One ray enters per machine cycle (s.4.4), so the device's own figures give the cycle.
+        {"machine_cycle_ns", info.rays ? static_cast<double>(info.simulated_ns) / info.rays : 0.0},
+        {"rays", info.rays},
+        {"samples", info.samples},
+        {"transactions", count_difference(counts_before, counts_after)},
+        {"transactions_total", count_difference({}, counts_after)},
+        {"render_wall_seconds", render_wall},
+        {"wall_seconds", seconds_since(wall_start)},
+    };
+    if (!opt.report_path.empty()) {
+        std::ofstream f(out.temp_for(opt.report_path));
+        f << report.dump(2) << '\n';
+        if (!f) throw run_error("cannot write the report " + opt.report_path);
+    }
+    out.commit();
+    std::cout << report.dump(2) << '\n';
+    return 0;
+}
+
+struct bench_options {
+    scene_options scene;
+    unsigned runs = 3;
+};
+
+double median(std::vector<double> v)
+{
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// The same frame through the virtual platform and through the plain renderer, several times.
+int run_bench(const bench_options& opt)
+{
+    const loaded_scene l = load(opt.scene);
+    session m;
+    double upload_ns = 0, lut_ns = 0;
+    prepare(m, l, upload_ns, lut_ns);
+    std::vector<double> vp_times, plain_times;
+    rv_frame_info info{};
+    std::vector<float> vp_frame;
+    const rv::plain::volume_view view{{l.v.dims[0], l.v.dims[1], l.v.dims[2]}, l.v.voxel_bytes,
+                                      l.v.voxels.data()};
+    const auto table = rv::plain::hardware_table(l.lut.data(), l.lut.size());
+    const auto settings = rv::plain::settings_from(l.s.view, l.s.mode);
+    rv::plain::frame plain;
+    for (unsigned i = 0; i < opt.runs; ++i) {
+        // Interleaved, so that a change in the machine's load affects both alike.
+        auto t = clock_type::now();
+        vp_frame = render_frame(m, l, info);
+        vp_times.push_back(seconds_since(t));
+        t = clock_type::now();
+        plain = rv::plain::render(view, table, settings);
+        plain_times.push_back(seconds_since(t));
+    }
+    const bool same = vp_frame == plain.rgba;
+    const double vp_s = median(vp_times), plain_s = median(plain_times);
+    const nlohmann::json result = {
+        {"scene", l.s.name},
+        {"model", l.s.model_name},
+        {"projection", l.s.projection},
+        {"runs", opt.runs},
+        {"rays", info.rays},
+        {"samples", info.samples},
+        {"simulated_ns", info.simulated_ns},
+        {"vp_median_seconds", vp_s},
+        {"plain_median_seconds", plain_s},
+        {"vp_over_plain", plain_s > 0 ? vp_s / plain_s : 0.0},
+        {"vp_samples_per_second", vp_s > 0 ? info.samples / vp_s : 0.0},
+        {"plain_samples_per_second", plain_s > 0 ? plain.samples / plain_s : 0.0},
+        {"same_image", same},
+    };
+    std::cout << result.dump(2) << '\n';
+    if (!same) {
+        std::cerr << "revolver: bench: the virtual platform and the plain renderer disagree\n";
         return 1;
     }
-    if (!opt.volume.trace_path.empty()) rv_vp_trace_start(vp);
-    rv_device* dev = nullptr;
-    rv_status st = rv_open(&dev, rv_vp_hal(vp));
-    const uint32_t n = opt.volume.side;
-    const std::vector<uint8_t> volume = rv::host::shepp_logan(n, n, n);
-    const rv_volume_desc desc{n, n, n, RV_VOXEL_U8};
-    const std::vector<rv_lut_entry> lut = default_lut();
-    rv_view view{};
-    view.projection = opt.projection == "parallel" ? RV_PARALLEL : RV_PERSPECTIVE;
-    const float c = n / 2.0f;
-    view.eye[0] = c + 1.2f * n; view.eye[1] = c - 1.4f * n; view.eye[2] = c + 0.6f * n;
-    view.center[0] = view.center[1] = view.center[2] = c;
-    view.up[2] = 1.0f;
-    view.fov_deg = 30.0f;
-    view.view_height = 1.1f * n;
-    view.width = view.height = opt.image;
-    view.background[0] = view.background[1] = view.background[2] = 0.02f;
-    rv_mode mode{};
-    mode.model = opt.model == "discrete" ? RV_DISCRETE : RV_CONTINUOUS;
-    uint64_t t_upload = 0, t_lut = 0;
-    if (st == RV_OK) {
-        const uint64_t t0 = rv_vp_time_ps(vp);
-        st = rv_upload_volume(dev, &desc, volume.data(), volume.size());
-        t_upload = rv_vp_time_ps(vp) - t0;
+    return 0;
+}
+
+struct upload_options {
+    uint32_t side = 256;
+    std::string report_path, trace_path;
+};
+
+// The default phantom and LUT into the machine, nothing rendered.
+int run_upload(const upload_options& opt)
+{
+    const auto wall_start = clock_type::now();
+    session m;
+    rv_vp_trace_start(m.vp());
+    loaded_scene l;
+    l.s = scene_of(scene_options{});
+    l.s.dims = {opt.side, opt.side, opt.side};
+    l.v = rv::host::load_volume(l.s);
+    l.lut = rv::host::build_lut(l.s, l.v);
+    const rv_volume_desc desc{opt.side, opt.side, opt.side, RV_VOXEL_U8};
+    double t0 = m.now_ns();
+    check(rv_upload_volume(m.dev(), &desc, l.v.voxels.data(), l.v.voxels.size()), "upload");
+    const double upload_ns = m.now_ns() - t0;
+    t0 = m.now_ns();
+    check(rv_load_lut(m.dev(), l.lut.data(), l.lut.size()), "LUT load");
+    const double lut_ns = m.now_ns() - t0;
+    output_set out;
+    if (!opt.trace_path.empty() && rv_vp_trace_write(m.vp(), out.temp_for(opt.trace_path).c_str()) != 0) {
+        throw run_error("cannot write the trace " + opt.trace_path);
     }
-    if (st == RV_OK) {
-        const uint64_t t0 = rv_vp_time_ps(vp);
-        st = rv_load_lut(dev, lut.data(), lut.size());
-        t_lut = rv_vp_time_ps(vp) - t0;
+    const nlohmann::json report = {
+        {"volume", {{"phantom", "shepp-logan"}, {"dims", {opt.side, opt.side, opt.side}}, {"type", "uint8"}}},
+        {"upload_bytes", l.v.voxels.size()},
+        {"upload_ns", upload_ns},
+        {"lut_load_ns", lut_ns},
+        {"wall_seconds", seconds_since(wall_start)},
+        {"transactions", count_difference({}, unit_counts(m.vp()))},
+    };
+    if (!opt.report_path.empty()) {
+        std::ofstream f(out.temp_for(opt.report_path));
+        f << report.dump(2) << '\n';
+        if (!f) throw run_error("cannot write the report " + opt.report_path);
     }
-    if (st == RV_OK) st = rv_set_view(dev, &view);
-    if (st == RV_OK) st = rv_set_mode(dev, &mode);
-    const auto render_start = std::chrono::steady_clock::now();
-    if (st == RV_OK) st = rv_render_start(dev);
-    if (st == RV_OK) st = rv_wait(dev, 600000000u);
-    const double render_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                                             render_start).count();
-    std::vector<float> frame(4 * static_cast<size_t>(opt.image) * opt.image);
-    if (st == RV_OK) st = rv_read_frame(dev, frame.data(), frame.size());
-    rv_frame_info info{};
-    if (st == RV_OK) st = rv_frame_info_get(dev, &info);
-    int rc = 0;
-    if (st != RV_OK) {
-        rc = fail("render", st);
-    } else {
-        try {
-            const std::map<std::string, std::string> attrs = {
-                {"revolver:scene", "default (shepp-logan)"},
-                {"revolver:mode", "volume"},
-                {"revolver:simulated_ns", std::to_string(info.simulated_ns)}};
-            rv::host::write_exr(opt.exr_path, frame, opt.image, opt.image, attrs);
-            if (!opt.png_path.empty()) {
-                rv::host::write_png(opt.png_path, frame, opt.image, opt.image);
-            }
-        } catch (const std::exception& e) {
-            std::remove(opt.exr_path.c_str());
-            if (!opt.png_path.empty()) std::remove(opt.png_path.c_str());
-            std::cerr << "revolver: " << e.what() << '\n';
-            rc = 1;
-        }
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                                          wall_start).count();
-        nlohmann::json report = {
-            {"scene", "default"},
-            {"mode", "volume"},
-            {"model", opt.model},
-            {"projection", opt.projection},
-            {"simulated_ns", info.simulated_ns},
-            {"upload_ns", static_cast<double>(t_upload) / 1e3},
-            {"lut_load_ns", static_cast<double>(t_lut) / 1e3},
-            // One ray enters per machine cycle, so the device's own figures give the cycle.
-            {"machine_cycle_ns", info.rays ? static_cast<double>(info.simulated_ns) / info.rays : 0.0},
-            {"rays", info.rays},
-            {"samples", info.samples},
-            {"render_wall_seconds", render_wall},
-            {"wall_seconds", wall},
-        };
-        if (!opt.volume.trace_path.empty()) report["transactions"] = unit_counts(vp);
-        std::cout << report.dump(2) << '\n';
-        if (rc == 0 && !opt.volume.report_path.empty()) {
-            std::ofstream(opt.volume.report_path) << report.dump(2) << '\n';
-        }
-        if (rc == 0 && !opt.volume.trace_path.empty() &&
-            rv_vp_trace_write(vp, opt.volume.trace_path.c_str()) != 0) {
-            std::cerr << "revolver: cannot write trace " << opt.volume.trace_path << '\n';
-            rc = 1;
-        }
-    }
-    rv_close(dev);
-    rv_vp_destroy(vp);
-    return rc;
+    out.commit();
+    std::cout << report.dump(2) << '\n';
+    return 0;
+}
+
+void add_scene_options(CLI::App* cmd, scene_options& o)
+{
+    cmd->add_option("scene", o.path, "Scene file (JSON, docs/scene-format.md); default: the built-in scene")
+        ->check(CLI::ExistingFile);
+    cmd->add_option("--model", o.model, "Override the scene's volume model")
+        ->check(CLI::IsMember({"discrete", "continuous"}));
+    cmd->add_option("--projection", o.projection, "Override the scene's projection")
+        ->check(CLI::IsMember({"parallel", "perspective"}));
+    cmd->add_option("--size", o.size, "Override the image size: N x N pixels")
+        ->check(CLI::Range(1u, RV_MAX_IMAGE_SIDE));
 }
 
 } // namespace
@@ -274,30 +375,35 @@ int main(int argc, char** argv)
                  "Kyoto University volume-rendering machine)"};
     app.require_subcommand(1);
 
+    render_options rd;
+    CLI::App* render = app.add_subcommand(
+        "render", "Render a scene (default: the built-in 256^3 Shepp-Logan phantom, translucent) "
+                  "through the virtual platform");
+    add_scene_options(render, rd.scene);
+    render->add_option("-o,--output", rd.exr_path, "OpenEXR output (32-bit float RGBA)");
+    render->add_option("--png", rd.png_path, "Also write an 8-bit sRGB PNG preview");
+    render->add_option("--report", rd.report_path, "Also write the report JSON here");
+    render->add_option("--trace", rd.trace_path, "Write the bus and link trace (Perfetto JSON)");
+
+    bench_options bn;
+    CLI::App* bench = app.add_subcommand("bench", "Benchmarks");
+    bench->require_subcommand(1);
+    CLI::App* bench_frame = bench->add_subcommand(
+        "frame", "Render a frame through the virtual platform and the plain renderer; print the "
+                 "median wall times, their ratio and samples per second");
+    add_scene_options(bench_frame, bn.scene);
+    bench_frame->add_option("--runs", bn.runs, "Frames per renderer")->check(CLI::Range(1u, 100u));
+
     upload_options up;
     CLI::App* upload = app.add_subcommand(
-        "upload", "Upload the default volume (Shepp-Logan phantom) and a LUT through the SCU and "
+        "upload", "Upload the default volume (Shepp-Logan phantom) and LUT through the SCU and "
                   "print the report");
-    upload->add_option("--side", up.side, "Phantom side in voxels (1..512)")
-        ->check(CLI::Range(1u, 512u));
+    upload->add_option("--side", up.side, "Phantom side in voxels (1..512)")->check(CLI::Range(1u, 512u));
     upload->add_option("--report", up.report_path, "Also write the report JSON here");
     upload->add_option("--trace", up.trace_path, "Write the bus trace (Perfetto JSON) here");
 
-    render_options rd;
-    CLI::App* render = app.add_subcommand(
-        "render", "Render the built-in default scene (256^3 Shepp-Logan phantom, translucent) "
-                  "through the virtual platform");
-    render->add_option("-o,--output", rd.exr_path, "OpenEXR output (32-bit float RGBA)");
-    render->add_option("--png", rd.png_path, "Also write an 8-bit sRGB PNG preview");
-    render->add_option("--report", rd.volume.report_path, "Also write the report JSON here");
-    render->add_option("--trace", rd.volume.trace_path, "Write the bus trace (Perfetto JSON)");
-    render->add_option("--model", rd.model, "Volume model")
-        ->check(CLI::IsMember({"discrete", "continuous"}));
-    render->add_option("--projection", rd.projection, "Projection")
-        ->check(CLI::IsMember({"parallel", "perspective"}));
-    render->add_option("--size", rd.image, "Image side in pixels")->check(CLI::Range(1u, 8192u));
-    render->add_option("--side", rd.volume.side, "Phantom side in voxels")
-        ->check(CLI::Range(1u, 512u));
+    CLI::App* default_scene = app.add_subcommand(
+        "default-scene", "Print the built-in default scene as a scene file to start from");
 
     try {
         app.parse(argc, argv);
@@ -305,11 +411,17 @@ int main(int argc, char** argv)
         const int code = app.exit(e);
         return code == 0 ? 0 : 2;
     }
-    if (upload->parsed()) {
-        return run_upload(up);
-    }
-    if (render->parsed()) {
-        return run_render(rd);
+    try {
+        if (render->parsed()) return run_render(rd);
+        if (bench_frame->parsed()) return run_bench(bn);
+        if (upload->parsed()) return run_upload(up);
+        if (default_scene->parsed()) {
+            std::cout << rv::host::default_scene_json().dump(2) << '\n';
+            return 0;
+        }
+    } catch (const std::exception& e) {
+        std::cerr << "revolver: " << e.what() << '\n';
+        return 1;
     }
     return 2;
 }

@@ -297,9 +297,9 @@ inline Leaf tree_composite(const Leaf* samples, const slice_range& s, int n, con
 // ---------------------------------------------------------------------------------------------
 // Shading stage (s.4.1): depth-gradient shading (docs/design.md, "Depth-gradient shading").
 // A pixel's depth is its opacity-weighted mean ray parameter t = D / (1 - A); its surface point
-// is origin + t direction. The normal is the cross product of that point's differences to the
-// neighbouring pixels' points (central where both neighbours have a depth, one-sided where one
-// has), and the diffuse term uses a light at the eye: factor = ambient + diffuse |n . d|.
+// is origin + t direction. The normal is the cross product of the surface's tangents along the
+// image row and column, taken from the neighbouring pixels' points, and the diffuse term uses a
+// light at the eye: factor = ambient + diffuse |n . d|.
 // ---------------------------------------------------------------------------------------------
 constexpr float k_depth_min_opacity = 1.0f / 256.0f; // below this a pixel has no depth
 
@@ -316,31 +316,47 @@ inline surface_point surface_of(const ray_geometry& ray, const kad& composited)
     return surface_point{true, add(ray.origin, scale(ray.direction, t)), ray.direction};
 }
 
-inline bool tangent(const surface_point& before, const surface_point& centre,
-                    const surface_point& after, vec3& out)
+// The difference across a row or column of three pixels, per pixel of distance: central where
+// both ends have a depth, one-sided where only one end and the centre have.
+inline bool tangent(const surface_point* before, const surface_point* centre,
+                    const surface_point* after, vec3& out)
 {
-    if (before.valid && after.valid) out = sub(after.p, before.p);
-    else if (after.valid) out = sub(after.p, centre.p);
-    else if (before.valid) out = sub(centre.p, before.p);
+    auto ok = [](const surface_point* p) { return p != nullptr && p->valid; };
+    if (ok(before) && ok(after)) out = scale(sub(after->p, before->p), 0.5);
+    else if (ok(centre) && ok(after)) out = sub(after->p, centre->p);
+    else if (ok(before) && ok(centre)) out = sub(centre->p, before->p);
     else return false;
     return true;
 }
 
-// The factor the pixel's colour K is multiplied by; 1 (unshaded) when shading is off.
-inline float shade_factor(const surface_point& centre, const surface_point& left,
-                          const surface_point& right, const surface_point& up,
-                          const surface_point& down, float ambient, float diffuse)
+// The factor the pixel's colour K is multiplied by. window[r][c] is the pixel at row w - 1 + r,
+// column c - 1 + c around the shaded pixel window[1][1] (null outside the image). The tangents
+// are Sobel-weighted (1, 2, 1) over the three rows and the three columns, which averages out the
+// slice-to-slice noise of the depth image.
+inline float shade_factor(const surface_point* const window[3][3], float ambient, float diffuse)
 {
-    if (!centre.valid) return 1.0f; // nothing opaque: the pixel is background, left untouched
-    vec3 du, dv;
-    if (!tangent(left, centre, right, du) || !tangent(up, centre, down, dv)) {
-        return ambient + diffuse; // no neighbour in one direction: facing the viewer
+    const surface_point* centre = window[1][1];
+    if (!centre->valid) return 1.0f; // nothing opaque: the pixel is background, left untouched
+    vec3 du{0, 0, 0}, dv{0, 0, 0};
+    bool have_u = false, have_v = false;
+    for (int k = 0; k < 3; ++k) {
+        const double weight = k == 1 ? 2.0 : 1.0;
+        vec3 t;
+        if (tangent(window[k][0], window[k][1], window[k][2], t)) {
+            du = add(du, scale(t, weight));
+            have_u = true;
+        }
+        if (tangent(window[0][k], window[1][k], window[2][k], t)) {
+            dv = add(dv, scale(t, weight));
+            have_v = true;
+        }
     }
+    if (!have_u || !have_v) return ambient + diffuse; // an isolated pixel: facing the viewer
     const vec3 n = cross(du, dv);
     const double len = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
     if (!(len > 0.0)) return ambient + diffuse;
     const double cos_angle =
-        std::fabs(n.x * centre.dir.x + n.y * centre.dir.y + n.z * centre.dir.z) / len;
+        std::fabs(n.x * centre->dir.x + n.y * centre->dir.y + n.z * centre->dir.z) / len;
     return ambient + diffuse * static_cast<float>(cos_angle);
 }
 

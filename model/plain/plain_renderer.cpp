@@ -101,17 +101,22 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
             points[pixel] = eq::surface_of(ray, composited[pixel]);
         }
     }
-    const eq::surface_point none{false, {0, 0, 0}, {0, 0, 0}};
     for (uint32_t w = 0; w < cam.height; ++w) {
         for (uint32_t c = 0; c < cam.width; ++c) {
             const size_t pixel = c + static_cast<size_t>(cam.width) * w;
             float factor = 1.0f;
             if (s.depth_gradient) {
-                factor = eq::shade_factor(points[pixel], c > 0 ? points[pixel - 1] : none,
-                                          c + 1 < cam.width ? points[pixel + 1] : none,
-                                          w > 0 ? points[pixel - cam.width] : none,
-                                          w + 1 < cam.height ? points[pixel + cam.width] : none,
-                                          s.ambient, s.diffuse);
+                const eq::surface_point* window[3][3];
+                for (int r = 0; r < 3; ++r) {
+                    for (int k = 0; k < 3; ++k) {
+                        const int64_t row = static_cast<int64_t>(w) + r - 1;
+                        const int64_t col = static_cast<int64_t>(c) + k - 1;
+                        const bool inside = row >= 0 && row < cam.height && col >= 0 &&
+                                            col < cam.width;
+                        window[r][k] = inside ? &points[col + cam.width * row] : nullptr;
+                    }
+                }
+                factor = eq::shade_factor(window, s.ambient, s.diffuse);
             }
             eq::pixel_of(composited[pixel].c, factor, s.background, out.rgba.data() + 4 * pixel);
         }

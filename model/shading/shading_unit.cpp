@@ -69,15 +69,20 @@ void shading_unit::emit_row(const row* up, const row& cur, const row* down,
     const float ambient = bits_to_float(m_regs.get(RV_SHADE_AMBIENT));
     const float diffuse = bits_to_float(m_regs.get(RV_SHADE_DIFFUSE));
     const size_t width = cur.composited.size();
-    const eq::surface_point none{false, {0, 0, 0}, {0, 0, 0}};
+    const row* rows[3] = {up, &cur, down};
     m_out.resize(width * 4);
     for (size_t c = 0; c < width; ++c) {
         float factor = 1.0f;
         if (!cur.points.empty()) {
-            factor = eq::shade_factor(cur.points[c], c > 0 ? cur.points[c - 1] : none,
-                                      c + 1 < width ? cur.points[c + 1] : none,
-                                      up ? up->points[c] : none, down ? down->points[c] : none,
-                                      ambient, diffuse);
+            const eq::surface_point* window[3][3];
+            for (int r = 0; r < 3; ++r) {
+                for (int k = 0; k < 3; ++k) {
+                    const size_t col = c + k - 1; // wraps past the left edge: rejected below
+                    window[r][k] = rows[r] != nullptr && col < width ? &rows[r]->points[col]
+                                                                     : nullptr;
+                }
+            }
+            factor = eq::shade_factor(window, ambient, diffuse);
         }
         eq::pixel_of(cur.composited[c], factor, bg, m_out.data() + 4 * c);
     }

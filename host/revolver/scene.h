@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: MIT
+// Scene files (docs/scene-format.md): JSON describing the volume, the LUT, the camera and the
+// rendering mode. Every problem is a scene_error whose message names the key.
+#ifndef RV_HOST_SCENE_H
+#define RV_HOST_SCENE_H
+
+#include <array>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "revolver/revolver.h"
+#include "volume_io.h"
+
+namespace rv::host {
+
+class scene_error : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// One point of the piecewise-linear transfer function, in the file's value units.
+struct lut_point {
+    double value, r, g, b, opacity, refractive_index;
+};
+
+struct scene {
+    std::string name;
+    // Volume: a file (raw or NRRD) or a generated phantom.
+    enum class source { raw, nrrd, phantom } volume_source = source::phantom;
+    std::string volume_path;           // resolved against the scene file's folder
+    std::array<uint32_t, 3> dims{};    // raw and phantom
+    voxel_type type = voxel_type::u8;  // raw
+    std::string phantom;               // "shepp-logan"
+    std::string model_name = "discrete";
+    std::string index_name = "value";
+    std::vector<lut_point> lut_points;
+    std::string projection = "perspective";
+    rv_view view{};
+    rv_mode mode{};
+};
+
+// Parses and checks a scene; `base_dir` resolves relative paths, `origin` prefixes messages.
+scene parse_scene(const nlohmann::json& doc, const std::string& base_dir,
+                  const std::string& origin);
+// Reads a scene file (its name, without the folder and .json, is the scene's default name).
+scene load_scene(const std::string& path);
+// The built-in default scene, as JSON (docs/scene-format.md shows it).
+nlohmann::json default_scene_json();
+
+// Sets model and projection by name, as the CLI's overrides do; throws scene_error.
+void set_model(scene& s, const std::string& model);
+void set_projection(scene& s, const std::string& projection);
+
+// The scene's volume, loaded or generated.
+volume load_volume(const scene& s);
+// The LUT the driver loads: the points sampled at every table index (value + value_offset),
+// 256 entries for 8-bit volumes, 65536 for 16-bit ones; clamped beyond the first and last point.
+std::vector<rv_lut_entry> build_lut(const scene& s, const volume& v);
+
+} // namespace rv::host
+
+#endif

@@ -1,0 +1,286 @@
+// SPDX-License-Identifier: MIT
+#include "volume_io.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <zlib.h>
+
+namespace rv::host {
+
+voxel_type parse_voxel_type(const std::string& name)
+{
+    if (name == "uint8") return voxel_type::u8;
+    if (name == "uint16") return voxel_type::u16;
+    if (name == "int16") return voxel_type::i16;
+    throw volume_error("unknown voxel type \"" + name + "\" (uint8, uint16 or int16)");
+}
+
+const char* voxel_type_name(voxel_type t)
+{
+    switch (t) {
+    case voxel_type::u8: return "uint8";
+    case voxel_type::u16: return "uint16";
+    case voxel_type::i16: return "int16";
+    }
+    return "?";
+}
+
+static unsigned file_bytes_of(voxel_type t) { return t == voxel_type::u8 ? 1u : 2u; }
+
+static std::vector<uint8_t> read_all(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw volume_error(path + ": cannot open (" + std::strerror(errno) + ")");
+    std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) throw volume_error(path + ": read error");
+    return bytes;
+}
+
+static uint64_t voxel_count(const std::string& what, const std::array<uint32_t, 3>& dims)
+{
+    for (int a = 0; a < 3; ++a) {
+        if (dims[a] == 0 || dims[a] > k_max_side) {
+            throw volume_error(what + ": size " + std::to_string(dims[a]) + " along " +
+                               "xyz"[a] + " is outside 1.." + std::to_string(k_max_side) +
+                               " (the machine has " + std::to_string(k_max_side) + " nodes)");
+        }
+    }
+    return static_cast<uint64_t>(dims[0]) * dims[1] * dims[2];
+}
+
+volume from_file_bytes(const std::string& what, std::array<uint32_t, 3> dims, voxel_type type,
+                       bool big_endian, const std::vector<uint8_t>& bytes)
+{
+    const uint64_t count = voxel_count(what, dims);
+    const uint64_t expected = count * file_bytes_of(type);
+    if (bytes.size() < expected) {
+        throw volume_error(what + ": truncated: " + std::to_string(bytes.size()) +
+                           " bytes of voxel data, " + std::to_string(dims[0]) + "x" +
+                           std::to_string(dims[1]) + "x" + std::to_string(dims[2]) + " " +
+                           voxel_type_name(type) + " needs " + std::to_string(expected));
+    }
+    if (bytes.size() > expected) {
+        throw volume_error(what + ": " + std::to_string(bytes.size()) + " bytes of voxel data, " +
+                           std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" +
+                           std::to_string(dims[2]) + " " + voxel_type_name(type) + " is " +
+                           std::to_string(expected) + ": the size does not match");
+    }
+    volume v;
+    v.dims = dims;
+    v.file_type = type;
+    v.voxel_bytes = file_bytes_of(type);
+    v.voxels.resize(expected);
+    if (type == voxel_type::u8) {
+        std::copy(bytes.begin(), bytes.end(), v.voxels.begin());
+        return v;
+    }
+    v.value_offset = type == voxel_type::i16 ? 32768 : 0;
+    for (uint64_t i = 0; i < count; ++i) {
+        const uint8_t b0 = bytes[2 * i], b1 = bytes[2 * i + 1];
+        uint16_t word = big_endian ? static_cast<uint16_t>((b0 << 8) | b1)
+                                   : static_cast<uint16_t>((b1 << 8) | b0);
+        if (type == voxel_type::i16) word = static_cast<uint16_t>(word ^ 0x8000u); // +32768
+        v.voxels[2 * i] = static_cast<uint8_t>(word);
+        v.voxels[2 * i + 1] = static_cast<uint8_t>(word >> 8);
+    }
+    return v;
+}
+
+volume load_raw(const std::string& path, std::array<uint32_t, 3> dims, voxel_type type)
+{
+    voxel_count(path, dims); // reject bad dims before reading anything
+    return from_file_bytes(path, dims, type, false, read_all(path));
+}
+
+// ---------------------------------------------------------------------------------------------
+// NRRD (teem's format, version 1-5): the magic line, "field: value" lines, a blank line, then the
+// data (or a detached data file). Fields that change how the data must be read are checked;
+// descriptive ones (kinds, labels, space, origin, content) are accepted and not needed here.
+// ---------------------------------------------------------------------------------------------
+static std::string trim(const std::string& s)
+{
+    size_t a = 0, b = s.size();
+    while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
+    while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) --b;
+    return s.substr(a, b - a);
+}
+
+static voxel_type nrrd_type(const std::string& path, const std::string& t)
+{
+    static const std::map<std::string, voxel_type> names = {
+        {"uchar", voxel_type::u8},          {"unsigned char", voxel_type::u8},
+        {"uint8", voxel_type::u8},          {"uint8_t", voxel_type::u8},
+        {"ushort", voxel_type::u16},        {"unsigned short", voxel_type::u16},
+        {"unsigned short int", voxel_type::u16}, {"uint16", voxel_type::u16},
+        {"uint16_t", voxel_type::u16},      {"short", voxel_type::i16},
+        {"short int", voxel_type::i16},     {"signed short", voxel_type::i16},
+        {"signed short int", voxel_type::i16}, {"int16", voxel_type::i16},
+        {"int16_t", voxel_type::i16}};
+    auto it = names.find(t);
+    if (it == names.end()) {
+        throw volume_error(path + ": NRRD type \"" + t +
+                           "\" is not supported (8-bit unsigned, 16-bit signed or unsigned)");
+    }
+    return it->second;
+}
+
+static std::vector<uint8_t> gunzip(const std::string& path, const uint8_t* data, size_t size,
+                                   uint64_t expected)
+{
+    std::vector<uint8_t> out(static_cast<size_t>(expected) + 1); // one more: detects excess
+    z_stream z{};
+    if (inflateInit2(&z, 15 + 32) != Z_OK) throw volume_error(path + ": zlib init failed");
+    z.next_in = const_cast<Bytef*>(data);
+    z.avail_in = static_cast<uInt>(size);
+    z.next_out = out.data();
+    z.avail_out = static_cast<uInt>(out.size());
+    int rc = Z_OK;
+    while (rc == Z_OK && z.avail_out > 0) rc = inflate(&z, Z_NO_FLUSH);
+    const size_t produced = out.size() - z.avail_out;
+    const std::string message = z.msg ? z.msg : "zlib error";
+    const bool input_used_up = z.avail_in == 0;
+    inflateEnd(&z);
+    if (rc != Z_STREAM_END && rc != Z_OK && !(rc == Z_BUF_ERROR && input_used_up)) {
+        throw volume_error(path + ": gzip data is corrupt (" + message + ")");
+    }
+    if (rc != Z_STREAM_END && produced <= expected) {
+        throw volume_error(path + ": gzip data is truncated: " + std::to_string(produced) +
+                           " bytes decompressed, the header needs " + std::to_string(expected));
+    }
+    out.resize(produced);
+    return out;
+}
+
+volume load_nrrd(const std::string& path)
+{
+    const std::vector<uint8_t> file = read_all(path);
+    size_t pos = 0;
+    auto next_line = [&](std::string& line) {
+        if (pos >= file.size()) return false;
+        size_t end = pos;
+        while (end < file.size() && file[end] != '\n') ++end;
+        line.assign(reinterpret_cast<const char*>(file.data()) + pos, end - pos);
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        pos = end < file.size() ? end + 1 : end;
+        return true;
+    };
+    std::string line;
+    if (!next_line(line) || line.rfind("NRRD000", 0) != 0 || line.size() != 8 ||
+        line[7] < '1' || line[7] > '5') {
+        throw volume_error(path + ": not a NRRD file (the first line must be NRRD0001..NRRD0005)");
+    }
+    std::map<std::string, std::string> fields;
+    bool header_done = false;
+    while (next_line(line)) {
+        if (line.empty()) {
+            header_done = true;
+            break;
+        }
+        if (line[0] == '#') continue;
+        const size_t colon = line.find(": ");
+        if (colon == std::string::npos) {
+            if (line.find(":=") != std::string::npos) continue; // key/value pairs: comments here
+            throw volume_error(path + ": malformed NRRD header line \"" + line + "\"");
+        }
+        std::string key = trim(line.substr(0, colon));
+        std::transform(key.begin(), key.end(), key.begin(),
+                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        if (key == "datafile") key = "data file";
+        if (key == "byteskip") key = "byte skip";
+        if (key == "lineskip") key = "line skip";
+        fields[key] = trim(line.substr(colon + 2));
+    }
+    auto field = [&](const std::string& key) -> const std::string& {
+        auto it = fields.find(key);
+        if (it == fields.end()) throw volume_error(path + ": NRRD header has no \"" + key + "\" field");
+        return it->second;
+    };
+    const voxel_type type = nrrd_type(path, field("type"));
+    if (field("dimension") != "3") {
+        throw volume_error(path + ": NRRD dimension is " + field("dimension") + ", only 3 is supported");
+    }
+    std::array<uint32_t, 3> dims{};
+    {
+        std::istringstream s(field("sizes"));
+        for (int a = 0; a < 3; ++a) {
+            long long n = -1;
+            if (!(s >> n) || n <= 0 || n > 0xFFFFFFFFLL) {
+                throw volume_error(path + ": NRRD sizes \"" + field("sizes") + "\" are not 3 positive integers");
+            }
+            dims[a] = static_cast<uint32_t>(n);
+        }
+        std::string extra;
+        if (s >> extra) throw volume_error(path + ": NRRD sizes \"" + field("sizes") + "\" has more than 3 values");
+    }
+    voxel_count(path, dims);
+    std::string encoding = field("encoding");
+    if (encoding == "gz") encoding = "gzip";
+    if (encoding != "raw" && encoding != "gzip") {
+        throw volume_error(path + ": NRRD encoding \"" + encoding + "\" is not supported (raw or gzip)");
+    }
+    bool big_endian = false;
+    if (type != voxel_type::u8) {
+        const std::string& endian = field("endian");
+        if (endian != "little" && endian != "big") {
+            throw volume_error(path + ": NRRD endian \"" + endian + "\" must be little or big");
+        }
+        big_endian = endian == "big";
+    }
+    if (fields.count("line skip") && fields["line skip"] != "0") {
+        throw volume_error(path + ": NRRD line skip is not supported");
+    }
+    long long byte_skip = 0;
+    if (fields.count("byte skip")) {
+        try {
+            byte_skip = std::stoll(fields["byte skip"]);
+        } catch (const std::exception&) {
+            throw volume_error(path + ": NRRD byte skip \"" + fields["byte skip"] + "\" is not an integer");
+        }
+        if (byte_skip < 0) throw volume_error(path + ": NRRD byte skip -1 is not supported");
+    }
+    std::vector<uint8_t> data_file;
+    const uint8_t* data = nullptr;
+    size_t size = 0;
+    std::string what = path;
+    if (fields.count("data file")) {
+        const std::string& name = fields["data file"];
+        if (name == "LIST" || name.find(' ') != std::string::npos) {
+            throw volume_error(path + ": NRRD data file lists and formats are not supported");
+        }
+        std::filesystem::path p(name);
+        if (p.is_relative()) p = std::filesystem::path(path).parent_path() / p;
+        what = p.string();
+        data_file = read_all(what);
+        data = data_file.data();
+        size = data_file.size();
+    } else {
+        if (!header_done) throw volume_error(path + ": NRRD header has no end (blank line) and no data");
+        data = file.data() + pos;
+        size = file.size() - pos;
+    }
+    if (static_cast<unsigned long long>(byte_skip) > size) {
+        throw volume_error(what + ": NRRD byte skip " + std::to_string(byte_skip) + " is past the end of the data");
+    }
+    data += byte_skip;
+    size -= static_cast<size_t>(byte_skip);
+    const uint64_t expected = voxel_count(path, dims) * file_bytes_of(type);
+    std::vector<uint8_t> bytes = encoding == "gzip" ? gunzip(what, data, size, expected)
+                                                    : std::vector<uint8_t>(data, data + size);
+    volume v = from_file_bytes(what, dims, type, big_endian, bytes);
+    if (fields.count("spacings")) {
+        std::istringstream s(fields["spacings"]);
+        std::array<double, 3> sp{};
+        if ((s >> sp[0] >> sp[1] >> sp[2]) && sp[0] > 0 && sp[1] > 0 && sp[2] > 0) v.spacing = sp;
+    }
+    return v;
+}
+
+} // namespace rv::host

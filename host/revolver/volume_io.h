@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: MIT
+// Volume files: raw (no header; dims and type from the scene) and NRRD (raw or gzip encoding).
+// Every failure is a volume_error whose message names the file and what is wrong.
+#ifndef RV_HOST_VOLUME_IO_H
+#define RV_HOST_VOLUME_IO_H
+
+#include <array>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace rv::host {
+
+class volume_error : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+enum class voxel_type { u8, u16, i16 };
+
+// "uint8", "uint16", "int16"; throws volume_error for anything else.
+voxel_type parse_voxel_type(const std::string& name);
+const char* voxel_type_name(voxel_type t);
+
+// A volume as the machine takes it: index = x + nx (y + ny z); 8-bit or little-endian 16-bit.
+// int16 data is stored offset by +32768 (so -32768 -> 0), and `value_offset` says so: a file
+// value v is at table index v + value_offset.
+struct volume {
+    std::array<uint32_t, 3> dims{};
+    voxel_type file_type = voxel_type::u8;
+    unsigned voxel_bytes = 1;
+    int32_t value_offset = 0;
+    std::vector<uint8_t> voxels;
+    std::array<double, 3> spacing{1.0, 1.0, 1.0}; // from the header when it has them
+};
+
+constexpr uint32_t k_max_side = 512; // the VMU has 512 nodes (s.4.2.2)
+
+volume load_raw(const std::string& path, std::array<uint32_t, 3> dims, voxel_type type);
+volume load_nrrd(const std::string& path);
+
+// Checks dims (1..512 each) and converts file-order voxels of `type` (little-endian unless
+// big_endian) into the machine's layout. `what` names the source in errors.
+volume from_file_bytes(const std::string& what, std::array<uint32_t, 3> dims, voxel_type type,
+                       bool big_endian, const std::vector<uint8_t>& bytes);
+
+} // namespace rv::host
+
+#endif
