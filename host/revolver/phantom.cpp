@@ -65,3 +65,30 @@ std::vector<uint8_t> shepp_logan(uint32_t nx, uint32_t ny, uint32_t nz)
 }
 
 } // namespace rv::host
+
+namespace rv::host {
+
+// A ball whose value falls linearly with the distance from the volume's centre: 255 at the
+// centre, 128 at radius 0.4 of the smallest side (voxel centres at i + 0.5). Its iso-surfaces
+// are concentric spheres, which makes it a test object for shading and sampling.
+std::vector<uint8_t> radial_ball(uint32_t nx, uint32_t ny, uint32_t nz)
+{
+    std::vector<uint8_t> v(static_cast<size_t>(nx) * ny * nz);
+    const double radius = 0.4 * std::min({nx, ny, nz});
+    const double cx = nx / 2.0, cy = ny / 2.0, cz = nz / 2.0;
+    for (uint32_t k = 0; k < nz; ++k) {
+        for (uint32_t j = 0; j < ny; ++j) {
+            for (uint32_t i = 0; i < nx; ++i) {
+                const double r = std::sqrt((i + 0.5 - cx) * (i + 0.5 - cx) +
+                                           (j + 0.5 - cy) * (j + 0.5 - cy) +
+                                           (k + 0.5 - cz) * (k + 0.5 - cz));
+                const double value = 255.0 - 127.0 * r / radius;
+                v[i + static_cast<size_t>(nx) * (j + static_cast<size_t>(ny) * k)] =
+                    static_cast<uint8_t>(std::lround(std::clamp(value, 0.0, 255.0)));
+            }
+        }
+    }
+    return v;
+}
+
+} // namespace rv::host

@@ -137,7 +137,7 @@ void read_volume(const reader& r, const std::string& base_dir, scene& s)
     if (r.has("phantom") == r.has("file")) r.fail("give either \"file\" or \"phantom\"");
     if (r.has("phantom")) {
         s.volume_source = scene::source::phantom;
-        s.phantom = r.text("phantom", {"shepp-logan"});
+        s.phantom = r.text("phantom", {"shepp-logan", "radial-ball"});
         s.dims = r.dims("dims");
         if (r.has("type") && r.text("type") != "uint8") r.fail("a phantom is uint8", "type");
         return;
@@ -346,7 +346,8 @@ volume load_volume(const scene& s)
     }
     volume v;
     v.dims = s.dims;
-    v.voxels = shepp_logan(s.dims[0], s.dims[1], s.dims[2]);
+    v.voxels = s.phantom == "radial-ball" ? radial_ball(s.dims[0], s.dims[1], s.dims[2])
+                                          : shepp_logan(s.dims[0], s.dims[1], s.dims[2]);
     return v;
 }
 

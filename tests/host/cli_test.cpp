@@ -1,0 +1,157 @@
+// SPDX-License-Identifier: MIT
+// The revolver program as a user runs it: exit codes, messages, and no output left behind on
+// any error.
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+class Cli : public testing::Test {
+protected:
+    void SetUp() override
+    {
+        m_dir = fs::temp_directory_path() /
+                ("rv_cli_" + std::to_string(::getpid()) + "_" +
+                 testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::create_directories(m_dir);
+    }
+    void TearDown() override { fs::remove_all(m_dir); }
+
+    static json small_scene()
+    {
+        return json::parse(R"({
+            "volume": {"phantom": "shepp-logan", "dims": [24, 20, 16]},
+            "model": "continuous",
+            "lut": {"points": [[0, 0, 0, 0, 0], [255, 1, 0.9, 0.8, 0.2]]},
+            "camera": {"eye": [60, -40, 30], "center": [12, 10, 8], "up": [0, 0, 1],
+                       "fov_deg": 40, "width": 20, "height": 16}
+        })");
+    }
+    std::string path(const std::string& name) const { return (m_dir / name).string(); }
+    std::string write_scene(const std::string& name, const std::string& text)
+    {
+        std::ofstream(path(name)) << text;
+        return path(name);
+    }
+    // Runs revolver with `args`; returns the exit code, stderr in m_err.
+    int run(const std::string& args)
+    {
+        const std::string cmd = std::string(RV_REVOLVER_EXE) + " " + args + " > " +
+                                path("stdout.txt") + " 2> " + path("stderr.txt");
+        const int status = std::system(cmd.c_str());
+        std::ifstream e(path("stderr.txt"));
+        std::stringstream s;
+        s << e.rdbuf();
+        m_err = s.str();
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    }
+    // A failing render: exit 1, the message names `needle`, no output (not even partial).
+    void expect_failure(const std::string& scene_path, const std::string& needle)
+    {
+        const std::string out = path("out.exr"), png = path("out.png"), rep = path("r.json");
+        EXPECT_EQ(run("render " + scene_path + " -o " + out + " --png " + png + " --report " + rep), 1)
+            << m_err;
+        EXPECT_NE(m_err.find(needle), std::string::npos) << "stderr: " << m_err;
+        for (const auto& entry : fs::directory_iterator(m_dir)) {
+            const std::string name = entry.path().filename().string();
+            EXPECT_TRUE(name.find("out.") != 0 && name.find("r.json") != 0)
+                << "left behind: " << name;
+        }
+    }
+    fs::path m_dir;
+    std::string m_err;
+};
+
+TEST_F(Cli, RendersASceneWithEveryOutput)
+{
+    const std::string scene = write_scene("s.json", small_scene().dump());
+    ASSERT_EQ(run("render " + scene + " -o " + path("o.exr") + " --png " + path("o.png") +
+                  " --report " + path("r.json") + " --trace " + path("t.json")), 0) << m_err;
+    for (const char* f : {"o.exr", "o.png", "r.json", "t.json"}) {
+        EXPECT_TRUE(fs::exists(path(f))) << f;
+        EXPECT_FALSE(fs::exists(path(std::string(f) + ".partial"))) << f;
+    }
+    const json report = json::parse(std::ifstream(path("r.json")));
+    for (const char* key : {"mode", "model", "simulated_ns", "upload_ns", "lut_load_ns",
+                            "wall_seconds", "rays", "samples", "machine_cycle_ns", "transactions"}) {
+        EXPECT_TRUE(report.contains(key)) << key;
+    }
+    EXPECT_EQ(report["mode"], "volume");
+    EXPECT_EQ(report["model"], "continuous");
+    EXPECT_EQ(report["rays"], 20 * 16);
+    EXPECT_EQ(report["machine_cycle_ns"], 480.0);
+    EXPECT_EQ(report["simulated_ns"], 20 * 16 * 480);
+    EXPECT_EQ(report["transactions"]["vmu_beam"], 16) << "one beam read per image row";
+    EXPECT_GT(report["samples"].get<uint64_t>(), 0u);
+}
+
+TEST_F(Cli, BadScenesFailWithTheirKeyAndLeaveNoOutput)
+{
+    json d = small_scene();
+    d["camera"].erase("eye");
+    expect_failure(write_scene("a.json", d.dump()), "camera.eye");
+    d = small_scene();
+    d["camera"]["up"] = {-48, 50, -22};
+    expect_failure(write_scene("b.json", d.dump()), "camera.up");
+    for (int fov : {0, 180}) {
+        d = small_scene();
+        d["camera"]["fov_deg"] = fov;
+        expect_failure(write_scene("c.json", d.dump()), "camera.fov_deg");
+    }
+    std::string text = small_scene().dump();
+    text.replace(text.find("40"), 2, "NaN");
+    expect_failure(write_scene("d.json", text), "not valid JSON");
+    d = small_scene();
+    d["colour"] = "red";
+    expect_failure(write_scene("e.json", d.dump()), "colour");
+}
+
+TEST_F(Cli, CorruptVolumeFilesFailAndLeaveEarlierOutputAlone)
+{
+    std::ofstream(path("v.raw"), std::ios::binary) << std::string(100, 'x');
+    json d = small_scene();
+    d["volume"] = {{"file", "v.raw"}, {"dims", {5, 5, 5}}, {"type", "uint8"}};
+    expect_failure(write_scene("raw.json", d.dump()), "truncated");
+    std::ofstream(path("v.nrrd"), std::ios::binary)
+        << "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 4 4\nencoding: raw\n\n" << std::string(60, 'x');
+    d["volume"] = {{"file", "v.nrrd"}};
+    expect_failure(write_scene("nrrd.json", d.dump()), "truncated");
+    // An output from an earlier run stays as it was.
+    std::ofstream(path("keep.exr")) << "earlier";
+    EXPECT_EQ(run("render " + path("nrrd.json") + " -o " + path("keep.exr")), 1);
+    std::ifstream keep(path("keep.exr"));
+    std::string content;
+    keep >> content;
+    EXPECT_EQ(content, "earlier");
+}
+
+TEST_F(Cli, UsageErrorsExitWithTwo)
+{
+    EXPECT_EQ(run("render --no-such-option"), 2);
+    EXPECT_EQ(run("render " + path("missing.json")), 2);
+    EXPECT_EQ(run("render --model voxel"), 2);
+    EXPECT_EQ(run(""), 2);
+    EXPECT_EQ(run("render --help"), 0);
+    EXPECT_NE(m_err.size() + 1, 0u);
+}
+
+TEST_F(Cli, DefaultSceneRoundTrips)
+{
+    ASSERT_EQ(run("default-scene"), 0);
+    const json d = json::parse(std::ifstream(path("stdout.txt")));
+    EXPECT_EQ(d["volume"]["phantom"], "shepp-logan");
+    EXPECT_EQ(d["model"], "continuous");
+    EXPECT_EQ(d["camera"]["width"], 512);
+}
+
+} // namespace

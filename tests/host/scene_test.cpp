@@ -1,0 +1,274 @@
+// SPDX-License-Identifier: MIT
+// Scene files: defaults, relative paths, the LUT's sampling, and every error naming its key.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "scene.h"
+
+namespace {
+
+using namespace rv::host;
+using nlohmann::json;
+
+json minimal()
+{
+    return json::parse(R"({
+        "volume": {"file": "ct.raw", "dims": [4, 5, 6], "type": "uint8"},
+        "lut": {"points": [[0, 0, 0, 0, 0], [255, 1, 1, 1, 1]]},
+        "camera": {"eye": [2, 2, -20], "center": [2, 2.5, 3], "up": [0, 1, 0],
+                   "fov_deg": 30, "width": 64, "height": 48}
+    })");
+}
+
+// Expects parse_scene to fail with a message holding every needle.
+void expect_error(const json& doc, std::initializer_list<const char*> needles)
+{
+    try {
+        parse_scene(doc, "/data", "s.json");
+        ADD_FAILURE() << "accepted: " << doc.dump();
+    } catch (const scene_error& e) {
+        for (const char* n : needles) {
+            EXPECT_NE(std::string(e.what()).find(n), std::string::npos)
+                << "message \"" << e.what() << "\" lacks \"" << n << "\"";
+        }
+    }
+}
+
+TEST(Scene, DefaultsAndRelativePaths)
+{
+    const scene s = parse_scene(minimal(), "/data/scans", "s.json");
+    EXPECT_EQ(s.volume_source, scene::source::raw);
+    EXPECT_EQ(s.volume_path, "/data/scans/ct.raw");
+    EXPECT_EQ(s.model_name, "discrete");
+    EXPECT_EQ(s.mode.model, RV_DISCRETE);
+    EXPECT_EQ(s.mode.lut_index, RV_INDEX_VALUE);
+    EXPECT_EQ(s.mode.depth_gradient_shading, 0);
+    EXPECT_EQ(s.view.projection, RV_PERSPECTIVE);
+    EXPECT_EQ(s.view.background[0], 0.0f);
+    EXPECT_EQ(s.view.width, 64u);
+    EXPECT_EQ(s.view.height, 48u);
+    json abs = minimal();
+    abs["volume"]["file"] = "/elsewhere/v.nrrd";
+    abs["volume"].erase("dims");
+    abs["volume"].erase("type");
+    EXPECT_EQ(parse_scene(abs, "/data", "s.json").volume_source, scene::source::nrrd);
+    EXPECT_EQ(parse_scene(abs, "/data", "s.json").volume_path, "/elsewhere/v.nrrd");
+}
+
+TEST(Scene, EveryKeyIsRead)
+{
+    json d = minimal();
+    d["name"] = "knee";
+    d["model"] = "continuous";
+    d["mode"] = "volume";
+    d["lut"]["index"] = "interpolated";
+    d["camera"]["projection"] = "parallel";
+    d["camera"]["view_height"] = 12.5;
+    d["shading"] = {{"depth_gradient", true}, {"ambient", 0.2}, {"diffuse", 0.6}};
+    d["background"] = {0.1, 0.2, 0.3};
+    const scene s = parse_scene(d, "/", "s.json");
+    EXPECT_EQ(s.name, "knee");
+    EXPECT_EQ(s.mode.model, RV_CONTINUOUS);
+    EXPECT_EQ(s.mode.lut_index, RV_INDEX_VALUE) << "interpolated is the value mode, continuous";
+    EXPECT_EQ(s.view.projection, RV_PARALLEL);
+    EXPECT_EQ(s.view.view_height, 12.5f);
+    EXPECT_EQ(s.mode.depth_gradient_shading, 1);
+    EXPECT_EQ(s.mode.shading_ambient, 0.2f);
+    EXPECT_EQ(s.view.background[2], 0.3f);
+    d["lut"]["index"] = "difference";
+    EXPECT_EQ(parse_scene(d, "/", "s.json").mode.lut_index, RV_INDEX_DIFFERENCE);
+}
+
+TEST(Scene, MissingRequiredKeysAreNamed)
+{
+    for (const char* key : {"volume", "lut", "camera"}) {
+        json d = minimal();
+        d.erase(key);
+        expect_error(d, {key, "missing"});
+    }
+    for (const char* key : {"eye", "center", "up", "width", "height", "fov_deg"}) {
+        json d = minimal();
+        d["camera"].erase(key);
+        expect_error(d, {(std::string("camera.") + key).c_str(), "missing"});
+    }
+    json d = minimal();
+    d["camera"]["projection"] = "parallel";
+    expect_error(d, {"camera.view_height", "missing"});
+    d = minimal();
+    d["lut"].erase("points");
+    expect_error(d, {"lut.points", "missing"});
+    d = minimal();
+    d["volume"].erase("dims");
+    expect_error(d, {"volume.dims", "missing"});
+}
+
+TEST(Scene, UnknownKeysAreErrors)
+{
+    json d = minimal();
+    d["colour"] = 1;
+    expect_error(d, {"colour", "unknown key"});
+    d = minimal();
+    d["camera"]["fov"] = 30;
+    expect_error(d, {"camera.fov", "unknown key", "fov_deg"});
+    d = minimal();
+    d["shading"] = {{"phong", true}};
+    expect_error(d, {"shading.phong", "unknown key"});
+}
+
+TEST(Scene, NonFiniteNumbersAreErrors)
+{
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    json d = minimal();
+    d["camera"]["eye"][1] = nan;
+    expect_error(d, {"camera.eye[1]", "finite"});
+    d = minimal();
+    d["camera"]["fov_deg"] = inf;
+    expect_error(d, {"camera.fov_deg", "finite"});
+    d = minimal();
+    d["lut"]["points"][1][4] = nan;
+    expect_error(d, {"lut.points[1][4]", "finite"});
+    d = minimal();
+    d["background"] = {0, nan, 0};
+    expect_error(d, {"background[1]", "finite"});
+}
+
+TEST(Scene, NaNInTheFileTextIsAParseErrorWithItsPosition)
+{
+    const std::filesystem::path dir = std::filesystem::temp_directory_path();
+    const std::string path = (dir / ("rv_scene_nan_" + std::to_string(::getpid()) + ".json")).string();
+    std::string text = minimal().dump(1);
+    text.replace(text.find("30"), 2, "NaN");
+    std::ofstream(path) << text;
+    try {
+        load_scene(path);
+        ADD_FAILURE() << "NaN accepted";
+    } catch (const scene_error& e) {
+        EXPECT_NE(std::string(e.what()).find("not valid JSON"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("line"), std::string::npos) << e.what();
+    }
+    std::filesystem::remove(path);
+}
+
+TEST(Scene, CameraProblemsAreNamed)
+{
+    json d = minimal();
+    d["camera"]["up"] = {0, 0.5, 23}; // parallel to center - eye = (0, 0.5, 23)
+    expect_error(d, {"camera.up", "parallel"});
+    d["camera"]["up"] = {0, 1.0, 46.0000001}; // nearly
+    expect_error(d, {"camera.up", "parallel"});
+    d = minimal();
+    d["camera"]["up"] = {0, 0, 0};
+    expect_error(d, {"camera.up", "zero"});
+    d = minimal();
+    d["camera"]["center"] = {2, 2, -20};
+    expect_error(d, {"camera.center", "same point"});
+    for (double fov : {0.0, 180.0, -5.0, 200.0}) {
+        d = minimal();
+        d["camera"]["fov_deg"] = fov;
+        expect_error(d, {"camera.fov_deg", "(0, 180)"});
+    }
+    d = minimal();
+    d["camera"]["width"] = 8193;
+    expect_error(d, {"camera.width", "1..8192"});
+    d = minimal();
+    d["camera"]["height"] = 0;
+    expect_error(d, {"camera.height", "1..8192"});
+    d = minimal();
+    d["camera"]["width"] = 64.5;
+    expect_error(d, {"camera.width", "integer"});
+    d = minimal();
+    d["camera"]["projection"] = "fisheye";
+    expect_error(d, {"camera.projection", "fisheye"});
+    d = minimal();
+    d["camera"]["projection"] = "parallel";
+    d["camera"]["view_height"] = 0;
+    expect_error(d, {"camera.view_height", "> 0"});
+}
+
+TEST(Scene, OtherProblemsAreNamed)
+{
+    json d = minimal();
+    d["lut"]["index"] = "interpolated"; // the default model is discrete
+    expect_error(d, {"lut.index", "continuous"});
+    d = minimal();
+    d["mode"] = "raytrace";
+    expect_error(d, {"mode", "not implemented"});
+    d = minimal();
+    d["model"] = "voxel";
+    expect_error(d, {"model", "voxel"});
+    d = minimal();
+    d["volume"]["type"] = "float32";
+    expect_error(d, {"volume.type", "float32"});
+    d = minimal();
+    d["volume"]["dims"] = {4, 5, 513};
+    expect_error(d, {"volume.dims", "1..512"});
+    d = minimal();
+    d["volume"]["phantom"] = "shepp-logan";
+    expect_error(d, {"volume", "either"});
+    d = minimal();
+    d["lut"]["points"] = {{0, 0, 0, 0, 0}, {0, 1, 1, 1, 1}};
+    expect_error(d, {"lut.points[1]", "increase"});
+    d = minimal();
+    d["lut"]["points"] = {{0, 0, 0, 0, 1.5}};
+    expect_error(d, {"lut.points[0]", "opacity"});
+    d = minimal();
+    d["lut"]["points"] = {{0, 0, 0}};
+    expect_error(d, {"lut.points[0]", "[value, r, g, b, opacity]"});
+    d = minimal();
+    d["lut"]["points"] = json::array();
+    expect_error(d, {"lut.points", "non-empty"});
+    d = minimal();
+    d["shading"] = {{"depth_gradient", "yes"}};
+    expect_error(d, {"shading.depth_gradient", "true or false"});
+    d = minimal();
+    d["background"] = {0, 1};
+    expect_error(d, {"background", "3 numbers"});
+    expect_error(json::array(), {"must be an object"});
+}
+
+TEST(Scene, LutPointsAreSampledAtEveryIntegerValue)
+{
+    json d = minimal();
+    d["lut"]["points"] = {{10, 0, 0, 0, 0, 1.0}, {20, 1, 0.5, 0, 1, 2.0}, {30, 1, 0.5, 0, 0.5, 1.0}};
+    const scene s = parse_scene(d, "/", "s.json");
+    volume v8;
+    v8.voxel_bytes = 1;
+    const auto lut = build_lut(s, v8);
+    ASSERT_EQ(lut.size(), 256u);
+    EXPECT_EQ(lut[0].opacity, 0.0f);   // clamped below the first point
+    EXPECT_EQ(lut[10].opacity, 0.0f);
+    EXPECT_FLOAT_EQ(lut[15].opacity, 0.5f);
+    EXPECT_FLOAT_EQ(lut[15].g, 0.25f);
+    EXPECT_FLOAT_EQ(lut[15].refractive_index, 1.5f);
+    EXPECT_EQ(lut[20].opacity, 1.0f);
+    EXPECT_FLOAT_EQ(lut[25].opacity, 0.75f);
+    EXPECT_EQ(lut[255].opacity, 0.5f); // clamped above the last point
+    // int16 data: the file's value v sits at index v + 32768.
+    json d16 = minimal();
+    d16["lut"]["points"] = {{-1000, 0, 0, 0, 0}, {1000, 1, 1, 1, 1}};
+    volume v16;
+    v16.voxel_bytes = 2;
+    v16.value_offset = 32768;
+    const auto lut16 = build_lut(parse_scene(d16, "/", "s.json"), v16);
+    ASSERT_EQ(lut16.size(), 65536u);
+    EXPECT_EQ(lut16[32768 - 1000].opacity, 0.0f);
+    EXPECT_FLOAT_EQ(lut16[32768].opacity, 0.5f);
+    EXPECT_EQ(lut16[32768 + 1000].opacity, 1.0f);
+}
+
+TEST(Scene, TheDefaultSceneIsValid)
+{
+    const scene s = parse_scene(default_scene_json(), ".", "default");
+    EXPECT_EQ(s.mode.model, RV_CONTINUOUS);
+    EXPECT_EQ(s.view.projection, RV_PERSPECTIVE);
+    EXPECT_EQ(s.view.width, 512u);
+    EXPECT_EQ(s.dims, (std::array<uint32_t, 3>{256, 256, 256}));
+}
+
+} // namespace

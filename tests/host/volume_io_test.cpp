@@ -1,0 +1,172 @@
+// SPDX-License-Identifier: MIT
+// Volume files: raw and NRRD (raw and gzip), and every way they can be wrong.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include "volume_io.h"
+
+namespace {
+
+using namespace rv::host;
+namespace fs = std::filesystem;
+
+class VolumeFiles : public testing::Test {
+protected:
+    void SetUp() override
+    {
+        m_dir = fs::temp_directory_path() /
+                ("rv_volume_io_" + std::to_string(::getpid()) + "_" +
+                 testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::create_directories(m_dir);
+    }
+    void TearDown() override { fs::remove_all(m_dir); }
+
+    std::string write(const std::string& name, const std::string& bytes)
+    {
+        const std::string path = (m_dir / name).string();
+        std::ofstream(path, std::ios::binary) << bytes;
+        return path;
+    }
+    static std::string gzip(const std::string& data)
+    {
+        z_stream z{};
+        deflateInit2(&z, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);
+        std::string out(deflateBound(&z, data.size()) + 32, '\0');
+        z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
+        z.avail_in = static_cast<uInt>(data.size());
+        z.next_out = reinterpret_cast<Bytef*>(out.data());
+        z.avail_out = static_cast<uInt>(out.size());
+        deflate(&z, Z_FINISH);
+        out.resize(z.total_out);
+        deflateEnd(&z);
+        return out;
+    }
+    // Expects load to throw a volume_error whose message holds `needle`.
+    template <class F>
+    static void expect_error(F load, const std::string& needle)
+    {
+        try {
+            load();
+            ADD_FAILURE() << "no error; expected one mentioning \"" << needle << "\"";
+        } catch (const volume_error& e) {
+            EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+        }
+    }
+    fs::path m_dir;
+};
+
+std::string bytes_0_to(size_t n)
+{
+    std::string s(n, '\0');
+    for (size_t i = 0; i < n; ++i) s[i] = static_cast<char>(i * 7 + 3);
+    return s;
+}
+
+TEST_F(VolumeFiles, RawUint8IsTakenAsIs)
+{
+    const std::string data = bytes_0_to(3 * 4 * 5);
+    const volume v = load_raw(write("a.raw", data), {3, 4, 5}, voxel_type::u8);
+    EXPECT_EQ(v.voxel_bytes, 1u);
+    EXPECT_EQ(std::string(v.voxels.begin(), v.voxels.end()), data);
+}
+
+TEST_F(VolumeFiles, RawInt16IsOffsetTo16BitUnsigned)
+{
+    // -32768, -1, 0, 32767 little-endian
+    const std::string data("\x00\x80\xff\xff\x00\x00\xff\x7f", 8);
+    const volume v = load_raw(write("a.raw", data), {4, 1, 1}, voxel_type::i16);
+    EXPECT_EQ(v.value_offset, 32768);
+    auto word = [&](int i) { return v.voxels[2 * i] | (v.voxels[2 * i + 1] << 8); };
+    EXPECT_EQ(word(0), 0);
+    EXPECT_EQ(word(1), 32767);
+    EXPECT_EQ(word(2), 32768);
+    EXPECT_EQ(word(3), 65535);
+}
+
+TEST_F(VolumeFiles, RawSizeMismatchesAreErrors)
+{
+    const std::string data = bytes_0_to(59);
+    expect_error([&] { load_raw(write("short.raw", data), {3, 4, 5}, voxel_type::u8); },
+                 "truncated");
+    expect_error([&] { load_raw(write("long.raw", bytes_0_to(61)), {3, 4, 5}, voxel_type::u8); },
+                 "does not match");
+    expect_error([&] { load_raw(write("odd.raw", bytes_0_to(119)), {3, 4, 5}, voxel_type::u16); },
+                 "truncated");
+    expect_error([&] { load_raw(write("big.raw", ""), {513, 1, 1}, voxel_type::u8); },
+                 "outside 1..512");
+    expect_error([&] { load_raw(write("zero.raw", ""), {1, 0, 1}, voxel_type::u8); },
+                 "along y");
+    expect_error([&] { load_raw((m_dir / "missing.raw").string(), {1, 1, 1}, voxel_type::u8); },
+                 "cannot open");
+    expect_error([] { parse_voxel_type("float"); }, "float");
+}
+
+const char* k_header = "NRRD0004\n# a comment\ntype: %s\ndimension: 3\nsizes: %s\n"
+                       "encoding: %s\nendian: %s\nspacings: 1 1 2.5\n%s\n";
+
+std::string header(const char* type, const char* sizes, const char* encoding,
+                   const char* endian = "little", const char* extra = "")
+{
+    char buf[512];
+    std::snprintf(buf, sizeof buf, k_header, type, sizes, encoding, endian, extra);
+    return buf;
+}
+
+TEST_F(VolumeFiles, NrrdRawAndGzipGiveTheSameVoxels)
+{
+    const std::string data = bytes_0_to(5 * 3 * 2);
+    const volume a = load_nrrd(write("a.nrrd", header("uchar", "5 3 2", "raw") + data));
+    const volume b = load_nrrd(write("b.nrrd", header("uint8", "5 3 2", "gzip") + gzip(data)));
+    EXPECT_EQ((std::array<uint32_t, 3>{5, 3, 2}), a.dims);
+    EXPECT_EQ(std::string(a.voxels.begin(), a.voxels.end()), data);
+    EXPECT_EQ(a.voxels, b.voxels);
+    EXPECT_DOUBLE_EQ(a.spacing[2], 2.5);
+}
+
+TEST_F(VolumeFiles, NrrdBigEndianShortsAndDetachedData)
+{
+    const std::string be("\x01\x02\x80\x00", 4); // 0x0102, 0x8000 big-endian
+    const volume v = load_nrrd(write("be.nrrd", header("ushort", "2 1 1", "raw", "big") + be));
+    EXPECT_EQ(v.voxels, (std::vector<uint8_t>{0x02, 0x01, 0x00, 0x80}));
+    write("data.raw", std::string("\x09\x08", 2));
+    const volume d = load_nrrd(write("d.nhdr", header("uchar", "1 2 1", "raw", "little",
+                                                      "data file: data.raw\n")));
+    EXPECT_EQ(d.voxels, (std::vector<uint8_t>{9, 8}));
+}
+
+TEST_F(VolumeFiles, NrrdProblemsAreNamed)
+{
+    const std::string data = bytes_0_to(30);
+    expect_error([&] { load_nrrd(write("m.nrrd", "P5\n" + data)); }, "not a NRRD file");
+    expect_error([&] { load_nrrd(write("t.nrrd", header("float", "5 3 2", "raw") + data)); },
+                 "type \"float\" is not supported");
+    expect_error([&] { load_nrrd(write("d.nrrd", header("uchar", "5 6", "raw") + data)); },
+                 "are not 3 positive integers");
+    expect_error([&] { load_nrrd(write("e.nrrd", header("uchar", "5 3 2", "bzip2") + data)); },
+                 "encoding \"bzip2\"");
+    expect_error([&] { load_nrrd(write("s.nrrd", header("uchar", "5 3 2", "raw") + data.substr(0, 29))); },
+                 "truncated");
+    expect_error([&] { load_nrrd(write("l.nrrd", header("uchar", "5 3 2", "raw") + data + "x")); },
+                 "does not match");
+    expect_error([&] { load_nrrd(write("b.nrrd", header("uchar", "600 1 1", "raw") + data)); },
+                 "outside 1..512");
+    expect_error([&] { load_nrrd(write("g.nrrd", header("uchar", "5 3 2", "gzip") + gzip(data).substr(0, 12))); },
+                 "gzip data is truncated");
+    std::string bad = gzip(data);
+    bad[12] = static_cast<char>(bad[12] ^ 0x55);
+    bad[13] = static_cast<char>(bad[13] ^ 0x55);
+    expect_error([&] { load_nrrd(write("c.nrrd", header("uchar", "5 3 2", "gzip") + bad)); },
+                 "gzip");
+    expect_error([&] { load_nrrd(write("n.nrrd", "NRRD0004\ntype: uchar\nsizes: 5 3 2\nencoding: raw\n\n" + data)); },
+                 "no \"dimension\" field");
+    expect_error([&] { load_nrrd(write("x.nrrd", "NRRD0004\ntype uchar\n\n")); }, "malformed");
+    expect_error([&] { load_nrrd(write("u.nrrd", header("short", "5 3 1", "raw", "middle") + data)); },
+                 "endian");
+}
+
+} // namespace
