@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # README command 1: install what is missing, build, and run the main job: the built-in default
-# scene through the virtual platform (EXR, PNG and report in out/).
+# scene through the virtual platform (out/default.exr, out/default.png, out/report.json). Then
+# the pictures docs/ shows (out/images: both models x both projections, and a shaded scene).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash .ci/deps.sh
@@ -8,3 +9,4 @@ cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build
 mkdir -p out
 ./build/host/revolver render -o out/default.exr --png out/default.png --report out/report.json
+bash scripts/gallery.sh out/images

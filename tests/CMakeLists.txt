@@ -49,3 +49,7 @@ add_dependencies(host_cli_test revolver)
 rv_add_test(e2e_analytic_test LABEL e2e SOURCES e2e/analytic_test.cpp)
 rv_add_test(model_vcp_tree_test LABEL model SOURCES model/vcp_tree_test.cpp)
 rv_add_test(e2e_shading_test LABEL e2e SOURCES e2e/shading_test.cpp)
+# The C example runs end to end through the driver (it exits non-zero on any driver error).
+add_test(NAME Example.RenderMinimal COMMAND render_minimal)
+set_tests_properties(Example.RenderMinimal PROPERTIES LABELS host TIMEOUT 120
+    ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE" PASS_REGULAR_EXPRESSION "render_minimal: ok")

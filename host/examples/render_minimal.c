@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: MIT
  * The smallest host program: opens the virtual platform through the driver, uploads a small
- * volume and a LUT, and reports what the device says. C11, driver API only. */
+ * volume and a LUT, renders one 64 x 64 frame and reports what the device says. C11, driver API
+ * only. */
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -34,8 +35,26 @@ int main(void)
     if (st == RV_OK) {
         st = rv_load_lut(dev, lut, 256);
     }
-    printf("render_minimal: %s (device time %.3f us)\n", rv_status_str(st),
-           (double)rv_vp_time_ps(vp) / 1e6);
+    rv_view view = {0};
+    view.projection = RV_PERSPECTIVE;
+    view.eye[0] = 80.0f; view.eye[1] = -40.0f; view.eye[2] = 50.0f;
+    view.center[0] = view.center[1] = view.center[2] = N / 2.0f;
+    view.up[2] = 1.0f;
+    view.fov_deg = 30.0f;
+    view.width = view.height = 64;
+    rv_mode mode = {RV_CONTINUOUS, RV_INDEX_VALUE, 0, 0.0f, 0.0f};
+    if (st == RV_OK) st = rv_set_view(dev, &view);
+    if (st == RV_OK) st = rv_set_mode(dev, &mode);
+    if (st == RV_OK) st = rv_render_start(dev);
+    if (st == RV_OK) st = rv_wait(dev, 1000000u);
+    static float frame[4 * 64 * 64];
+    if (st == RV_OK) st = rv_read_frame(dev, frame, sizeof frame / sizeof frame[0]);
+    rv_frame_info info = {0};
+    if (st == RV_OK) st = rv_frame_info_get(dev, &info);
+    printf("render_minimal: %s (device time %.3f us; frame %.3f us, %u rays, %llu samples; "
+           "centre pixel opacity %.3f)\n",
+           rv_status_str(st), (double)rv_vp_time_ps(vp) / 1e6, (double)info.simulated_ns / 1e3,
+           (unsigned)info.rays, (unsigned long long)info.samples, frame[4 * (32 + 64 * 32) + 3]);
     rv_close(dev);
     rv_vp_destroy(vp);
     return st == RV_OK ? 0 : 1;
