@@ -307,7 +307,7 @@ scene load_scene(const std::string& path)
 
 nlohmann::json default_scene_json()
 {
-    const double n = 256, c = n / 2;
+    // A 256^3 phantom seen from 1.2 n, -1.4 n, 0.6 n off its centre (n = 256).
     return {
         {"name", "default (shepp-logan)"},
         {"volume", {{"phantom", "shepp-logan"}, {"dims", {256, 256, 256}}}},
@@ -325,11 +325,11 @@ nlohmann::json default_scene_json()
                              {200, 0.9, 0.85, 0.75, 0.02, 1},
                              {255, 1.0, 0.95, 0.85, 0.03, 1}}}}},
         {"camera", {{"projection", "perspective"},
-                    {"eye", {c + 1.2 * n, c - 1.4 * n, c + 0.6 * n}},
-                    {"center", {c, c, c}},
+                    {"eye", {435.2, -230.4, 281.6}},
+                    {"center", {128, 128, 128}},
                     {"up", {0, 0, 1}},
                     {"fov_deg", 30},
-                    {"view_height", 1.1 * n},
+                    {"view_height", 281.6},
                     {"width", 512},
                     {"height", 512}}},
         {"shading", {{"depth_gradient", false}}},
