@@ -108,6 +108,26 @@ TEST(VpAgainstPlainWide, SixteenBitVolumeWithTheFullTable)
     expect_same_frame(render_vp(d, s), render_plain(s));
 }
 
+TEST(Determinism, TheSameSceneGivesTheSameBitsOnFreshPlatforms)
+{
+    const scene s = oblique_scene(combo{RV_CONTINUOUS, RV_PERSPECTIVE, RV_INDEX_DIFFERENCE, true},
+                                  37, 29, 23, 1);
+    vp_device d1;
+    rv_frame_info i1{}, i2{};
+    const std::vector<float> f1 = render_vp(d1, s, &i1);
+    vp_device d2;
+    const std::vector<float> f2 = render_vp(d2, s, &i2);
+    ASSERT_EQ(f1.size(), f2.size());
+    EXPECT_EQ(std::memcmp(f1.data(), f2.data(), f1.size() * sizeof(float)), 0);
+    EXPECT_EQ(i1.simulated_ns, i2.simulated_ns);
+    // And a second frame on the same platform.
+    check(rv_render_start(d2.dev()), "start");
+    check(rv_wait(d2.dev(), 0xFFFFFFFFu), "wait");
+    std::vector<float> f3(f1.size());
+    check(rv_read_frame(d2.dev(), f3.data(), f3.size()), "read");
+    EXPECT_EQ(std::memcmp(f1.data(), f3.data(), f1.size() * sizeof(float)), 0);
+}
+
 TEST(VpAgainstPlainWide, EyeInsideTheVolume)
 {
     for (rv_model m : {RV_DISCRETE, RV_CONTINUOUS}) {
@@ -120,8 +140,12 @@ TEST(VpAgainstPlainWide, EyeInsideTheVolume)
         const std::vector<float> vp = render_vp(d, s, &info);
         const rv::plain::frame plain = render_plain(s);
         expect_same_frame(vp, plain);
-        // Every ray starts inside: each pixel has samples, and fewer than a full traversal.
+        // Every ray starts inside: it has samples, but only those in front of the eye.
         EXPECT_GT(info.samples, 0u);
+        EXPECT_LT(info.samples, static_cast<uint64_t>(info.rays) * 23);
+        for (size_t p = 0; p < plain.rgba.size() / 4; ++p) {
+            EXPECT_GT(plain.rgba[4 * p + 3], 0.0f) << "pixel " << p << " has no sample";
+        }
     }
 }
 

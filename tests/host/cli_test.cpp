@@ -8,6 +8,11 @@
 #include <sstream>
 #include <string>
 
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+#include <ImfStringAttribute.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -93,6 +98,36 @@ TEST_F(Cli, RendersASceneWithEveryOutput)
     EXPECT_EQ(report["simulated_ns"], 20 * 16 * 480);
     EXPECT_EQ(report["transactions"]["vmu_beam"], 16) << "one beam read per image row";
     EXPECT_GT(report["samples"].get<uint64_t>(), 0u);
+
+    // The EXR: float RGBA of the image's size, with the scene's name, mode and simulated time.
+    Imf::InputFile exr(path("o.exr").c_str());
+    const Imf::Header& h = exr.header();
+    const Imath::Box2i win = h.dataWindow();
+    EXPECT_EQ(win.max.x - win.min.x + 1, 20);
+    EXPECT_EQ(win.max.y - win.min.y + 1, 16);
+    for (const char* c : {"R", "G", "B", "A"}) {
+        ASSERT_NE(h.channels().findChannel(c), nullptr) << c;
+        EXPECT_EQ(h.channels().findChannel(c)->type, Imf::FLOAT) << c;
+    }
+    auto attr = [&](const char* name) {
+        const auto* a = h.findTypedAttribute<Imf::StringAttribute>(name);
+        return a ? a->value() : std::string("(missing)");
+    };
+    EXPECT_EQ(attr("revolver:scene"), "s");
+    EXPECT_EQ(attr("revolver:mode"), "volume");
+    EXPECT_EQ(attr("revolver:simulated_ns"), std::to_string(20 * 16 * 480));
+    std::vector<float> alpha(20 * 16, -1.0f);
+    Imf::FrameBuffer fb;
+    fb.insert("A", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(alpha.data()), sizeof(float),
+                              20 * sizeof(float)));
+    exr.setFrameBuffer(fb);
+    exr.readPixels(win.min.y, win.max.y);
+    size_t covered = 0;
+    for (float a : alpha) {
+        EXPECT_TRUE(a >= 0.0f && a <= 1.0f) << a;
+        covered += a > 0.0f;
+    }
+    EXPECT_GT(covered, alpha.size() / 4) << "the phantom is in view";
 }
 
 TEST_F(Cli, BadScenesFailWithTheirKeyAndLeaveNoOutput)
@@ -142,7 +177,10 @@ TEST_F(Cli, UsageErrorsExitWithTwo)
     EXPECT_EQ(run("render --model voxel"), 2);
     EXPECT_EQ(run(""), 2);
     EXPECT_EQ(run("render --help"), 0);
-    EXPECT_NE(m_err.size() + 1, 0u);
+    std::ifstream help(path("stdout.txt"));
+    std::stringstream text;
+    text << help.rdbuf();
+    EXPECT_NE(text.str().find("--trace"), std::string::npos) << text.str();
 }
 
 TEST_F(Cli, DefaultSceneRoundTrips)
