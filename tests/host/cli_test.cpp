@@ -38,7 +38,7 @@ protected:
             "volume": {"phantom": "shepp-logan", "dims": [24, 20, 16]},
             "model": "continuous",
             "lut": {"points": [[0, 0, 0, 0, 0], [255, 1, 0.9, 0.8, 0.2]]},
-            "camera": {"eye": [60, -40, 30], "center": [12, 10, 8], "up": [0, 0, 1],
+            "camera": {"eye": [36, -16, 22], "center": [12, 10, 8], "up": [0, 0, 1],
                        "fov_deg": 40, "width": 20, "height": 16}
         })");
     }
@@ -136,7 +136,7 @@ TEST_F(Cli, BadScenesFailWithTheirKeyAndLeaveNoOutput)
     d["camera"].erase("eye");
     expect_failure(write_scene("a.json", d.dump()), "camera.eye");
     d = small_scene();
-    d["camera"]["up"] = {-48, 50, -22};
+    d["camera"]["up"] = {-24, 26, -14}; // center - eye
     expect_failure(write_scene("b.json", d.dump()), "camera.up");
     for (int fov : {0, 180}) {
         d = small_scene();
