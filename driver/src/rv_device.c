@@ -42,6 +42,8 @@ rv_status rv_status_from_device(uint32_t device_error)
         return RV_ERR_BAD_VIEW;
     case RV_SCU_ERR_UNSUPPORTED:
         return RV_ERR_UNSUPPORTED;
+    case RV_SCU_ERR_BAD_TIMING:
+        return RV_ERR_BAD_VALUE;
     default:
         return RV_ERR_DEVICE;
     }

@@ -139,6 +139,29 @@ rv_status rv_set_mode(rv_device *dev, const rv_mode *mode)
     return st;
 }
 
+rv_status rv_set_timing(rv_device *dev, const rv_timing *timing)
+{
+    if (dev == NULL || timing == NULL) {
+        return RV_ERR_NULL;
+    }
+    if (dev->render_running) {
+        return RV_ERR_BUSY;
+    }
+    if (timing->dram_access_ps == 0 || timing->dram_access_ps > RV_DRAM_TIME_MAX_PS ||
+        timing->dram_page_ps == 0 || timing->dram_page_ps > RV_DRAM_TIME_MAX_PS ||
+        (timing->layout != RV_LAYOUT_PAGE_PAIRS && timing->layout != RV_LAYOUT_RANDOM &&
+         timing->layout != RV_LAYOUT_PAGE_ROW)) {
+        return RV_ERR_BAD_VALUE;
+    }
+    rv_status st;
+    if ((st = rv_reg_write(dev, RV_SCU_DRAM_ACCESS_PS, timing->dram_access_ps)) != RV_OK ||
+        (st = rv_reg_write(dev, RV_SCU_DRAM_PAGE_PS, timing->dram_page_ps)) != RV_OK ||
+        (st = rv_reg_write(dev, RV_SCU_DRAM_LAYOUT, (uint32_t)timing->layout)) != RV_OK) {
+        return st;
+    }
+    return RV_OK;
+}
+
 rv_status rv_render_start(rv_device *dev)
 {
     if (dev == NULL) {
@@ -184,8 +207,11 @@ rv_status rv_wait(rv_device *dev, uint32_t timeout_us)
     if (st != RV_OK) {
         return st;
     }
-    uint32_t ns_lo = 0, ns_hi = 0, rays = 0, s_lo = 0, s_hi = 0;
+    uint32_t ns_lo = 0, ns_hi = 0, rays = 0, s_lo = 0, s_hi = 0, cycle = 0, param = 0, fill = 0;
     if ((st = rv_reg_read(dev, RV_SCU_FRAME_NS_LO, &ns_lo)) != RV_OK ||
+        (st = rv_reg_read(dev, RV_SCU_FRAME_CYCLE_PS, &cycle)) != RV_OK ||
+        (st = rv_reg_read(dev, RV_SCU_FRAME_PARAM_NS, &param)) != RV_OK ||
+        (st = rv_reg_read(dev, RV_SCU_FRAME_FILL_NS, &fill)) != RV_OK ||
         (st = rv_reg_read(dev, RV_SCU_FRAME_NS_HI, &ns_hi)) != RV_OK ||
         (st = rv_reg_read(dev, RV_SCU_FRAME_RAYS, &rays)) != RV_OK ||
         (st = rv_reg_read(dev, RV_SCU_FRAME_SAMPLES_LO, &s_lo)) != RV_OK ||
@@ -195,6 +221,9 @@ rv_status rv_wait(rv_device *dev, uint32_t timeout_us)
     dev->frame_info.simulated_ns = ((uint64_t)ns_hi << 32) | ns_lo;
     dev->frame_info.rays = rays;
     dev->frame_info.samples = ((uint64_t)s_hi << 32) | s_lo;
+    dev->frame_info.machine_cycle_ps = cycle;
+    dev->frame_info.parameter_load_ns = param;
+    dev->frame_info.pipeline_fill_ns = fill;
     dev->frame_width = dev->view.width;
     dev->frame_height = dev->view.height;
     dev->frame_valid = true;

@@ -123,6 +123,7 @@ void prepare(session& m, const loaded_scene& l, double& upload_ns, double& lut_n
     lut_ns = m.now_ns() - t0;
     check(rv_set_view(m.dev(), &l.s.view), "view");
     check(rv_set_mode(m.dev(), &l.s.mode), "mode");
+    check(rv_set_timing(m.dev(), &l.s.timing), "timing");
 }
 
 std::vector<float> render_frame(session& m, const loaded_scene& l, rv_frame_info& info)
@@ -228,10 +229,15 @@ int run_render(const render_options& opt)
         {"volume", {{"dims", l.v.dims}, {"type", rv::host::voxel_type_name(l.v.file_type)}}},
         {"image", {{"width", w}, {"height", h}}},
         {"simulated_ns", info.simulated_ns},
+        {"ray_issue_ns", static_cast<double>(info.rays) * info.machine_cycle_ps / 1e3},
+        {"pipeline_fill_drain_ns", info.pipeline_fill_ns},
+        {"parameter_load_ns", info.parameter_load_ns},
         {"upload_ns", upload_ns},
         {"lut_load_ns", lut_ns},
-        // One ray enters per machine cycle (s.4.4), so the device's own figures give the cycle.
-        {"machine_cycle_ns", info.rays ? static_cast<double>(info.simulated_ns) / info.rays : 0.0},
+        {"machine_cycle_ns", info.machine_cycle_ps / 1e3},
+        {"timing", {{"dram_access_ns", l.s.timing.dram_access_ps / 1e3},
+                    {"dram_page_ns", l.s.timing.dram_page_ps / 1e3},
+                    {"layout", rv::host::layout_name(l.s.timing.layout)}}},
         {"rays", info.rays},
         {"samples", info.samples},
         {"transactions", count_difference(counts_before, counts_after)},
@@ -307,6 +313,60 @@ int run_bench(const bench_options& opt)
         std::cerr << "revolver: bench: the virtual platform and the plain renderer disagree\n";
         return 1;
     }
+    return 0;
+}
+
+// The paper's performance table (s.4.4, s.5.3) from frames the model renders: a 512^3 volume on
+// all 512 nodes, a 512^2 screen, the default 160 / 80 ns DRAM.
+int run_paper_table()
+{
+    scene_options so;
+    loaded_scene l;
+    l.s = scene_of(so);
+    l.s.name = "paper table (radial ball 512^3)";
+    l.s.phantom = "radial-ball";
+    l.s.dims = {512, 512, 512};
+    const float c = 256.0f;
+    const float eye[3] = {c + 1.2f * 512, c - 1.4f * 512, c + 0.6f * 512}; // as the default scene
+    for (int i = 0; i < 3; ++i) {
+        l.s.view.eye[i] = eye[i];
+        l.s.view.center[i] = c;
+    }
+    l.s.view.width = l.s.view.height = 512;
+    std::cout << "Generating the 512^3 volume and uploading it (3 copies: 384 MiB of banks)...\n" << std::flush;
+    const auto t0 = clock_type::now();
+    l.v = rv::host::load_volume(l.s);
+    l.lut = rv::host::build_lut(l.s, l.v);
+    session m;
+    double upload_ns = 0, lut_ns = 0;
+    prepare(m, l, upload_ns, lut_ns);
+    struct row {
+        const char* mode;
+        rv_model model;
+        double paper_ms;    // as printed in the paper
+        double formula_ms;  // the paper's own formula
+    };
+    const row rows[] = {{"discrete", RV_DISCRETE, 42, 512.0 * 512 * 160e-6},
+                        {"continuous", RV_CONTINUOUS, 125, 512.0 * 512 * 480e-6}};
+    std::printf("\nReVolver performance, s.4.4 / s.5.3: 512^3 volume, 512 x 512 screen, DRAM 160 ns "
+                "random / 80 ns page mode\n\n");
+    std::printf("| mode | machine cycle | model frame (simulated) | paper | paper's formula | model / formula | wall |\n");
+    std::printf("|---|---|---|---|---|---|---|\n");
+    for (const row& r : rows) {
+        l.s.mode.model = r.model;
+        check(rv_set_mode(m.dev(), &l.s.mode), "mode");
+        rv_frame_info info{};
+        const auto t = clock_type::now();
+        render_frame(m, l, info);
+        const double wall = seconds_since(t);
+        const double ms = static_cast<double>(info.simulated_ns) / 1e6;
+        std::printf("| %s | %.0f ns | %.3f ms (%u rays, %.1f M samples) | %.0f ms | %.2f ms | %.5f | %.1f s |\n",
+                    r.mode, info.machine_cycle_ps / 1e3, ms, info.rays, info.samples / 1e6,
+                    r.paper_ms, r.formula_ms, ms / r.formula_ms, wall);
+    }
+    std::printf("| ray tracing, 3 bounces | 640 ns | not modelled yet (the ray-tracing issue) | "
+                "2520 ms | 2516.58 ms | | |\n");
+    std::printf("\nupload %.1f ms simulated; total wall %.1f s\n", upload_ns / 1e6, seconds_since(t0));
     return 0;
 }
 
@@ -402,6 +462,10 @@ int main(int argc, char** argv)
     upload->add_option("--report", up.report_path, "Also write the report JSON here");
     upload->add_option("--trace", up.trace_path, "Write the bus trace (Perfetto JSON) here");
 
+    CLI::App* paper = app.add_subcommand(
+        "paper-table", "Render the paper's configurations (512^3, 512^2, 160/80 ns) and print the "
+                       "model's frame times beside the paper's (s.4.4, s.5.3)");
+
     CLI::App* default_scene = app.add_subcommand(
         "default-scene", "Print the built-in default scene as a scene file to start from");
 
@@ -415,6 +479,7 @@ int main(int argc, char** argv)
         if (render->parsed()) return run_render(rd);
         if (bench_frame->parsed()) return run_bench(bn);
         if (upload->parsed()) return run_upload(up);
+        if (paper->parsed()) return run_paper_table();
         if (default_scene->parsed()) {
             std::cout << rv::host::default_scene_json().dump(2) << '\n';
             return 0;

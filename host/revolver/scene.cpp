@@ -225,6 +225,16 @@ void read_camera(const reader& r, scene& s)
 
 } // namespace
 
+const char* layout_name(rv_dram_layout layout)
+{
+    switch (layout) {
+    case RV_LAYOUT_RANDOM: return "random";
+    case RV_LAYOUT_PAGE_ROW: return "page-row";
+    case RV_LAYOUT_PAGE_PAIRS: break;
+    }
+    return "page-pairs";
+}
+
 void set_model(scene& s, const std::string& model)
 {
     if (model != "discrete" && model != "continuous") {
@@ -250,7 +260,8 @@ void set_projection(scene& s, const std::string& projection)
 scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const std::string& origin)
 {
     const reader top(doc, "", origin);
-    top.allow({"name", "volume", "model", "mode", "lut", "camera", "shading", "background"});
+    top.allow({"name", "volume", "model", "mode", "lut", "camera", "shading", "background",
+               "timing"});
     scene s;
     s.name = top.has("name") ? top.text("name") : origin;
     read_volume(top.child("volume"), base_dir, s);
@@ -278,6 +289,24 @@ scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const 
     } else {
         s.mode.shading_ambient = 0.3f;
         s.mode.shading_diffuse = 0.7f;
+    }
+    if (top.has("timing")) {
+        const reader t = top.child("timing");
+        t.allow({"dram_access_ns", "dram_page_ns", "layout"});
+        auto ps = [&](const char* key, uint32_t fallback) {
+            if (!t.has(key)) return fallback;
+            const double ns = t.number(key);
+            const double v = std::round(ns * 1e3);
+            if (!(v >= 1.0 && v <= RV_DRAM_TIME_MAX_PS)) t.fail("must be in 0.001 .. 1000000 ns", key);
+            return static_cast<uint32_t>(v);
+        };
+        s.timing.dram_access_ps = ps("dram_access_ns", RV_DRAM_ACCESS_PS);
+        s.timing.dram_page_ps = ps("dram_page_ns", RV_DRAM_PAGE_PS);
+        if (t.has("layout")) {
+            const std::string l = t.text("layout", {"page-pairs", "random", "page-row"});
+            s.timing.layout = l == "random" ? RV_LAYOUT_RANDOM
+                              : l == "page-row" ? RV_LAYOUT_PAGE_ROW : RV_LAYOUT_PAGE_PAIRS;
+        }
     }
     if (top.has("background")) {
         const auto bg = top.vec3("background");

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "revolver/revolver.h"
+#include "revolver/revolver_regs.h"
 #include "volume_io.h"
 
 namespace rv::host {
@@ -40,7 +41,11 @@ struct scene {
     std::string projection = "perspective";
     rv_view view{};
     rv_mode mode{};
+    rv_timing timing{RV_DRAM_ACCESS_PS, RV_DRAM_PAGE_PS, RV_LAYOUT_PAGE_PAIRS};
 };
+
+// "page-pairs", "random", "page-row".
+const char* layout_name(rv_dram_layout layout);
 
 // Parses and checks a scene; `base_dir` resolves relative paths, `origin` prefixes messages.
 scene parse_scene(const nlohmann::json& doc, const std::string& base_dir,

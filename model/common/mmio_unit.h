@@ -22,6 +22,12 @@ public:
 
     reg_bank& regs() { return m_regs; }
 
+    // `cycles` machine cycles of `cycle_ps` each, as a SystemC time.
+    static sc_core::sc_time cycles(uint64_t cycles, uint64_t cycle_ps)
+    {
+        return sc_core::sc_time(static_cast<double>(cycles * cycle_ps), sc_core::SC_PS);
+    }
+
 protected:
     // Memory above the register block; `offset` is relative to the unit's base.
     virtual tlm::tlm_response_status serve_memory(bool is_write, uint64_t offset,

@@ -23,6 +23,8 @@ struct ray_batch {
     std::vector<ray_record> rays;
     bool continuous = false;
     uint32_t dims[3] = {0, 0, 0};
+    // The machine clock: every stage adds its latency in these cycles to the annotated delay.
+    uint64_t cycle_ps = 0;
     // Filled by the VMU nodes: one value per sample, in depth order.
     std::vector<float> values;
     // Filled by the LUT: (K, alpha) per sample.

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "common/timing.h"
 #include "revolver/revolver_regs.h"
 
 namespace rv {
@@ -285,14 +286,27 @@ void scu::start_render()
     }
     const uint32_t mode = m_regs.get(RV_SCU_RENDER_MODE);
     const bool shaded = (mode & RV_MODE_SHADING_MASK) != 0;
+    const uint32_t access_ps = m_regs.get(RV_SCU_DRAM_ACCESS_PS);
+    const uint32_t page_ps = m_regs.get(RV_SCU_DRAM_PAGE_PS);
+    const uint32_t layout = m_regs.get(RV_SCU_DRAM_LAYOUT);
+    if (access_ps == 0 || access_ps > RV_DRAM_TIME_MAX_PS || page_ps == 0 ||
+        page_ps > RV_DRAM_TIME_MAX_PS || layout > RV_DRAM_LAYOUT_PAGE_ROW) {
+        fail(RV_SCU_ERR_BAD_TIMING);
+        return;
+    }
     m_frame_valid = false;
     // Pass the parameters on to the units, then start the ray generator (s.4.1).
     const bool continuous = ((mode & RV_MODE_MODEL_MASK) >> RV_MODE_MODEL_SHIFT) ==
                             RV_MODE_MODEL_CONTINUOUS;
-    // Machine cycle = voxel read time (s.4.4): 1 random access (discrete); 4 reads as two
-    // page-mode pairs (continuous).
-    const uint32_t cycle_ps = continuous ? 2 * (RV_DRAM_ACCESS_PS + RV_DRAM_PAGE_PS)
-                                         : RV_DRAM_ACCESS_PS;
+    // Machine cycle = voxel read time (s.4.4).
+    const uint64_t cycle64 = machine_cycle_ps(continuous, access_ps, page_ps, layout);
+    if (cycle64 > 0xFFFFFFFFull) {
+        fail(RV_SCU_ERR_BAD_TIMING);
+        return;
+    }
+    const uint32_t cycle_ps = static_cast<uint32_t>(cycle64);
+    m_frame_cycle_ps = cycle_ps;
+    const sc_time render_start = m_engine_time;
     auto reg = [this](uint32_t offset) { return m_regs.get(offset); };
     const bool ok =
         internal_write32s(RV_FB_BASE + RV_FB_WIDTH, {w, h, RV_FB_CTRL_CONFIGURE}) &&
@@ -316,6 +330,8 @@ void scu::start_render()
         return;
     }
     m_frame_start = m_engine_time;
+    m_regs.set(RV_SCU_FRAME_PARAM_NS, static_cast<uint32_t>(
+                                          (m_frame_start - render_start).to_seconds() * 1e9 + 0.5));
     m_rendering = true;
     m_activity = activity::draining;
 }
@@ -330,6 +346,10 @@ void scu::frame_done(const sc_time& when, uint64_t rays, uint64_t samples)
     m_regs.set(RV_SCU_FRAME_NS_LO, static_cast<uint32_t>(ns));
     m_regs.set(RV_SCU_FRAME_NS_HI, static_cast<uint32_t>(ns >> 32));
     m_regs.set(RV_SCU_FRAME_RAYS, static_cast<uint32_t>(rays));
+    m_regs.set(RV_SCU_FRAME_CYCLE_PS, m_frame_cycle_ps);
+    // Beyond one cycle per ray: the pipeline's fill and drain.
+    const double issue_ns = static_cast<double>(rays) * m_frame_cycle_ps / 1e3;
+    m_regs.set(RV_SCU_FRAME_FILL_NS, static_cast<uint32_t>(std::max(0.0, ns - issue_ns) + 0.5));
     m_regs.set(RV_SCU_FRAME_SAMPLES_LO, static_cast<uint32_t>(samples));
     m_regs.set(RV_SCU_FRAME_SAMPLES_HI, static_cast<uint32_t>(samples >> 32));
     m_frame_valid = true;

@@ -94,6 +94,7 @@ private:
 
     bool m_frame_valid = false;
     bool m_rendering = false;
+    uint32_t m_frame_cycle_ps = 0;
     sc_core::sc_time m_frame_start;
     bool m_irq = false;
     std::function<void(bool)> m_irq_handler;

@@ -38,6 +38,8 @@ void vcp_tree::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& de
         batch.composited[r] = out.c;
         batch.depth[r] = out.d;
     }
+    // The tree is pipelined, one level a cycle: a ray leaves LATENCY (= LEVELS) cycles later.
+    delay += cycles(m_regs.get(RV_VCP_LATENCY), batch.cycle_ps);
     pixels_out->b_transport(gp, delay);
 }
 

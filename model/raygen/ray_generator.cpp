@@ -57,6 +57,7 @@ void ray_generator::generate_frame()
     batch.dims[0] = m_regs.get(RV_RAYGEN_DIM_X);
     batch.dims[1] = m_regs.get(RV_RAYGEN_DIM_Y);
     batch.dims[2] = m_regs.get(RV_RAYGEN_DIM_Z);
+    batch.cycle_ps = m_regs.get(RV_RAYGEN_CYCLE_PS);
     for (uint32_t row = 0; row < cam.height; ++row) {
         batch.rays.clear();
         uint32_t samples = 0;

@@ -17,6 +17,7 @@ void shading_unit::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time
 {
     const ray_batch& batch = *batch_of(gp.get_data_ptr());
     const bool shaded = (m_regs.get(RV_SHADE_CTRL) & RV_SHADE_CTRL_DEPTH_GRADIENT) != 0;
+    delay += cycles(m_regs.get(RV_SHADE_LATENCY), batch.cycle_ps);
     for (const ray_record& ray : batch.rays) {
         m_samples += static_cast<uint64_t>(ray.slices.count);
     }

@@ -34,6 +34,7 @@ void c_alpha_lut::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&
             leaf[j] = eq::leaf_of(lookup(eq::lut_index(by_difference, v, j)));
         }
     }
+    delay += cycles(m_regs.get(RV_LUT_LATENCY), batch.cycle_ps);
     leaves_out->b_transport(gp, delay);
 }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "voxel/vmu_array.h"
 
+#include "revolver/revolver_regs.h"
+
 namespace rv {
 
 vmu_array::vmu_array(sc_core::sc_module_name name, sc_core::sc_vector<vmu_node>& nodes)
@@ -19,6 +21,8 @@ void vmu_array::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& dela
             batch.values[ray.first_value + j] = m_nodes[k].sample(ray, batch.continuous);
         }
     }
+    // The row's last ray leaves the nodes LATENCY cycles after it entered.
+    delay += mmio_unit::cycles(m_nodes[0].regs().get(RV_VMU_LATENCY), batch.cycle_ps);
     values_out->b_transport(gp, delay);
 }
 

@@ -59,7 +59,12 @@ TEST(Render, HomogeneousBlockAlongAnAxisGivesTheClosedForm)
     ASSERT_EQ(rv_frame_info_get(d.dev(), &info), RV_OK);
     EXPECT_EQ(info.rays, n * n);
     EXPECT_EQ(info.samples, static_cast<uint64_t>(n) * n * n);
-    EXPECT_EQ(info.simulated_ns, n * n * 160u) << "one ray per 160 ns machine cycle";
+    // One ray per 160 ns machine cycle, then the pipeline drains: VMU read 1 + LUT 1 + tree 9
+    // levels + shading 1 = 12 cycles after the last ray entered.
+    EXPECT_EQ(info.machine_cycle_ps, 160000u);
+    EXPECT_EQ(info.pipeline_fill_ns, 12u * 160u);
+    EXPECT_EQ(info.simulated_ns, n * n * 160u + 12u * 160u);
+    EXPECT_GT(info.parameter_load_ns, 0u) << "the SCU writes the units' registers first";
 }
 
 // The pipeline moves rays, not voxels: each stage hands on one transaction per image row, and

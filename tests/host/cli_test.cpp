@@ -95,7 +95,10 @@ TEST_F(Cli, RendersASceneWithEveryOutput)
     EXPECT_EQ(report["model"], "continuous");
     EXPECT_EQ(report["rays"], 20 * 16);
     EXPECT_EQ(report["machine_cycle_ns"], 480.0);
-    EXPECT_EQ(report["simulated_ns"], 20 * 16 * 480);
+    EXPECT_EQ(report["simulated_ns"], (20 * 16 + 12) * 480) << "rays + 12 cycles of drain";
+    EXPECT_EQ(report["pipeline_fill_drain_ns"], 12 * 480);
+    EXPECT_EQ(report["ray_issue_ns"], 20 * 16 * 480);
+    EXPECT_GT(report["parameter_load_ns"].get<double>(), 0.0);
     EXPECT_EQ(report["transactions"]["vmu_beam"], 16) << "one beam read per image row";
     EXPECT_GT(report["samples"].get<uint64_t>(), 0u);
 
@@ -115,7 +118,7 @@ TEST_F(Cli, RendersASceneWithEveryOutput)
     };
     EXPECT_EQ(attr("revolver:scene"), "s");
     EXPECT_EQ(attr("revolver:mode"), "volume");
-    EXPECT_EQ(attr("revolver:simulated_ns"), std::to_string(20 * 16 * 480));
+    EXPECT_EQ(attr("revolver:simulated_ns"), std::to_string((20 * 16 + 12) * 480));
     std::vector<float> alpha(20 * 16, -1.0f);
     Imf::FrameBuffer fb;
     fb.insert("A", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(alpha.data()), sizeof(float),

@@ -52,6 +52,9 @@ TEST(Scene, DefaultsAndRelativePaths)
     EXPECT_EQ(s.view.background[0], 0.0f);
     EXPECT_EQ(s.view.width, 64u);
     EXPECT_EQ(s.view.height, 48u);
+    EXPECT_EQ(s.timing.dram_access_ps, 160000u);
+    EXPECT_EQ(s.timing.dram_page_ps, 80000u);
+    EXPECT_EQ(s.timing.layout, RV_LAYOUT_PAGE_PAIRS);
     json abs = minimal();
     abs["volume"]["file"] = "/elsewhere/v.nrrd";
     abs["volume"].erase("dims");
@@ -71,7 +74,11 @@ TEST(Scene, EveryKeyIsRead)
     d["camera"]["view_height"] = 12.5;
     d["shading"] = {{"depth_gradient", true}, {"ambient", 0.2}, {"diffuse", 0.6}};
     d["background"] = {0.1, 0.2, 0.3};
+    d["timing"] = {{"dram_access_ns", 100}, {"dram_page_ns", 30.5}, {"layout", "page-row"}};
     const scene s = parse_scene(d, "/", "s.json");
+    EXPECT_EQ(s.timing.dram_access_ps, 100000u);
+    EXPECT_EQ(s.timing.dram_page_ps, 30500u);
+    EXPECT_EQ(s.timing.layout, RV_LAYOUT_PAGE_ROW);
     EXPECT_EQ(s.name, "knee");
     EXPECT_EQ(s.mode.model, RV_CONTINUOUS);
     EXPECT_EQ(s.mode.lut_index, RV_INDEX_VALUE) << "interpolated is the value mode, continuous";
@@ -230,6 +237,15 @@ TEST(Scene, OtherProblemsAreNamed)
     d["background"] = {0, 1};
     expect_error(d, {"background", "3 numbers"});
     expect_error(json::array(), {"must be an object"});
+    d = minimal();
+    d["timing"] = {{"dram_access_ns", 0}};
+    expect_error(d, {"timing.dram_access_ns", "ns"});
+    d = minimal();
+    d["timing"] = {{"layout", "burst"}};
+    expect_error(d, {"timing.layout", "burst"});
+    d = minimal();
+    d["timing"] = {{"cas_ns", 20}};
+    expect_error(d, {"timing.cas_ns", "unknown key"});
 }
 
 TEST(Scene, LutPointsAreSampledAtEveryIntegerValue)

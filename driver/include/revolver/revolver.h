@@ -87,11 +87,27 @@ typedef struct rv_mode {
     float shading_diffuse;      /**< with shading: diffuse term, finite, >= 0 (e.g. 0.7) */
 } rv_mode;
 
+/** The VMU nodes' DRAM (s.4.4): the machine cycle follows from it (docs/design.md, "Timing"). */
+typedef enum rv_dram_layout {
+    RV_LAYOUT_PAGE_PAIRS = 0, /**< continuous: 2 x (access + page), the paper's layout */
+    RV_LAYOUT_RANDOM = 1,     /**< continuous: 4 x access */
+    RV_LAYOUT_PAGE_ROW = 2    /**< continuous: access + 3 x page */
+} rv_dram_layout;
+
+typedef struct rv_timing {
+    uint32_t dram_access_ps; /**< random-access time, 1 ps .. 1 ms (default 160000) */
+    uint32_t dram_page_ps;   /**< fast-page-mode cycle, 1 ps .. 1 ms (default 80000) */
+    rv_dram_layout layout;
+} rv_timing;
+
 /** What the device reports about the last frame. */
 typedef struct rv_frame_info {
-    uint64_t simulated_ns; /**< device time of the frame, upload excluded */
-    uint32_t rays;
-    uint64_t samples;
+    uint64_t simulated_ns;      /**< first ray issued to last pixel written (upload excluded) */
+    uint32_t rays;              /**< rays issued: one per pixel */
+    uint64_t samples;           /**< samples composited */
+    uint32_t machine_cycle_ps;  /**< the frame's machine cycle */
+    uint32_t parameter_load_ns; /**< the SCU passing the parameters on, before the first ray */
+    uint32_t pipeline_fill_ns;  /**< simulated_ns beyond rays x cycle: pipeline fill and drain */
 } rv_frame_info;
 
 /** Open the device behind hal: reset it, check its ID, mask interrupts, then enable them. */
@@ -108,6 +124,8 @@ rv_status rv_load_lut(rv_device *dev, const rv_lut_entry *entries, size_t count)
 rv_status rv_set_view(rv_device *dev, const rv_view *view);
 /** Set the rendering mode. */
 rv_status rv_set_mode(rv_device *dev, const rv_mode *mode);
+/** Set the DRAM timing (the defaults after open are the paper's 160 / 80 ns, page pairs). */
+rv_status rv_set_timing(rv_device *dev, const rv_timing *timing);
 /** Start rendering one frame; returns at once. */
 rv_status rv_render_start(rv_device *dev);
 /** Wait for the frame started by rv_render_start (timeout in device microseconds). */

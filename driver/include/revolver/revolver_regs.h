@@ -99,6 +99,12 @@
 #define RV_SCU_FRAME_RAYS 0x0A8u
 #define RV_SCU_FRAME_SAMPLES_LO 0x0ACu
 #define RV_SCU_FRAME_SAMPLES_HI 0x0B0u
+#define RV_SCU_FRAME_CYCLE_PS 0x0B4u
+#define RV_SCU_FRAME_PARAM_NS 0x0B8u
+#define RV_SCU_FRAME_FILL_NS 0x0BCu
+#define RV_SCU_DRAM_ACCESS_PS 0x0C0u
+#define RV_SCU_DRAM_PAGE_PS 0x0C4u
+#define RV_SCU_DRAM_LAYOUT 0x0C8u
 
 /* VMU node (internal bus, per node) */
 #define RV_VMU_ID 0x000u
@@ -109,11 +115,13 @@
 #define RV_VMU_FORMAT 0x014u
 #define RV_VMU_BANK_CTRL 0x018u
 #define RV_VMU_BANK_STATUS 0x01Cu
+#define RV_VMU_LATENCY 0x020u
 
 /* c/alpha-LUT */
 #define RV_LUT_ID 0x000u
 #define RV_LUT_ENTRIES 0x004u
 #define RV_LUT_INDEX_MODE 0x008u
+#define RV_LUT_LATENCY 0x00Cu
 
 /* Ray generator */
 #define RV_RAYGEN_ID 0x000u
@@ -142,6 +150,7 @@
 #define RV_VCP_ID 0x000u
 #define RV_VCP_LEVELS 0x004u
 #define RV_VCP_CTRL 0x008u
+#define RV_VCP_LATENCY 0x00Cu
 
 /* Shading unit */
 #define RV_SHADE_ID 0x000u
@@ -151,6 +160,7 @@
 #define RV_SHADE_BG_B 0x010u
 #define RV_SHADE_AMBIENT 0x014u
 #define RV_SHADE_DIFFUSE 0x018u
+#define RV_SHADE_LATENCY 0x01Cu
 
 /* Frame buffer */
 #define RV_FB_ID 0x000u
@@ -198,6 +208,7 @@
 #define RV_SCU_ERR_BAD_VIEW 0x0Au     /* image size or view parameters out of range */
 #define RV_SCU_ERR_INTERNAL_BUS 0x0Bu /* a unit answered an internal transaction with an error */
 #define RV_SCU_ERR_UNSUPPORTED 0x0Cu  /* the command or mode is not implemented */
+#define RV_SCU_ERR_BAD_TIMING 0x0Du   /* DRAM times or layout out of range */
 
 /* --- RV_SCU_VOL_FORMAT values --- */
 #define RV_VOL_FORMAT_U8 0u  /* 1 byte per voxel */
@@ -228,8 +239,19 @@
 #define RV_RAYGEN_STATUS_BUSY (1u << 0)
 
 /* --- Machine cycle (s.4.4): the voxel read time of a VMU node's DRAM --- */
-#define RV_DRAM_ACCESS_PS 160000u /* random access, 160 ns */
-#define RV_DRAM_PAGE_PS 80000u    /* fast-page-mode cycle, 80 ns */
+#define RV_DRAM_ACCESS_PS 160000u /* random access, 160 ns (reset value of SCU_DRAM_ACCESS_PS) */
+#define RV_DRAM_PAGE_PS 80000u    /* fast-page-mode cycle, 80 ns (reset of SCU_DRAM_PAGE_PS) */
+#define RV_DRAM_TIME_MAX_PS 1000000000u /* DRAM times are 1 ps .. 1 ms */
+
+/* --- RV_SCU_DRAM_LAYOUT values: how a continuous sample's 4 reads use the DRAM --- */
+#define RV_DRAM_LAYOUT_PAGE_PAIRS 0u /* vertically adjacent voxels share a page: 2 x (access + page) */
+#define RV_DRAM_LAYOUT_RANDOM 1u     /* no page mode: 4 x access */
+#define RV_DRAM_LAYOUT_PAGE_ROW 2u   /* all 4 in one page: access + 3 x page */
+
+/* --- Pipeline stage latencies in machine cycles (reset values of the units' LATENCY) --- */
+#define RV_VMU_LATENCY_CYCLES 1u   /* the voxel read: the machine cycle itself */
+#define RV_LUT_LATENCY_CYCLES 1u   /* one table read */
+#define RV_SHADE_LATENCY_CYCLES 1u /* one pixel operation */
 
 /* --- RV_VMU_BANK_CTRL values --- */
 #define RV_VMU_BANK_CTRL_CONFIGURE (1u << 0) /* (re)allocate the banks for DIM_X/Y/Z, FORMAT */
@@ -292,6 +314,12 @@
     X(SCU, FRAME_RAYS, RO, 0, "Rays issued for the last frame")                              \
     X(SCU, FRAME_SAMPLES_LO, RO, 0, "Samples composited in the last frame, low word")        \
     X(SCU, FRAME_SAMPLES_HI, RO, 0, "Samples composited in the last frame, high word")       \
+    X(SCU, FRAME_CYCLE_PS, RO, 0, "Machine cycle of the last frame in picoseconds")           \
+    X(SCU, FRAME_PARAM_NS, RO, 0, "Parameter load of the last frame (before its first ray), ns")\
+    X(SCU, FRAME_FILL_NS, RO, 0, "Pipeline fill and drain of the last frame, ns")             \
+    X(SCU, DRAM_ACCESS_PS, RW, RV_DRAM_ACCESS_PS, "VMU DRAM random-access time, ps")          \
+    X(SCU, DRAM_PAGE_PS, RW, RV_DRAM_PAGE_PS, "VMU DRAM fast-page-mode cycle, ps")            \
+    X(SCU, DRAM_LAYOUT, RW, 0, "Continuous model reads, as RV_DRAM_LAYOUT_*")                 \
     X(VMU, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                          \
     X(VMU, INDEX, RO, 0, "This node's number i: it holds slice i of each axis")              \
     X(VMU, DIM_X, RW, 0, "Volume size along x")                                              \
@@ -300,9 +328,11 @@
     X(VMU, FORMAT, RW, 0, "Voxel format, as RV_SCU_VOL_FORMAT")                              \
     X(VMU, BANK_CTRL, WO, 0, "bit 0 CONFIGURE: allocate the banks this node needs")         \
     X(VMU, BANK_STATUS, RO, 0, "bit 0/1/2: X/Y/Z bank present")                              \
+    X(VMU, LATENCY, RO, RV_VMU_LATENCY_CYCLES, "Stage latency in machine cycles")             \
     X(LUT, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                          \
     X(LUT, ENTRIES, RW, 0, "Entries in the table: 256 or 65536")                             \
     X(LUT, INDEX_MODE, RW, 0, "Index mode, as RENDER_MODE bits 2-3")                         \
+    X(LUT, LATENCY, RO, RV_LUT_LATENCY_CYCLES, "Stage latency in machine cycles")             \
     X(RAYGEN, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                       \
     X(RAYGEN, CTRL, RW, 0, "bit 0 START: generate the frame's rays")                         \
     X(RAYGEN, STATUS, RO, 0, "bit 0 BUSY")                                                   \
@@ -327,6 +357,7 @@
     X(VCP, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                          \
     X(VCP, LEVELS, RO, 9, "Tree levels, log2 of the node count")                             \
     X(VCP, CTRL, RW, 0, "bit 0 DEPTH: also composite the opacity-weighted depth")             \
+    X(VCP, LATENCY, RO, 9, "Stage latency in machine cycles: one per tree level")             \
     X(SHADE, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                        \
     X(SHADE, CTRL, RW, 0, "bit 0: depth-gradient shading on")                                \
     X(SHADE, BG_R, RW, 0, "Background red, float32 bits")                                   \
@@ -334,6 +365,7 @@
     X(SHADE, BG_B, RW, 0, "Background blue, float32 bits")                                  \
     X(SHADE, AMBIENT, RW, 0, "Ambient term of the shading factor, float32 bits")              \
     X(SHADE, DIFFUSE, RW, 0, "Diffuse term of the shading factor, float32 bits")              \
+    X(SHADE, LATENCY, RO, RV_SHADE_LATENCY_CYCLES, "Stage latency in machine cycles")         \
     X(FB, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                           \
     X(FB, WIDTH, RW, 0, "Frame width in pixels")                                             \
     X(FB, HEIGHT, RW, 0, "Frame height in pixels")                                           \
