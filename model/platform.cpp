@@ -83,8 +83,9 @@ platform::platform(sc_core::sc_module_name name, const platform_config& config)
     link_pixels.out.bind(shading.pixels_in);
     shading.frame_out.bind(link_frame.in); // shaded rows -> frame memory
     link_frame.out.bind(frame.pixels_in);
-    shading.set_frame_done([this](const sc_core::sc_time& when, uint64_t rays, uint64_t samples) {
-        control.frame_done(when, rays, samples);
+    shading.set_frame_done([this](const sc_core::sc_time& when,
+                                  const shading_unit::frame_figures& f) {
+        control.frame_done(when, f.rays, f.samples, f.conflicts, f.stall_cycles);
     });
 }
 

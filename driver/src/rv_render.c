@@ -43,7 +43,10 @@ rv_status rv_write_render_mode(rv_device *dev)
     uint32_t mode = ((uint32_t)dev->mode.model << RV_MODE_MODEL_SHIFT) |
                     ((uint32_t)dev->view.projection << RV_MODE_PROJ_SHIFT) |
                     ((uint32_t)dev->mode.lut_index << RV_MODE_INDEX_SHIFT) |
-                    ((dev->mode.depth_gradient_shading ? 1u : 0u) << RV_MODE_SHADING_SHIFT);
+                    ((dev->mode.depth_gradient_shading ? 1u : 0u) << RV_MODE_SHADING_SHIFT) |
+                    ((uint32_t)dev->mode.sampling << RV_MODE_SAMPLING_SHIFT) |
+                    ((uint32_t)dev->mode.memory << RV_MODE_MEMORY_SHIFT) |
+                    ((dev->mode.count_bank_loads ? 1u : 0u) << RV_MODE_ACCOUNT_SHIFT);
     return rv_reg_write(dev, RV_SCU_RENDER_MODE, mode);
 }
 
@@ -115,7 +118,11 @@ rv_status rv_set_mode(rv_device *dev, const rv_mode *mode)
     }
     if ((mode->model != RV_DISCRETE && mode->model != RV_CONTINUOUS) ||
         (mode->lut_index != RV_INDEX_VALUE && mode->lut_index != RV_INDEX_DIFFERENCE) ||
-        (mode->depth_gradient_shading != 0 && mode->depth_gradient_shading != 1)) {
+        (mode->depth_gradient_shading != 0 && mode->depth_gradient_shading != 1) ||
+        (mode->sampling != RV_SAMPLING_PRINCIPAL && mode->sampling != RV_SAMPLING_EQUAL_STEP) ||
+        (mode->memory != RV_MEMORY_TRIPLE && mode->memory != RV_MEMORY_SKEWED &&
+         mode->memory != RV_MEMORY_SLICES) ||
+        (mode->count_bank_loads != 0 && mode->count_bank_loads != 1)) {
         return RV_ERR_BAD_VALUE;
     }
     if (mode->depth_gradient_shading &&
@@ -208,7 +215,12 @@ rv_status rv_wait(rv_device *dev, uint32_t timeout_us)
         return st;
     }
     uint32_t ns_lo = 0, ns_hi = 0, rays = 0, s_lo = 0, s_hi = 0, cycle = 0, param = 0, fill = 0;
+    uint32_t c_lo = 0, c_hi = 0, st_lo = 0, st_hi = 0;
     if ((st = rv_reg_read(dev, RV_SCU_FRAME_NS_LO, &ns_lo)) != RV_OK ||
+        (st = rv_reg_read(dev, RV_SCU_FRAME_CONFLICTS_LO, &c_lo)) != RV_OK ||
+        (st = rv_reg_read(dev, RV_SCU_FRAME_CONFLICTS_HI, &c_hi)) != RV_OK ||
+        (st = rv_reg_read(dev, RV_SCU_FRAME_STALLS_LO, &st_lo)) != RV_OK ||
+        (st = rv_reg_read(dev, RV_SCU_FRAME_STALLS_HI, &st_hi)) != RV_OK ||
         (st = rv_reg_read(dev, RV_SCU_FRAME_CYCLE_PS, &cycle)) != RV_OK ||
         (st = rv_reg_read(dev, RV_SCU_FRAME_PARAM_NS, &param)) != RV_OK ||
         (st = rv_reg_read(dev, RV_SCU_FRAME_FILL_NS, &fill)) != RV_OK ||
@@ -224,6 +236,8 @@ rv_status rv_wait(rv_device *dev, uint32_t timeout_us)
     dev->frame_info.machine_cycle_ps = cycle;
     dev->frame_info.parameter_load_ns = param;
     dev->frame_info.pipeline_fill_ns = fill;
+    dev->frame_info.bank_conflicts = ((uint64_t)c_hi << 32) | c_lo;
+    dev->frame_info.stall_cycles = ((uint64_t)st_hi << 32) | st_lo;
     dev->frame_width = dev->view.width;
     dev->frame_height = dev->view.height;
     dev->frame_valid = true;

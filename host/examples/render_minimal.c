@@ -42,7 +42,8 @@ int main(void)
     view.up[2] = 1.0f;
     view.fov_deg = 30.0f;
     view.width = view.height = 64;
-    rv_mode mode = {RV_CONTINUOUS, RV_INDEX_VALUE, 0, 0.0f, 0.0f};
+    rv_mode mode = {0}; /* the machine as the paper describes it */
+    mode.model = RV_CONTINUOUS;
     if (st == RV_OK) st = rv_set_view(dev, &view);
     if (st == RV_OK) st = rv_set_mode(dev, &mode);
     if (st == RV_OK) st = rv_render_start(dev);

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -370,6 +371,105 @@ int run_paper_table()
     return 0;
 }
 
+struct conflict_options {
+    std::vector<uint32_t> sizes{256, 512};
+    double step_deg = 10;
+    uint32_t image = 512;
+    std::string model = "discrete";
+    std::string csv_path;
+};
+
+// The bank-conflict study (s.6.1): frame time against view angle for each memory organisation x
+// sampling, from frames the model renders with bank accounting on.
+int run_conflicts(const conflict_options& opt)
+{
+    struct arch {
+        const char* memory_name;
+        rv_memory memory;
+        const char* sampling_name;
+        rv_sampling sampling;
+    };
+    const arch archs[] = {{"triple", RV_MEMORY_TRIPLE, "principal-axis", RV_SAMPLING_PRINCIPAL},
+                          {"triple", RV_MEMORY_TRIPLE, "equal-step", RV_SAMPLING_EQUAL_STEP},
+                          {"skewed", RV_MEMORY_SKEWED, "principal-axis", RV_SAMPLING_PRINCIPAL},
+                          {"skewed", RV_MEMORY_SKEWED, "equal-step", RV_SAMPLING_EQUAL_STEP},
+                          {"slices", RV_MEMORY_SLICES, "principal-axis", RV_SAMPLING_PRINCIPAL},
+                          {"slices", RV_MEMORY_SLICES, "equal-step", RV_SAMPLING_EQUAL_STEP}};
+    std::ofstream csv_file;
+    output_set out;
+    if (!opt.csv_path.empty()) {
+        csv_file.open(out.temp_for(opt.csv_path));
+        if (!csv_file) throw run_error("cannot write " + opt.csv_path);
+    }
+    std::ostream& csv = opt.csv_path.empty() ? std::cout : csv_file;
+    csv << "size,sweep,angle_deg,memory,sampling,model,rays,samples,conflicts,conflicts_per_ray,"
+           "stall_cycles,frame_ms\n";
+    const double pi = 3.14159265358979323846;
+    for (uint32_t n : opt.sizes) {
+        loaded_scene l;
+        l.s = scene_of(scene_options{});
+        l.s.name = "bank conflicts";
+        l.s.phantom = "radial-ball";
+        l.s.dims = {n, n, n};
+        rv::host::set_model(l.s, opt.model);
+        rv::host::set_projection(l.s, "parallel");
+        l.s.view.width = l.s.view.height = opt.image;
+        l.s.view.view_height = 1.8f * n; // the cube's diagonal is 1.73 n
+        l.v = rv::host::load_volume(l.s);
+        l.lut = rv::host::build_lut(l.s, l.v);
+        session m;
+        double upload_ns = 0, lut_ns = 0;
+        prepare(m, l, upload_ns, lut_ns);
+        for (const char* sweep : {"about-z", "oblique"}) {
+            for (double angle = 0; angle <= 90.0 + 1e-9; angle += opt.step_deg) {
+                const double t = angle * pi / 180.0, e = 30.0 * pi / 180.0;
+                // about-z: the eye turns from +x to -y in the xy plane (ray steps of mixed sign in
+                // x and y); oblique: the eye 30 degrees above the xy plane, turning from +x to +y.
+                const double dir[3] = {
+                    std::strcmp(sweep, "about-z") == 0 ? std::cos(t) : std::cos(t) * std::cos(e),
+                    std::strcmp(sweep, "about-z") == 0 ? -std::sin(t) : std::sin(t) * std::cos(e),
+                    std::strcmp(sweep, "about-z") == 0 ? 0.0 : std::sin(e)};
+                for (int i = 0; i < 3; ++i) {
+                    l.s.view.center[i] = n / 2.0f;
+                    l.s.view.eye[i] = static_cast<float>(n / 2.0 + 2.0 * n * dir[i]);
+                }
+                l.s.view.up[0] = 0;
+                l.s.view.up[1] = 0;
+                l.s.view.up[2] = 1;
+                check(rv_set_view(m.dev(), &l.s.view), "view");
+                for (const arch& a : archs) {
+                    rv_mode mode = l.s.mode;
+                    mode.memory = a.memory;
+                    mode.sampling = a.sampling;
+                    mode.count_bank_loads = 1;
+                    check(rv_set_mode(m.dev(), &mode), "mode");
+                    rv_frame_info info{};
+                    render_frame(m, l, info);
+                    char line[256];
+                    std::snprintf(line, sizeof line, "%u,%s,%.1f,%s,%s,%s,%u,%llu,%llu,%.4f,%llu,%.4f\n",
+                                  n, sweep, angle, a.memory_name, a.sampling_name,
+                                  l.s.model_name.c_str(), info.rays,
+                                  static_cast<unsigned long long>(info.samples),
+                                  static_cast<unsigned long long>(info.bank_conflicts),
+                                  static_cast<double>(info.bank_conflicts) / info.rays,
+                                  static_cast<unsigned long long>(info.stall_cycles),
+                                  info.simulated_ns / 1e6);
+                    csv << line;
+                    if (!opt.csv_path.empty()) {
+                        std::cout << line << std::flush;
+                    }
+                }
+            }
+        }
+    }
+    if (!opt.csv_path.empty()) {
+        csv_file.close();
+        if (!csv_file) throw run_error("cannot write " + opt.csv_path);
+    }
+    out.commit();
+    return 0;
+}
+
 struct upload_options {
     uint32_t side = 256;
     std::string report_path, trace_path;
@@ -454,6 +554,20 @@ int main(int argc, char** argv)
     add_scene_options(bench_frame, bn.scene);
     bench_frame->add_option("--runs", bn.runs, "Frames per renderer")->check(CLI::Range(1u, 100u));
 
+    conflict_options cf;
+    CLI::App* bench_conflicts = bench->add_subcommand(
+        "conflicts", "Frame time against view angle for each memory organisation (triple, skewed, "
+                     "slices) x sampling (principal-axis, equal-step), with bank accounting (CSV)");
+    bench_conflicts->add_option("--sizes", cf.sizes, "Volume sides (each 1..512)")
+        ->check(CLI::Range(1u, 512u));
+    bench_conflicts->add_option("--step", cf.step_deg, "Angle step in degrees")
+        ->check(CLI::Range(0.5, 90.0));
+    bench_conflicts->add_option("--image", cf.image, "Image side in pixels")
+        ->check(CLI::Range(1u, RV_MAX_IMAGE_SIDE));
+    bench_conflicts->add_option("--model", cf.model, "Volume model")
+        ->check(CLI::IsMember({"discrete", "continuous"}));
+    bench_conflicts->add_option("--csv", cf.csv_path, "Write the CSV here (default: stdout)");
+
     upload_options up;
     CLI::App* upload = app.add_subcommand(
         "upload", "Upload the default volume (Shepp-Logan phantom) and LUT through the SCU and "
@@ -478,6 +592,7 @@ int main(int argc, char** argv)
     try {
         if (render->parsed()) return run_render(rd);
         if (bench_frame->parsed()) return run_bench(bn);
+        if (bench_conflicts->parsed()) return run_conflicts(cf);
         if (upload->parsed()) return run_upload(up);
         if (paper->parsed()) return run_paper_table();
         if (default_scene->parsed()) {

@@ -103,6 +103,10 @@ struct slice_range {
     int first;         // first slice in depth order
     int step;          // +1 or -1
     int count;         // samples (0: the ray misses the volume)
+    // Equal-step sampling (the what-if of s.6.1, not the machine's): sample j is at
+    // t0 + j, one voxel apart along the ray; first = 0, step = +1.
+    bool equal_step = false;
+    double t0 = 0.0;
 };
 
 inline double slice_t(const ray_geometry& ray, unsigned axis, int k)
@@ -128,6 +132,55 @@ inline bool slice_sampled(const ray_geometry& ray, const slice_range& s, int k,
     double pu, pv;
     slice_point(ray, s, k, pu, pv);
     return pu >= 0.0 && pu <= dims[s.u] && pv >= 0.0 && pv <= dims[s.v];
+}
+
+// The t interval of the ray inside the box [0, n]^3 (closed), from t >= 0; false if it misses.
+inline bool box_interval(const ray_geometry& ray, const uint32_t dims[3], double& t_in,
+                         double& t_out)
+{
+    t_in = 0.0;
+    t_out = INFINITY;
+    for (unsigned a = 0; a < 3; ++a) {
+        const double o = ray.origin[a], d = ray.direction[a];
+        if (d == 0.0) {
+            if (o < 0.0 || o > dims[a]) return false;
+            continue;
+        }
+        double t0 = (0.0 - o) / d, t1 = (dims[a] - o) / d;
+        if (t0 > t1) std::swap(t0, t1);
+        t_in = std::max(t_in, t0);
+        t_out = std::min(t_out, t1);
+    }
+    return t_in <= t_out;
+}
+
+// Equal steps along the ray (the usual method the paper argues against, Fig. 3): samples at
+// t_in + 0.5, t_in + 1.5, ... inside the volume.
+inline slice_range equal_step_samples(const ray_geometry& ray, const uint32_t dims[3])
+{
+    slice_range s{};
+    s.axis = principal_axis(ray.direction);
+    s.u = s.axis == 0 ? 1 : 0;
+    s.v = s.axis == 2 ? 1 : 2;
+    s.step = 1;
+    s.equal_step = true;
+    double t_in, t_out;
+    if (!box_interval(ray, dims, t_in, t_out)) return s;
+    s.t0 = t_in + 0.5;
+    s.count = t_out > s.t0 ? static_cast<int>(std::ceil(t_out - s.t0)) : 0;
+    return s;
+}
+
+// The ray parameter of sample j.
+inline double sample_t(const ray_geometry& ray, const slice_range& s, int j)
+{
+    return s.equal_step ? s.t0 + j : slice_t(ray, s.axis, s.first + j * s.step);
+}
+
+// The volume point of sample j.
+inline vec3 sample_point(const ray_geometry& ray, const slice_range& s, int j)
+{
+    return add(ray.origin, scale(ray.direction, sample_t(ray, s, j)));
 }
 
 inline slice_range sample_slices(const ray_geometry& ray, const uint32_t dims[3])
@@ -196,6 +249,29 @@ inline float slice_sample(const Fetch& voxel, double pu, double pv, int nu, int 
                     static_cast<float>(voxel(u0, v1)), static_cast<float>(voxel(u1, v1)), fu, fv);
 }
 
+// An equal-step sample at point p (not on a slice plane): discrete, the voxel whose cell holds p;
+// continuous, trilinear between the two slices of the principal axis around p, each bilinear as
+// in slice_sample. `voxel(k, iu, iv)` reads slice k of the principal axis.
+template <class Fetch3>
+inline float point_sample(const Fetch3& voxel, const vec3& p, const slice_range& s,
+                          const uint32_t dims[3], bool continuous)
+{
+    const int n = static_cast<int>(dims[s.axis]);
+    const double pa = p[s.axis], pu = p[s.u], pv = p[s.v];
+    const int nu = static_cast<int>(dims[s.u]), nv = static_cast<int>(dims[s.v]);
+    if (!continuous) {
+        const int k = std::clamp(static_cast<int>(std::floor(pa)), 0, n - 1);
+        return slice_sample([&](int iu, int iv) { return voxel(k, iu, iv); }, pu, pv, nu, nv, false);
+    }
+    const double ga = pa - 0.5, ga_floor = std::floor(ga);
+    const float fa = static_cast<float>(ga - ga_floor);
+    const int k0 = std::clamp(static_cast<int>(ga_floor), 0, n - 1);
+    const int k1 = std::clamp(static_cast<int>(ga_floor) + 1, 0, n - 1);
+    const float v0 = slice_sample([&](int iu, int iv) { return voxel(k0, iu, iv); }, pu, pv, nu, nv, true);
+    const float v1 = slice_sample([&](int iu, int iv) { return voxel(k1, iu, iv); }, pu, pv, nu, nv, true);
+    return (1 - fa) * v0 + fa * v1;
+}
+
 // ---------------------------------------------------------------------------------------------
 // c/alpha-LUT (s.4.2.3)
 // ---------------------------------------------------------------------------------------------
@@ -252,7 +328,7 @@ constexpr kad clear_depth_leaf{clear_leaf, 0.0f};
 // The depth-channel leaf of sample j: its ray parameter weighted by its opacity.
 inline kad depth_leaf(const ka& leaf, const ray_geometry& ray, const slice_range& s, int j)
 {
-    const double t = slice_t(ray, s.axis, s.first + j * s.step);
+    const double t = sample_t(ray, s, j);
     return kad{leaf, static_cast<float>(t) * (1.0f - leaf.alpha)};
 }
 
@@ -280,6 +356,13 @@ inline Leaf tree_reduce(std::vector<Leaf>& level)
 inline int first_leaf(const slice_range& s, int n)
 {
     return s.step > 0 ? s.first : n - 1 - s.first;
+}
+
+// The tree's leaf count for a ray: the slices of its principal axis (the volume's side `n`);
+// equal-step samples fill the leaves from 0.
+inline int tree_span(const slice_range& s, int n)
+{
+    return s.equal_step ? std::max(s.count, 1) : n;
 }
 
 // One ray through the tree: its `count` samples at leaves first_leaf.., the rest clear.

@@ -25,6 +25,12 @@ struct ray_batch {
     uint32_t dims[3] = {0, 0, 0};
     // The machine clock: every stage adds its latency in these cycles to the annotated delay.
     uint64_t cycle_ps = 0;
+    // The what-if architecture (RV_MODE_MEMORY_*): which bank each read would hit.
+    uint32_t memory = 0;
+    bool account = false;  // count bank loads even for triple banks and principal-axis sampling
+    bool first = false;    // the frame's first batch
+    // Filled by the VMU: bank-conflicting reads and the stall cycles they cost (this row).
+    uint64_t conflicts = 0, stall_cycles = 0;
     // Filled by the VMU nodes: one value per sample, in depth order.
     std::vector<float> values;
     // Filled by the LUT: (K, alpha) per sample.

@@ -286,6 +286,14 @@ void scu::start_render()
     }
     const uint32_t mode = m_regs.get(RV_SCU_RENDER_MODE);
     const bool shaded = (mode & RV_MODE_SHADING_MASK) != 0;
+    if (((mode & RV_MODE_MEMORY_MASK) >> RV_MODE_MEMORY_SHIFT) > RV_MODE_MEMORY_SLICES ||
+        (mode & ~(RV_MODE_MODEL_MASK | RV_MODE_PROJ_MASK | RV_MODE_INDEX_MASK |
+                  RV_MODE_SHADING_MASK | RV_MODE_SAMPLING_MASK | RV_MODE_MEMORY_MASK |
+                  RV_MODE_ACCOUNT_MASK)) != 0 ||
+        ((mode & RV_MODE_INDEX_MASK) >> RV_MODE_INDEX_SHIFT) > RV_MODE_INDEX_DIFFERENCE) {
+        fail(RV_SCU_ERR_UNSUPPORTED);
+        return;
+    }
     const uint32_t access_ps = m_regs.get(RV_SCU_DRAM_ACCESS_PS);
     const uint32_t page_ps = m_regs.get(RV_SCU_DRAM_PAGE_PS);
     const uint32_t layout = m_regs.get(RV_SCU_DRAM_LAYOUT);
@@ -336,7 +344,8 @@ void scu::start_render()
     m_activity = activity::draining;
 }
 
-void scu::frame_done(const sc_time& when, uint64_t rays, uint64_t samples)
+void scu::frame_done(const sc_time& when, uint64_t rays, uint64_t samples, uint64_t conflicts,
+                     uint64_t stall_cycles)
 {
     if (!m_rendering) {
         return;
@@ -347,8 +356,12 @@ void scu::frame_done(const sc_time& when, uint64_t rays, uint64_t samples)
     m_regs.set(RV_SCU_FRAME_NS_HI, static_cast<uint32_t>(ns >> 32));
     m_regs.set(RV_SCU_FRAME_RAYS, static_cast<uint32_t>(rays));
     m_regs.set(RV_SCU_FRAME_CYCLE_PS, m_frame_cycle_ps);
-    // Beyond one cycle per ray: the pipeline's fill and drain.
-    const double issue_ns = static_cast<double>(rays) * m_frame_cycle_ps / 1e3;
+    m_regs.set(RV_SCU_FRAME_CONFLICTS_LO, static_cast<uint32_t>(conflicts));
+    m_regs.set(RV_SCU_FRAME_CONFLICTS_HI, static_cast<uint32_t>(conflicts >> 32));
+    m_regs.set(RV_SCU_FRAME_STALLS_LO, static_cast<uint32_t>(stall_cycles));
+    m_regs.set(RV_SCU_FRAME_STALLS_HI, static_cast<uint32_t>(stall_cycles >> 32));
+    // Beyond one cycle per ray and the stalls: the pipeline's fill and drain.
+    const double issue_ns = static_cast<double>(rays + stall_cycles) * m_frame_cycle_ps / 1e3;
     m_regs.set(RV_SCU_FRAME_FILL_NS, static_cast<uint32_t>(std::max(0.0, ns - issue_ns) + 0.5));
     m_regs.set(RV_SCU_FRAME_SAMPLES_LO, static_cast<uint32_t>(samples));
     m_regs.set(RV_SCU_FRAME_SAMPLES_HI, static_cast<uint32_t>(samples >> 32));

@@ -33,7 +33,8 @@ public:
     void set_irq_handler(std::function<void(bool)> handler) { m_irq_handler = std::move(handler); }
     reg_bank& regs() { return m_regs; }
     // The frame-done wire from the shading unit.
-    void frame_done(const sc_core::sc_time& when, uint64_t rays, uint64_t samples);
+    void frame_done(const sc_core::sc_time& when, uint64_t rays, uint64_t samples,
+                    uint64_t conflicts, uint64_t stall_cycles);
 
 private:
     enum class activity { idle, volume_stream, lut_stream, draining };

@@ -23,7 +23,7 @@ void vcp_tree::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& de
     for (size_t r = 0; r < batch.rays.size(); ++r) {
         const ray_record& ray = batch.rays[r];
         const eq::slice_range& s = ray.slices;
-        const int n = static_cast<int>(batch.dims[s.axis]);
+        const int n = eq::tree_span(s, static_cast<int>(batch.dims[s.axis]));
         const eq::ka* leaves = batch.leaves.data() + ray.first_value;
         if (!with_depth) {
             batch.composited[r] = eq::tree_composite(leaves, s, n, eq::clear_leaf, m_level);

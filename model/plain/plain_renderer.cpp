@@ -19,6 +19,7 @@ settings settings_from(const rv_view& view, const rv_mode& mode)
     s.continuous = mode.model == RV_CONTINUOUS;
     s.by_difference = mode.lut_index == RV_INDEX_DIFFERENCE;
     s.depth_gradient = mode.depth_gradient_shading != 0;
+    s.equal_step = mode.sampling == RV_SAMPLING_EQUAL_STEP;
     s.ambient = mode.shading_ambient;
     s.diffuse = mode.shading_diffuse;
     for (int i = 0; i < 3; ++i) s.background[i] = view.background[i];
@@ -61,24 +62,31 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
         for (uint32_t c = 0; c < cam.width; ++c) {
             const size_t pixel = c + static_cast<size_t>(cam.width) * w;
             const eq::ray_geometry ray = eq::camera_ray(cam, c, w);
-            const eq::slice_range sl = eq::sample_slices(ray, dims);
+            const eq::slice_range sl = s.equal_step ? eq::equal_step_samples(ray, dims)
+                                                    : eq::sample_slices(ray, dims);
             ++out.rays;
             out.samples += static_cast<uint64_t>(sl.count);
             values.resize(static_cast<size_t>(sl.count));
             leaves.resize(values.size());
+            auto fetch3 = [&](int k, int iu, int iv) {
+                uint32_t at[3];
+                at[sl.axis] = static_cast<uint32_t>(k);
+                at[sl.u] = static_cast<uint32_t>(iu);
+                at[sl.v] = static_cast<uint32_t>(iv);
+                return voxel_at(at[0] + static_cast<size_t>(dims[0]) *
+                                            (at[1] + static_cast<size_t>(dims[1]) * at[2]));
+            };
             for (int j = 0; j < sl.count; ++j) {
+                if (sl.equal_step) {
+                    values[j] = eq::point_sample(fetch3, eq::sample_point(ray, sl, j), sl, dims,
+                                                 s.continuous);
+                    continue;
+                }
                 const int k = sl.first + j * sl.step;
                 double pu, pv;
                 eq::slice_point(ray, sl, k, pu, pv);
-                auto fetch = [&](int iu, int iv) {
-                    uint32_t at[3];
-                    at[sl.axis] = static_cast<uint32_t>(k);
-                    at[sl.u] = static_cast<uint32_t>(iu);
-                    at[sl.v] = static_cast<uint32_t>(iv);
-                    return voxel_at(at[0] + static_cast<size_t>(dims[0]) *
-                                                (at[1] + static_cast<size_t>(dims[1]) * at[2]));
-                };
-                values[j] = eq::slice_sample(fetch, pu, pv, static_cast<int>(dims[sl.u]),
+                values[j] = eq::slice_sample([&](int iu, int iv) { return fetch3(k, iu, iv); },
+                                             pu, pv, static_cast<int>(dims[sl.u]),
                                              static_cast<int>(dims[sl.v]), s.continuous);
             }
             for (int j = 0; j < sl.count; ++j) {
@@ -86,7 +94,7 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
                                                        eq::lut_index(s.by_difference,
                                                                      values.data(), j)));
             }
-            const int n = static_cast<int>(dims[sl.axis]);
+            const int n = eq::tree_span(sl, static_cast<int>(dims[sl.axis]));
             if (!s.depth_gradient) {
                 composited[pixel] = eq::kad{
                     eq::tree_composite(leaves.data(), sl, n, eq::clear_leaf, scratch), 0.0f};

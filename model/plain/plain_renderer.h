@@ -26,6 +26,7 @@ struct settings {
     bool continuous = false;
     bool by_difference = false;
     bool depth_gradient = false;
+    bool equal_step = false; // the what-if sampling (docs/design.md, "Bank conflicts")
     float ambient = 0.0f, diffuse = 0.0f;
     float background[3] = {0.0f, 0.0f, 0.0f};
 };

@@ -58,6 +58,11 @@ void ray_generator::generate_frame()
     batch.dims[1] = m_regs.get(RV_RAYGEN_DIM_Y);
     batch.dims[2] = m_regs.get(RV_RAYGEN_DIM_Z);
     batch.cycle_ps = m_regs.get(RV_RAYGEN_CYCLE_PS);
+    const uint32_t mode = m_regs.get(RV_RAYGEN_MODE);
+    batch.memory = (mode & RV_MODE_MEMORY_MASK) >> RV_MODE_MEMORY_SHIFT;
+    batch.account = (mode & RV_MODE_ACCOUNT_MASK) != 0;
+    const bool equal_step = ((mode & RV_MODE_SAMPLING_MASK) >> RV_MODE_SAMPLING_SHIFT) ==
+                            RV_MODE_SAMPLING_EQUAL_STEP;
     for (uint32_t row = 0; row < cam.height; ++row) {
         batch.rays.clear();
         uint32_t samples = 0;
@@ -65,12 +70,14 @@ void ray_generator::generate_frame()
             ray_record r;
             r.pixel = col + cam.width * row;
             r.geom = eq::camera_ray(cam, col, row);
-            r.slices = eq::sample_slices(r.geom, batch.dims);
+            r.slices = equal_step ? eq::equal_step_samples(r.geom, batch.dims)
+                                  : eq::sample_slices(r.geom, batch.dims);
             r.first_value = samples;
             samples += static_cast<uint32_t>(r.slices.count);
             batch.rays.push_back(r);
         }
         batch.values.assign(samples, 0.0f);
+        batch.first = row == 0;
         batch.last = row + 1 == cam.height;
         sc_core::wait(cycle * static_cast<double>(cam.width));
         tlm::tlm_generic_payload gp;

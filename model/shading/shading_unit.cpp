@@ -19,9 +19,11 @@ void shading_unit::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time
     const bool shaded = (m_regs.get(RV_SHADE_CTRL) & RV_SHADE_CTRL_DEPTH_GRADIENT) != 0;
     delay += cycles(m_regs.get(RV_SHADE_LATENCY), batch.cycle_ps);
     for (const ray_record& ray : batch.rays) {
-        m_samples += static_cast<uint64_t>(ray.slices.count);
+        m_figures.samples += static_cast<uint64_t>(ray.slices.count);
     }
-    m_rays += batch.rays.size();
+    m_figures.rays += batch.rays.size();
+    m_figures.conflicts += batch.conflicts;
+    m_figures.stall_cycles += batch.stall_cycles;
     if (!batch.rays.empty()) {
         row r;
         r.first_pixel = batch.rays.front().pixel;
@@ -55,9 +57,9 @@ void shading_unit::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time
     gp.set_response_status(tlm::TLM_OK_RESPONSE);
     if (batch.last) {
         if (m_frame_done) {
-            m_frame_done(sc_core::sc_time_stamp() + delay, m_rays, m_samples);
+            m_frame_done(sc_core::sc_time_stamp() + delay, m_figures);
         }
-        m_rays = m_samples = 0;
+        m_figures = frame_figures{};
     }
 }
 

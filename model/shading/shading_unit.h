@@ -24,9 +24,12 @@ public:
 
     explicit shading_unit(sc_core::sc_module_name name);
 
-    // The frame-done wire to the SCU: called at the time the last pixel is written, with the
-    // frame's ray and sample counts.
-    void set_frame_done(std::function<void(const sc_core::sc_time&, uint64_t, uint64_t)> done)
+    // What the frame-done wire reports to the SCU.
+    struct frame_figures {
+        uint64_t rays = 0, samples = 0, conflicts = 0, stall_cycles = 0;
+    };
+    // The frame-done wire to the SCU: called at the time the last pixel is written.
+    void set_frame_done(std::function<void(const sc_core::sc_time&, const frame_figures&)> done)
     {
         m_frame_done = std::move(done);
     }
@@ -43,10 +46,10 @@ private:
     // Shade `cur` (with its neighbour rows, either may be null) and write it to the frame.
     void emit_row(const row* up, const row& cur, const row* down, sc_core::sc_time& delay);
 
-    std::function<void(const sc_core::sc_time&, uint64_t, uint64_t)> m_frame_done;
+    std::function<void(const sc_core::sc_time&, const frame_figures&)> m_frame_done;
     std::deque<row> m_window; // depth-gradient shading needs the rows above and below
     std::vector<float> m_out;
-    uint64_t m_rays = 0, m_samples = 0;
+    frame_figures m_figures;
 };
 
 } // namespace rv

@@ -6,7 +6,8 @@
 namespace rv {
 
 vmu_array::vmu_array(sc_core::sc_module_name name, sc_core::sc_vector<vmu_node>& nodes)
-    : sc_module(name), rays_in("rays_in"), values_out("values_out"), m_nodes(nodes)
+    : sc_module(name), rays_in("rays_in"), values_out("values_out"), m_nodes(nodes),
+      m_load(static_cast<unsigned>(nodes.size()))
 {
     rays_in.register_b_transport(this, &vmu_array::b_transport);
 }
@@ -14,15 +15,54 @@ vmu_array::vmu_array(sc_core::sc_module_name name, sc_core::sc_vector<vmu_node>&
 void vmu_array::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay)
 {
     ray_batch& batch = *batch_of(gp.get_data_ptr());
+    if (batch.first) m_frame_stalls = 0;
+    batch.conflicts = batch.stall_cycles = 0;
+    const unsigned banks = static_cast<unsigned>(m_nodes.size());
+    // Reads a triple-storage node makes in one machine cycle: the bank capacity per cycle.
+    const uint32_t capacity = batch.continuous ? 4 : 1;
     for (const ray_record& ray : batch.rays) {
         const eq::slice_range& s = ray.slices;
-        for (int j = 0; j < s.count; ++j) {
-            const int k = s.first + j * s.step; // depth order: reversed for a negative direction
-            batch.values[ray.first_value + j] = m_nodes[k].sample(ray, batch.continuous);
+        float* out = batch.values.data() + ray.first_value;
+        // The machine itself (triple banks, principal-axis sampling) cannot conflict: every
+        // sample is on another slice, so in another node. Only the what-ifs are accounted,
+        // unless ACCOUNT asks to count (and so show) it.
+        if (!s.equal_step && batch.memory == RV_MODE_MEMORY_TRIPLE && !batch.account) {
+            for (int j = 0; j < s.count; ++j) {
+                const int k = s.first + j * s.step; // depth order: reversed for a negative direction
+                out[j] = m_nodes[k].sample(ray, batch.continuous);
+            }
+            continue;
         }
+        auto log = [&](const uint32_t voxel[3]) {
+            m_load.add(bank_of(batch.memory, s.axis, voxel, banks));
+        };
+        const axis a = static_cast<axis>(s.axis);
+        for (int j = 0; j < s.count; ++j) {
+            if (!s.equal_step) {
+                out[j] = m_nodes[s.first + j * s.step].sample_logged(ray, batch.continuous, log);
+                continue;
+            }
+            // An equal-step sample lies between slices: it reads the principal-axis banks of
+            // the one or two slices around it.
+            const eq::vec3 p = eq::sample_point(ray.geom, s, j);
+            out[j] = eq::point_sample(
+                [&](int k, int u, int v) {
+                    uint32_t at[3];
+                    at[s.axis] = static_cast<uint32_t>(k);
+                    at[s.u] = static_cast<uint32_t>(u);
+                    at[s.v] = static_cast<uint32_t>(v);
+                    log(at);
+                    return m_nodes[k].voxel(a, u, v);
+                },
+                p, s, batch.dims, batch.continuous);
+        }
+        batch.stall_cycles += m_load.finish(capacity, batch.conflicts) - 1;
     }
-    // The row's last ray leaves the nodes LATENCY cycles after it entered.
-    delay += mmio_unit::cycles(m_nodes[0].regs().get(RV_VMU_LATENCY), batch.cycle_ps);
+    m_frame_stalls += batch.stall_cycles;
+    // The row's last ray leaves the nodes LATENCY cycles after it entered, later by every stall
+    // of this frame so far (the pipeline waited for the busy banks).
+    delay += mmio_unit::cycles(m_nodes[0].regs().get(RV_VMU_LATENCY) + m_frame_stalls,
+                               batch.cycle_ps);
     values_out->b_transport(gp, delay);
 }
 

@@ -29,6 +29,25 @@ public:
     // This node's sample of a ray on its slice of the ray's principal axis (s.4.2.2): 1 voxel
     // in the discrete model, the 4 grid values around the point, bilinear, in the continuous.
     float sample(const ray_record& ray, bool continuous) const;
+    // The same, telling `log` the (x, y, z) of every voxel it reads (for bank accounting).
+    template <class Log>
+    float sample_logged(const ray_record& ray, bool continuous, const Log& log) const
+    {
+        const eq::slice_range& s = ray.slices;
+        const axis a = static_cast<axis>(s.axis);
+        double pu, pv;
+        eq::slice_point(ray.geom, s, static_cast<int>(m_index), pu, pv);
+        return eq::slice_sample(
+            [&](int u, int v) {
+                uint32_t at[3];
+                at[s.axis] = m_index;
+                at[s.u] = static_cast<uint32_t>(u);
+                at[s.v] = static_cast<uint32_t>(v);
+                log(at);
+                return voxel(a, u, v);
+            },
+            pu, pv, static_cast<int>(m_dims[s.u]), static_cast<int>(m_dims[s.v]), continuous);
+    }
 
 private:
     tlm::tlm_response_status serve_memory(bool is_write, uint64_t offset, unsigned char* data,

@@ -78,6 +78,18 @@ typedef struct rv_view {
 typedef enum rv_model { RV_DISCRETE = 0, RV_CONTINUOUS = 1 } rv_model;
 typedef enum rv_lut_index { RV_INDEX_VALUE = 0, RV_INDEX_DIFFERENCE = 1 } rv_lut_index;
 
+/** What-if architectures for the bank-conflict study (docs/design.md, "Bank conflicts");
+ *  0 is the machine the paper describes. */
+typedef enum rv_sampling {
+    RV_SAMPLING_PRINCIPAL = 0, /**< one sample per slice of the principal axis (the machine) */
+    RV_SAMPLING_EQUAL_STEP = 1 /**< one sample per voxel of distance along the ray */
+} rv_sampling;
+typedef enum rv_memory {
+    RV_MEMORY_TRIPLE = 0, /**< triple storage: slice i of each axis in node i (the machine) */
+    RV_MEMORY_SKEWED = 1, /**< CUBE's skewed single copy: bank (x + y + z) mod n */
+    RV_MEMORY_SLICES = 2  /**< a single copy, z-slice i in bank i */
+} rv_memory;
+
 /** Rendering mode and parameters. */
 typedef struct rv_mode {
     rv_model model;
@@ -85,6 +97,10 @@ typedef struct rv_mode {
     int depth_gradient_shading; /**< 0 off, 1 on (docs/design.md, "Depth-gradient shading") */
     float shading_ambient;      /**< with shading: ambient term, finite, >= 0 (e.g. 0.3) */
     float shading_diffuse;      /**< with shading: diffuse term, finite, >= 0 (e.g. 0.7) */
+    rv_sampling sampling;       /**< RV_SAMPLING_PRINCIPAL unless studying conflicts */
+    rv_memory memory;           /**< RV_MEMORY_TRIPLE unless studying conflicts */
+    int count_bank_loads;       /**< 1: count bank loads even for the machine's own (conflict-free)
+                                     configuration, to show it; 0: only for the what-ifs */
 } rv_mode;
 
 /** The VMU nodes' DRAM (s.4.4): the machine cycle follows from it (docs/design.md, "Timing"). */
@@ -107,7 +123,9 @@ typedef struct rv_frame_info {
     uint64_t samples;           /**< samples composited */
     uint32_t machine_cycle_ps;  /**< the frame's machine cycle */
     uint32_t parameter_load_ns; /**< the SCU passing the parameters on, before the first ray */
-    uint32_t pipeline_fill_ns;  /**< simulated_ns beyond rays x cycle: pipeline fill and drain */
+    uint32_t pipeline_fill_ns;  /**< pipeline fill and drain (beyond (rays + stalls) x cycle) */
+    uint64_t bank_conflicts;    /**< reads that found their bank busy (what-if architectures) */
+    uint64_t stall_cycles;      /**< cycles the pipeline waited for busy banks */
 } rv_frame_info;
 
 /** Open the device behind hal: reset it, check its ID, mask interrupts, then enable them. */

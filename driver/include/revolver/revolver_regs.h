@@ -105,6 +105,10 @@
 #define RV_SCU_DRAM_ACCESS_PS 0x0C0u
 #define RV_SCU_DRAM_PAGE_PS 0x0C4u
 #define RV_SCU_DRAM_LAYOUT 0x0C8u
+#define RV_SCU_FRAME_CONFLICTS_LO 0x0CCu
+#define RV_SCU_FRAME_CONFLICTS_HI 0x0D0u
+#define RV_SCU_FRAME_STALLS_LO 0x0D4u
+#define RV_SCU_FRAME_STALLS_HI 0x0D8u
 
 /* VMU node (internal bus, per node) */
 #define RV_VMU_ID 0x000u
@@ -229,6 +233,20 @@
 #define RV_MODE_INDEX_DIFFERENCE 1u
 #define RV_MODE_SHADING_SHIFT 4u
 #define RV_MODE_SHADING_MASK (0x1u << RV_MODE_SHADING_SHIFT)
+/* Bits 5-7: what-if architectures for the bank-conflict study (s.6.1); 0 is the machine. */
+#define RV_MODE_SAMPLING_SHIFT 5u
+#define RV_MODE_SAMPLING_MASK (0x1u << RV_MODE_SAMPLING_SHIFT)
+#define RV_MODE_SAMPLING_PRINCIPAL 0u  /* one sample per slice of the principal axis */
+#define RV_MODE_SAMPLING_EQUAL_STEP 1u /* one sample per voxel of distance along the ray */
+#define RV_MODE_MEMORY_SHIFT 6u
+#define RV_MODE_MEMORY_MASK (0x3u << RV_MODE_MEMORY_SHIFT)
+#define RV_MODE_MEMORY_TRIPLE 0u /* ReVolver: slice i of each axis in node i */
+#define RV_MODE_MEMORY_SKEWED 1u /* CUBE: one copy, voxel (x, y, z) in bank (x + y + z) mod n */
+#define RV_MODE_MEMORY_SLICES 2u /* one copy, z-slice i in bank i */
+/* Bit 8: count bank loads even for the machine's own configuration (which cannot conflict;
+ * counting proves it, at some simulation cost). */
+#define RV_MODE_ACCOUNT_SHIFT 8u
+#define RV_MODE_ACCOUNT_MASK (0x1u << RV_MODE_ACCOUNT_SHIFT)
 
 /* --- RV_VCP_CTRL and RV_SHADE_CTRL values --- */
 #define RV_VCP_CTRL_DEPTH (1u << 0)    /* composite the depth channel too */
@@ -320,6 +338,10 @@
     X(SCU, DRAM_ACCESS_PS, RW, RV_DRAM_ACCESS_PS, "VMU DRAM random-access time, ps")          \
     X(SCU, DRAM_PAGE_PS, RW, RV_DRAM_PAGE_PS, "VMU DRAM fast-page-mode cycle, ps")            \
     X(SCU, DRAM_LAYOUT, RW, 0, "Continuous model reads, as RV_DRAM_LAYOUT_*")                 \
+    X(SCU, FRAME_CONFLICTS_LO, RO, 0, "Bank-conflicting reads of the last frame, low word")   \
+    X(SCU, FRAME_CONFLICTS_HI, RO, 0, "Bank-conflicting reads of the last frame, high word")  \
+    X(SCU, FRAME_STALLS_LO, RO, 0, "Stall cycles of the last frame (conflicts), low word")    \
+    X(SCU, FRAME_STALLS_HI, RO, 0, "Stall cycles of the last frame (conflicts), high word")   \
     X(VMU, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                          \
     X(VMU, INDEX, RO, 0, "This node's number i: it holds slice i of each axis")              \
     X(VMU, DIM_X, RW, 0, "Volume size along x")                                              \
