@@ -54,3 +54,4 @@ add_test(NAME Example.RenderMinimal COMMAND render_minimal)
 set_tests_properties(Example.RenderMinimal PROPERTIES LABELS host TIMEOUT 120
     ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE" PASS_REGULAR_EXPRESSION "render_minimal: ok")
 rv_add_test(e2e_timing_test LABEL e2e SOURCES e2e/timing_test.cpp)
+rv_add_test(e2e_bank_conflict_test LABEL e2e SOURCES e2e/bank_conflict_test.cpp)

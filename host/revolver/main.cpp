@@ -241,6 +241,13 @@ int run_render(const render_options& opt)
                     {"layout", rv::host::layout_name(l.s.timing.layout)}}},
         {"rays", info.rays},
         {"samples", info.samples},
+        {"vmu", {{"memory", l.s.mode.memory == RV_MEMORY_SKEWED   ? "skewed"
+                            : l.s.mode.memory == RV_MEMORY_SLICES ? "slices" : "triple"},
+                 {"sampling", l.s.mode.sampling == RV_SAMPLING_EQUAL_STEP ? "equal-step"
+                                                                          : "principal-axis"},
+                 {"bank_conflicts", info.bank_conflicts},
+                 {"conflicts_per_ray", info.rays ? static_cast<double>(info.bank_conflicts) / info.rays : 0.0},
+                 {"stall_cycles", info.stall_cycles}}},
         {"transactions", count_difference(counts_before, counts_after)},
         {"transactions_total", count_difference({}, counts_after)},
         {"render_wall_seconds", render_wall},

@@ -261,7 +261,7 @@ scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const 
 {
     const reader top(doc, "", origin);
     top.allow({"name", "volume", "model", "mode", "lut", "camera", "shading", "background",
-               "timing"});
+               "timing", "vmu"});
     scene s;
     s.name = top.has("name") ? top.text("name") : origin;
     read_volume(top.child("volume"), base_dir, s);
@@ -307,6 +307,20 @@ scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const 
             s.timing.layout = l == "random" ? RV_LAYOUT_RANDOM
                               : l == "page-row" ? RV_LAYOUT_PAGE_ROW : RV_LAYOUT_PAGE_PAIRS;
         }
+    }
+    if (top.has("vmu")) {
+        const reader v = top.child("vmu");
+        v.allow({"memory", "sampling", "count_bank_loads"});
+        if (v.has("memory")) {
+            const std::string m = v.text("memory", {"triple", "skewed", "slices"});
+            s.mode.memory = m == "skewed" ? RV_MEMORY_SKEWED
+                            : m == "slices" ? RV_MEMORY_SLICES : RV_MEMORY_TRIPLE;
+        }
+        if (v.has("sampling")) {
+            s.mode.sampling = v.text("sampling", {"principal-axis", "equal-step"}) == "equal-step"
+                                  ? RV_SAMPLING_EQUAL_STEP : RV_SAMPLING_PRINCIPAL;
+        }
+        s.mode.count_bank_loads = v.boolean("count_bank_loads", false) ? 1 : 0;
     }
     if (top.has("background")) {
         const auto bg = top.vec3("background");

@@ -75,7 +75,11 @@ TEST(Scene, EveryKeyIsRead)
     d["shading"] = {{"depth_gradient", true}, {"ambient", 0.2}, {"diffuse", 0.6}};
     d["background"] = {0.1, 0.2, 0.3};
     d["timing"] = {{"dram_access_ns", 100}, {"dram_page_ns", 30.5}, {"layout", "page-row"}};
+    d["vmu"] = {{"memory", "skewed"}, {"sampling", "equal-step"}, {"count_bank_loads", true}};
     const scene s = parse_scene(d, "/", "s.json");
+    EXPECT_EQ(s.mode.memory, RV_MEMORY_SKEWED);
+    EXPECT_EQ(s.mode.sampling, RV_SAMPLING_EQUAL_STEP);
+    EXPECT_EQ(s.mode.count_bank_loads, 1);
     EXPECT_EQ(s.timing.dram_access_ps, 100000u);
     EXPECT_EQ(s.timing.dram_page_ps, 30500u);
     EXPECT_EQ(s.timing.layout, RV_LAYOUT_PAGE_ROW);
@@ -246,6 +250,9 @@ TEST(Scene, OtherProblemsAreNamed)
     d = minimal();
     d["timing"] = {{"cas_ns", 20}};
     expect_error(d, {"timing.cas_ns", "unknown key"});
+    d = minimal();
+    d["vmu"] = {{"memory", "interleaved"}};
+    expect_error(d, {"vmu.memory", "interleaved"});
 }
 
 TEST(Scene, LutPointsAreSampledAtEveryIntegerValue)
