@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The bank-conflict study (docs/results.md, "Why triple storage"): renders the sweep through the
 # virtual platform, writes docs/bank-conflicts.csv and docs/images/bank-conflicts.png, and
-# prints the Markdown table. Needs a build (scripts/run-main.sh); about 10 minutes.
+# prints the Markdown table. Needs a build (scripts/run-main.sh); about 10 minutes (6 on this machine).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # The plot needs Debian's matplotlib (idempotent: installs only if missing).
@@ -10,5 +10,5 @@ if ! /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
     if [ "$(id -u)" != 0 ]; then SUDO=sudo; fi
     $SUDO apt-get update -q && DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q python3-matplotlib
 fi
-./build/host/revolver bench conflicts --sizes 256 512 --step 10 --csv docs/bank-conflicts.csv "$@" > /dev/null
+./build/host/revolver bench conflicts --sizes 256 512 --step 7.5 --csv docs/bank-conflicts.csv "$@" > /dev/null
 /usr/bin/python3 scripts/plot_conflicts.py docs/bank-conflicts.csv docs/images/bank-conflicts.png

@@ -10,6 +10,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 
 
 def main(csv_path, png_path):
@@ -33,21 +34,30 @@ def main(csv_path, png_path):
                     continue
                 ax.plot([p[0] for p in pts], [p[1] for p in pts], color=style[memory],
                         linestyle="-" if sampling == "principal-axis" else "--", marker="o",
-                        markersize=3, label=f"{memory}, {sampling}")
-            ax.set_yscale("log")
+                        markersize=3, label=f"{memory}, {sampling}",
+                        linewidth=2.2 if memory == "triple" else 1.4,
+                        zorder=3 if memory == "triple" else 2)
+            values = [v for (nn, sw, _, _), pts in series.items() if nn == n and sw == sweep
+                      for _, v in pts]
+            # Log scale only where the times span more than a decade.
+            if values and max(values) > 10 * min(values):
+                ax.set_yscale("log")
             ax.set_xlabel("view angle (degrees)")
             ax.set_ylabel("simulated frame time (ms)")
-            title = ("eye turning about z, in the xy plane" if sweep == "about-z"
-                     else "eye 30 degrees above the xy plane, turning about z")
-            ax.set_title(f"{n}^3, 512 x 512, discrete: {title}", fontsize=9)
+            title = ("eye in the xy plane, from +x to -y" if sweep == "about-z"
+                     else "eye 30 deg above the xy plane, from +x to +y")
+            ax.set_title(f"{n}^3 volume: {title}", fontsize=10)
+            ax.yaxis.set_major_formatter(matplotlib.ticker.ScalarFormatter())
+            ax.yaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
             ax.set_xticks(range(0, 91, 15))
             ax.grid(True, which="both", alpha=0.3)
             if i == 0 and j == 0:
                 ax.legend(fontsize=8)
+    fig.suptitle("ReVolver model: simulated frame time, 512 x 512 rays, discrete model, 160 ns DRAM")
     fig.tight_layout()
     fig.savefig(png_path, dpi=90)
     # The table: frame time (ms) and conflicts per ray at a few angles.
-    angles = [0.0, 20.0, 30.0, 40.0, 50.0, 90.0]
+    angles = [0.0, 15.0, 30.0, 45.0, 60.0, 90.0]
     by = {(int(r["size"]), r["sweep"], r["memory"], r["sampling"], float(r["angle_deg"])): r
           for r in rows}
     print("| size | sweep | memory | sampling | " +
