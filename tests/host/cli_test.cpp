@@ -133,6 +133,24 @@ TEST_F(Cli, RendersASceneWithEveryOutput)
     EXPECT_GT(covered, alpha.size() / 4) << "the phantom is in view";
 }
 
+TEST_F(Cli, TheScenesDramTimesSetTheFrameTime)
+{
+    // Continuous model, page pairs: cycle = 2 x (100 + 30) = 260 ns; random: 4 x 100 = 400 ns.
+    for (const auto& [layout, cycle_ns] : {std::pair<const char*, int>{"page-pairs", 260},
+                                           std::pair<const char*, int>{"random", 400}}) {
+        json d = small_scene();
+        d["timing"] = {{"dram_access_ns", 100}, {"dram_page_ns", 30}, {"layout", layout}};
+        const std::string scene = write_scene("t.json", d.dump());
+        ASSERT_EQ(run("render " + scene + " -o " + path("t.exr") + " --report " + path("t.json.out")), 0)
+            << m_err;
+        const json report = json::parse(std::ifstream(path("t.json.out")));
+        EXPECT_EQ(report["machine_cycle_ns"], cycle_ns) << layout;
+        EXPECT_EQ(report["simulated_ns"], (20 * 16 + 12) * cycle_ns) << layout;
+        EXPECT_EQ(report["timing"]["dram_access_ns"], 100.0);
+        EXPECT_EQ(report["timing"]["layout"], layout);
+    }
+}
+
 TEST_F(Cli, BadScenesFailWithTheirKeyAndLeaveNoOutput)
 {
     json d = small_scene();
