@@ -188,6 +188,18 @@ private:
     std::vector<std::pair<std::string, std::string>> m_files;
 };
 
+// Writes the report (if asked), renames every output into place, then prints the report.
+void write_report(output_set& out, const nlohmann::json& report, const std::string& path)
+{
+    if (!path.empty()) {
+        std::ofstream f(out.temp_for(path));
+        f << report.dump(2) << '\n';
+        if (!f) throw run_error("cannot write the report " + path);
+    }
+    out.commit();
+    std::cout << report.dump(2) << '\n';
+}
+
 struct render_options {
     scene_options scene;
     std::string exr_path = "out/default.exr";
@@ -253,13 +265,7 @@ int run_render(const render_options& opt)
         {"render_wall_seconds", render_wall},
         {"wall_seconds", seconds_since(wall_start)},
     };
-    if (!opt.report_path.empty()) {
-        std::ofstream f(out.temp_for(opt.report_path));
-        f << report.dump(2) << '\n';
-        if (!f) throw run_error("cannot write the report " + opt.report_path);
-    }
-    out.commit();
-    std::cout << report.dump(2) << '\n';
+    write_report(out, report, opt.report_path);
     return 0;
 }
 
@@ -512,13 +518,7 @@ int run_upload(const upload_options& opt)
         {"wall_seconds", seconds_since(wall_start)},
         {"transactions", count_difference({}, unit_counts(m.vp()))},
     };
-    if (!opt.report_path.empty()) {
-        std::ofstream f(out.temp_for(opt.report_path));
-        f << report.dump(2) << '\n';
-        if (!f) throw run_error("cannot write the report " + opt.report_path);
-    }
-    out.commit();
-    std::cout << report.dump(2) << '\n';
+    write_report(out, report, opt.report_path);
     return 0;
 }
 
