@@ -1,5 +1,5 @@
 add_library(revolver_host STATIC revolver/phantom.cpp revolver/image_writer.cpp
-    revolver/volume_io.cpp revolver/scene.cpp)
+    revolver/volume_io.cpp revolver/scene.cpp revolver/image_compare.cpp)
 target_include_directories(revolver_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/revolver)
 target_link_libraries(revolver_host
     PUBLIC revolver_regs nlohmann_json::nlohmann_json
@@ -7,7 +7,7 @@ target_link_libraries(revolver_host
 
 add_executable(revolver revolver/main.cpp)
 target_link_libraries(revolver PRIVATE revolver_host revolver_driver revolver_vp
-    revolver_plain revolver_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+    revolver_plain revolver_reference revolver_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The smallest host program: C, driver API only.
 add_executable(render_minimal examples/render_minimal.c)

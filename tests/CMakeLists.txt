@@ -40,7 +40,8 @@ rv_add_test(driver_test LABEL driver SOURCES driver/open_test.cpp driver/misuse_
 rv_add_test(e2e_upload_test LABEL e2e SOURCES e2e/upload_trace_test.cpp)
 rv_add_test(e2e_render_test LABEL e2e SOURCES e2e/render_test.cpp)
 rv_add_test(e2e_vp_vs_plain_test LABEL e2e SOURCES e2e/vp_vs_plain_test.cpp)
-rv_add_test(host_files_test LABEL host SOURCES host/volume_io_test.cpp host/scene_test.cpp)
+rv_add_test(host_files_test LABEL host SOURCES host/volume_io_test.cpp host/scene_test.cpp
+    host/compare_test.cpp)
 target_link_libraries(host_files_test PRIVATE revolver_host ZLIB::ZLIB)
 rv_add_test(host_cli_test LABEL host SOURCES host/cli_test.cpp)
 target_link_libraries(host_cli_test PRIVATE nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
@@ -55,3 +56,5 @@ set_tests_properties(Example.RenderMinimal PROPERTIES LABELS host TIMEOUT 120
     ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE" PASS_REGULAR_EXPRESSION "render_minimal: ok")
 rv_add_test(e2e_timing_test LABEL e2e SOURCES e2e/timing_test.cpp)
 rv_add_test(e2e_bank_conflict_test LABEL e2e SOURCES e2e/bank_conflict_test.cpp)
+rv_add_test(model_reference_test LABEL model SOURCES model/reference_test.cpp)
+target_link_libraries(model_reference_test PRIVATE revolver_reference)

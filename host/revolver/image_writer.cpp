@@ -8,6 +8,7 @@
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
+#include <ImfInputFile.h>
 #include <ImfOutputFile.h>
 #include <ImfStringAttribute.h>
 #include <png.h>
@@ -40,6 +41,34 @@ void write_exr(const std::string& path, const std::vector<float>& rgba, uint32_t
     }
 }
 
+image read_exr(const std::string& path)
+{
+    try {
+        Imf::InputFile file(path.c_str());
+        const Imath::Box2i win = file.header().dataWindow();
+        image img;
+        img.width = static_cast<uint32_t>(win.max.x - win.min.x + 1);
+        img.height = static_cast<uint32_t>(win.max.y - win.min.y + 1);
+        img.rgba.assign(4 * static_cast<size_t>(img.width) * img.height, 0.0f);
+        Imf::FrameBuffer fb;
+        const size_t xs = 4 * sizeof(float), ys = xs * img.width;
+        char* base = reinterpret_cast<char*>(img.rgba.data()) -
+                     (static_cast<ptrdiff_t>(win.min.x) * xs + static_cast<ptrdiff_t>(win.min.y) * ys);
+        const char* names[4] = {"R", "G", "B", "A"};
+        for (int c = 0; c < 4; ++c) {
+            if (file.header().channels().findChannel(names[c]) == nullptr) {
+                throw std::runtime_error(std::string("no ") + names[c] + " channel");
+            }
+            fb.insert(names[c], Imf::Slice(Imf::FLOAT, base + c * sizeof(float), xs, ys));
+        }
+        file.setFrameBuffer(fb);
+        file.readPixels(win.min.y, win.max.y);
+        return img;
+    } catch (const std::exception& e) {
+        throw std::runtime_error("cannot read " + path + ": " + e.what());
+    }
+}
+
 // Linear to sRGB, 8 bits.
 static uint8_t srgb8(float linear)
 {
@@ -55,6 +84,12 @@ void write_png(const std::string& path, const std::vector<float>& rgba, uint32_t
     for (size_t i = 0; i < pixels.size() / 3; ++i) {
         for (int c = 0; c < 3; ++c) pixels[3 * i + c] = srgb8(rgba[4 * i + c]);
     }
+    write_png_rgb8(path, pixels, width, height);
+}
+
+void write_png_rgb8(const std::string& path, const std::vector<uint8_t>& pixels, uint32_t width,
+                    uint32_t height)
+{
     png_image image{};
     image.version = PNG_IMAGE_VERSION;
     image.width = width;

@@ -15,6 +15,16 @@ void write_exr(const std::string& path, const std::vector<float>& rgba, uint32_t
                uint32_t height, const std::map<std::string, std::string>& attributes);
 void write_png(const std::string& path, const std::vector<float>& rgba, uint32_t width,
                uint32_t height);
+// 8-bit RGB as given (no colour conversion).
+void write_png_rgb8(const std::string& path, const std::vector<uint8_t>& pixels, uint32_t width,
+                    uint32_t height);
+
+struct image {
+    uint32_t width = 0, height = 0;
+    std::vector<float> rgba;
+};
+// Reads the R, G, B, A channels of an EXR as float; throws naming the file and the problem.
+image read_exr(const std::string& path);
 
 } // namespace rv::host
 

@@ -17,8 +17,10 @@
 #include <nlohmann/json.hpp>
 
 #include "image_writer.h"
+#include "image_compare.h"
 #include "phantom.h"
 #include "plain/plain_renderer.h"
+#include "reference/reference_renderer.h"
 #include "revolver/revolver.h"
 #include "revolver/revolver_regs.h"
 #include "revolver/revolver_vp.h"
@@ -483,6 +485,74 @@ int run_conflicts(const conflict_options& opt)
     return 0;
 }
 
+struct reference_options {
+    scene_options scene;
+    std::string exr_path = "out/reference.exr";
+    std::string png_path, report_path;
+    double step = 0.125;
+};
+
+// The high-accuracy reference of a scene (no virtual platform): the ground truth for errors.
+int run_reference(const reference_options& opt)
+{
+    const auto wall_start = clock_type::now();
+    const loaded_scene l = load(opt.scene);
+    rv::reference::settings settings;
+    try {
+        settings = rv::reference::settings_from(l.s.view, l.s.mode, opt.step);
+    } catch (const std::invalid_argument& e) {
+        throw run_error(std::string("reference: ") + e.what());
+    }
+    const rv::plain::volume_view view{{l.v.dims[0], l.v.dims[1], l.v.dims[2]}, l.v.voxel_bytes,
+                                      l.v.voxels.data()};
+    const rv::reference::frame f = rv::reference::render(view, l.lut, settings);
+    output_set out;
+    rv::host::write_exr(out.temp_for(opt.exr_path), f.rgba, f.width, f.height,
+                        {{"revolver:scene", l.s.name},
+                         {"revolver:mode", "reference"},
+                         {"revolver:model", l.s.model_name},
+                         {"revolver:reference_step", std::to_string(opt.step)}});
+    if (!opt.png_path.empty()) rv::host::write_png(out.temp_for(opt.png_path), f.rgba, f.width, f.height);
+    const nlohmann::json report = {
+        {"scene", l.s.name},
+        {"mode", "reference"},
+        {"model", l.s.model_name},
+        {"projection", l.s.projection},
+        {"step_voxels", opt.step},
+        {"rays", f.rays},
+        {"samples", f.samples},
+        {"wall_seconds", seconds_since(wall_start)},
+    };
+    write_report(out, report, opt.report_path);
+    return 0;
+}
+
+struct compare_options {
+    std::string a, b, diff_path;
+    double full_scale = 0;
+};
+
+int run_compare(const compare_options& opt)
+{
+    const rv::host::image a = rv::host::read_exr(opt.a), b = rv::host::read_exr(opt.b);
+    nlohmann::json result;
+    try {
+        result = rv::host::compare_images(a, b);
+    } catch (const std::invalid_argument& e) {
+        throw run_error(std::string("compare: ") + e.what());
+    }
+    result["a"] = opt.a;
+    result["b"] = opt.b;
+    if (!opt.diff_path.empty()) {
+        output_set out;
+        rv::host::write_difference_png(out.temp_for(opt.diff_path), a, b, opt.full_scale);
+        out.commit();
+        result["difference_image"] = opt.diff_path;
+    }
+    std::cout << result.dump(2) << '\n';
+    return 0;
+}
+
 struct upload_options {
     uint32_t side = 256;
     std::string report_path, trace_path;
@@ -583,6 +653,28 @@ int main(int argc, char** argv)
     upload->add_option("--report", up.report_path, "Also write the report JSON here");
     upload->add_option("--trace", up.trace_path, "Write the bus trace (Perfetto JSON) here");
 
+    reference_options rf;
+    CLI::App* reference = app.add_subcommand(
+        "reference", "Render a scene with the high-accuracy reference (double, equal steps, "
+                     "trilinear, opacity corrected for the step): the ground truth for errors");
+    add_scene_options(reference, rf.scene);
+    reference->add_option("-o,--output", rf.exr_path, "OpenEXR output (32-bit float RGBA)");
+    reference->add_option("--png", rf.png_path, "Also write an 8-bit sRGB PNG preview");
+    reference->add_option("--report", rf.report_path, "Also write the report JSON here");
+    reference->add_option("--step", rf.step, "Largest step along the ray, in voxels")
+        ->check(CLI::Range(1e-3, 1.0));
+
+    compare_options cp;
+    CLI::App* compare = app.add_subcommand(
+        "compare", "Error between two EXR images: RMSE, PSNR, max absolute error per channel and "
+                   "overall (JSON); optionally a false-colour difference image");
+    compare->add_option("a", cp.a, "First image (EXR)")->required()->check(CLI::ExistingFile);
+    compare->add_option("b", cp.b, "Second image (EXR)")->required()->check(CLI::ExistingFile);
+    compare->add_option("--diff", cp.diff_path, "Write the difference as a false-colour PNG");
+    compare->add_option("--full-scale", cp.full_scale,
+                        "Difference at the top of the colour ramp (default: the largest)")
+        ->check(CLI::PositiveNumber);
+
     CLI::App* paper = app.add_subcommand(
         "paper-table", "Render the paper's configurations (512^3, 512^2, 160/80 ns) and print the "
                        "model's frame times beside the paper's (s.4.4, s.5.3)");
@@ -602,6 +694,8 @@ int main(int argc, char** argv)
         if (bench_conflicts->parsed()) return run_conflicts(cf);
         if (upload->parsed()) return run_upload(up);
         if (paper->parsed()) return run_paper_table();
+        if (reference->parsed()) return run_reference(rf);
+        if (compare->parsed()) return run_compare(cp);
         if (default_scene->parsed()) {
             std::cout << rv::host::default_scene_json().dump(2) << '\n';
             return 0;

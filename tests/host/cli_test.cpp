@@ -204,6 +204,32 @@ TEST_F(Cli, UsageErrorsExitWithTwo)
     EXPECT_NE(text.str().find("--trace"), std::string::npos) << text.str();
 }
 
+TEST_F(Cli, ReferenceAndCompare)
+{
+    json d = small_scene();
+    const std::string scene = write_scene("s.json", d.dump());
+    ASSERT_EQ(run("render " + scene + " -o " + path("vp.exr")), 0) << m_err;
+    ASSERT_EQ(run("reference " + scene + " -o " + path("ref.exr") + " --step 0.25"), 0) << m_err;
+    ASSERT_EQ(run("compare " + path("vp.exr") + " " + path("vp.exr")), 0) << m_err;
+    EXPECT_TRUE(json::parse(std::ifstream(path("stdout.txt")))["identical"].get<bool>());
+    ASSERT_EQ(run("compare " + path("vp.exr") + " " + path("ref.exr") + " --diff " + path("d.png")), 0)
+        << m_err;
+    const json m = json::parse(std::ifstream(path("stdout.txt")));
+    EXPECT_FALSE(m["identical"].get<bool>());
+    EXPECT_GT(m["overall"]["rmse"].get<double>(), 0.0);
+    EXPECT_LT(m["overall"]["rmse"].get<double>(), 0.2) << "the same scene, nearly";
+    EXPECT_TRUE(fs::exists(path("d.png")));
+    // A reference of a shaded scene is refused; images of other sizes cannot be compared.
+    d["shading"] = {{"depth_gradient", true}};
+    EXPECT_EQ(run("reference " + write_scene("sh.json", d.dump()) + " -o " + path("x.exr")), 1);
+    EXPECT_NE(m_err.find("shading"), std::string::npos) << m_err;
+    EXPECT_FALSE(fs::exists(path("x.exr")));
+    ASSERT_EQ(run("render " + scene + " --size 8 -o " + path("small.exr")), 0);
+    EXPECT_EQ(run("compare " + path("vp.exr") + " " + path("small.exr")), 1);
+    EXPECT_NE(m_err.find("size"), std::string::npos) << m_err;
+    EXPECT_EQ(run("compare " + path("vp.exr") + " " + path("missing.exr")), 2);
+}
+
 TEST_F(Cli, DefaultSceneRoundTrips)
 {
     ASSERT_EQ(run("default-scene"), 0);

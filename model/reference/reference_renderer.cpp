@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: MIT
+#include "reference/reference_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rv::reference {
+
+settings settings_from(const rv_view& view, const rv_mode& mode, double step)
+{
+    if (mode.depth_gradient_shading) {
+        throw std::invalid_argument(
+            "the reference has no depth-gradient shading: compare with shading off");
+    }
+    if (mode.lut_index == RV_INDEX_DIFFERENCE) {
+        throw std::invalid_argument(
+            "the reference has no difference index mode (it depends on the machine's sample "
+            "spacing): compare in the value mode");
+    }
+    if (!(step > 0.0 && step <= 1.0)) {
+        throw std::invalid_argument("the reference step must be in (0, 1] voxels");
+    }
+    const plain::settings p = plain::settings_from(view, mode);
+    settings s;
+    s.camera = p.camera;
+    s.continuous = p.continuous;
+    s.step = step;
+    for (int i = 0; i < 3; ++i) s.background[i] = view.background[i];
+    return s;
+}
+
+namespace {
+
+struct lut_double {
+    double r, g, b, opacity;
+};
+
+// The LUT at a fractional value: linear between entries, clamped (the machine's semantics).
+lut_double lookup(const std::vector<rv_lut_entry>& lut, double value)
+{
+    const double top = static_cast<double>(lut.size() - 1);
+    const double x = std::clamp(value, 0.0, top);
+    const size_t i0 = static_cast<size_t>(std::floor(x));
+    const size_t i1 = std::min(i0 + 1, lut.size() - 1);
+    const double f = x - static_cast<double>(i0);
+    const rv_lut_entry& a = lut[i0];
+    const rv_lut_entry& b = lut[i1];
+    auto mix = [f](double p, double q) { return p + f * (q - p); };
+    return lut_double{mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b), mix(a.opacity, b.opacity)};
+}
+
+} // namespace
+
+frame render(const plain::volume_view& volume, const std::vector<rv_lut_entry>& lut,
+             const settings& s)
+{
+    if (lut.empty()) throw std::invalid_argument("reference: empty LUT");
+    const uint32_t* dims = volume.dims;
+    const int n[3] = {static_cast<int>(dims[0]), static_cast<int>(dims[1]),
+                      static_cast<int>(dims[2])};
+    auto voxel = [&](int x, int y, int z) -> double {
+        const size_t i = static_cast<size_t>(x) +
+                         static_cast<size_t>(dims[0]) * (y + static_cast<size_t>(dims[1]) * z);
+        const uint8_t* p = volume.data + i * volume.voxel_bytes;
+        return volume.voxel_bytes == 2 ? static_cast<double>(p[0] | (p[1] << 8)) : p[0];
+    };
+    // The continuous model's value at p: trilinear between grid values at voxel centres, edge
+    // values repeated outside them; the discrete model's: the voxel whose cell holds p.
+    auto value_at = [&](const eq::vec3& p) -> double {
+        if (!s.continuous) {
+            int c[3];
+            for (int a = 0; a < 3; ++a) c[a] = std::clamp(static_cast<int>(std::floor(p[a])), 0, n[a] - 1);
+            return voxel(c[0], c[1], c[2]);
+        }
+        int lo[3], hi[3];
+        double f[3];
+        for (int a = 0; a < 3; ++a) {
+            const double g = p[a] - 0.5, gf = std::floor(g);
+            f[a] = g - gf;
+            lo[a] = std::clamp(static_cast<int>(gf), 0, n[a] - 1);
+            hi[a] = std::clamp(static_cast<int>(gf) + 1, 0, n[a] - 1);
+        }
+        double v = 0.0;
+        for (int k = 0; k < 8; ++k) {
+            const int x = k & 1 ? hi[0] : lo[0], y = k & 2 ? hi[1] : lo[1], z = k & 4 ? hi[2] : lo[2];
+            const double w = (k & 1 ? f[0] : 1 - f[0]) * (k & 2 ? f[1] : 1 - f[1]) *
+                             (k & 4 ? f[2] : 1 - f[2]);
+            v += w * voxel(x, y, z);
+        }
+        return v;
+    };
+    const eq::camera& cam = s.camera;
+    frame out;
+    out.width = cam.width;
+    out.height = cam.height;
+    out.rgba.assign(4 * static_cast<size_t>(cam.width) * cam.height, 0.0f);
+    for (uint32_t w = 0; w < cam.height; ++w) {
+        for (uint32_t c = 0; c < cam.width; ++c) {
+            const eq::ray_geometry ray = eq::camera_ray(cam, c, w);
+            ++out.rays;
+            double col[3] = {0, 0, 0}, transparency = 1.0;
+            double t_in, t_out;
+            if (eq::box_interval(ray, dims, t_in, t_out) && t_out > t_in) {
+                // Equal segments of at most `step`, sampled at their midpoints; a segment of
+                // length h with opacity a per voxel has opacity 1 - (1 - a)^h.
+                const double length = t_out - t_in;
+                const uint64_t segments = std::max<uint64_t>(1, static_cast<uint64_t>(std::ceil(length / s.step)));
+                const double h = length / static_cast<double>(segments);
+                out.samples += segments;
+                for (uint64_t i = 0; i < segments && transparency > 0.0; ++i) {
+                    const double t = t_in + (static_cast<double>(i) + 0.5) * h;
+                    const lut_double e = lookup(lut, value_at(eq::add(ray.origin, eq::scale(ray.direction, t))));
+                    const double a = e.opacity >= 1.0 ? 1.0 : 1.0 - std::pow(1.0 - e.opacity, h);
+                    col[0] += transparency * a * e.r;
+                    col[1] += transparency * a * e.g;
+                    col[2] += transparency * a * e.b;
+                    transparency *= 1.0 - a;
+                }
+            }
+            float* px = out.rgba.data() + 4 * (c + static_cast<size_t>(cam.width) * w);
+            for (int k = 0; k < 3; ++k) px[k] = static_cast<float>(col[k] + transparency * s.background[k]);
+            px[3] = static_cast<float>(1.0 - transparency);
+        }
+    }
+    return out;
+}
+
+} // namespace rv::reference
