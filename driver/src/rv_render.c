@@ -46,7 +46,9 @@ rv_status rv_write_render_mode(rv_device *dev)
                     ((dev->mode.depth_gradient_shading ? 1u : 0u) << RV_MODE_SHADING_SHIFT) |
                     ((uint32_t)dev->mode.sampling << RV_MODE_SAMPLING_SHIFT) |
                     ((uint32_t)dev->mode.memory << RV_MODE_MEMORY_SHIFT) |
-                    ((dev->mode.count_bank_loads ? 1u : 0u) << RV_MODE_ACCOUNT_SHIFT);
+                    ((dev->mode.count_bank_loads ? 1u : 0u) << RV_MODE_ACCOUNT_SHIFT) |
+                    ((dev->mode.opacity_correction ? 1u : 0u) << RV_MODE_OPACITY_CORRECT_SHIFT) |
+                    ((uint32_t)dev->mode.precision << RV_MODE_PRECISION_SHIFT);
     return rv_reg_write(dev, RV_SCU_RENDER_MODE, mode);
 }
 
@@ -122,7 +124,10 @@ rv_status rv_set_mode(rv_device *dev, const rv_mode *mode)
         (mode->sampling != RV_SAMPLING_PRINCIPAL && mode->sampling != RV_SAMPLING_EQUAL_STEP) ||
         (mode->memory != RV_MEMORY_TRIPLE && mode->memory != RV_MEMORY_SKEWED &&
          mode->memory != RV_MEMORY_SLICES) ||
-        (mode->count_bank_loads != 0 && mode->count_bank_loads != 1)) {
+        (mode->count_bank_loads != 0 && mode->count_bank_loads != 1) ||
+        (mode->opacity_correction != 0 && mode->opacity_correction != 1) ||
+        (mode->precision != RV_PRECISION_FLOAT && mode->precision != RV_PRECISION_FIXED8 &&
+         mode->precision != RV_PRECISION_FIXED12 && mode->precision != RV_PRECISION_FIXED16)) {
         return RV_ERR_BAD_VALUE;
     }
     if (mode->depth_gradient_shading &&

@@ -553,6 +553,103 @@ int run_compare(const compare_options& opt)
     return 0;
 }
 
+struct speed_error_options {
+    uint32_t side = 128;
+    uint32_t image = 256;
+    double step = 0.125;
+    std::string csv_path;
+};
+
+// Speed against error (docs/results.md): for each scene and datapath configuration, the
+// simulated frame time, the simulator's wall time and the error against the reference.
+int run_speed_vs_error(const speed_error_options& opt)
+{
+    struct config {
+        const char* model;
+        int correction;
+        rv_precision precision;
+        const char* precision_name;
+    };
+    std::vector<config> configs;
+    for (const char* model : {"discrete", "continuous"})
+        for (int correction : {0, 1})
+            for (const auto& [p, name] : {std::pair<rv_precision, const char*>{RV_PRECISION_FLOAT, "float"},
+                                          {RV_PRECISION_FIXED16, "fixed16"},
+                                          {RV_PRECISION_FIXED12, "fixed12"},
+                                          {RV_PRECISION_FIXED8, "fixed8"}})
+                configs.push_back(config{model, correction, p, name});
+    output_set out;
+    std::ofstream csv_file;
+    if (!opt.csv_path.empty()) {
+        csv_file.open(out.temp_for(opt.csv_path));
+        if (!csv_file) throw run_error("cannot write " + opt.csv_path);
+    }
+    std::ostream& csv = opt.csv_path.empty() ? std::cout : csv_file;
+    csv << "scene,model,opacity_correction,precision,simulated_ms,wall_seconds,rmse,psnr_db,"
+           "max_abs,reference_wall_seconds\n";
+    for (const char* name : {"shepp-logan", "radial-ball"}) {
+        loaded_scene l;
+        l.s = scene_of(scene_options{});
+        l.s.name = name;
+        l.s.phantom = name;
+        l.s.dims = {opt.side, opt.side, opt.side};
+        l.s.view.width = l.s.view.height = opt.image;
+        const float c = opt.side / 2.0f;
+        const float eye[3] = {c + 1.2f * opt.side, c - 1.4f * opt.side, c + 0.6f * opt.side};
+        for (int i = 0; i < 3; ++i) {
+            l.s.view.eye[i] = eye[i];
+            l.s.view.center[i] = c;
+        }
+        if (std::strcmp(name, "radial-ball") == 0) {
+            // Translucent shells: opacity rises with the value.
+            l.s.lut_points = {{0, 0, 0, 0, 0, 1}, {128, 0.9, 0.7, 0.4, 0.01, 1},
+                              {255, 1, 0.95, 0.8, 0.15, 1}};
+        }
+        l.v = rv::host::load_volume(l.s);
+        l.lut = rv::host::build_lut(l.s, l.v);
+        // The truth: the continuous field, trilinear, small steps.
+        rv_mode truth_mode = l.s.mode;
+        truth_mode.model = RV_CONTINUOUS;
+        const rv::plain::volume_view view{{l.v.dims[0], l.v.dims[1], l.v.dims[2]}, l.v.voxel_bytes,
+                                          l.v.voxels.data()};
+        auto t = clock_type::now();
+        const rv::reference::frame truth = rv::reference::render(
+            view, l.lut, rv::reference::settings_from(l.s.view, truth_mode, opt.step));
+        const double ref_wall = seconds_since(t);
+        const rv::host::image truth_image{truth.width, truth.height, truth.rgba};
+        session m;
+        double upload_ns = 0, lut_ns = 0;
+        prepare(m, l, upload_ns, lut_ns);
+        for (const config& cfg : configs) {
+            rv_mode mode = l.s.mode;
+            mode.model = std::strcmp(cfg.model, "continuous") == 0 ? RV_CONTINUOUS : RV_DISCRETE;
+            mode.opacity_correction = cfg.correction;
+            mode.precision = cfg.precision;
+            check(rv_set_mode(m.dev(), &mode), "mode");
+            rv_frame_info info{};
+            t = clock_type::now();
+            const std::vector<float> frame = render_frame(m, l, info);
+            const double wall = seconds_since(t);
+            const nlohmann::json e = rv::host::compare_images(
+                truth_image, rv::host::image{l.s.view.width, l.s.view.height, frame})["overall"];
+            char line[320];
+            std::snprintf(line, sizeof line, "%s,%s,%d,%s,%.4f,%.4f,%.6g,%.3f,%.6g,%.3f\n", name,
+                          cfg.model, cfg.correction, cfg.precision_name, info.simulated_ns / 1e6,
+                          wall, e["rmse"].get<double>(),
+                          e["psnr_db"].is_null() ? 999.0 : e["psnr_db"].get<double>(),
+                          e["max_abs"].get<double>(), ref_wall);
+            csv << line;
+            if (!opt.csv_path.empty()) std::cout << line << std::flush;
+        }
+    }
+    if (!opt.csv_path.empty()) {
+        csv_file.close();
+        if (!csv_file) throw run_error("cannot write " + opt.csv_path);
+    }
+    out.commit();
+    return 0;
+}
+
 struct upload_options {
     uint32_t side = 256;
     std::string report_path, trace_path;
@@ -645,6 +742,16 @@ int main(int argc, char** argv)
         ->check(CLI::IsMember({"discrete", "continuous"}));
     bench_conflicts->add_option("--csv", cf.csv_path, "Write the CSV here (default: stdout)");
 
+    speed_error_options se;
+    CLI::App* bench_error = bench->add_subcommand(
+        "speed-vs-error", "For each scene and datapath configuration (model, opacity correction, "
+                          "precision): simulated frame time, wall time and error against the "
+                          "reference (CSV)");
+    bench_error->add_option("--side", se.side, "Volume side (1..512)")->check(CLI::Range(1u, 512u));
+    bench_error->add_option("--image", se.image, "Image side")->check(CLI::Range(1u, 2048u));
+    bench_error->add_option("--step", se.step, "Reference step in voxels")->check(CLI::Range(1e-3, 1.0));
+    bench_error->add_option("--csv", se.csv_path, "Write the CSV here (default: stdout)");
+
     upload_options up;
     CLI::App* upload = app.add_subcommand(
         "upload", "Upload the default volume (Shepp-Logan phantom) and LUT through the SCU and "
@@ -692,6 +799,7 @@ int main(int argc, char** argv)
         if (render->parsed()) return run_render(rd);
         if (bench_frame->parsed()) return run_bench(bn);
         if (bench_conflicts->parsed()) return run_conflicts(cf);
+        if (bench_error->parsed()) return run_speed_vs_error(se);
         if (upload->parsed()) return run_upload(up);
         if (paper->parsed()) return run_paper_table();
         if (reference->parsed()) return run_reference(rf);

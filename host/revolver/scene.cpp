@@ -261,7 +261,7 @@ scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const 
 {
     const reader top(doc, "", origin);
     top.allow({"name", "volume", "model", "mode", "lut", "camera", "shading", "background",
-               "timing", "vmu"});
+               "timing", "vmu", "datapath"});
     scene s;
     s.name = top.has("name") ? top.text("name") : origin;
     read_volume(top.child("volume"), base_dir, s);
@@ -307,6 +307,17 @@ scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const 
             s.timing.layout = l == "random" ? RV_LAYOUT_RANDOM
                               : l == "page-row" ? RV_LAYOUT_PAGE_ROW : RV_LAYOUT_PAGE_PAIRS;
         }
+    }
+    if (top.has("datapath")) {
+        const reader dp = top.child("datapath");
+        dp.allow({"precision", "opacity_correction"});
+        if (dp.has("precision")) {
+            const std::string p = dp.text("precision", {"float", "fixed8", "fixed12", "fixed16"});
+            s.mode.precision = p == "fixed8"    ? RV_PRECISION_FIXED8
+                               : p == "fixed12" ? RV_PRECISION_FIXED12
+                               : p == "fixed16" ? RV_PRECISION_FIXED16 : RV_PRECISION_FLOAT;
+        }
+        s.mode.opacity_correction = dp.boolean("opacity_correction", false) ? 1 : 0;
     }
     if (top.has("vmu")) {
         const reader v = top.child("vmu");

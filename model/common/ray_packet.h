@@ -28,6 +28,8 @@ struct ray_batch {
     // The what-if architecture (RV_MODE_MEMORY_*): which bank each read would hit.
     uint32_t memory = 0;
     bool account = false;  // count bank loads even for triple banks and principal-axis sampling
+    bool opacity_correct = false; // the LUT raises each transparency to the sample's step
+    unsigned fixed_bits = 0;      // 0: float datapath; else the LUT's and tree's fraction bits
     bool first = false;    // the frame's first batch
     // Filled by the VMU: bank-conflicting reads and the stall cycles they cost (this row).
     uint64_t conflicts = 0, stall_cycles = 0;

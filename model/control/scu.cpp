@@ -289,7 +289,8 @@ void scu::start_render()
     if (((mode & RV_MODE_MEMORY_MASK) >> RV_MODE_MEMORY_SHIFT) > RV_MODE_MEMORY_SLICES ||
         (mode & ~(RV_MODE_MODEL_MASK | RV_MODE_PROJ_MASK | RV_MODE_INDEX_MASK |
                   RV_MODE_SHADING_MASK | RV_MODE_SAMPLING_MASK | RV_MODE_MEMORY_MASK |
-                  RV_MODE_ACCOUNT_MASK)) != 0 ||
+                  RV_MODE_ACCOUNT_MASK | RV_MODE_OPACITY_CORRECT_MASK |
+                  RV_MODE_PRECISION_MASK)) != 0 ||
         ((mode & RV_MODE_INDEX_MASK) >> RV_MODE_INDEX_SHIFT) > RV_MODE_INDEX_DIFFERENCE) {
         fail(RV_SCU_ERR_UNSUPPORTED);
         return;

@@ -25,7 +25,11 @@ void vcp_tree::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& de
         const eq::slice_range& s = ray.slices;
         const int n = eq::tree_span(s, static_cast<int>(batch.dims[s.axis]));
         const eq::ka* leaves = batch.leaves.data() + ray.first_value;
-        if (!with_depth) {
+        if (batch.fixed_bits != 0) {
+            batch.composited[r] =
+                eq::tree_composite_fixed(leaves, s, n, batch.fixed_bits, m_fixed_level);
+            if (!with_depth) continue;
+        } else if (!with_depth) {
             batch.composited[r] = eq::tree_composite(leaves, s, n, eq::clear_leaf, m_level);
             continue;
         }
@@ -35,7 +39,7 @@ void vcp_tree::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& de
         }
         const eq::kad out = eq::tree_composite(m_depth_leaves.data(), s, n, eq::clear_depth_leaf,
                                                m_depth_level);
-        batch.composited[r] = out.c;
+        if (batch.fixed_bits == 0) batch.composited[r] = out.c; // the depth channel stays float
         batch.depth[r] = out.d;
     }
     // The tree is pipelined, one level a cycle: a ray leaves LATENCY (= LEVELS) cycles later.

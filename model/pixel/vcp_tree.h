@@ -25,6 +25,7 @@ private:
     std::vector<eq::ka> m_level;       // the leaves of one ray
     std::vector<eq::kad> m_depth_level; // the same with the depth channel
     std::vector<eq::kad> m_depth_leaves;
+    std::vector<eq::ka_fixed> m_fixed_level;
 };
 
 } // namespace rv

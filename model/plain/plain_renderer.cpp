@@ -20,6 +20,9 @@ settings settings_from(const rv_view& view, const rv_mode& mode)
     s.by_difference = mode.lut_index == RV_INDEX_DIFFERENCE;
     s.depth_gradient = mode.depth_gradient_shading != 0;
     s.equal_step = mode.sampling == RV_SAMPLING_EQUAL_STEP;
+    s.opacity_correct = mode.opacity_correction != 0;
+    static const unsigned bits[4] = {0, 8, 12, 16};
+    s.fixed_bits = bits[static_cast<unsigned>(mode.precision) & 3u];
     s.ambient = mode.shading_ambient;
     s.diffuse = mode.shading_diffuse;
     for (int i = 0; i < 3; ++i) s.background[i] = view.background[i];
@@ -54,6 +57,7 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
     std::vector<eq::kad> depth_leaves;
     std::vector<eq::ka> scratch;
     std::vector<eq::kad> depth_scratch;
+    std::vector<eq::ka_fixed> fixed_scratch;
     auto voxel_at = [&](size_t index) -> uint32_t {
         const uint8_t* p = volume.data + index * volume.voxel_bytes;
         return volume.voxel_bytes == 2 ? static_cast<uint32_t>(p[0] | (p[1] << 8)) : p[0];
@@ -89,15 +93,21 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
                                              pu, pv, static_cast<int>(dims[sl.u]),
                                              static_cast<int>(dims[sl.v]), s.continuous);
             }
+            const double step = eq::sample_step(ray, sl);
             for (int j = 0; j < sl.count; ++j) {
-                leaves[j] = eq::leaf_of(eq::lut_lookup(table.data(), table.size(),
-                                                       eq::lut_index(s.by_difference,
-                                                                     values.data(), j)));
+                const eq::lut_entry e = eq::lut_lookup(table.data(), table.size(),
+                                                       eq::lut_index(s.by_difference, values.data(), j));
+                leaves[j] = s.opacity_correct ? eq::leaf_of(e, step) : eq::leaf_of(e);
             }
             const int n = eq::tree_span(sl, static_cast<int>(dims[sl.axis]));
+            eq::ka colour{};
+            if (s.fixed_bits != 0) {
+                colour = eq::tree_composite_fixed(leaves.data(), sl, n, s.fixed_bits, fixed_scratch);
+            } else if (!s.depth_gradient) {
+                colour = eq::tree_composite(leaves.data(), sl, n, eq::clear_leaf, scratch);
+            }
             if (!s.depth_gradient) {
-                composited[pixel] = eq::kad{
-                    eq::tree_composite(leaves.data(), sl, n, eq::clear_leaf, scratch), 0.0f};
+                composited[pixel] = eq::kad{colour, 0.0f};
                 continue;
             }
             depth_leaves.resize(leaves.size());
@@ -106,6 +116,7 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
             }
             composited[pixel] = eq::tree_composite(depth_leaves.data(), sl, n,
                                                    eq::clear_depth_leaf, depth_scratch);
+            if (s.fixed_bits != 0) composited[pixel].c = colour; // the depth channel stays float
             points[pixel] = eq::surface_of(ray, composited[pixel]);
         }
     }

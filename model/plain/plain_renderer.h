@@ -27,6 +27,8 @@ struct settings {
     bool by_difference = false;
     bool depth_gradient = false;
     bool equal_step = false; // the what-if sampling (docs/design.md, "Bank conflicts")
+    bool opacity_correct = false;
+    unsigned fixed_bits = 0; // 0: float
     float ambient = 0.0f, diffuse = 0.0f;
     float background[3] = {0.0f, 0.0f, 0.0f};
 };

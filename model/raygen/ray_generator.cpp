@@ -61,6 +61,9 @@ void ray_generator::generate_frame()
     const uint32_t mode = m_regs.get(RV_RAYGEN_MODE);
     batch.memory = (mode & RV_MODE_MEMORY_MASK) >> RV_MODE_MEMORY_SHIFT;
     batch.account = (mode & RV_MODE_ACCOUNT_MASK) != 0;
+    batch.opacity_correct = (mode & RV_MODE_OPACITY_CORRECT_MASK) != 0;
+    static const unsigned bits[4] = {0, 8, 12, 16};
+    batch.fixed_bits = bits[(mode & RV_MODE_PRECISION_MASK) >> RV_MODE_PRECISION_SHIFT];
     const bool equal_step = ((mode & RV_MODE_SAMPLING_MASK) >> RV_MODE_SAMPLING_SHIFT) ==
                             RV_MODE_SAMPLING_EQUAL_STEP;
     for (uint32_t row = 0; row < cam.height; ++row) {

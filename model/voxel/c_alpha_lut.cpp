@@ -30,6 +30,14 @@ void c_alpha_lut::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&
     for (const ray_record& ray : batch.rays) {
         const float* v = batch.values.data() + ray.first_value;
         eq::ka* leaf = batch.leaves.data() + ray.first_value;
+        if (batch.opacity_correct) {
+            // One exponent per ray: the step its samples stand for (s.4.2.1 sampling).
+            const double step = eq::sample_step(ray.geom, ray.slices);
+            for (int j = 0; j < ray.slices.count; ++j) {
+                leaf[j] = eq::leaf_of(lookup(eq::lut_index(by_difference, v, j)), step);
+            }
+            continue;
+        }
         for (int j = 0; j < ray.slices.count; ++j) {
             leaf[j] = eq::leaf_of(lookup(eq::lut_index(by_difference, v, j)));
         }

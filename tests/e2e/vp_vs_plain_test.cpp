@@ -108,6 +108,21 @@ TEST(VpAgainstPlainWide, SixteenBitVolumeWithTheFullTable)
     expect_same_frame(render_vp(d, s), render_plain(s));
 }
 
+TEST(VpAgainstPlainWide, OpacityCorrectionAndEveryPrecision)
+{
+    for (rv_precision p : {RV_PRECISION_FLOAT, RV_PRECISION_FIXED8, RV_PRECISION_FIXED12,
+                           RV_PRECISION_FIXED16}) {
+        for (int correct : {0, 1}) {
+            scene s = oblique_scene(combo{RV_CONTINUOUS, RV_PERSPECTIVE, RV_INDEX_VALUE, p == RV_PRECISION_FIXED12},
+                                    37, 29, 23, 1);
+            s.mode.precision = p;
+            s.mode.opacity_correction = correct;
+            vp_device d;
+            expect_same_frame(render_vp(d, s), render_plain(s));
+        }
+    }
+}
+
 TEST(Determinism, TheSameSceneGivesTheSameBitsOnFreshPlatforms)
 {
     const scene s = oblique_scene(combo{RV_CONTINUOUS, RV_PERSPECTIVE, RV_INDEX_DIFFERENCE, true},

@@ -5,8 +5,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
@@ -228,6 +230,31 @@ TEST_F(Cli, ReferenceAndCompare)
     EXPECT_EQ(run("compare " + path("vp.exr") + " " + path("small.exr")), 1);
     EXPECT_NE(m_err.find("size"), std::string::npos) << m_err;
     EXPECT_EQ(run("compare " + path("vp.exr") + " " + path("missing.exr")), 2);
+}
+
+// The CI preset of the speed-against-error report: every configuration, tiny scenes.
+TEST_F(Cli, SpeedVsErrorPreset)
+{
+    ASSERT_EQ(run("bench speed-vs-error --side 24 --image 24 --step 0.25 --csv " + path("se.csv")), 0)
+        << m_err;
+    std::ifstream in(path("se.csv"));
+    std::string header, line;
+    std::getline(in, header);
+    EXPECT_EQ(header.rfind("scene,model,opacity_correction,precision,simulated_ms", 0), 0u);
+    std::map<std::string, double> rmse;
+    size_t rows = 0;
+    while (std::getline(in, line)) {
+        std::vector<std::string> f;
+        std::stringstream ls(line);
+        for (std::string cell; std::getline(ls, cell, ',');) f.push_back(cell);
+        ASSERT_EQ(f.size(), 10u) << line;
+        rmse[f[0] + "/" + f[1] + "/" + f[2] + "/" + f[3]] = std::stod(f[6]);
+        ++rows;
+    }
+    EXPECT_EQ(rows, 32u) << "2 scenes x 2 models x 2 corrections x 4 precisions";
+    // The correction helps on the smooth ball; 8 bits cost accuracy there.
+    EXPECT_LT(rmse["radial-ball/continuous/1/float"], rmse["radial-ball/continuous/0/float"]);
+    EXPECT_GT(rmse["radial-ball/continuous/1/fixed8"], rmse["radial-ball/continuous/1/float"]);
 }
 
 TEST_F(Cli, DefaultSceneRoundTrips)

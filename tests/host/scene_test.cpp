@@ -76,7 +76,10 @@ TEST(Scene, EveryKeyIsRead)
     d["background"] = {0.1, 0.2, 0.3};
     d["timing"] = {{"dram_access_ns", 100}, {"dram_page_ns", 30.5}, {"layout", "page-row"}};
     d["vmu"] = {{"memory", "skewed"}, {"sampling", "equal-step"}, {"count_bank_loads", true}};
+    d["datapath"] = {{"precision", "fixed12"}, {"opacity_correction", true}};
     const scene s = parse_scene(d, "/", "s.json");
+    EXPECT_EQ(s.mode.precision, RV_PRECISION_FIXED12);
+    EXPECT_EQ(s.mode.opacity_correction, 1);
     EXPECT_EQ(s.mode.memory, RV_MEMORY_SKEWED);
     EXPECT_EQ(s.mode.sampling, RV_SAMPLING_EQUAL_STEP);
     EXPECT_EQ(s.mode.count_bank_loads, 1);

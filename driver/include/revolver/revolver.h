@@ -90,6 +90,14 @@ typedef enum rv_memory {
     RV_MEMORY_SLICES = 2  /**< a single copy, z-slice i in bank i */
 } rv_memory;
 
+/** The datapath's arithmetic (docs/design.md, "Datapath precision"). */
+typedef enum rv_precision {
+    RV_PRECISION_FLOAT = 0,   /**< IEEE single */
+    RV_PRECISION_FIXED8 = 1,  /**< unsigned fractions of 8 bits, rounded, saturated */
+    RV_PRECISION_FIXED12 = 2, /**< 12 bits */
+    RV_PRECISION_FIXED16 = 3  /**< 16 bits */
+} rv_precision;
+
 /** Rendering mode and parameters. */
 typedef struct rv_mode {
     rv_model model;
@@ -101,6 +109,9 @@ typedef struct rv_mode {
     rv_memory memory;           /**< RV_MEMORY_TRIPLE unless studying conflicts */
     int count_bank_loads;       /**< 1: count bank loads even for the machine's own (conflict-free)
                                      configuration, to show it; 0: only for the what-ifs */
+    int opacity_correction;     /**< 1: correct each sample's opacity for its step length
+                                     (docs/design.md, "Opacity correction"); 0: the paper's LUT */
+    rv_precision precision;     /**< the LUT outputs' and the VCP tree's arithmetic */
 } rv_mode;
 
 /** The VMU nodes' DRAM (s.4.4): the machine cycle follows from it (docs/design.md, "Timing"). */

@@ -247,6 +247,16 @@
  * counting proves it, at some simulation cost). */
 #define RV_MODE_ACCOUNT_SHIFT 8u
 #define RV_MODE_ACCOUNT_MASK (0x1u << RV_MODE_ACCOUNT_SHIFT)
+/* Bit 9: correct each sample's opacity for its step length (alpha^(1/|d_major|)), opt-in. */
+#define RV_MODE_OPACITY_CORRECT_SHIFT 9u
+#define RV_MODE_OPACITY_CORRECT_MASK (0x1u << RV_MODE_OPACITY_CORRECT_SHIFT)
+/* Bits 10-11: the LUT outputs' and the VCP tree's arithmetic. */
+#define RV_MODE_PRECISION_SHIFT 10u
+#define RV_MODE_PRECISION_MASK (0x3u << RV_MODE_PRECISION_SHIFT)
+#define RV_MODE_PRECISION_FLOAT 0u   /* IEEE single */
+#define RV_MODE_PRECISION_FIXED8 1u  /* unsigned fractions of 8 bits */
+#define RV_MODE_PRECISION_FIXED12 2u /* 12 bits */
+#define RV_MODE_PRECISION_FIXED16 3u /* 16 bits */
 
 /* --- RV_VCP_CTRL and RV_SHADE_CTRL values --- */
 #define RV_VCP_CTRL_DEPTH (1u << 0)    /* composite the depth channel too */
