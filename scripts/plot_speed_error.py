@@ -28,13 +28,13 @@ def label(r):
 
 def main(csv_path, png_path):
     rows = list(csv.DictReader(open(csv_path)))
-    scenes = sorted({r["scene"] for r in rows})
+    scenes = sorted({(r["scene"], int(r["side"]), int(r["image"])) for r in rows})
     fig, axes = plt.subplots(len(scenes), 2, figsize=(12, 4.6 * len(scenes)), squeeze=False)
     markers = {"float": "o", "fixed16": "s", "fixed12": "^", "fixed8": "v"}
     colours = {("discrete", "0"): "tab:blue", ("discrete", "1"): "tab:cyan",
                ("continuous", "0"): "tab:red", ("continuous", "1"): "tab:orange"}
-    for i, scene in enumerate(scenes):
-        rs = [r for r in rows if r["scene"] == scene]
+    for i, (scene, side, image) in enumerate(scenes):
+        rs = [r for r in rows if (r["scene"], int(r["side"]), int(r["image"])) == (scene, side, image)]
         for j, (key, name) in enumerate([("simulated_ms", "simulated frame time (ms): the hardware's speed"),
                                          ("wall_seconds", "wall time (s): the simulator's speed")]):
             ax = axes[i][j]
@@ -43,24 +43,27 @@ def main(csv_path, png_path):
             for k, r in enumerate(rs):
                 ax.scatter(pts[k][0], pts[k][1], marker=markers[r["precision"]],
                            color=colours[(r["model"], r["opacity_correction"])], s=46,
-                           edgecolors="black" if k in front else "none", linewidths=1.4,
-                           label=label(r) if i == 0 and j == 0 else None, zorder=3)
+                           edgecolors="black" if k in front else "none", linewidths=1.4, zorder=3)
             fp = sorted(pts[k] for k in front)
             ax.plot([p[0] for p in fp], [p[1] for p in fp], color="black", linewidth=0.8,
                     linestyle=":", zorder=2)
             ax.set_yscale("log")
             ax.set_xlabel(name)
             ax.set_ylabel("RMSE against the reference")
-            ax.set_title(f"{scene} (black edge: Pareto front)", fontsize=10)
+            ax.set_title(f"{scene}, {side}^3, {image} x {image} (black edge: Pareto front)", fontsize=10)
             ax.grid(True, which="both", alpha=0.3)
-        if i == 0:
-            axes[0][0].legend(fontsize=7, ncol=2)
-    fig.tight_layout()
+    # One legend for all panels, with plain markers (the black edge marks the Pareto front).
+    from matplotlib.lines import Line2D
+    handles = [Line2D([], [], linestyle="none", marker=markers[p], color=colours[(m, c)],
+                      label=f'{m}, {"corrected" if c == "1" else "uncorrected"}, {p}')
+               for m in ("discrete", "continuous") for c in ("0", "1") for p in markers]
+    fig.legend(handles=handles, loc="lower center", ncol=4, fontsize=8)
+    fig.tight_layout(rect=(0, 0.09, 1, 1))
     fig.savefig(png_path, dpi=90)
-    print("| scene | model | opacity correction | precision | simulated frame | wall | RMSE | PSNR | max abs |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| scene | volume, image | model | opacity correction | precision | simulated frame | wall | RMSE | PSNR | max abs |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        print(f'| {r["scene"]} | {r["model"]} | {"on" if r["opacity_correction"] == "1" else "off"} | '
+        print(f'| {r["scene"]} | {r["side"]}^3, {r["image"]}^2 | {r["model"]} | {"on" if r["opacity_correction"] == "1" else "off"} | '
               f'{r["precision"]} | {float(r["simulated_ms"]):.2f} ms | {float(r["wall_seconds"]):.2f} s | '
               f'{float(r["rmse"]):.5f} | {float(r["psnr_db"]):.1f} dB | {float(r["max_abs"]):.4f} |')
 

@@ -10,5 +10,7 @@ if ! /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
     if [ "$(id -u)" != 0 ]; then SUDO=sudo; fi
     $SUDO apt-get update -q && DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q python3-matplotlib
 fi
-./build/host/revolver bench speed-vs-error --side 256 --image 512 --csv docs/speed-vs-error.csv "$@" > /dev/null
+# Two sizes: the volume and image size are a source of error too.
+./build/host/revolver bench speed-vs-error --side 128 --image 256 --csv docs/speed-vs-error.csv "$@" > /dev/null
+./build/host/revolver bench speed-vs-error --side 256 --image 512 --csv docs/speed-vs-error.csv --append "$@" > /dev/null
 /usr/bin/python3 scripts/plot_speed_error.py docs/speed-vs-error.csv docs/images/speed-vs-error.png

@@ -558,6 +558,7 @@ struct speed_error_options {
     uint32_t image = 256;
     double step = 0.125;
     std::string csv_path;
+    bool append = false, no_header = false;
 };
 
 // Speed against error (docs/results.md): for each scene and datapath configuration, the
@@ -581,12 +582,19 @@ int run_speed_vs_error(const speed_error_options& opt)
     output_set out;
     std::ofstream csv_file;
     if (!opt.csv_path.empty()) {
-        csv_file.open(out.temp_for(opt.csv_path));
+        const std::string temp = out.temp_for(opt.csv_path);
+        if (opt.append && std::filesystem::exists(opt.csv_path)) {
+            std::filesystem::copy_file(opt.csv_path, temp,
+                                       std::filesystem::copy_options::overwrite_existing);
+        }
+        csv_file.open(temp, opt.append ? std::ios::app : std::ios::trunc);
         if (!csv_file) throw run_error("cannot write " + opt.csv_path);
     }
     std::ostream& csv = opt.csv_path.empty() ? std::cout : csv_file;
-    csv << "scene,model,opacity_correction,precision,simulated_ms,wall_seconds,rmse,psnr_db,"
-           "max_abs,reference_wall_seconds\n";
+    if (!opt.no_header) {
+        csv << "scene,side,image,model,opacity_correction,precision,simulated_ms,wall_seconds,"
+               "rmse,psnr_db,max_abs,reference_wall_seconds\n";
+    }
     for (const char* name : {"shepp-logan", "radial-ball"}) {
         loaded_scene l;
         l.s = scene_of(scene_options{});
@@ -633,8 +641,8 @@ int run_speed_vs_error(const speed_error_options& opt)
             const nlohmann::json e = rv::host::compare_images(
                 truth_image, rv::host::image{l.s.view.width, l.s.view.height, frame})["overall"];
             char line[320];
-            std::snprintf(line, sizeof line, "%s,%s,%d,%s,%.4f,%.4f,%.6g,%.3f,%.6g,%.3f\n", name,
-                          cfg.model, cfg.correction, cfg.precision_name, info.simulated_ns / 1e6,
+            std::snprintf(line, sizeof line, "%s,%u,%u,%s,%d,%s,%.4f,%.4f,%.6g,%.3f,%.6g,%.3f\n",
+                          name, opt.side, opt.image, cfg.model, cfg.correction, cfg.precision_name, info.simulated_ns / 1e6,
                           wall, e["rmse"].get<double>(),
                           e["psnr_db"].is_null() ? 999.0 : e["psnr_db"].get<double>(),
                           e["max_abs"].get<double>(), ref_wall);
@@ -751,6 +759,7 @@ int main(int argc, char** argv)
     bench_error->add_option("--image", se.image, "Image side")->check(CLI::Range(1u, 2048u));
     bench_error->add_option("--step", se.step, "Reference step in voxels")->check(CLI::Range(1e-3, 1.0));
     bench_error->add_option("--csv", se.csv_path, "Write the CSV here (default: stdout)");
+    bench_error->add_flag("--append", se.append, "Add the lines to the CSV file (no header)");
 
     upload_options up;
     CLI::App* upload = app.add_subcommand(
@@ -799,7 +808,10 @@ int main(int argc, char** argv)
         if (render->parsed()) return run_render(rd);
         if (bench_frame->parsed()) return run_bench(bn);
         if (bench_conflicts->parsed()) return run_conflicts(cf);
-        if (bench_error->parsed()) return run_speed_vs_error(se);
+        if (bench_error->parsed()) {
+            se.no_header = se.append;
+            return run_speed_vs_error(se);
+        }
         if (upload->parsed()) return run_upload(up);
         if (paper->parsed()) return run_paper_table();
         if (reference->parsed()) return run_reference(rf);

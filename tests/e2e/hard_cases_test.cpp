@@ -130,6 +130,45 @@ TEST(HardCases, RaysGrazingFacesEdgesAndCorners)
     }
 }
 
+// 512-sample rays, nearly clear (opacity 1/255) and with an opaque first sample, through the
+// machine in every precision against the reference (which is exact here: a constant value along
+// an axis): float within the tree's bound (n - 1 + 2 log2 n) u, fixed point within n / one
+// (half a step per leaf and per node, compounded along the ray).
+TEST(HardCases, LongRaysNearlyClearAndOpaqueInEveryPrecision)
+{
+    for (float a : {1.0f / 255, 1.0f}) {
+        scene s = block(4, 4, 512, a);
+        if (a == 1.0f) {
+            // Opaque first slice (z = 0), nearly clear behind it.
+            for (uint32_t i = 0; i < 16; ++i) s.voxels[i] = 100;
+            s.lut[100] = rv_lut_entry{0.2f, 0.4f, 0.6f, 1.0f, 1};
+            for (int i = 190; i <= 210; ++i) s.lut[i].opacity = 1.0f / 255;
+        }
+        const float eye[3] = {2, 2, -3}, c[3] = {2, 2, 10}, up[3] = {0, 1, 0};
+        look(s, eye, c, up, false, 2, 2, 2);
+        const rv::plain::volume_view v{{4, 4, 512}, 1, s.voxels.data()};
+        const rv::reference::frame ref =
+            rv::reference::render(v, s.lut, rv::reference::settings_from(s.view, s.mode, 0.125));
+        for (rv_precision p : {RV_PRECISION_FLOAT, RV_PRECISION_FIXED16, RV_PRECISION_FIXED12,
+                               RV_PRECISION_FIXED8}) {
+            s.mode.precision = p;
+            vp_device d;
+            rv_frame_info info{};
+            const std::vector<float> f = render_vp(d, s, &info);
+            EXPECT_EQ(info.samples, 4u * 512);
+            const double bound = p == RV_PRECISION_FLOAT
+                                     ? (511 + 18) * std::ldexp(1.0, -24) + 1e-6
+                                     : 512.0 / ((1u << (4 + 4 * p)) - 1);
+            for (size_t px = 0; px < 4; ++px) {
+                for (int ch = 0; ch < 4; ++ch) {
+                    EXPECT_NEAR(f[4 * px + ch], ref.rgba[4 * px + ch], bound)
+                        << "opacity " << a << " precision " << p << " channel " << ch;
+                }
+            }
+        }
+    }
+}
+
 TEST(HardCases, EyeOnASlicePlane)
 {
     // The eye at z = 5.5, exactly on slice 5's plane, looking +z: slice 5 is at t = 0, which

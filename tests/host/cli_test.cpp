@@ -240,15 +240,16 @@ TEST_F(Cli, SpeedVsErrorPreset)
     std::ifstream in(path("se.csv"));
     std::string header, line;
     std::getline(in, header);
-    EXPECT_EQ(header.rfind("scene,model,opacity_correction,precision,simulated_ms", 0), 0u);
+    EXPECT_EQ(header.rfind("scene,side,image,model,opacity_correction,precision,simulated_ms", 0), 0u);
     std::map<std::string, double> rmse;
     size_t rows = 0;
     while (std::getline(in, line)) {
         std::vector<std::string> f;
         std::stringstream ls(line);
         for (std::string cell; std::getline(ls, cell, ',');) f.push_back(cell);
-        ASSERT_EQ(f.size(), 10u) << line;
-        rmse[f[0] + "/" + f[1] + "/" + f[2] + "/" + f[3]] = std::stod(f[6]);
+        ASSERT_EQ(f.size(), 12u) << line;
+        EXPECT_EQ(f[1], "24");
+        rmse[f[0] + "/" + f[3] + "/" + f[4] + "/" + f[5]] = std::stod(f[8]);
         ++rows;
     }
     EXPECT_EQ(rows, 32u) << "2 scenes x 2 models x 2 corrections x 4 precisions";
