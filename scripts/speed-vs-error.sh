@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Speed against error (docs/results.md): every datapath configuration of the machine (model x
 # opacity correction x precision) on two scenes, against the reference renderer. Writes
-# docs/speed-vs-error.csv and docs/images/speed-vs-error.png and prints the Markdown table.
+# docs/speed-vs-error.csv, docs/images/speed-vs-error.png and the table docs/speed-vs-error.md.
 # Needs a build (scripts/run-main.sh); a few minutes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,4 +13,12 @@ fi
 # Two sizes: the volume and image size are a source of error too.
 ./build/host/revolver bench speed-vs-error --side 128 --image 256 --csv docs/speed-vs-error.csv "$@" > /dev/null
 ./build/host/revolver bench speed-vs-error --side 256 --image 512 --csv docs/speed-vs-error.csv --append "$@" > /dev/null
-/usr/bin/python3 scripts/plot_speed_error.py docs/speed-vs-error.csv docs/images/speed-vs-error.png
+{
+    echo "# Speed against error: the full table"
+    echo
+    echo "Made by \`scripts/speed-vs-error.sh\` (see [results](results.md#speed-against-error)); data in"
+    echo "[speed-vs-error.csv](speed-vs-error.csv). RMSE, PSNR and max abs over R, G, B, A against the"
+    echo "reference of the continuous field (step 1/8 voxel); wall = the render call's wall time."
+    echo
+    /usr/bin/python3 scripts/plot_speed_error.py docs/speed-vs-error.csv docs/images/speed-vs-error.png
+} > docs/speed-vs-error.md
