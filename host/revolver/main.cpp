@@ -658,6 +658,59 @@ int run_speed_vs_error(const speed_error_options& opt)
     return 0;
 }
 
+struct info_options {
+    std::string path;
+    std::vector<uint32_t> dims;
+    std::string type;
+};
+
+// What a volume file holds: dims, type, spacing, value range and a histogram.
+int run_info(const info_options& opt)
+{
+    volume v;
+    if (!opt.dims.empty() || !opt.type.empty()) {
+        if (opt.dims.size() != 3 || opt.type.empty()) {
+            throw run_error("info: a raw file needs --dims NX NY NZ and --type");
+        }
+        v = rv::host::load_raw(opt.path, {opt.dims[0], opt.dims[1], opt.dims[2]},
+                               rv::host::parse_voxel_type(opt.type));
+    } else {
+        v = rv::host::load_volume_file(opt.path);
+    }
+    const size_t count = static_cast<size_t>(v.dims[0]) * v.dims[1] * v.dims[2];
+    auto stored = [&](size_t i) {
+        return v.voxel_bytes == 2 ? static_cast<double>(v.voxels[2 * i] | (v.voxels[2 * i + 1] << 8))
+                                  : static_cast<double>(v.voxels[i]);
+    };
+    auto value = [&](double s) { return v.slope * (s - v.value_offset) + v.intercept; };
+    double lo = INFINITY, hi = -INFINITY;
+    for (size_t i = 0; i < count; ++i) {
+        lo = std::min(lo, stored(i));
+        hi = std::max(hi, stored(i));
+    }
+    constexpr int bins = 16;
+    std::vector<uint64_t> histogram(bins, 0);
+    for (size_t i = 0; i < count; ++i) {
+        const int b = hi > lo ? std::min(bins - 1, static_cast<int>((stored(i) - lo) / (hi - lo) * bins)) : 0;
+        ++histogram[b];
+    }
+    const double vlo = std::min(value(lo), value(hi)), vhi = std::max(value(lo), value(hi));
+    const nlohmann::json info = {
+        {"file", opt.path},
+        {"format", v.format},
+        {"dims", v.dims},
+        {"type", rv::host::voxel_type_name(v.file_type)},
+        {"spacing", v.spacing},
+        {"voxels", count},
+        {"value_range", {vlo, vhi}},
+        {"scaling", {{"slope", v.slope}, {"intercept", v.intercept}}},
+        {"histogram", {{"bins", bins}, {"low", vlo}, {"high", vhi}, {"counts", histogram}}},
+        {"note", "origin and orientation are not applied; spacing is reported, not yet used"},
+    };
+    std::cout << info.dump(2) << '\n';
+    return 0;
+}
+
 struct upload_options {
     uint32_t side = 256;
     std::string report_path, trace_path;
@@ -795,6 +848,17 @@ int main(int argc, char** argv)
         "paper-table", "Render the paper's configurations (512^3, 512^2, 160/80 ns) and print the "
                        "model's frame times beside the paper's (s.4.4, s.5.3)");
 
+    info_options io;
+    CLI::App* info = app.add_subcommand(
+        "info", "Print what a volume file holds: dims, type, spacing, value range, histogram");
+    info->add_option("volume", io.path, "Volume file (.nrrd, .nhdr, .nii, .nii.gz, .hdr, .mha, "
+                                        ".mhd, or raw with --dims and --type)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    info->add_option("--dims", io.dims, "Raw files: NX NY NZ")->expected(3);
+    info->add_option("--type", io.type, "Raw files: voxel type")
+        ->check(CLI::IsMember({"uint8", "uint16", "int16"}));
+
     CLI::App* default_scene = app.add_subcommand(
         "default-scene", "Print the built-in default scene as a scene file to start from");
 
@@ -816,6 +880,7 @@ int main(int argc, char** argv)
         if (paper->parsed()) return run_paper_table();
         if (reference->parsed()) return run_reference(rf);
         if (compare->parsed()) return run_compare(cp);
+        if (info->parsed()) return run_info(io);
         if (default_scene->parsed()) {
             std::cout << rv::host::default_scene_json().dump(2) << '\n';
             return 0;

@@ -145,11 +145,16 @@ void read_volume(const reader& r, const std::string& base_dir, scene& s)
     std::filesystem::path p(r.text("file"));
     if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
     s.volume_path = p.lexically_normal().string();
-    std::string ext = p.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-    if (ext == ".nrrd" || ext == ".nhdr") {
-        s.volume_source = scene::source::nrrd;
-        if (r.has("dims") || r.has("type")) r.fail("a NRRD file's header gives dims and type; remove them here");
+    std::string name = p.filename().string();
+    std::transform(name.begin(), name.end(), name.begin(), ::tolower);
+    auto ends = [&](const char* suffix) {
+        const std::string x(suffix);
+        return name.size() >= x.size() && name.compare(name.size() - x.size(), x.size(), x) == 0;
+    };
+    if (ends(".nrrd") || ends(".nhdr") || ends(".nii") || ends(".nii.gz") || ends(".hdr") ||
+        ends(".mha") || ends(".mhd")) {
+        s.volume_source = scene::source::nrrd; // a file whose header gives dims and type
+        if (r.has("dims") || r.has("type")) r.fail("this file's header gives dims and type; remove them here");
         return;
     }
     s.volume_source = scene::source::raw;
@@ -395,7 +400,7 @@ volume load_volume(const scene& s)
 {
     switch (s.volume_source) {
     case scene::source::raw: return load_raw(s.volume_path, s.dims, s.type);
-    case scene::source::nrrd: return load_nrrd(s.volume_path);
+    case scene::source::nrrd: return load_volume_file(s.volume_path);
     case scene::source::phantom: break;
     }
     volume v;
@@ -410,12 +415,14 @@ std::vector<rv_lut_entry> build_lut(const scene& s, const volume& v)
     const size_t entries = v.voxel_bytes == 2 ? RV_LUT_ENTRIES_16BIT : RV_LUT_ENTRIES_8BIT;
     std::vector<rv_lut_entry> lut(entries);
     const std::vector<lut_point>& pts = s.lut_points;
-    size_t seg = 0;
     for (size_t i = 0; i < entries; ++i) {
-        const double value = static_cast<double>(i) - v.value_offset; // in the file's units
-        while (seg + 1 < pts.size() && value > pts[seg + 1].value) ++seg;
-        const lut_point& a = pts[seg];
-        const lut_point& b = seg + 1 < pts.size() ? pts[seg + 1] : pts[seg];
+        // The table index in the data's own units (file value, then NIfTI's scaling).
+        const double value = v.slope * (static_cast<double>(i) - v.value_offset) + v.intercept;
+        // The first point above the value; clamped to the first and last point.
+        const auto above = std::upper_bound(pts.begin(), pts.end(), value,
+                                            [](double x, const lut_point& p) { return x < p.value; });
+        const lut_point& a = above == pts.begin() ? pts.front() : *(above - 1);
+        const lut_point& b = above == pts.end() ? pts.back() : *above;
         const double f = b.value > a.value ? std::clamp((value - a.value) / (b.value - a.value), 0.0, 1.0) : 0.0;
         auto mix = [f](double p, double q) { return static_cast<float>(p + f * (q - p)); };
         lut[i] = rv_lut_entry{mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b), mix(a.opacity, b.opacity),

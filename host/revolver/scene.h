@@ -30,6 +30,7 @@ struct lut_point {
 struct scene {
     std::string name;
     // Volume: a file (raw or NRRD) or a generated phantom.
+    // raw: dims and type from the scene; nrrd: any file with a header (NRRD, NIfTI, MetaImage).
     enum class source { raw, nrrd, phantom } volume_source = source::phantom;
     std::string volume_path;           // resolved against the scene file's folder
     std::array<uint32_t, 3> dims{};    // raw and phantom

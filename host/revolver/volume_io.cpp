@@ -97,8 +97,11 @@ volume from_file_bytes(const std::string& what, std::array<uint32_t, 3> dims, vo
 volume load_raw(const std::string& path, std::array<uint32_t, 3> dims, voxel_type type)
 {
     voxel_count(path, dims); // reject bad dims before reading anything
-    return from_file_bytes(path, dims, type, false, read_all(path));
+    volume v = from_file_bytes(path, dims, type, false, read_all(path));
+    v.format = "raw";
+    return v;
 }
+
 
 // ---------------------------------------------------------------------------------------------
 // NRRD (teem's format, version 1-5): the magic line, "field: value" lines, a blank line, then the
@@ -275,12 +278,244 @@ volume load_nrrd(const std::string& path)
     std::vector<uint8_t> bytes = encoding == "gzip" ? gunzip(what, data, size, expected)
                                                     : std::vector<uint8_t>(data, data + size);
     volume v = from_file_bytes(what, dims, type, big_endian, bytes);
+    v.format = "nrrd";
     if (fields.count("spacings")) {
         std::istringstream s(fields["spacings"]);
         std::array<double, 3> sp{};
         if ((s >> sp[0] >> sp[1] >> sp[2]) && sp[0] > 0 && sp[1] > 0 && sp[2] > 0) v.spacing = sp;
     }
     return v;
+}
+
+// The whole file, gunzipped if it is gzip (zlib's gzread reads plain files as they are).
+static std::vector<uint8_t> read_maybe_gzip(const std::string& path)
+{
+    gzFile f = gzopen(path.c_str(), "rb");
+    if (f == nullptr) throw volume_error(path + ": cannot open (" + std::strerror(errno) + ")");
+    std::vector<uint8_t> out;
+    uint8_t buf[1 << 16];
+    int n = 0;
+    while ((n = gzread(f, buf, sizeof buf)) > 0) {
+        out.insert(out.end(), buf, buf + n);
+        if (out.size() > (1ull << 31)) {
+            gzclose(f);
+            throw volume_error(path + ": larger than 2 GiB");
+        }
+    }
+    int err = 0;
+    const char* msg = gzerror(f, &err);
+    const std::string message = msg ? msg : "";
+    gzclose(f);
+    if (n < 0 || (err != Z_OK && err != Z_STREAM_END)) {
+        throw volume_error(path + ": gzip data is corrupt or truncated (" + message + ")");
+    }
+    return out;
+}
+
+static bool ends_with(const std::string& s, const std::string& suffix)
+{
+    if (s.size() < suffix.size()) return false;
+    return std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(), [](char a, char b) {
+        return std::tolower(static_cast<unsigned char>(a)) == b;
+    });
+}
+
+// ---------------------------------------------------------------------------------------------
+// NIfTI-1: a 348-byte header (sizeof_hdr = 348 says the byte order), then the data at
+// vox_offset (single file, magic "n+1") or in the .img beside a .hdr (magic "ni1").
+// ---------------------------------------------------------------------------------------------
+volume load_nifti(const std::string& path)
+{
+    const std::vector<uint8_t> file = read_maybe_gzip(path);
+    if (file.size() < 348) {
+        throw volume_error(path + ": not a NIfTI-1 file (" + std::to_string(file.size()) +
+                           " bytes, the header alone is 348)");
+    }
+    auto u32 = [&](size_t o, bool swap) {
+        uint32_t v = file[o] | (file[o + 1] << 8) | (file[o + 2] << 16) | (static_cast<uint32_t>(file[o + 3]) << 24);
+        return swap ? __builtin_bswap32(v) : v;
+    };
+    bool swap = false;
+    if (u32(0, false) != 348) {
+        if (u32(0, true) != 348) throw volume_error(path + ": not a NIfTI-1 file (sizeof_hdr is not 348)");
+        swap = true;
+    }
+    auto i16 = [&](size_t o) {
+        uint16_t v = static_cast<uint16_t>(file[o] | (file[o + 1] << 8));
+        if (swap) v = static_cast<uint16_t>((v >> 8) | (v << 8));
+        return static_cast<int16_t>(v);
+    };
+    auto f32 = [&](size_t o) {
+        const uint32_t bits = u32(o, swap);
+        float f;
+        std::memcpy(&f, &bits, sizeof f);
+        return f;
+    };
+    const std::string magic(reinterpret_cast<const char*>(file.data()) + 344, 3);
+    if (magic != "n+1" && magic != "ni1") {
+        throw volume_error(path + ": NIfTI magic is not n+1 or ni1 (NIfTI-2 and Analyze are not supported)");
+    }
+    const int ndim = i16(40);
+    if (ndim < 3 || ndim > 7) throw volume_error(path + ": NIfTI dim[0] is " + std::to_string(ndim) + ", need 3");
+    for (int d = 4; d <= ndim; ++d) {
+        if (i16(40 + 2 * d) > 1) {
+            throw volume_error(path + ": NIfTI dim[" + std::to_string(d) + "] is " +
+                               std::to_string(i16(40 + 2 * d)) + ": only one 3D volume is supported");
+        }
+    }
+    std::array<uint32_t, 3> dims{};
+    for (int a = 0; a < 3; ++a) {
+        const int n = i16(42 + 2 * a);
+        if (n <= 0) throw volume_error(path + ": NIfTI dim[" + std::to_string(a + 1) + "] is " + std::to_string(n));
+        dims[a] = static_cast<uint32_t>(n);
+    }
+    const int datatype = i16(70);
+    voxel_type type;
+    switch (datatype) {
+    case 2: type = voxel_type::u8; break;
+    case 4: type = voxel_type::i16; break;
+    case 512: type = voxel_type::u16; break;
+    default:
+        throw volume_error(path + ": NIfTI datatype " + std::to_string(datatype) +
+                           " is not supported (2 uint8, 4 int16, 512 uint16)");
+    }
+    voxel_count(path, dims);
+    std::vector<uint8_t> data;
+    std::string what = path;
+    if (magic == "n+1") {
+        const float vox_offset = f32(108);
+        if (!(vox_offset >= 348.0f) || vox_offset > static_cast<float>(file.size())) {
+            throw volume_error(path + ": NIfTI vox_offset " + std::to_string(vox_offset) + " is outside the file");
+        }
+        data.assign(file.begin() + static_cast<ptrdiff_t>(vox_offset), file.end());
+        // A single file may carry padding or extensions after the voxels: take what is needed.
+        const uint64_t need = voxel_count(path, dims) * file_bytes_of(type);
+        if (data.size() > need) data.resize(need);
+    } else {
+        std::string img = path;
+        const size_t dot = img.rfind(".hdr");
+        if (dot == std::string::npos) throw volume_error(path + ": a ni1 header must be a .hdr with its .img");
+        img.replace(dot, 4, ".img");
+        what = img;
+        data = read_maybe_gzip(img);
+    }
+    volume v = from_file_bytes(what, dims, type, swap, data);
+    for (int a = 0; a < 3; ++a) {
+        const float p = std::fabs(f32(80 + 4 * a));
+        if (std::isfinite(p) && p > 0) v.spacing[a] = p;
+    }
+    const float slope = f32(112), inter = f32(116);
+    if (std::isfinite(slope) && slope != 0.0f) {
+        v.slope = slope;
+        v.intercept = std::isfinite(inter) ? inter : 0.0;
+    }
+    v.format = "nifti";
+    return v;
+}
+
+// ---------------------------------------------------------------------------------------------
+// MetaImage: "Key = Value" lines; ElementDataFile is the last, LOCAL (the data follows) or a file.
+// ---------------------------------------------------------------------------------------------
+volume load_metaimage(const std::string& path)
+{
+    const std::vector<uint8_t> file = read_all(path);
+    std::map<std::string, std::string> fields;
+    size_t pos = 0, data_start = 0;
+    bool found_data = false;
+    while (pos < file.size()) {
+        size_t end = pos;
+        while (end < file.size() && file[end] != '\n') ++end;
+        std::string line(reinterpret_cast<const char*>(file.data()) + pos, end - pos);
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        pos = end < file.size() ? end + 1 : end;
+        const size_t eq = line.find('=');
+        if (trim(line).empty()) continue;
+        if (eq == std::string::npos) throw volume_error(path + ": malformed MetaImage line \"" + line + "\"");
+        const std::string key = trim(line.substr(0, eq)), value = trim(line.substr(eq + 1));
+        fields[key] = value;
+        if (key == "ElementDataFile") {
+            found_data = true;
+            data_start = pos;
+            break;
+        }
+        if (fields.size() > 200) break;
+    }
+    auto field = [&](const std::string& key) -> const std::string& {
+        auto it = fields.find(key);
+        if (it == fields.end()) throw volume_error(path + ": MetaImage header has no " + key);
+        return it->second;
+    };
+    if (!found_data) throw volume_error(path + ": MetaImage header has no ElementDataFile");
+    if (fields.count("NDims") && field("NDims") != "3") {
+        throw volume_error(path + ": MetaImage NDims is " + field("NDims") + ", only 3 is supported");
+    }
+    std::array<uint32_t, 3> dims{};
+    {
+        std::istringstream s(field("DimSize"));
+        for (auto& d : dims) {
+            long long n = 0;
+            if (!(s >> n) || n <= 0 || n > 0xFFFFFFFFLL) {
+                throw volume_error(path + ": MetaImage DimSize \"" + field("DimSize") + "\" is not 3 positive integers");
+            }
+            d = static_cast<uint32_t>(n);
+        }
+    }
+    voxel_count(path, dims);
+    const std::string& et = field("ElementType");
+    voxel_type type;
+    if (et == "MET_UCHAR") type = voxel_type::u8;
+    else if (et == "MET_SHORT") type = voxel_type::i16;
+    else if (et == "MET_USHORT") type = voxel_type::u16;
+    else throw volume_error(path + ": MetaImage ElementType " + et + " is not supported (MET_UCHAR, MET_SHORT, MET_USHORT)");
+    if (fields.count("ElementNumberOfChannels") && fields["ElementNumberOfChannels"] != "1") {
+        throw volume_error(path + ": MetaImage with " + fields["ElementNumberOfChannels"] + " channels is not supported");
+    }
+    auto is_true = [](const std::string& v) { return v == "True" || v == "true" || v == "1"; };
+    bool big_endian = false;
+    for (const char* k : {"BinaryDataByteOrderMSB", "ElementByteOrderMSB"}) {
+        if (fields.count(k)) big_endian = is_true(fields[k]);
+    }
+    const bool compressed = fields.count("CompressedData") && is_true(fields["CompressedData"]);
+    std::vector<uint8_t> raw;
+    std::string what = path;
+    const std::string& data_file = field("ElementDataFile");
+    if (data_file == "LOCAL") {
+        raw.assign(file.begin() + static_cast<ptrdiff_t>(data_start), file.end());
+    } else {
+        if (data_file == "LIST" || data_file.find('%') != std::string::npos) {
+            throw volume_error(path + ": MetaImage ElementDataFile lists and patterns are not supported");
+        }
+        std::filesystem::path p(data_file);
+        if (p.is_relative()) p = std::filesystem::path(path).parent_path() / p;
+        what = p.string();
+        raw = read_all(what);
+    }
+    if (fields.count("HeaderSize")) {
+        const long long skip = std::atoll(fields["HeaderSize"].c_str());
+        if (skip < 0) throw volume_error(path + ": MetaImage HeaderSize -1 is not supported");
+        if (static_cast<size_t>(skip) > raw.size()) throw volume_error(what + ": HeaderSize is past the end of the data");
+        raw.erase(raw.begin(), raw.begin() + skip);
+    }
+    const uint64_t expected = voxel_count(path, dims) * file_bytes_of(type);
+    if (compressed) raw = gunzip(what, raw.data(), raw.size(), expected);
+    volume v = from_file_bytes(what, dims, type, big_endian, raw);
+    const char* spacing_key = fields.count("ElementSpacing") ? "ElementSpacing" : "ElementSize";
+    if (fields.count(spacing_key)) {
+        std::istringstream s(fields[spacing_key]);
+        std::array<double, 3> sp{};
+        if ((s >> sp[0] >> sp[1] >> sp[2]) && sp[0] > 0 && sp[1] > 0 && sp[2] > 0) v.spacing = sp;
+    }
+    v.format = "metaimage";
+    return v;
+}
+
+volume load_volume_file(const std::string& path)
+{
+    if (ends_with(path, ".nrrd") || ends_with(path, ".nhdr")) return load_nrrd(path);
+    if (ends_with(path, ".nii") || ends_with(path, ".nii.gz") || ends_with(path, ".hdr")) return load_nifti(path);
+    if (ends_with(path, ".mha") || ends_with(path, ".mhd")) return load_metaimage(path);
+    throw volume_error(path + ": unknown volume format (.nrrd, .nhdr, .nii, .nii.gz, .hdr, .mha, .mhd; "
+                       "raw files need \"dims\" and \"type\")");
 }
 
 } // namespace rv::host

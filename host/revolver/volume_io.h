@@ -33,12 +33,24 @@ struct volume {
     int32_t value_offset = 0;
     std::vector<uint8_t> voxels;
     std::array<double, 3> spacing{1.0, 1.0, 1.0}; // from the header when it has them
+    // The data's own units (e.g. Hounsfield) of a stored value v: slope (v - value_offset) +
+    // intercept (NIfTI's scl_slope / scl_inter; 1 and 0 elsewhere).
+    double slope = 1.0, intercept = 0.0;
+    std::string format;                           // "raw", "nrrd", "nifti", "metaimage", "phantom"
 };
 
 constexpr uint32_t k_max_side = 512; // the VMU has 512 nodes (s.4.2.2)
 
 volume load_raw(const std::string& path, std::array<uint32_t, 3> dims, voxel_type type);
 volume load_nrrd(const std::string& path);
+// NIfTI-1 (.nii, .nii.gz, or a .hdr with its .img): uint8, int16, uint16 data, either byte order.
+volume load_nifti(const std::string& path);
+// MetaImage (.mha with the data inside, .mhd with a data file): MET_UCHAR, MET_SHORT, MET_USHORT,
+// raw or zlib-compressed.
+volume load_metaimage(const std::string& path);
+// By the file name's extension: .nrrd/.nhdr, .nii/.nii.gz/.hdr, .mha/.mhd; anything else is an
+// error (raw files need dims and type: load_raw).
+volume load_volume_file(const std::string& path);
 
 // Checks dims (1..512 each) and converts file-order voxels of `type` (little-endian unless
 // big_endian) into the machine's layout. `what` names the source in errors.

@@ -258,6 +258,26 @@ TEST_F(Cli, SpeedVsErrorPreset)
     EXPECT_GT(rmse["radial-ball/continuous/1/fixed8"], rmse["radial-ball/continuous/1/float"]);
 }
 
+TEST_F(Cli, InfoReportsWhatAVolumeFileHolds)
+{
+    std::ofstream(path("v.nrrd"), std::ios::binary)
+        << "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 2 1\nspacings: 0.5 0.5 2\nencoding: raw\n\n"
+        << std::string("\x00\x10\x20\x30\x40\x50\x60\xff", 8);
+    ASSERT_EQ(run("info " + path("v.nrrd")), 0) << m_err;
+    const json j = json::parse(std::ifstream(path("stdout.txt")));
+    EXPECT_EQ(j["format"], "nrrd");
+    EXPECT_EQ(j["dims"], json::array({4, 2, 1}));
+    EXPECT_EQ(j["spacing"][2], 2.0);
+    EXPECT_EQ(j["value_range"], json::array({0.0, 255.0}));
+    EXPECT_EQ(j["histogram"]["counts"][0], 1);
+    EXPECT_EQ(j["histogram"]["counts"][15], 1);
+    std::ofstream(path("r.raw"), std::ios::binary) << std::string(7, 'x');
+    EXPECT_EQ(run("info " + path("r.raw") + " --dims 2 2 2 --type uint8"), 1);
+    EXPECT_NE(m_err.find("truncated"), std::string::npos) << m_err;
+    EXPECT_EQ(run("info " + path("r.raw")), 1);
+    EXPECT_NE(m_err.find("unknown volume format"), std::string::npos) << m_err;
+}
+
 TEST_F(Cli, DefaultSceneRoundTrips)
 {
     ASSERT_EQ(run("default-scene"), 0);

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Volume files: raw and NRRD (raw and gzip), and every way they can be wrong.
+#include <algorithm>
+#include <array>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -57,6 +60,7 @@ protected:
             EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
         }
     }
+    std::string path_of(const std::string& name) const { return (m_dir / name).string(); }
     fs::path m_dir;
 };
 
@@ -167,6 +171,118 @@ TEST_F(VolumeFiles, NrrdProblemsAreNamed)
     expect_error([&] { load_nrrd(write("x.nrrd", "NRRD0004\ntype uchar\n\n")); }, "malformed");
     expect_error([&] { load_nrrd(write("u.nrrd", header("short", "5 3 1", "raw", "middle") + data)); },
                  "endian");
+}
+
+// A NIfTI-1 single-file image: the 348-byte header, 4 bytes of extension flag, then the voxels.
+std::string nifti(int16_t datatype, int16_t bitpix, std::array<int16_t, 3> dims, const std::string& voxels,
+                  float slope = 0, float inter = 0, bool big_endian = false, const char* magic = "n+1")
+{
+    std::string h(352, '\0');
+    auto put = [&](size_t o, const void* v, size_t n) {
+        std::memcpy(&h[o], v, n);
+        if (big_endian) std::reverse(h.begin() + static_cast<long>(o), h.begin() + static_cast<long>(o + n));
+    };
+    const int32_t size = 348;
+    put(0, &size, 4);
+    const int16_t dim[8] = {3, dims[0], dims[1], dims[2], 1, 1, 1, 1};
+    for (int i = 0; i < 8; ++i) put(40 + 2 * i, &dim[i], 2);
+    put(70, &datatype, 2);
+    put(72, &bitpix, 2);
+    const float pixdim[4] = {1, 0.5f, 0.75f, 2.0f};
+    for (int i = 0; i < 4; ++i) put(76 + 4 * i, &pixdim[i], 4);
+    const float vox_offset = 352;
+    put(108, &vox_offset, 4);
+    put(112, &slope, 4);
+    put(116, &inter, 4);
+    std::memcpy(&h[344], magic, 4);
+    return h + voxels;
+}
+
+TEST_F(VolumeFiles, NiftiPlainAndGzipBothByteOrdersWithSpacingAndScaling)
+{
+    const std::string le("\x01\x00\xff\xff\x00\x80\x10\x00", 8); // int16 1, -1, -32768, 16
+    const volume a = load_nifti(write("a.nii", nifti(4, 16, {4, 1, 1}, le, 2.0f, -1024.0f)));
+    EXPECT_EQ(a.format, "nifti");
+    EXPECT_EQ(a.dims, (std::array<uint32_t, 3>{4, 1, 1}));
+    EXPECT_EQ(a.value_offset, 32768);
+    EXPECT_DOUBLE_EQ(a.slope, 2.0);
+    EXPECT_DOUBLE_EQ(a.intercept, -1024.0);
+    EXPECT_DOUBLE_EQ(a.spacing[0], 0.5);
+    EXPECT_DOUBLE_EQ(a.spacing[2], 2.0);
+    auto word = [](const volume& v, int i) { return v.voxels[2 * i] | (v.voxels[2 * i + 1] << 8); };
+    EXPECT_EQ(word(a, 0), 32769);
+    EXPECT_EQ(word(a, 2), 0);
+    const std::string be("\x00\x01\xff\xff\x80\x00\x00\x10", 8);
+    const volume b = load_nifti(write("b.nii.gz", gzip(nifti(4, 16, {4, 1, 1}, be, 2.0f, -1024.0f, true))));
+    EXPECT_EQ(a.voxels, b.voxels) << "big-endian, gzip";
+    // A header and its image.
+    write("c.img", std::string("\x05\x06", 2));
+    const volume c = load_nifti(write("c.hdr", nifti(2, 8, {1, 2, 1}, "", 0, 0, false, "ni1").substr(0, 348)));
+    EXPECT_EQ(c.voxels, (std::vector<uint8_t>{5, 6}));
+    EXPECT_EQ(load_volume_file(path_of("a.nii")).voxels, a.voxels);
+}
+
+TEST_F(VolumeFiles, NiftiProblemsAreNamed)
+{
+    expect_error([&] { load_nifti(write("s.nii", "short")); }, "348");
+    std::string bad = nifti(2, 8, {2, 2, 2}, std::string(8, 'x'));
+    bad[0] = 7;
+    expect_error([&] { load_nifti(write("m.nii", bad)); }, "sizeof_hdr");
+    expect_error([&] { load_nifti(write("f.nii", nifti(16, 32, {2, 2, 2}, std::string(32, 'x')))); },
+                 "datatype 16");
+    expect_error([&] { load_nifti(write("t.nii", nifti(2, 8, {2, 2, 2}, std::string(7, 'x')))); },
+                 "truncated");
+    expect_error([&] { load_nifti(write("d.nii", nifti(2, 8, {600, 1, 1}, std::string(600, 'x')))); },
+                 "outside 1..512");
+    expect_error([&] { load_nifti(write("z.nii.gz", gzip(nifti(2, 8, {2, 2, 2}, std::string(8, 'x'))).substr(0, 40))); },
+                 "gzip");
+    std::string two = nifti(2, 8, {2, 2, 2}, std::string(8, 'x'));
+    two[40] = 4; // dim[0] = 4 dimensions,
+    two[48] = 3; // dim[4] = 3: a time series of three volumes
+    expect_error([&] { load_nifti(write("4d.nii", two)); }, "dim[4]");
+}
+
+TEST_F(VolumeFiles, MetaImageLocalDetachedAndCompressed)
+{
+    const std::string data = bytes_0_to(3 * 2 * 2);
+    const std::string header = "ObjectType = Image\nNDims = 3\nDimSize = 3 2 2\nElementType = MET_UCHAR\n"
+                               "ElementSpacing = 0.9 0.9 3\n";
+    const volume a = load_metaimage(write("a.mha", header + "ElementDataFile = LOCAL\n" + data));
+    EXPECT_EQ(a.format, "metaimage");
+    EXPECT_EQ(std::string(a.voxels.begin(), a.voxels.end()), data);
+    EXPECT_DOUBLE_EQ(a.spacing[2], 3.0);
+    write("a.raw", data);
+    EXPECT_EQ(load_metaimage(write("b.mhd", header + "ElementDataFile = a.raw\n")).voxels, a.voxels);
+    std::string z;
+    {
+        z.resize(compressBound(data.size()));
+        uLongf n = z.size();
+        compress(reinterpret_cast<Bytef*>(z.data()), &n, reinterpret_cast<const Bytef*>(data.data()), data.size());
+        z.resize(n);
+    }
+    EXPECT_EQ(load_metaimage(write("c.mha", header + "CompressedData = True\nElementDataFile = LOCAL\n" + z)).voxels,
+              a.voxels);
+    const std::string shorts("\x00\x01\x80\x00", 4);
+    const volume s16 = load_metaimage(write("s.mha", "NDims = 3\nDimSize = 2 1 1\nElementType = MET_SHORT\n"
+                                                     "BinaryDataByteOrderMSB = True\nElementDataFile = LOCAL\n" + shorts));
+    EXPECT_EQ(s16.value_offset, 32768);
+    EXPECT_EQ(s16.voxels[0] | (s16.voxels[1] << 8), 1 + 32768);
+}
+
+TEST_F(VolumeFiles, MetaImageProblemsAreNamed)
+{
+    const std::string data = bytes_0_to(12);
+    expect_error([&] { load_metaimage(write("a.mha", "NDims = 3\nDimSize = 3 2 2\nElementType = MET_FLOAT\nElementDataFile = LOCAL\n" + data)); },
+                 "MET_FLOAT");
+    expect_error([&] { load_metaimage(write("b.mha", "NDims = 2\nDimSize = 3 2\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n")); },
+                 "NDims is 2");
+    expect_error([&] { load_metaimage(write("c.mha", "NDims = 3\nDimSize = 3 2 2\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n" + data.substr(0, 5))); },
+                 "truncated");
+    expect_error([&] { load_metaimage(write("d.mha", "NDims = 3\nDimSize = 3 2 2\nElementType = MET_UCHAR\n")); },
+                 "ElementDataFile");
+    expect_error([&] { load_metaimage(write("e.mhd", "NDims = 3\nDimSize = 3 2 2\nElementType = MET_UCHAR\nElementDataFile = nope.raw\n")); },
+                 "cannot open");
+    expect_error([&] { load_volume_file(write("x.vol", "")); }, "unknown volume format");
 }
 
 } // namespace
