@@ -151,6 +151,28 @@ rv_status rv_set_mode(rv_device *dev, const rv_mode *mode)
     return st;
 }
 
+rv_status rv_set_spacing(rv_device *dev, const float spacing[3])
+{
+    if (dev == NULL || spacing == NULL) {
+        return RV_ERR_NULL;
+    }
+    if (dev->render_running) {
+        return RV_ERR_BUSY;
+    }
+    for (int i = 0; i < 3; ++i) {
+        if (!isfinite(spacing[i]) || !(spacing[i] > 0.0f)) {
+            return RV_ERR_BAD_VALUE;
+        }
+    }
+    rv_status st;
+    if ((st = rv_reg_write(dev, RV_SCU_SPACING_X, f32_bits(spacing[0]))) != RV_OK ||
+        (st = rv_reg_write(dev, RV_SCU_SPACING_Y, f32_bits(spacing[1]))) != RV_OK ||
+        (st = rv_reg_write(dev, RV_SCU_SPACING_Z, f32_bits(spacing[2]))) != RV_OK) {
+        return st;
+    }
+    return RV_OK;
+}
+
 rv_status rv_set_timing(rv_device *dev, const rv_timing *timing)
 {
     if (dev == NULL || timing == NULL) {

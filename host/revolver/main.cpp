@@ -127,6 +127,7 @@ void prepare(session& m, const loaded_scene& l, double& upload_ns, double& lut_n
     check(rv_set_view(m.dev(), &l.s.view), "view");
     check(rv_set_mode(m.dev(), &l.s.mode), "mode");
     check(rv_set_timing(m.dev(), &l.s.timing), "timing");
+    check(rv_set_spacing(m.dev(), l.s.spacing), "spacing");
 }
 
 std::vector<float> render_frame(session& m, const loaded_scene& l, rv_frame_info& info)
@@ -162,6 +163,9 @@ loaded_scene load(const scene_options& o)
     l.s = scene_of(o);
     l.v = rv::host::load_volume(l.s);
     l.lut = rv::host::build_lut(l.s, l.v);
+    if (!l.s.spacing_given) {
+        for (int i = 0; i < 3; ++i) l.s.spacing[i] = static_cast<float>(l.v.spacing[i]);
+    }
     return l;
 }
 
@@ -241,7 +245,8 @@ int run_render(const render_options& opt)
         {"projection", l.s.projection},
         {"lut_index", l.s.index_name},
         {"depth_gradient_shading", l.s.mode.depth_gradient_shading != 0},
-        {"volume", {{"dims", l.v.dims}, {"type", rv::host::voxel_type_name(l.v.file_type)}}},
+        {"volume", {{"dims", l.v.dims}, {"type", rv::host::voxel_type_name(l.v.file_type)},
+                    {"spacing", {l.s.spacing[0], l.s.spacing[1], l.s.spacing[2]}}}},
         {"image", {{"width", w}, {"height", h}}},
         {"simulated_ns", info.simulated_ns},
         {"ray_issue_ns", static_cast<double>(info.rays) * info.machine_cycle_ps / 1e3},
@@ -296,7 +301,7 @@ int run_bench(const bench_options& opt)
     const rv::plain::volume_view view{{l.v.dims[0], l.v.dims[1], l.v.dims[2]}, l.v.voxel_bytes,
                                       l.v.voxels.data()};
     const auto table = rv::plain::hardware_table(l.lut.data(), l.lut.size());
-    const auto settings = rv::plain::settings_from(l.s.view, l.s.mode);
+    const auto settings = rv::plain::settings_from(l.s.view, l.s.mode, l.s.spacing);
     rv::plain::frame plain;
     for (unsigned i = 0; i < opt.runs; ++i) {
         // Interleaved, so that a change in the machine's load affects both alike.
@@ -499,7 +504,7 @@ int run_reference(const reference_options& opt)
     const loaded_scene l = load(opt.scene);
     rv::reference::settings settings;
     try {
-        settings = rv::reference::settings_from(l.s.view, l.s.mode, opt.step);
+        settings = rv::reference::settings_from(l.s.view, l.s.mode, opt.step, l.s.spacing);
     } catch (const std::invalid_argument& e) {
         throw run_error(std::string("reference: ") + e.what());
     }
@@ -622,7 +627,7 @@ int run_speed_vs_error(const speed_error_options& opt)
                                           l.v.voxels.data()};
         auto t = clock_type::now();
         const rv::reference::frame truth = rv::reference::render(
-            view, l.lut, rv::reference::settings_from(l.s.view, truth_mode, opt.step));
+            view, l.lut, rv::reference::settings_from(l.s.view, truth_mode, opt.step, l.s.spacing));
         const double ref_wall = seconds_since(t);
         const rv::host::image truth_image{truth.width, truth.height, truth.rgba};
         session m;
@@ -705,7 +710,8 @@ int run_info(const info_options& opt)
         {"value_range", {vlo, vhi}},
         {"scaling", {{"slope", v.slope}, {"intercept", v.intercept}}},
         {"histogram", {{"bins", bins}, {"low", vlo}, {"high", vhi}, {"counts", histogram}}},
-        {"note", "origin and orientation are not applied; spacing is reported, not yet used"},
+        {"note", "origin and orientation are reported by the formats but not applied; the "
+                 "spacing is (world = index x spacing)"},
     };
     std::cout << info.dump(2) << '\n';
     return 0;

@@ -133,7 +133,15 @@ private:
 
 void read_volume(const reader& r, const std::string& base_dir, scene& s)
 {
-    r.allow({"file", "dims", "type", "phantom"});
+    r.allow({"file", "dims", "type", "phantom", "spacing"});
+    if (r.has("spacing")) {
+        const auto sp = r.vec3("spacing");
+        for (int i = 0; i < 3; ++i) {
+            if (!(sp[i] > 0)) r.fail("components must be > 0", "spacing");
+            s.spacing[i] = static_cast<float>(sp[i]);
+        }
+        s.spacing_given = true;
+    }
     if (r.has("phantom") == r.has("file")) r.fail("give either \"file\" or \"phantom\"");
     if (r.has("phantom")) {
         s.volume_source = scene::source::phantom;

@@ -43,6 +43,9 @@ struct scene {
     rv_view view{};
     rv_mode mode{};
     rv_timing timing{RV_DRAM_ACCESS_PS, RV_DRAM_PAGE_PS, RV_LAYOUT_PAGE_PAIRS};
+    // World units per voxel: the scene's "volume.spacing", else the file's (after load).
+    float spacing[3] = {1.0f, 1.0f, 1.0f};
+    bool spacing_given = false;
 };
 
 // "page-pairs", "random", "page-row".

@@ -72,8 +72,19 @@ inline vec3 normalize(const vec3& a)
 }
 
 struct ray_geometry {
-    vec3 origin, direction; // direction has unit length
+    vec3 origin, direction; // direction has unit length in world space
 };
+
+// A world ray in voxel-index space, for voxels of `spacing` world units (docs/coordinates.md):
+// origin and direction divided by the spacing. The direction is not renormalised, so the ray
+// parameter t stays the world distance; principal axis and slices are the voxel grid's.
+inline ray_geometry index_ray(const ray_geometry& world, const double spacing[3])
+{
+    return ray_geometry{{world.origin.x / spacing[0], world.origin.y / spacing[1],
+                         world.origin.z / spacing[2]},
+                        {world.direction.x / spacing[0], world.direction.y / spacing[1],
+                         world.direction.z / spacing[2]}};
+}
 
 // The ray through pixel (column c, row w); row 0 is the top.
 inline ray_geometry camera_ray(const camera& cam, uint32_t c, uint32_t w)
@@ -314,7 +325,11 @@ inline ka leaf_of(const lut_entry& e)
 // sampling (1 .. sqrt 3), 1 for equal steps.
 inline double sample_step(const ray_geometry& ray, const slice_range& s)
 {
-    return s.equal_step ? 1.0 : 1.0 / std::fabs(ray.direction[s.axis]);
+    // In voxel-index units (anisotropic voxels count as one each), as the LUT's opacity is.
+    const double len = std::sqrt(ray.direction.x * ray.direction.x +
+                                 ray.direction.y * ray.direction.y +
+                                 ray.direction.z * ray.direction.z);
+    return s.equal_step ? len : len / std::fabs(ray.direction[s.axis]);
 }
 
 // The opt-in opacity correction (docs/design.md, "Opacity correction"): the LUT's transparency
@@ -461,12 +476,17 @@ struct surface_point {
     vec3 p, dir;
 };
 
-inline surface_point surface_of(const ray_geometry& ray, const kad& composited)
+// `ray` in voxel-index space (index_ray); the point and direction come back in world space.
+inline surface_point surface_of(const ray_geometry& ray, const kad& composited,
+                                const double spacing[3])
 {
+    const vec3 dir{ray.direction.x * spacing[0], ray.direction.y * spacing[1],
+                   ray.direction.z * spacing[2]};
     const float opacity = 1.0f - composited.c.alpha;
-    if (!(opacity >= k_depth_min_opacity)) return surface_point{false, ray.origin, ray.direction};
+    if (!(opacity >= k_depth_min_opacity)) return surface_point{false, ray.origin, dir};
     const double t = static_cast<double>(composited.d) / opacity;
-    return surface_point{true, add(ray.origin, scale(ray.direction, t)), ray.direction};
+    const vec3 p = add(ray.origin, scale(ray.direction, t));
+    return surface_point{true, {p.x * spacing[0], p.y * spacing[1], p.z * spacing[2]}, dir};
 }
 
 // The difference across a row or column of three pixels, per pixel of distance: central where

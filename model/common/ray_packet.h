@@ -25,6 +25,8 @@ struct ray_batch {
     uint32_t dims[3] = {0, 0, 0};
     // The machine clock: every stage adds its latency in these cycles to the annotated delay.
     uint64_t cycle_ps = 0;
+    // World units per voxel along x, y, z: rays travel in voxel-index space (eq::index_ray).
+    double spacing[3] = {1.0, 1.0, 1.0};
     // The what-if architecture (RV_MODE_MEMORY_*): which bank each read would hit.
     uint32_t memory = 0;
     bool account = false;  // count bank loads even for triple banks and principal-axis sampling

@@ -332,7 +332,8 @@ void scu::start_render()
                           {reg(RV_SCU_EYE_X), reg(RV_SCU_EYE_Y), reg(RV_SCU_EYE_Z),
                            reg(RV_SCU_CENTER_X), reg(RV_SCU_CENTER_Y), reg(RV_SCU_CENTER_Z),
                            reg(RV_SCU_UP_X), reg(RV_SCU_UP_Y), reg(RV_SCU_UP_Z),
-                           reg(RV_SCU_FOV_DEG), reg(RV_SCU_VIEW_HEIGHT)}) &&
+                           reg(RV_SCU_FOV_DEG), reg(RV_SCU_VIEW_HEIGHT), reg(RV_SCU_SPACING_X),
+                           reg(RV_SCU_SPACING_Y), reg(RV_SCU_SPACING_Z)}) &&
         internal_write32s(RV_RAYGEN_BASE + RV_RAYGEN_CTRL, {RV_RAYGEN_CTRL_START});
     if (!ok) {
         fail(RV_SCU_ERR_INTERNAL_BUS);

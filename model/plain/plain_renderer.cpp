@@ -5,9 +5,10 @@
 
 namespace rv::plain {
 
-settings settings_from(const rv_view& view, const rv_mode& mode)
+settings settings_from(const rv_view& view, const rv_mode& mode, const float spacing[3])
 {
     settings s;
+    for (int i = 0; i < 3 && spacing != nullptr; ++i) s.spacing[i] = spacing[i];
     s.camera.perspective = view.projection == RV_PERSPECTIVE;
     s.camera.eye = {view.eye[0], view.eye[1], view.eye[2]};
     s.camera.center = {view.center[0], view.center[1], view.center[2]};
@@ -65,7 +66,7 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
     for (uint32_t w = 0; w < cam.height; ++w) {
         for (uint32_t c = 0; c < cam.width; ++c) {
             const size_t pixel = c + static_cast<size_t>(cam.width) * w;
-            const eq::ray_geometry ray = eq::camera_ray(cam, c, w);
+            const eq::ray_geometry ray = eq::index_ray(eq::camera_ray(cam, c, w), s.spacing);
             const eq::slice_range sl = s.equal_step ? eq::equal_step_samples(ray, dims)
                                                     : eq::sample_slices(ray, dims);
             ++out.rays;
@@ -117,7 +118,7 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
             composited[pixel] = eq::tree_composite(depth_leaves.data(), sl, n,
                                                    eq::clear_depth_leaf, depth_scratch);
             if (s.fixed_bits != 0) composited[pixel].c = colour; // the depth channel stays float
-            points[pixel] = eq::surface_of(ray, composited[pixel]);
+            points[pixel] = eq::surface_of(ray, composited[pixel], s.spacing);
         }
     }
     for (uint32_t w = 0; w < cam.height; ++w) {

@@ -58,6 +58,9 @@ void ray_generator::generate_frame()
     batch.dims[1] = m_regs.get(RV_RAYGEN_DIM_Y);
     batch.dims[2] = m_regs.get(RV_RAYGEN_DIM_Z);
     batch.cycle_ps = m_regs.get(RV_RAYGEN_CYCLE_PS);
+    batch.spacing[0] = bits_to_float(m_regs.get(RV_RAYGEN_SPACING_X));
+    batch.spacing[1] = bits_to_float(m_regs.get(RV_RAYGEN_SPACING_Y));
+    batch.spacing[2] = bits_to_float(m_regs.get(RV_RAYGEN_SPACING_Z));
     const uint32_t mode = m_regs.get(RV_RAYGEN_MODE);
     batch.memory = (mode & RV_MODE_MEMORY_MASK) >> RV_MODE_MEMORY_SHIFT;
     batch.account = (mode & RV_MODE_ACCOUNT_MASK) != 0;
@@ -72,7 +75,7 @@ void ray_generator::generate_frame()
         for (uint32_t col = 0; col < cam.width; ++col) {
             ray_record r;
             r.pixel = col + cam.width * row;
-            r.geom = eq::camera_ray(cam, col, row);
+            r.geom = eq::index_ray(eq::camera_ray(cam, col, row), batch.spacing);
             r.slices = equal_step ? eq::equal_step_samples(r.geom, batch.dims)
                                   : eq::sample_slices(r.geom, batch.dims);
             r.first_value = samples;

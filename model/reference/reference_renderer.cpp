@@ -6,7 +6,8 @@
 
 namespace rv::reference {
 
-settings settings_from(const rv_view& view, const rv_mode& mode, double step)
+settings settings_from(const rv_view& view, const rv_mode& mode, double step,
+                       const float spacing[3])
 {
     if (mode.depth_gradient_shading) {
         throw std::invalid_argument(
@@ -26,6 +27,7 @@ settings settings_from(const rv_view& view, const rv_mode& mode, double step)
     s.continuous = p.continuous;
     s.step = step;
     for (int i = 0; i < 3; ++i) s.background[i] = view.background[i];
+    for (int i = 0; i < 3 && spacing != nullptr; ++i) s.spacing[i] = spacing[i];
     return s;
 }
 
@@ -96,7 +98,13 @@ frame render(const plain::volume_view& volume, const std::vector<rv_lut_entry>& 
     out.rgba.assign(4 * static_cast<size_t>(cam.width) * cam.height, 0.0f);
     for (uint32_t w = 0; w < cam.height; ++w) {
         for (uint32_t c = 0; c < cam.width; ++c) {
-            const eq::ray_geometry ray = eq::camera_ray(cam, c, w);
+            // In voxel-index space with a unit direction there: t is index distance, the unit
+            // the LUT's opacity is per.
+            const eq::ray_geometry ray = [&] {
+                eq::ray_geometry r = eq::index_ray(eq::camera_ray(cam, c, w), s.spacing);
+                r.direction = eq::normalize(r.direction);
+                return r;
+            }();
             ++out.rays;
             double col[3] = {0, 0, 0}, transparency = 1.0;
             double t_in, t_out;

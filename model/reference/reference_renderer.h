@@ -23,6 +23,7 @@ struct settings {
     bool continuous = true;
     double step = 0.125;                  // largest step along the ray, in voxels
     double background[3] = {0, 0, 0};
+    double spacing[3] = {1, 1, 1};        // world units per voxel
 };
 
 struct frame {
@@ -33,7 +34,8 @@ struct frame {
 
 // The settings for a view and mode as the driver would get them. Throws std::invalid_argument
 // for what has no reference: depth-gradient shading, the difference index mode.
-settings settings_from(const rv_view& view, const rv_mode& mode, double step);
+settings settings_from(const rv_view& view, const rv_mode& mode, double step,
+                       const float spacing[3] = nullptr);
 
 // Renders `volume` with the LUT given as the user gives it (opacity, not transparency).
 frame render(const plain::volume_view& volume, const std::vector<rv_lut_entry>& lut,

@@ -32,7 +32,8 @@ void shading_unit::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time
             r.points.resize(batch.rays.size());
             for (size_t i = 0; i < batch.rays.size(); ++i) {
                 r.points[i] = eq::surface_of(batch.rays[i].geom,
-                                             eq::kad{batch.composited[i], batch.depth[i]});
+                                             eq::kad{batch.composited[i], batch.depth[i]},
+                                             batch.spacing);
             }
         }
         m_window.push_back(std::move(r));

@@ -153,6 +153,9 @@ rv_status rv_load_lut(rv_device *dev, const rv_lut_entry *entries, size_t count)
 rv_status rv_set_view(rv_device *dev, const rv_view *view);
 /** Set the rendering mode. */
 rv_status rv_set_mode(rv_device *dev, const rv_mode *mode);
+/** Set the voxel spacing in world units per voxel along x, y, z (each finite, > 0; 1, 1, 1 after
+ *  open): world coordinates are voxel index x spacing (docs/coordinates.md). */
+rv_status rv_set_spacing(rv_device *dev, const float spacing[3]);
 /** Set the DRAM timing (the defaults after open are the paper's 160 / 80 ns, page pairs). */
 rv_status rv_set_timing(rv_device *dev, const rv_timing *timing);
 /** Start rendering one frame; returns at once. */

@@ -109,6 +109,9 @@
 #define RV_SCU_FRAME_CONFLICTS_HI 0x0D0u
 #define RV_SCU_FRAME_STALLS_LO 0x0D4u
 #define RV_SCU_FRAME_STALLS_HI 0x0D8u
+#define RV_SCU_SPACING_X 0x0DCu
+#define RV_SCU_SPACING_Y 0x0E0u
+#define RV_SCU_SPACING_Z 0x0E4u
 
 /* VMU node (internal bus, per node) */
 #define RV_VMU_ID 0x000u
@@ -149,6 +152,9 @@
 #define RV_RAYGEN_UP_Z 0x060u
 #define RV_RAYGEN_FOV_DEG 0x064u
 #define RV_RAYGEN_VIEW_HEIGHT 0x068u
+#define RV_RAYGEN_SPACING_X 0x06Cu
+#define RV_RAYGEN_SPACING_Y 0x070u
+#define RV_RAYGEN_SPACING_Z 0x074u
 
 /* VCP tree */
 #define RV_VCP_ID 0x000u
@@ -271,6 +277,9 @@
 #define RV_DRAM_PAGE_PS 80000u    /* fast-page-mode cycle, 80 ns (reset of SCU_DRAM_PAGE_PS) */
 #define RV_DRAM_TIME_MAX_PS 1000000000u /* DRAM times are 1 ps .. 1 ms */
 
+/* --- Voxel spacing (world units per voxel), float32 bits; reset 1.0 --- */
+#define RV_SPACING_ONE 0x3F800000u
+
 /* --- RV_SCU_DRAM_LAYOUT values: how a continuous sample's 4 reads use the DRAM --- */
 #define RV_DRAM_LAYOUT_PAGE_PAIRS 0u /* vertically adjacent voxels share a page: 2 x (access + page) */
 #define RV_DRAM_LAYOUT_RANDOM 1u     /* no page mode: 4 x access */
@@ -352,6 +361,9 @@
     X(SCU, FRAME_CONFLICTS_HI, RO, 0, "Bank-conflicting reads of the last frame, high word")  \
     X(SCU, FRAME_STALLS_LO, RO, 0, "Stall cycles of the last frame (conflicts), low word")    \
     X(SCU, FRAME_STALLS_HI, RO, 0, "Stall cycles of the last frame (conflicts), high word")   \
+    X(SCU, SPACING_X, RW, RV_SPACING_ONE, "Voxel spacing along x (world units), float32 bits")\
+    X(SCU, SPACING_Y, RW, RV_SPACING_ONE, "Voxel spacing along y, float32 bits")              \
+    X(SCU, SPACING_Z, RW, RV_SPACING_ONE, "Voxel spacing along z, float32 bits")              \
     X(VMU, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                          \
     X(VMU, INDEX, RO, 0, "This node's number i: it holds slice i of each axis")              \
     X(VMU, DIM_X, RW, 0, "Volume size along x")                                              \
@@ -386,6 +398,9 @@
     X(RAYGEN, UP_Z, RW, 0, "Up z, float32 bits")                                            \
     X(RAYGEN, FOV_DEG, RW, 0, "Field of view, float32 bits")                                \
     X(RAYGEN, VIEW_HEIGHT, RW, 0, "Parallel view height, float32 bits")                     \
+    X(RAYGEN, SPACING_X, RW, RV_SPACING_ONE, "Voxel spacing along x, float32 bits")           \
+    X(RAYGEN, SPACING_Y, RW, RV_SPACING_ONE, "Voxel spacing along y, float32 bits")           \
+    X(RAYGEN, SPACING_Z, RW, RV_SPACING_ONE, "Voxel spacing along z, float32 bits")           \
     X(VCP, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                          \
     X(VCP, LEVELS, RO, 9, "Tree levels, log2 of the node count")                             \
     X(VCP, CTRL, RW, 0, "bit 0 DEPTH: also composite the opacity-weighted depth")             \
