@@ -3,3 +3,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/gallery.sh docs/images
+bash scripts/get-real-data.sh docs/images
