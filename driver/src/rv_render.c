@@ -173,6 +173,36 @@ rv_status rv_set_spacing(rv_device *dev, const float spacing[3])
     return RV_OK;
 }
 
+rv_status rv_set_cut_planes(rv_device *dev, const rv_plane *planes, uint32_t count)
+{
+    if (dev == NULL || (planes == NULL && count > 0)) {
+        return RV_ERR_NULL;
+    }
+    if (dev->render_running) {
+        return RV_ERR_BUSY;
+    }
+    if (count > RV_MAX_CUT_PLANES) {
+        return RV_ERR_BAD_VALUE;
+    }
+    for (uint32_t i = 0; i < count; ++i) {
+        if (!finite3(planes[i].point) || !finite3(planes[i].normal) ||
+            (planes[i].normal[0] == 0.0f && planes[i].normal[1] == 0.0f && planes[i].normal[2] == 0.0f)) {
+            return RV_ERR_BAD_VALUE;
+        }
+    }
+    rv_status st;
+    for (uint32_t i = 0; i < count; ++i) {
+        const float *words[2] = {planes[i].point, planes[i].normal};
+        for (int w = 0; w < 6; ++w) {
+            st = rv_reg_write(dev, RV_SCU_CUT_BASE + 24u * i + 4u * (uint32_t)w, f32_bits(words[w / 3][w % 3]));
+            if (st != RV_OK) {
+                return st;
+            }
+        }
+    }
+    return rv_reg_write(dev, RV_SCU_CUT_COUNT, count);
+}
+
 rv_status rv_set_timing(rv_device *dev, const rv_timing *timing)
 {
     if (dev == NULL || timing == NULL) {

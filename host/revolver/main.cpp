@@ -128,6 +128,8 @@ void prepare(session& m, const loaded_scene& l, double& upload_ns, double& lut_n
     check(rv_set_mode(m.dev(), &l.s.mode), "mode");
     check(rv_set_timing(m.dev(), &l.s.timing), "timing");
     check(rv_set_spacing(m.dev(), l.s.spacing), "spacing");
+    check(rv_set_cut_planes(m.dev(), l.s.cut_planes.data(), static_cast<uint32_t>(l.s.cut_planes.size())),
+          "cut planes");
 }
 
 std::vector<float> render_frame(session& m, const loaded_scene& l, rv_frame_info& info)
@@ -301,7 +303,8 @@ int run_bench(const bench_options& opt)
     const rv::plain::volume_view view{{l.v.dims[0], l.v.dims[1], l.v.dims[2]}, l.v.voxel_bytes,
                                       l.v.voxels.data()};
     const auto table = rv::plain::hardware_table(l.lut.data(), l.lut.size());
-    const auto settings = rv::plain::settings_from(l.s.view, l.s.mode, l.s.spacing);
+    auto settings = rv::plain::settings_from(l.s.view, l.s.mode, l.s.spacing);
+    settings.cut_planes = rv::plain::planes_from(l.s.cut_planes.data(), l.s.cut_planes.size());
     rv::plain::frame plain;
     for (unsigned i = 0; i < opt.runs; ++i) {
         // Interleaved, so that a change in the machine's load affects both alike.
@@ -505,6 +508,7 @@ int run_reference(const reference_options& opt)
     rv::reference::settings settings;
     try {
         settings = rv::reference::settings_from(l.s.view, l.s.mode, opt.step, l.s.spacing);
+        settings.cut_planes = rv::plain::planes_from(l.s.cut_planes.data(), l.s.cut_planes.size());
     } catch (const std::invalid_argument& e) {
         throw run_error(std::string("reference: ") + e.what());
     }

@@ -274,7 +274,7 @@ scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const 
 {
     const reader top(doc, "", origin);
     top.allow({"name", "volume", "model", "mode", "lut", "camera", "shading", "background",
-               "timing", "vmu", "datapath"});
+               "timing", "vmu", "datapath", "cut_planes"});
     scene s;
     s.name = top.has("name") ? top.text("name") : origin;
     read_volume(top.child("volume"), base_dir, s);
@@ -319,6 +319,24 @@ scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const 
             const std::string l = t.text("layout", {"page-pairs", "random", "page-row"});
             s.timing.layout = l == "random" ? RV_LAYOUT_RANDOM
                               : l == "page-row" ? RV_LAYOUT_PAGE_ROW : RV_LAYOUT_PAGE_PAIRS;
+        }
+    }
+    if (top.has("cut_planes")) {
+        const nlohmann::json& planes = top.at("cut_planes");
+        if (!planes.is_array() || planes.size() > RV_MAX_CUT_PLANES) {
+            top.fail("must be an array of at most 6 planes", "cut_planes");
+        }
+        for (size_t i = 0; i < planes.size(); ++i) {
+            const reader pl(planes[i], "cut_planes[" + std::to_string(i) + "]", top.origin());
+            pl.allow({"point", "normal"});
+            const auto q = pl.vec3("point"), n = pl.vec3("normal");
+            if (n[0] == 0 && n[1] == 0 && n[2] == 0) pl.fail("must not be the zero vector", "normal");
+            rv_plane p{};
+            for (int k = 0; k < 3; ++k) {
+                p.point[k] = static_cast<float>(q[k]);
+                p.normal[k] = static_cast<float>(n[k]);
+            }
+            s.cut_planes.push_back(p);
         }
     }
     if (top.has("datapath")) {

@@ -46,6 +46,7 @@ struct scene {
     // World units per voxel: the scene's "volume.spacing", else the file's (after load).
     float spacing[3] = {1.0f, 1.0f, 1.0f};
     bool spacing_given = false;
+    std::vector<rv_plane> cut_planes; // at most 6
 };
 
 // "page-pairs", "random", "page-row".

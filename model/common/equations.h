@@ -182,6 +182,19 @@ inline slice_range equal_step_samples(const ray_geometry& ray, const uint32_t di
     return s;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Cut planes (docs/design.md, "Cut planes"): a plane (point q, normal n, world coordinates)
+// removes the side its normal points to, keeping (p - q) . n <= 0. The ray generator clips each
+// ray's samples to the t interval all planes keep; the samples stay contiguous along the ray.
+// ---------------------------------------------------------------------------------------------
+struct plane {
+    vec3 point, normal;
+};
+
+// Clips `s` (of the index-space ray `ray`, voxels of `spacing`) to the planes.
+inline void clip_samples(slice_range& s, const ray_geometry& ray, const double spacing[3],
+                         const plane* planes, unsigned count);
+
 // The ray parameter of sample j.
 inline double sample_t(const ray_geometry& ray, const slice_range& s, int j)
 {
@@ -192,6 +205,47 @@ inline double sample_t(const ray_geometry& ray, const slice_range& s, int j)
 inline vec3 sample_point(const ray_geometry& ray, const slice_range& s, int j)
 {
     return add(ray.origin, scale(ray.direction, sample_t(ray, s, j)));
+}
+
+inline void clip_samples(slice_range& s, const ray_geometry& ray, const double spacing[3],
+                         const plane* planes, unsigned count)
+{
+    if (count == 0 || s.count == 0) return;
+    // Each plane keeps a + b t <= 0 along the ray (world point = index point x spacing).
+    auto kept = [&](double t) {
+        for (unsigned i = 0; i < count; ++i) {
+            const plane& pl = planes[i];
+            double v = 0;
+            for (unsigned ax = 0; ax < 3; ++ax) {
+                v += ((ray.origin[ax] + t * ray.direction[ax]) * spacing[ax] - pl.point[ax]) *
+                     pl.normal[ax];
+            }
+            if (v > 0) return false;
+        }
+        return true;
+    };
+    // The kept set of t is an interval (an intersection of half-lines), so the kept samples are
+    // a contiguous run: find it by testing each sample in order, as the generator's comparators
+    // would, and keep the first run.
+    int first = -1, last = -1;
+    for (int j = 0; j < s.count; ++j) {
+        double t;
+        if (s.equal_step) t = s.t0 + j;
+        else t = (s.first + j * s.step + 0.5 - ray.origin[s.axis]) / ray.direction[s.axis];
+        if (kept(t)) {
+            if (first < 0) first = j;
+            last = j;
+        } else if (first >= 0) {
+            break;
+        }
+    }
+    if (first < 0) {
+        s.count = 0;
+        return;
+    }
+    if (s.equal_step) s.t0 += first;
+    else s.first += first * s.step;
+    s.count = last - first + 1;
 }
 
 inline slice_range sample_slices(const ray_geometry& ray, const uint32_t dims[3])

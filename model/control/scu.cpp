@@ -295,6 +295,10 @@ void scu::start_render()
         fail(RV_SCU_ERR_UNSUPPORTED);
         return;
     }
+    if (m_regs.get(RV_SCU_CUT_COUNT) > RV_MAX_CUT_PLANES) {
+        fail(RV_SCU_ERR_BAD_VIEW);
+        return;
+    }
     const uint32_t access_ps = m_regs.get(RV_SCU_DRAM_ACCESS_PS);
     const uint32_t page_ps = m_regs.get(RV_SCU_DRAM_PAGE_PS);
     const uint32_t layout = m_regs.get(RV_SCU_DRAM_LAYOUT);
@@ -334,6 +338,7 @@ void scu::start_render()
                            reg(RV_SCU_UP_X), reg(RV_SCU_UP_Y), reg(RV_SCU_UP_Z),
                            reg(RV_SCU_FOV_DEG), reg(RV_SCU_VIEW_HEIGHT), reg(RV_SCU_SPACING_X),
                            reg(RV_SCU_SPACING_Y), reg(RV_SCU_SPACING_Z)}) &&
+        forward_cut_planes() &&
         internal_write32s(RV_RAYGEN_BASE + RV_RAYGEN_CTRL, {RV_RAYGEN_CTRL_START});
     if (!ok) {
         fail(RV_SCU_ERR_INTERNAL_BUS);
@@ -499,6 +504,19 @@ bool scu::internal(tlm::tlm_command cmd, uint64_t address, unsigned char* data, 
     bus_out->b_transport(gp, delay);
     m_engine_time = sc_time_stamp() + delay;
     return gp.is_response_ok();
+}
+
+// The cut planes go to the ray generator as one burst: the count, then 6 words a plane.
+bool scu::forward_cut_planes()
+{
+    unsigned char buf[4 + 24 * RV_MAX_CUT_PLANES];
+    const uint32_t count = m_regs.get(RV_SCU_CUT_COUNT);
+    store_le32(buf, count);
+    for (unsigned w = 0; w < 6 * RV_MAX_CUT_PLANES; ++w) {
+        store_le32(buf + 4 + 4 * w, m_regs.get(RV_SCU_CUT_BASE + 4 * w));
+    }
+    const unsigned len = 4 + 24 * std::min<uint32_t>(count, RV_MAX_CUT_PLANES);
+    return internal(tlm::TLM_WRITE_COMMAND, RV_RAYGEN_BASE + RV_RAYGEN_CUT_COUNT, buf, len);
 }
 
 bool scu::internal_write32s(uint64_t address, std::initializer_list<uint32_t> words)

@@ -63,6 +63,7 @@ private:
 
     // Internal bus access at absolute time m_engine_time, which it advances.
     bool internal(tlm::tlm_command cmd, uint64_t address, unsigned char* data, unsigned len);
+    bool forward_cut_planes();
     bool internal_write32s(uint64_t address, std::initializer_list<uint32_t> words);
 
     const unsigned m_nodes;

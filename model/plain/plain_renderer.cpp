@@ -30,6 +30,17 @@ settings settings_from(const rv_view& view, const rv_mode& mode, const float spa
     return s;
 }
 
+std::vector<eq::plane> planes_from(const rv_plane* planes, size_t count)
+{
+    std::vector<eq::plane> out;
+    for (size_t i = 0; i < count; ++i) {
+        const rv_plane& p = planes[i];
+        out.push_back(eq::plane{{p.point[0], p.point[1], p.point[2]},
+                                {p.normal[0], p.normal[1], p.normal[2]}});
+    }
+    return out;
+}
+
 std::vector<eq::lut_entry> hardware_table(const rv_lut_entry* entries, size_t count)
 {
     std::vector<eq::lut_entry> table(count);
@@ -67,8 +78,10 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
         for (uint32_t c = 0; c < cam.width; ++c) {
             const size_t pixel = c + static_cast<size_t>(cam.width) * w;
             const eq::ray_geometry ray = eq::index_ray(eq::camera_ray(cam, c, w), s.spacing);
-            const eq::slice_range sl = s.equal_step ? eq::equal_step_samples(ray, dims)
-                                                    : eq::sample_slices(ray, dims);
+            eq::slice_range sl = s.equal_step ? eq::equal_step_samples(ray, dims)
+                                              : eq::sample_slices(ray, dims);
+            eq::clip_samples(sl, ray, s.spacing, s.cut_planes.data(),
+                             static_cast<unsigned>(s.cut_planes.size()));
             ++out.rays;
             out.samples += static_cast<uint64_t>(sl.count);
             values.resize(static_cast<size_t>(sl.count));

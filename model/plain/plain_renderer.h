@@ -29,6 +29,7 @@ struct settings {
     bool equal_step = false; // the what-if sampling (docs/design.md, "Bank conflicts")
     bool opacity_correct = false;
     double spacing[3] = {1.0, 1.0, 1.0}; // world units per voxel
+    std::vector<eq::plane> cut_planes;    // as rv_set_cut_planes
     unsigned fixed_bits = 0; // 0: float
     float ambient = 0.0f, diffuse = 0.0f;
     float background[3] = {0.0f, 0.0f, 0.0f};
@@ -44,6 +45,9 @@ struct frame {
 // float32, so the camera is taken from the same floats).
 settings settings_from(const rv_view& view, const rv_mode& mode,
                        const float spacing[3] = nullptr);
+
+// Cut planes as rv_set_cut_planes takes them.
+std::vector<eq::plane> planes_from(const rv_plane* planes, size_t count);
 
 // The table the LUT holds after rv_load_lut: transparency = 1 - opacity, as the driver stores it.
 std::vector<eq::lut_entry> hardware_table(const rv_lut_entry* entries, size_t count);

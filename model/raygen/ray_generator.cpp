@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "raygen/ray_generator.h"
 
+#include <algorithm>
+
 #include "revolver/revolver_regs.h"
 
 namespace rv {
@@ -69,6 +71,14 @@ void ray_generator::generate_frame()
     batch.fixed_bits = bits[(mode & RV_MODE_PRECISION_MASK) >> RV_MODE_PRECISION_SHIFT];
     const bool equal_step = ((mode & RV_MODE_SAMPLING_MASK) >> RV_MODE_SAMPLING_SHIFT) ==
                             RV_MODE_SAMPLING_EQUAL_STEP;
+    eq::plane planes[RV_MAX_CUT_PLANES];
+    const unsigned cuts = std::min<uint32_t>(m_regs.get(RV_RAYGEN_CUT_COUNT), RV_MAX_CUT_PLANES);
+    for (unsigned i = 0; i < cuts; ++i) {
+        auto f = [&](unsigned k) {
+            return static_cast<double>(bits_to_float(m_regs.get(RV_RAYGEN_CUT_BASE + 24 * i + 4 * k)));
+        };
+        planes[i] = eq::plane{{f(0), f(1), f(2)}, {f(3), f(4), f(5)}};
+    }
     for (uint32_t row = 0; row < cam.height; ++row) {
         batch.rays.clear();
         uint32_t samples = 0;
@@ -78,6 +88,7 @@ void ray_generator::generate_frame()
             r.geom = eq::index_ray(eq::camera_ray(cam, col, row), batch.spacing);
             r.slices = equal_step ? eq::equal_step_samples(r.geom, batch.dims)
                                   : eq::sample_slices(r.geom, batch.dims);
+            eq::clip_samples(r.slices, r.geom, batch.spacing, planes, cuts);
             r.first_value = samples;
             samples += static_cast<uint32_t>(r.slices.count);
             batch.rays.push_back(r);

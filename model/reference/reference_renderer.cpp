@@ -108,7 +108,20 @@ frame render(const plain::volume_view& volume, const std::vector<rv_lut_entry>& 
             ++out.rays;
             double col[3] = {0, 0, 0}, transparency = 1.0;
             double t_in, t_out;
-            if (eq::box_interval(ray, dims, t_in, t_out) && t_out > t_in) {
+            bool inside = eq::box_interval(ray, dims, t_in, t_out);
+            // The cut planes: (p - q) . n <= 0 with p = (o + t d) x spacing, i.e. a + b t <= 0.
+            for (const eq::plane& pl : s.cut_planes) {
+                if (!inside) break;
+                double a = 0, b = 0;
+                for (unsigned ax = 0; ax < 3; ++ax) {
+                    a += (ray.origin[ax] * s.spacing[ax] - pl.point[ax]) * pl.normal[ax];
+                    b += ray.direction[ax] * s.spacing[ax] * pl.normal[ax];
+                }
+                if (b > 0) t_out = std::min(t_out, -a / b);
+                else if (b < 0) t_in = std::max(t_in, -a / b);
+                else if (a > 0) inside = false;
+            }
+            if (inside && t_out > t_in) {
                 // Equal segments of at most `step`, sampled at their midpoints; a segment of
                 // length h with opacity a per voxel has opacity 1 - (1 - a)^h.
                 const double length = t_out - t_in;

@@ -24,6 +24,7 @@ struct settings {
     double step = 0.125;                  // largest step along the ray, in voxels
     double background[3] = {0, 0, 0};
     double spacing[3] = {1, 1, 1};        // world units per voxel
+    std::vector<eq::plane> cut_planes;    // each removes the side its normal points to
 };
 
 struct frame {

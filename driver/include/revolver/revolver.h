@@ -156,6 +156,14 @@ rv_status rv_set_mode(rv_device *dev, const rv_mode *mode);
 /** Set the voxel spacing in world units per voxel along x, y, z (each finite, > 0; 1, 1, 1 after
  *  open): world coordinates are voxel index x spacing (docs/coordinates.md). */
 rv_status rv_set_spacing(rv_device *dev, const float spacing[3]);
+/** A cut plane in world coordinates: removes the side the normal points to. */
+typedef struct rv_plane {
+    float point[3];
+    float normal[3]; /**< not zero; need not be unit length */
+} rv_plane;
+
+/** Set up to 6 cut planes (count 0 removes them all); each ray is clipped to what all keep. */
+rv_status rv_set_cut_planes(rv_device *dev, const rv_plane *planes, uint32_t count);
 /** Set the DRAM timing (the defaults after open are the paper's 160 / 80 ns, page pairs). */
 rv_status rv_set_timing(rv_device *dev, const rv_timing *timing);
 /** Start rendering one frame; returns at once. */

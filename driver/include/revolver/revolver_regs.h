@@ -112,6 +112,45 @@
 #define RV_SCU_SPACING_X 0x0DCu
 #define RV_SCU_SPACING_Y 0x0E0u
 #define RV_SCU_SPACING_Z 0x0E4u
+#define RV_SCU_CUT_COUNT 0x100u
+#define RV_SCU_CUT_BASE 0x104u /* plane i: 6 float32 words at BASE + 24 i: point x, y, z, normal x, y, z */
+#define RV_SCU_CUT0_PX (RV_SCU_CUT_BASE + 0x00u)
+#define RV_SCU_CUT0_PY (RV_SCU_CUT_BASE + 0x04u)
+#define RV_SCU_CUT0_PZ (RV_SCU_CUT_BASE + 0x08u)
+#define RV_SCU_CUT0_NX (RV_SCU_CUT_BASE + 0x0Cu)
+#define RV_SCU_CUT0_NY (RV_SCU_CUT_BASE + 0x10u)
+#define RV_SCU_CUT0_NZ (RV_SCU_CUT_BASE + 0x14u)
+#define RV_SCU_CUT1_PX (RV_SCU_CUT_BASE + 0x18u)
+#define RV_SCU_CUT1_PY (RV_SCU_CUT_BASE + 0x1Cu)
+#define RV_SCU_CUT1_PZ (RV_SCU_CUT_BASE + 0x20u)
+#define RV_SCU_CUT1_NX (RV_SCU_CUT_BASE + 0x24u)
+#define RV_SCU_CUT1_NY (RV_SCU_CUT_BASE + 0x28u)
+#define RV_SCU_CUT1_NZ (RV_SCU_CUT_BASE + 0x2Cu)
+#define RV_SCU_CUT2_PX (RV_SCU_CUT_BASE + 0x30u)
+#define RV_SCU_CUT2_PY (RV_SCU_CUT_BASE + 0x34u)
+#define RV_SCU_CUT2_PZ (RV_SCU_CUT_BASE + 0x38u)
+#define RV_SCU_CUT2_NX (RV_SCU_CUT_BASE + 0x3Cu)
+#define RV_SCU_CUT2_NY (RV_SCU_CUT_BASE + 0x40u)
+#define RV_SCU_CUT2_NZ (RV_SCU_CUT_BASE + 0x44u)
+#define RV_SCU_CUT3_PX (RV_SCU_CUT_BASE + 0x48u)
+#define RV_SCU_CUT3_PY (RV_SCU_CUT_BASE + 0x4Cu)
+#define RV_SCU_CUT3_PZ (RV_SCU_CUT_BASE + 0x50u)
+#define RV_SCU_CUT3_NX (RV_SCU_CUT_BASE + 0x54u)
+#define RV_SCU_CUT3_NY (RV_SCU_CUT_BASE + 0x58u)
+#define RV_SCU_CUT3_NZ (RV_SCU_CUT_BASE + 0x5Cu)
+#define RV_SCU_CUT4_PX (RV_SCU_CUT_BASE + 0x60u)
+#define RV_SCU_CUT4_PY (RV_SCU_CUT_BASE + 0x64u)
+#define RV_SCU_CUT4_PZ (RV_SCU_CUT_BASE + 0x68u)
+#define RV_SCU_CUT4_NX (RV_SCU_CUT_BASE + 0x6Cu)
+#define RV_SCU_CUT4_NY (RV_SCU_CUT_BASE + 0x70u)
+#define RV_SCU_CUT4_NZ (RV_SCU_CUT_BASE + 0x74u)
+#define RV_SCU_CUT5_PX (RV_SCU_CUT_BASE + 0x78u)
+#define RV_SCU_CUT5_PY (RV_SCU_CUT_BASE + 0x7Cu)
+#define RV_SCU_CUT5_PZ (RV_SCU_CUT_BASE + 0x80u)
+#define RV_SCU_CUT5_NX (RV_SCU_CUT_BASE + 0x84u)
+#define RV_SCU_CUT5_NY (RV_SCU_CUT_BASE + 0x88u)
+#define RV_SCU_CUT5_NZ (RV_SCU_CUT_BASE + 0x8Cu)
+#define RV_MAX_CUT_PLANES 6u
 
 /* VMU node (internal bus, per node) */
 #define RV_VMU_ID 0x000u
@@ -155,6 +194,44 @@
 #define RV_RAYGEN_SPACING_X 0x06Cu
 #define RV_RAYGEN_SPACING_Y 0x070u
 #define RV_RAYGEN_SPACING_Z 0x074u
+#define RV_RAYGEN_CUT_COUNT 0x100u
+#define RV_RAYGEN_CUT_BASE 0x104u /* as RV_SCU_CUT_BASE */
+#define RV_RAYGEN_CUT0_PX (RV_RAYGEN_CUT_BASE + 0x00u)
+#define RV_RAYGEN_CUT0_PY (RV_RAYGEN_CUT_BASE + 0x04u)
+#define RV_RAYGEN_CUT0_PZ (RV_RAYGEN_CUT_BASE + 0x08u)
+#define RV_RAYGEN_CUT0_NX (RV_RAYGEN_CUT_BASE + 0x0Cu)
+#define RV_RAYGEN_CUT0_NY (RV_RAYGEN_CUT_BASE + 0x10u)
+#define RV_RAYGEN_CUT0_NZ (RV_RAYGEN_CUT_BASE + 0x14u)
+#define RV_RAYGEN_CUT1_PX (RV_RAYGEN_CUT_BASE + 0x18u)
+#define RV_RAYGEN_CUT1_PY (RV_RAYGEN_CUT_BASE + 0x1Cu)
+#define RV_RAYGEN_CUT1_PZ (RV_RAYGEN_CUT_BASE + 0x20u)
+#define RV_RAYGEN_CUT1_NX (RV_RAYGEN_CUT_BASE + 0x24u)
+#define RV_RAYGEN_CUT1_NY (RV_RAYGEN_CUT_BASE + 0x28u)
+#define RV_RAYGEN_CUT1_NZ (RV_RAYGEN_CUT_BASE + 0x2Cu)
+#define RV_RAYGEN_CUT2_PX (RV_RAYGEN_CUT_BASE + 0x30u)
+#define RV_RAYGEN_CUT2_PY (RV_RAYGEN_CUT_BASE + 0x34u)
+#define RV_RAYGEN_CUT2_PZ (RV_RAYGEN_CUT_BASE + 0x38u)
+#define RV_RAYGEN_CUT2_NX (RV_RAYGEN_CUT_BASE + 0x3Cu)
+#define RV_RAYGEN_CUT2_NY (RV_RAYGEN_CUT_BASE + 0x40u)
+#define RV_RAYGEN_CUT2_NZ (RV_RAYGEN_CUT_BASE + 0x44u)
+#define RV_RAYGEN_CUT3_PX (RV_RAYGEN_CUT_BASE + 0x48u)
+#define RV_RAYGEN_CUT3_PY (RV_RAYGEN_CUT_BASE + 0x4Cu)
+#define RV_RAYGEN_CUT3_PZ (RV_RAYGEN_CUT_BASE + 0x50u)
+#define RV_RAYGEN_CUT3_NX (RV_RAYGEN_CUT_BASE + 0x54u)
+#define RV_RAYGEN_CUT3_NY (RV_RAYGEN_CUT_BASE + 0x58u)
+#define RV_RAYGEN_CUT3_NZ (RV_RAYGEN_CUT_BASE + 0x5Cu)
+#define RV_RAYGEN_CUT4_PX (RV_RAYGEN_CUT_BASE + 0x60u)
+#define RV_RAYGEN_CUT4_PY (RV_RAYGEN_CUT_BASE + 0x64u)
+#define RV_RAYGEN_CUT4_PZ (RV_RAYGEN_CUT_BASE + 0x68u)
+#define RV_RAYGEN_CUT4_NX (RV_RAYGEN_CUT_BASE + 0x6Cu)
+#define RV_RAYGEN_CUT4_NY (RV_RAYGEN_CUT_BASE + 0x70u)
+#define RV_RAYGEN_CUT4_NZ (RV_RAYGEN_CUT_BASE + 0x74u)
+#define RV_RAYGEN_CUT5_PX (RV_RAYGEN_CUT_BASE + 0x78u)
+#define RV_RAYGEN_CUT5_PY (RV_RAYGEN_CUT_BASE + 0x7Cu)
+#define RV_RAYGEN_CUT5_PZ (RV_RAYGEN_CUT_BASE + 0x80u)
+#define RV_RAYGEN_CUT5_NX (RV_RAYGEN_CUT_BASE + 0x84u)
+#define RV_RAYGEN_CUT5_NY (RV_RAYGEN_CUT_BASE + 0x88u)
+#define RV_RAYGEN_CUT5_NZ (RV_RAYGEN_CUT_BASE + 0x8Cu)
 
 /* VCP tree */
 #define RV_VCP_ID 0x000u
@@ -364,6 +441,43 @@
     X(SCU, SPACING_X, RW, RV_SPACING_ONE, "Voxel spacing along x (world units), float32 bits")\
     X(SCU, SPACING_Y, RW, RV_SPACING_ONE, "Voxel spacing along y, float32 bits")              \
     X(SCU, SPACING_Z, RW, RV_SPACING_ONE, "Voxel spacing along z, float32 bits")              \
+    X(SCU, CUT_COUNT, RW, 0, "Cut planes in use, 0..6")                                       \
+    X(SCU, CUT0_PX, RW, 0, "Cut plane 0 point x, float32 bits")                               \
+    X(SCU, CUT0_PY, RW, 0, "Cut plane 0 point y, float32 bits")                               \
+    X(SCU, CUT0_PZ, RW, 0, "Cut plane 0 point z, float32 bits")                               \
+    X(SCU, CUT0_NX, RW, 0, "Cut plane 0 normal x, float32 bits")                              \
+    X(SCU, CUT0_NY, RW, 0, "Cut plane 0 normal y, float32 bits")                              \
+    X(SCU, CUT0_NZ, RW, 0, "Cut plane 0 normal z, float32 bits")                              \
+    X(SCU, CUT1_PX, RW, 0, "Cut plane 1 point x, float32 bits")                               \
+    X(SCU, CUT1_PY, RW, 0, "Cut plane 1 point y, float32 bits")                               \
+    X(SCU, CUT1_PZ, RW, 0, "Cut plane 1 point z, float32 bits")                               \
+    X(SCU, CUT1_NX, RW, 0, "Cut plane 1 normal x, float32 bits")                              \
+    X(SCU, CUT1_NY, RW, 0, "Cut plane 1 normal y, float32 bits")                              \
+    X(SCU, CUT1_NZ, RW, 0, "Cut plane 1 normal z, float32 bits")                              \
+    X(SCU, CUT2_PX, RW, 0, "Cut plane 2 point x, float32 bits")                               \
+    X(SCU, CUT2_PY, RW, 0, "Cut plane 2 point y, float32 bits")                               \
+    X(SCU, CUT2_PZ, RW, 0, "Cut plane 2 point z, float32 bits")                               \
+    X(SCU, CUT2_NX, RW, 0, "Cut plane 2 normal x, float32 bits")                              \
+    X(SCU, CUT2_NY, RW, 0, "Cut plane 2 normal y, float32 bits")                              \
+    X(SCU, CUT2_NZ, RW, 0, "Cut plane 2 normal z, float32 bits")                              \
+    X(SCU, CUT3_PX, RW, 0, "Cut plane 3 point x, float32 bits")                               \
+    X(SCU, CUT3_PY, RW, 0, "Cut plane 3 point y, float32 bits")                               \
+    X(SCU, CUT3_PZ, RW, 0, "Cut plane 3 point z, float32 bits")                               \
+    X(SCU, CUT3_NX, RW, 0, "Cut plane 3 normal x, float32 bits")                              \
+    X(SCU, CUT3_NY, RW, 0, "Cut plane 3 normal y, float32 bits")                              \
+    X(SCU, CUT3_NZ, RW, 0, "Cut plane 3 normal z, float32 bits")                              \
+    X(SCU, CUT4_PX, RW, 0, "Cut plane 4 point x, float32 bits")                               \
+    X(SCU, CUT4_PY, RW, 0, "Cut plane 4 point y, float32 bits")                               \
+    X(SCU, CUT4_PZ, RW, 0, "Cut plane 4 point z, float32 bits")                               \
+    X(SCU, CUT4_NX, RW, 0, "Cut plane 4 normal x, float32 bits")                              \
+    X(SCU, CUT4_NY, RW, 0, "Cut plane 4 normal y, float32 bits")                              \
+    X(SCU, CUT4_NZ, RW, 0, "Cut plane 4 normal z, float32 bits")                              \
+    X(SCU, CUT5_PX, RW, 0, "Cut plane 5 point x, float32 bits")                               \
+    X(SCU, CUT5_PY, RW, 0, "Cut plane 5 point y, float32 bits")                               \
+    X(SCU, CUT5_PZ, RW, 0, "Cut plane 5 point z, float32 bits")                               \
+    X(SCU, CUT5_NX, RW, 0, "Cut plane 5 normal x, float32 bits")                              \
+    X(SCU, CUT5_NY, RW, 0, "Cut plane 5 normal y, float32 bits")                              \
+    X(SCU, CUT5_NZ, RW, 0, "Cut plane 5 normal z, float32 bits")                              \
     X(VMU, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                          \
     X(VMU, INDEX, RO, 0, "This node's number i: it holds slice i of each axis")              \
     X(VMU, DIM_X, RW, 0, "Volume size along x")                                              \
@@ -401,6 +515,43 @@
     X(RAYGEN, SPACING_X, RW, RV_SPACING_ONE, "Voxel spacing along x, float32 bits")           \
     X(RAYGEN, SPACING_Y, RW, RV_SPACING_ONE, "Voxel spacing along y, float32 bits")           \
     X(RAYGEN, SPACING_Z, RW, RV_SPACING_ONE, "Voxel spacing along z, float32 bits")           \
+    X(RAYGEN, CUT_COUNT, RW, 0, "Cut planes in use, 0..6")                                    \
+    X(RAYGEN, CUT0_PX, RW, 0, "Cut plane 0 point x, float32 bits")                            \
+    X(RAYGEN, CUT0_PY, RW, 0, "Cut plane 0 point y, float32 bits")                            \
+    X(RAYGEN, CUT0_PZ, RW, 0, "Cut plane 0 point z, float32 bits")                            \
+    X(RAYGEN, CUT0_NX, RW, 0, "Cut plane 0 normal x, float32 bits")                           \
+    X(RAYGEN, CUT0_NY, RW, 0, "Cut plane 0 normal y, float32 bits")                           \
+    X(RAYGEN, CUT0_NZ, RW, 0, "Cut plane 0 normal z, float32 bits")                           \
+    X(RAYGEN, CUT1_PX, RW, 0, "Cut plane 1 point x, float32 bits")                            \
+    X(RAYGEN, CUT1_PY, RW, 0, "Cut plane 1 point y, float32 bits")                            \
+    X(RAYGEN, CUT1_PZ, RW, 0, "Cut plane 1 point z, float32 bits")                            \
+    X(RAYGEN, CUT1_NX, RW, 0, "Cut plane 1 normal x, float32 bits")                           \
+    X(RAYGEN, CUT1_NY, RW, 0, "Cut plane 1 normal y, float32 bits")                           \
+    X(RAYGEN, CUT1_NZ, RW, 0, "Cut plane 1 normal z, float32 bits")                           \
+    X(RAYGEN, CUT2_PX, RW, 0, "Cut plane 2 point x, float32 bits")                            \
+    X(RAYGEN, CUT2_PY, RW, 0, "Cut plane 2 point y, float32 bits")                            \
+    X(RAYGEN, CUT2_PZ, RW, 0, "Cut plane 2 point z, float32 bits")                            \
+    X(RAYGEN, CUT2_NX, RW, 0, "Cut plane 2 normal x, float32 bits")                           \
+    X(RAYGEN, CUT2_NY, RW, 0, "Cut plane 2 normal y, float32 bits")                           \
+    X(RAYGEN, CUT2_NZ, RW, 0, "Cut plane 2 normal z, float32 bits")                           \
+    X(RAYGEN, CUT3_PX, RW, 0, "Cut plane 3 point x, float32 bits")                            \
+    X(RAYGEN, CUT3_PY, RW, 0, "Cut plane 3 point y, float32 bits")                            \
+    X(RAYGEN, CUT3_PZ, RW, 0, "Cut plane 3 point z, float32 bits")                            \
+    X(RAYGEN, CUT3_NX, RW, 0, "Cut plane 3 normal x, float32 bits")                           \
+    X(RAYGEN, CUT3_NY, RW, 0, "Cut plane 3 normal y, float32 bits")                           \
+    X(RAYGEN, CUT3_NZ, RW, 0, "Cut plane 3 normal z, float32 bits")                           \
+    X(RAYGEN, CUT4_PX, RW, 0, "Cut plane 4 point x, float32 bits")                            \
+    X(RAYGEN, CUT4_PY, RW, 0, "Cut plane 4 point y, float32 bits")                            \
+    X(RAYGEN, CUT4_PZ, RW, 0, "Cut plane 4 point z, float32 bits")                            \
+    X(RAYGEN, CUT4_NX, RW, 0, "Cut plane 4 normal x, float32 bits")                           \
+    X(RAYGEN, CUT4_NY, RW, 0, "Cut plane 4 normal y, float32 bits")                           \
+    X(RAYGEN, CUT4_NZ, RW, 0, "Cut plane 4 normal z, float32 bits")                           \
+    X(RAYGEN, CUT5_PX, RW, 0, "Cut plane 5 point x, float32 bits")                            \
+    X(RAYGEN, CUT5_PY, RW, 0, "Cut plane 5 point y, float32 bits")                            \
+    X(RAYGEN, CUT5_PZ, RW, 0, "Cut plane 5 point z, float32 bits")                            \
+    X(RAYGEN, CUT5_NX, RW, 0, "Cut plane 5 normal x, float32 bits")                           \
+    X(RAYGEN, CUT5_NY, RW, 0, "Cut plane 5 normal y, float32 bits")                           \
+    X(RAYGEN, CUT5_NZ, RW, 0, "Cut plane 5 normal z, float32 bits")                           \
     X(VCP, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                          \
     X(VCP, LEVELS, RO, 9, "Tree levels, log2 of the node count")                             \
     X(VCP, CTRL, RW, 0, "bit 0 DEPTH: also composite the opacity-weighted depth")             \
