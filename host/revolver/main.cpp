@@ -721,6 +721,31 @@ int run_info(const info_options& opt)
     return 0;
 }
 
+struct resample_options {
+    std::string path, output;
+    std::vector<uint32_t> dims;
+    std::string type;
+};
+
+// Halves a volume (repeatedly, until every side fits the machine's 512 nodes) into a NRRD file.
+int run_resample(const resample_options& opt)
+{
+    const rv::host::resample_scope large(8192);
+    volume v = opt.dims.empty() ? rv::host::load_volume_file(opt.path)
+                                : rv::host::load_raw(opt.path, {opt.dims.at(0), opt.dims.at(1), opt.dims.at(2)},
+                                                     rv::host::parse_voxel_type(opt.type));
+    const auto before = v.dims;
+    do {
+        v = rv::host::halve(v);
+    } while (std::max({v.dims[0], v.dims[1], v.dims[2]}) > rv::host::k_max_side);
+    output_set out;
+    rv::host::write_nrrd(out.temp_for(opt.output), v);
+    out.commit();
+    std::cout << nlohmann::json{{"input", opt.path}, {"input_dims", before}, {"output", opt.output},
+                                {"output_dims", v.dims}, {"spacing", v.spacing}}.dump(2) << '\n';
+    return 0;
+}
+
 struct upload_options {
     uint32_t side = 256;
     std::string report_path, trace_path;
@@ -869,6 +894,15 @@ int main(int argc, char** argv)
     info->add_option("--type", io.type, "Raw files: voxel type")
         ->check(CLI::IsMember({"uint8", "uint16", "int16"}));
 
+    resample_options rs;
+    CLI::App* resample = app.add_subcommand(
+        "resample", "Halve a volume (2 x 2 x 2 means) until every side fits 512; writes NRRD");
+    resample->add_option("volume", rs.path, "Volume file (as for info)")->required()->check(CLI::ExistingFile);
+    resample->add_option("-o,--output", rs.output, "Output NRRD file")->required();
+    resample->add_option("--dims", rs.dims, "Raw files: NX NY NZ")->expected(3);
+    resample->add_option("--type", rs.type, "Raw files: voxel type")
+        ->check(CLI::IsMember({"uint8", "uint16", "int16"}));
+
     CLI::App* default_scene = app.add_subcommand(
         "default-scene", "Print the built-in default scene as a scene file to start from");
 
@@ -891,6 +925,12 @@ int main(int argc, char** argv)
         if (reference->parsed()) return run_reference(rf);
         if (compare->parsed()) return run_compare(cp);
         if (info->parsed()) return run_info(io);
+        if (resample->parsed()) {
+            if (!rs.dims.empty() && (rs.dims.size() != 3 || rs.type.empty())) {
+                throw run_error("resample: a raw file needs --dims NX NY NZ and --type");
+            }
+            return run_resample(rs);
+        }
         if (default_scene->parsed()) {
             std::cout << rv::host::default_scene_json().dump(2) << '\n';
             return 0;

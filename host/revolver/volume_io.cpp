@@ -44,13 +44,23 @@ static std::vector<uint8_t> read_all(const std::string& path)
     return bytes;
 }
 
+// The largest side the loaders accept: the node count, unless a resample_scope raises it.
+static thread_local uint32_t g_max_side = k_max_side;
+
+resample_scope::resample_scope(uint32_t max_side) : m_previous(g_max_side) { g_max_side = max_side; }
+resample_scope::~resample_scope() { g_max_side = m_previous; }
+
 static uint64_t voxel_count(const std::string& what, const std::array<uint32_t, 3>& dims)
 {
     for (int a = 0; a < 3; ++a) {
-        if (dims[a] == 0 || dims[a] > k_max_side) {
-            throw volume_error(what + ": size " + std::to_string(dims[a]) + " along " +
-                               "xyz"[a] + " is outside 1.." + std::to_string(k_max_side) +
-                               " (the machine has " + std::to_string(k_max_side) + " nodes)");
+        if (dims[a] == 0 || dims[a] > g_max_side) {
+            std::string why = what + ": size " + std::to_string(dims[a]) + " along " + "xyz"[a] +
+                              " is outside 1.." + std::to_string(g_max_side);
+            if (g_max_side == k_max_side) {
+                why += " (the machine has " + std::to_string(k_max_side) +
+                       " nodes; halve the volume with `revolver resample " + what + " -o OUT.nrrd`)";
+            }
+            throw volume_error(why);
         }
     }
     return static_cast<uint64_t>(dims[0]) * dims[1] * dims[2];
@@ -516,6 +526,68 @@ volume load_volume_file(const std::string& path)
     if (ends_with(path, ".mha") || ends_with(path, ".mhd")) return load_metaimage(path);
     throw volume_error(path + ": unknown volume format (.nrrd, .nhdr, .nii, .nii.gz, .hdr, .mha, .mhd; "
                        "raw files need \"dims\" and \"type\")");
+}
+
+volume halve(const volume& v)
+{
+    volume out;
+    out.format = v.format;
+    out.file_type = v.file_type;
+    out.voxel_bytes = v.voxel_bytes;
+    out.value_offset = v.value_offset;
+    out.slope = v.slope;
+    out.intercept = v.intercept;
+    for (int a = 0; a < 3; ++a) {
+        out.dims[a] = (v.dims[a] + 1) / 2;
+        out.spacing[a] = v.spacing[a] * (v.dims[a] > 1 ? 2.0 : 1.0);
+    }
+    const size_t nx = v.dims[0], ny = v.dims[1];
+    auto at = [&](size_t x, size_t y, size_t z) -> uint32_t {
+        const size_t i = x + nx * (y + ny * z);
+        return v.voxel_bytes == 2 ? static_cast<uint32_t>(v.voxels[2 * i] | (v.voxels[2 * i + 1] << 8))
+                                  : v.voxels[i];
+    };
+    out.voxels.assign(static_cast<size_t>(out.dims[0]) * out.dims[1] * out.dims[2] * v.voxel_bytes, 0);
+    for (uint32_t z = 0; z < out.dims[2]; ++z)
+        for (uint32_t y = 0; y < out.dims[1]; ++y)
+            for (uint32_t x = 0; x < out.dims[0]; ++x) {
+                // The mean of the 2 x 2 x 2 block (fewer at an odd side's end), rounded.
+                uint64_t sum = 0, n = 0;
+                for (uint32_t dz = 0; dz < 2 && 2 * z + dz < v.dims[2]; ++dz)
+                    for (uint32_t dy = 0; dy < 2 && 2 * y + dy < v.dims[1]; ++dy)
+                        for (uint32_t dx = 0; dx < 2 && 2 * x + dx < v.dims[0]; ++dx) {
+                            sum += at(2 * x + dx, 2 * y + dy, 2 * z + dz);
+                            ++n;
+                        }
+                const uint32_t mean = static_cast<uint32_t>((sum + n / 2) / n);
+                const size_t i = x + static_cast<size_t>(out.dims[0]) * (y + static_cast<size_t>(out.dims[1]) * z);
+                if (v.voxel_bytes == 2) {
+                    out.voxels[2 * i] = static_cast<uint8_t>(mean);
+                    out.voxels[2 * i + 1] = static_cast<uint8_t>(mean >> 8);
+                } else {
+                    out.voxels[i] = static_cast<uint8_t>(mean);
+                }
+            }
+    return out;
+}
+
+void write_nrrd(const std::string& path, const volume& v)
+{
+    std::ofstream f(path, std::ios::binary);
+    if (!f) throw volume_error(path + ": cannot create");
+    const char* type = v.file_type == voxel_type::u8 ? "uchar" : v.file_type == voxel_type::u16 ? "ushort" : "short";
+    f << "NRRD0004\n# written by revolver resample\ntype: " << type << "\ndimension: 3\nsizes: "
+      << v.dims[0] << ' ' << v.dims[1] << ' ' << v.dims[2] << "\nspacings: " << v.spacing[0] << ' '
+      << v.spacing[1] << ' ' << v.spacing[2] << "\nencoding: raw\nendian: little\n\n";
+    if (v.file_type == voxel_type::i16) {
+        // Back from the machine's offset storage to the file's signed values.
+        std::vector<uint8_t> raw(v.voxels);
+        for (size_t i = 1; i < raw.size(); i += 2) raw[i] ^= 0x80;
+        f.write(reinterpret_cast<const char*>(raw.data()), static_cast<std::streamsize>(raw.size()));
+    } else {
+        f.write(reinterpret_cast<const char*>(v.voxels.data()), static_cast<std::streamsize>(v.voxels.size()));
+    }
+    if (!f) throw volume_error(path + ": write failed");
 }
 
 } // namespace rv::host

@@ -41,6 +41,24 @@ struct volume {
 
 constexpr uint32_t k_max_side = 512; // the VMU has 512 nodes (s.4.2.2)
 
+// While one lives, the loaders accept sides up to `max_side` (for resampling large volumes).
+class resample_scope {
+public:
+    explicit resample_scope(uint32_t max_side);
+    ~resample_scope();
+    resample_scope(const resample_scope&) = delete;
+    resample_scope& operator=(const resample_scope&) = delete;
+
+private:
+    uint32_t m_previous;
+};
+
+// Half the size along each axis (odd sides round up), each voxel the rounded mean of its
+// 2 x 2 x 2 block; the spacing doubles.
+volume halve(const volume& v);
+// A NRRD file (raw encoding) of the volume, in its file type and spacing.
+void write_nrrd(const std::string& path, const volume& v);
+
 volume load_raw(const std::string& path, std::array<uint32_t, 3> dims, voxel_type type);
 volume load_nrrd(const std::string& path);
 // NIfTI-1 (.nii, .nii.gz, or a .hdr with its .img): uint8, int16, uint16 data, either byte order.

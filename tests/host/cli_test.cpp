@@ -278,6 +278,30 @@ TEST_F(Cli, InfoReportsWhatAVolumeFileHolds)
     EXPECT_NE(m_err.find("unknown volume format"), std::string::npos) << m_err;
 }
 
+TEST_F(Cli, TooLargeVolumesSayHowToResampleAndResampleFits)
+{
+    // 600 x 4 x 3 uint8: too long for 512 nodes. Voxel value = x % 200.
+    std::string raw(600 * 4 * 3, '\0');
+    for (size_t i = 0; i < raw.size(); ++i) raw[i] = static_cast<char>((i % 600) % 200);
+    std::ofstream(path("big.raw"), std::ios::binary) << raw;
+    EXPECT_EQ(run("info " + path("big.raw") + " --dims 600 4 3 --type uint8"), 1);
+    EXPECT_NE(m_err.find("revolver resample"), std::string::npos) << m_err;
+    ASSERT_EQ(run("resample " + path("big.raw") + " --dims 600 4 3 --type uint8 -o " + path("half.nrrd")), 0)
+        << m_err;
+    ASSERT_EQ(run("info " + path("half.nrrd")), 0) << m_err;
+    const json j = json::parse(std::ifstream(path("stdout.txt")));
+    EXPECT_EQ(j["dims"], json::array({300, 2, 2}));
+    EXPECT_EQ(j["spacing"], json::array({2.0, 2.0, 2.0}));
+    // Voxel (10, 0, 0) is the mean of x = 20, 21 (rows and slices repeat): 20.5 rounds to 21.
+    std::ifstream in(path("half.nrrd"), std::ios::binary);
+    std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string voxels = all.substr(all.find("\n\n") + 2);
+    ASSERT_EQ(voxels.size(), 300u * 2 * 2);
+    EXPECT_EQ(static_cast<unsigned char>(voxels[10]), 21);
+    // Odd sides: the last voxel of 3 slices is its own mean.
+    EXPECT_EQ(static_cast<unsigned char>(voxels[10 + 300 * 2]), 21);
+}
+
 TEST_F(Cli, DefaultSceneRoundTrips)
 {
     ASSERT_EQ(run("default-scene"), 0);
