@@ -203,6 +203,36 @@ rv_status rv_set_cut_planes(rv_device *dev, const rv_plane *planes, uint32_t cou
     return rv_reg_write(dev, RV_SCU_CUT_COUNT, count);
 }
 
+rv_status rv_set_section(rv_device *dev, const rv_section *section)
+{
+    if (dev == NULL || section == NULL) {
+        return RV_ERR_NULL;
+    }
+    if (dev->render_running) {
+        return RV_ERR_BUSY;
+    }
+    const rv_plane *p = &section->plane;
+    if ((section->enabled != 0 && section->enabled != 1) ||
+        (section->over_volume != 0 && section->over_volume != 1)) {
+        return RV_ERR_BAD_VALUE;
+    }
+    if (section->enabled && (!finite3(p->point) || !finite3(p->normal) ||
+                             (p->normal[0] == 0.0f && p->normal[1] == 0.0f && p->normal[2] == 0.0f))) {
+        return RV_ERR_BAD_VALUE;
+    }
+    const uint32_t words[7] = {
+        (section->enabled ? RV_SECTION_ON : 0u) | (section->over_volume ? RV_SECTION_OVER_VOLUME : 0u),
+        f32_bits(p->point[0]), f32_bits(p->point[1]), f32_bits(p->point[2]),
+        f32_bits(p->normal[0]), f32_bits(p->normal[1]), f32_bits(p->normal[2])};
+    for (uint32_t i = 0; i < 7; ++i) {
+        const rv_status st = rv_reg_write(dev, RV_SCU_SECTION_CTRL + 4u * i, words[i]);
+        if (st != RV_OK) {
+            return st;
+        }
+    }
+    return RV_OK;
+}
+
 rv_status rv_set_timing(rv_device *dev, const rv_timing *timing)
 {
     if (dev == NULL || timing == NULL) {

@@ -130,6 +130,7 @@ void prepare(session& m, const loaded_scene& l, double& upload_ns, double& lut_n
     check(rv_set_spacing(m.dev(), l.s.spacing), "spacing");
     check(rv_set_cut_planes(m.dev(), l.s.cut_planes.data(), static_cast<uint32_t>(l.s.cut_planes.size())),
           "cut planes");
+    check(rv_set_section(m.dev(), &l.s.section), "cross-section");
 }
 
 std::vector<float> render_frame(session& m, const loaded_scene& l, rv_frame_info& info)
@@ -305,6 +306,7 @@ int run_bench(const bench_options& opt)
     const auto table = rv::plain::hardware_table(l.lut.data(), l.lut.size());
     auto settings = rv::plain::settings_from(l.s.view, l.s.mode, l.s.spacing);
     settings.cut_planes = rv::plain::planes_from(l.s.cut_planes.data(), l.s.cut_planes.size());
+    rv::plain::set_section(settings, l.s.section);
     rv::plain::frame plain;
     for (unsigned i = 0; i < opt.runs; ++i) {
         // Interleaved, so that a change in the machine's load affects both alike.
@@ -505,6 +507,7 @@ int run_reference(const reference_options& opt)
 {
     const auto wall_start = clock_type::now();
     const loaded_scene l = load(opt.scene);
+    if (l.s.section.enabled) throw run_error("reference: the cross-section has no reference; remove it");
     rv::reference::settings settings;
     try {
         settings = rv::reference::settings_from(l.s.view, l.s.mode, opt.step, l.s.spacing);

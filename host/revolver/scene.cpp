@@ -274,7 +274,7 @@ scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const 
 {
     const reader top(doc, "", origin);
     top.allow({"name", "volume", "model", "mode", "lut", "camera", "shading", "background",
-               "timing", "vmu", "datapath", "cut_planes"});
+               "timing", "vmu", "datapath", "cut_planes", "cross_section"});
     scene s;
     s.name = top.has("name") ? top.text("name") : origin;
     read_volume(top.child("volume"), base_dir, s);
@@ -337,6 +337,18 @@ scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const 
                 p.normal[k] = static_cast<float>(n[k]);
             }
             s.cut_planes.push_back(p);
+        }
+    }
+    if (top.has("cross_section")) {
+        const reader cs = top.child("cross_section");
+        cs.allow({"point", "normal", "over_volume"});
+        const auto q = cs.vec3("point"), n = cs.vec3("normal");
+        if (n[0] == 0 && n[1] == 0 && n[2] == 0) cs.fail("must not be the zero vector", "normal");
+        s.section.enabled = 1;
+        s.section.over_volume = cs.boolean("over_volume", false) ? 1 : 0;
+        for (int k = 0; k < 3; ++k) {
+            s.section.plane.point[k] = static_cast<float>(q[k]);
+            s.section.plane.normal[k] = static_cast<float>(n[k]);
         }
     }
     if (top.has("datapath")) {

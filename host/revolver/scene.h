@@ -47,6 +47,7 @@ struct scene {
     float spacing[3] = {1.0f, 1.0f, 1.0f};
     bool spacing_given = false;
     std::vector<rv_plane> cut_planes; // at most 6
+    rv_section section{};             // "cross_section"
 };
 
 // "page-pairs", "random", "page-row".

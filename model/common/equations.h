@@ -248,6 +248,38 @@ inline void clip_samples(slice_range& s, const ray_geometry& ray, const double s
     s.count = last - first + 1;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Cross-section (docs/design.md, "Cross-sections"): the plane's sample on a ray is where the ray
+// meets it, at t >= 0, inside the volume's extent.
+// ---------------------------------------------------------------------------------------------
+inline bool section_hit(const ray_geometry& ray, const double spacing[3], const plane& pl,
+                        const uint32_t dims[3], double& t, vec3& point)
+{
+    double a = 0, b = 0;
+    for (unsigned ax = 0; ax < 3; ++ax) {
+        a += (ray.origin[ax] * spacing[ax] - pl.point[ax]) * pl.normal[ax];
+        b += ray.direction[ax] * spacing[ax] * pl.normal[ax];
+    }
+    if (b == 0.0) return false;
+    t = -a / b;
+    if (!(t >= 0.0)) return false;
+    point = add(ray.origin, scale(ray.direction, t));
+    for (unsigned ax = 0; ax < 3; ++ax) {
+        if (!(point[ax] >= 0.0 && point[ax] <= dims[ax])) return false;
+    }
+    return true;
+}
+
+// Over the volume: the samples on the ray's own side of the section are removed.
+inline void clip_to_behind(slice_range& s, const ray_geometry& ray, const double spacing[3],
+                           const plane& pl)
+{
+    double a = 0;
+    for (unsigned ax = 0; ax < 3; ++ax) a += (ray.origin[ax] * spacing[ax] - pl.point[ax]) * pl.normal[ax];
+    const plane facing{pl.point, a > 0 ? pl.normal : scale(pl.normal, -1.0)};
+    clip_samples(s, ray, spacing, &facing, 1);
+}
+
 inline slice_range sample_slices(const ray_geometry& ray, const uint32_t dims[3])
 {
     slice_range s{};
@@ -373,6 +405,13 @@ inline ka leaf_of(const lut_entry& e)
 {
     const float opacity = 1.0f - e.alpha;
     return ka{e.r * opacity, e.g * opacity, e.b * opacity, e.alpha};
+}
+
+// The section sample's leaf: alone, the LUT's colour, opaque (a slice image); over the volume,
+// the LUT's colour and opacity, in front of what lies behind.
+inline ka section_leaf(const lut_entry& e, bool over_volume)
+{
+    return over_volume ? leaf_of(e) : ka{e.r, e.g, e.b, 0.0f};
 }
 
 // The step length a sample of this ray stands for, in voxels: 1 / |d_major| for principal-axis

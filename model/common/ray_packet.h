@@ -17,6 +17,10 @@ struct ray_record {
     eq::ray_geometry geom; // voxel-index space
     eq::slice_range slices;
     uint32_t first_value;  // offset of this ray's samples in ray_batch::values / leaves
+    // The cross-section's sample on this ray (docs/design.md, "Cross-sections").
+    bool section = false;
+    eq::vec3 section_point{0, 0, 0}; // voxel-index space
+    double section_t = 0;
 };
 
 struct ray_batch {
@@ -39,6 +43,10 @@ struct ray_batch {
     std::vector<float> values;
     // Filled by the LUT: (K, alpha) per sample.
     std::vector<eq::ka> leaves;
+    // The cross-section (RV_SECTION_*), its value per ray (VMU) and leaf per ray (LUT).
+    uint32_t section_ctrl = 0;
+    std::vector<float> section_values;
+    std::vector<eq::ka> section_leaves;
     // Filled by the VCP tree: the composited (K, alpha) of each ray.
     std::vector<eq::ka> composited;
     // Filled by the VCP tree when its DEPTH bit is set: the opacity-weighted depth D of each ray.

@@ -339,6 +339,10 @@ void scu::start_render()
                            reg(RV_SCU_FOV_DEG), reg(RV_SCU_VIEW_HEIGHT), reg(RV_SCU_SPACING_X),
                            reg(RV_SCU_SPACING_Y), reg(RV_SCU_SPACING_Z)}) &&
         forward_cut_planes() &&
+        internal_write32s(RV_RAYGEN_BASE + RV_RAYGEN_SECTION_CTRL,
+                          {reg(RV_SCU_SECTION_CTRL), reg(RV_SCU_SECTION_PX), reg(RV_SCU_SECTION_PY),
+                           reg(RV_SCU_SECTION_PZ), reg(RV_SCU_SECTION_NX), reg(RV_SCU_SECTION_NY),
+                           reg(RV_SCU_SECTION_NZ)}) &&
         internal_write32s(RV_RAYGEN_BASE + RV_RAYGEN_CTRL, {RV_RAYGEN_CTRL_START});
     if (!ok) {
         fail(RV_SCU_ERR_INTERNAL_BUS);

@@ -44,6 +44,17 @@ void vcp_tree::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& de
     }
     // The tree is pipelined, one level a cycle: a ray leaves LATENCY (= LEVELS) cycles later.
     delay += cycles(m_regs.get(RV_VCP_LATENCY), batch.cycle_ps);
+    // The section's leaf is in front of everything behind it: one more node after the tree.
+    for (size_t r = 0; r < batch.section_leaves.size(); ++r) {
+        const ray_record& ray = batch.rays[r];
+        if (!ray.section) continue;
+        const eq::ka& front = batch.section_leaves[r];
+        if (with_depth) {
+            batch.depth[r] = static_cast<float>(ray.section_t) * (1.0f - front.alpha) +
+                             front.alpha * batch.depth[r];
+        }
+        batch.composited[r] = eq::combine(front, batch.composited[r]);
+    }
     pixels_out->b_transport(gp, delay);
 }
 

@@ -30,6 +30,13 @@ settings settings_from(const rv_view& view, const rv_mode& mode, const float spa
     return s;
 }
 
+void set_section(settings& s, const rv_section& section)
+{
+    s.section_on = section.enabled != 0;
+    s.section_over = section.over_volume != 0;
+    s.section = planes_from(&section.plane, 1)[0];
+}
+
 std::vector<eq::plane> planes_from(const rv_plane* planes, size_t count)
 {
     std::vector<eq::plane> out;
@@ -82,8 +89,16 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
                                               : eq::sample_slices(ray, dims);
             eq::clip_samples(sl, ray, s.spacing, s.cut_planes.data(),
                              static_cast<unsigned>(s.cut_planes.size()));
+            double section_t = 0;
+            eq::vec3 section_point{0, 0, 0};
+            const bool section = s.section_on &&
+                                 eq::section_hit(ray, s.spacing, s.section, dims, section_t, section_point);
+            if (s.section_on) {
+                if (!s.section_over) sl.count = 0;
+                else eq::clip_to_behind(sl, ray, s.spacing, s.section);
+            }
             ++out.rays;
-            out.samples += static_cast<uint64_t>(sl.count);
+            out.samples += static_cast<uint64_t>(sl.count) + (section ? 1 : 0);
             values.resize(static_cast<size_t>(sl.count));
             leaves.resize(values.size());
             auto fetch3 = [&](int k, int iu, int iv) {
@@ -120,8 +135,15 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
             } else if (!s.depth_gradient) {
                 colour = eq::tree_composite(leaves.data(), sl, n, eq::clear_leaf, scratch);
             }
+            eq::ka front{};
+            if (section) {
+                front = eq::section_leaf(
+                    eq::lut_lookup(table.data(), table.size(),
+                                   eq::point_sample(fetch3, section_point, sl, dims, s.continuous)),
+                    s.section_over);
+            }
             if (!s.depth_gradient) {
-                composited[pixel] = eq::kad{colour, 0.0f};
+                composited[pixel] = eq::kad{section ? eq::combine(front, colour) : colour, 0.0f};
                 continue;
             }
             depth_leaves.resize(leaves.size());
@@ -131,6 +153,11 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
             composited[pixel] = eq::tree_composite(depth_leaves.data(), sl, n,
                                                    eq::clear_depth_leaf, depth_scratch);
             if (s.fixed_bits != 0) composited[pixel].c = colour; // the depth channel stays float
+            if (section) {
+                eq::kad& k = composited[pixel];
+                k.d = static_cast<float>(section_t) * (1.0f - front.alpha) + front.alpha * k.d;
+                k.c = eq::combine(front, k.c);
+            }
             points[pixel] = eq::surface_of(ray, composited[pixel], s.spacing);
         }
     }

@@ -30,6 +30,8 @@ struct settings {
     bool opacity_correct = false;
     double spacing[3] = {1.0, 1.0, 1.0}; // world units per voxel
     std::vector<eq::plane> cut_planes;    // as rv_set_cut_planes
+    bool section_on = false, section_over = false; // as rv_set_section
+    eq::plane section{{0, 0, 0}, {0, 0, 1}};
     unsigned fixed_bits = 0; // 0: float
     float ambient = 0.0f, diffuse = 0.0f;
     float background[3] = {0.0f, 0.0f, 0.0f};
@@ -45,6 +47,9 @@ struct frame {
 // float32, so the camera is taken from the same floats).
 settings settings_from(const rv_view& view, const rv_mode& mode,
                        const float spacing[3] = nullptr);
+
+// The cross-section of rv_set_section into the settings.
+void set_section(settings& s, const rv_section& section);
 
 // Cut planes as rv_set_cut_planes takes them.
 std::vector<eq::plane> planes_from(const rv_plane* planes, size_t count);

@@ -71,6 +71,12 @@ void ray_generator::generate_frame()
     batch.fixed_bits = bits[(mode & RV_MODE_PRECISION_MASK) >> RV_MODE_PRECISION_SHIFT];
     const bool equal_step = ((mode & RV_MODE_SAMPLING_MASK) >> RV_MODE_SAMPLING_SHIFT) ==
                             RV_MODE_SAMPLING_EQUAL_STEP;
+    batch.section_ctrl = m_regs.get(RV_RAYGEN_SECTION_CTRL);
+    auto reg_f = [this](uint32_t r) { return static_cast<double>(bits_to_float(m_regs.get(r))); };
+    const eq::plane section{{reg_f(RV_RAYGEN_SECTION_PX), reg_f(RV_RAYGEN_SECTION_PY), reg_f(RV_RAYGEN_SECTION_PZ)},
+                            {reg_f(RV_RAYGEN_SECTION_NX), reg_f(RV_RAYGEN_SECTION_NY), reg_f(RV_RAYGEN_SECTION_NZ)}};
+    const bool section_on = (batch.section_ctrl & RV_SECTION_ON) != 0;
+    const bool section_over = (batch.section_ctrl & RV_SECTION_OVER_VOLUME) != 0;
     eq::plane planes[RV_MAX_CUT_PLANES];
     const unsigned cuts = std::min<uint32_t>(m_regs.get(RV_RAYGEN_CUT_COUNT), RV_MAX_CUT_PLANES);
     for (unsigned i = 0; i < cuts; ++i) {
@@ -89,6 +95,12 @@ void ray_generator::generate_frame()
             r.slices = equal_step ? eq::equal_step_samples(r.geom, batch.dims)
                                   : eq::sample_slices(r.geom, batch.dims);
             eq::clip_samples(r.slices, r.geom, batch.spacing, planes, cuts);
+            if (section_on) {
+                r.section = eq::section_hit(r.geom, batch.spacing, section, batch.dims,
+                                            r.section_t, r.section_point);
+                if (!section_over) r.slices.count = 0; // the section alone
+                else eq::clip_to_behind(r.slices, r.geom, batch.spacing, section);
+            }
             r.first_value = samples;
             samples += static_cast<uint32_t>(r.slices.count);
             batch.rays.push_back(r);

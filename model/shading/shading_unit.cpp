@@ -19,7 +19,7 @@ void shading_unit::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time
     const bool shaded = (m_regs.get(RV_SHADE_CTRL) & RV_SHADE_CTRL_DEPTH_GRADIENT) != 0;
     delay += cycles(m_regs.get(RV_SHADE_LATENCY), batch.cycle_ps);
     for (const ray_record& ray : batch.rays) {
-        m_figures.samples += static_cast<uint64_t>(ray.slices.count);
+        m_figures.samples += static_cast<uint64_t>(ray.slices.count) + (ray.section ? 1 : 0);
     }
     m_figures.rays += batch.rays.size();
     m_figures.conflicts += batch.conflicts;

@@ -27,6 +27,11 @@ void c_alpha_lut::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&
     const bool by_difference = ((m_regs.get(RV_LUT_INDEX_MODE) & RV_MODE_INDEX_MASK) >>
                                 RV_MODE_INDEX_SHIFT) == RV_MODE_INDEX_DIFFERENCE;
     batch.leaves.resize(batch.values.size());
+    batch.section_leaves.resize(batch.section_values.size());
+    for (size_t r = 0; r < batch.section_values.size(); ++r) {
+        batch.section_leaves[r] = eq::section_leaf(lookup(batch.section_values[r]),
+                                                   (batch.section_ctrl & RV_SECTION_OVER_VOLUME) != 0);
+    }
     for (const ray_record& ray : batch.rays) {
         const float* v = batch.values.data() + ray.first_value;
         eq::ka* leaf = batch.leaves.data() + ray.first_value;

@@ -20,6 +20,16 @@ void vmu_array::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& dela
     const unsigned banks = static_cast<unsigned>(m_nodes.size());
     // Reads a triple-storage node makes in one machine cycle: the bank capacity per cycle.
     const uint32_t capacity = batch.continuous ? 4 : 1;
+    batch.section_values.assign((batch.section_ctrl & RV_SECTION_ON) ? batch.rays.size() : 0, 0.0f);
+    for (size_t r = 0; r < batch.section_values.size(); ++r) {
+        const ray_record& ray = batch.rays[r];
+        if (!ray.section) continue;
+        // The section's point lies between slices: it reads the one or two slices around it.
+        const axis a = static_cast<axis>(ray.slices.axis);
+        batch.section_values[r] = eq::point_sample(
+            [&](int k, int u, int v) { return m_nodes[k].voxel(a, u, v); }, ray.section_point,
+            ray.slices, batch.dims, batch.continuous);
+    }
     for (const ray_record& ray : batch.rays) {
         const eq::slice_range& s = ray.slices;
         float* out = batch.values.data() + ray.first_value;

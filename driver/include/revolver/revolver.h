@@ -164,6 +164,15 @@ typedef struct rv_plane {
 
 /** Set up to 6 cut planes (count 0 removes them all); each ray is clipped to what all keep. */
 rv_status rv_set_cut_planes(rv_device *dev, const rv_plane *planes, uint32_t count);
+/** A cross-section: the volume's values on a plane, through the LUT (docs/design.md). */
+typedef struct rv_section {
+    int enabled;     /**< 0 off, 1 on */
+    int over_volume; /**< 0: the section alone, opaque; 1: over the volume behind it */
+    rv_plane plane;  /**< world point and normal (not zero) */
+} rv_section;
+
+/** Set or clear the cross-section. */
+rv_status rv_set_section(rv_device *dev, const rv_section *section);
 /** Set the DRAM timing (the defaults after open are the paper's 160 / 80 ns, page pairs). */
 rv_status rv_set_timing(rv_device *dev, const rv_timing *timing);
 /** Start rendering one frame; returns at once. */

@@ -151,6 +151,13 @@
 #define RV_SCU_CUT5_NY (RV_SCU_CUT_BASE + 0x88u)
 #define RV_SCU_CUT5_NZ (RV_SCU_CUT_BASE + 0x8Cu)
 #define RV_MAX_CUT_PLANES 6u
+#define RV_SCU_SECTION_CTRL 0x200u
+#define RV_SCU_SECTION_PX 0x204u
+#define RV_SCU_SECTION_PY 0x208u
+#define RV_SCU_SECTION_PZ 0x20Cu
+#define RV_SCU_SECTION_NX 0x210u
+#define RV_SCU_SECTION_NY 0x214u
+#define RV_SCU_SECTION_NZ 0x218u
 
 /* VMU node (internal bus, per node) */
 #define RV_VMU_ID 0x000u
@@ -196,6 +203,13 @@
 #define RV_RAYGEN_SPACING_Z 0x074u
 #define RV_RAYGEN_CUT_COUNT 0x100u
 #define RV_RAYGEN_CUT_BASE 0x104u /* as RV_SCU_CUT_BASE */
+#define RV_RAYGEN_SECTION_CTRL 0x200u
+#define RV_RAYGEN_SECTION_PX 0x204u
+#define RV_RAYGEN_SECTION_PY 0x208u
+#define RV_RAYGEN_SECTION_PZ 0x20Cu
+#define RV_RAYGEN_SECTION_NX 0x210u
+#define RV_RAYGEN_SECTION_NY 0x214u
+#define RV_RAYGEN_SECTION_NZ 0x218u
 #define RV_RAYGEN_CUT0_PX (RV_RAYGEN_CUT_BASE + 0x00u)
 #define RV_RAYGEN_CUT0_PY (RV_RAYGEN_CUT_BASE + 0x04u)
 #define RV_RAYGEN_CUT0_PZ (RV_RAYGEN_CUT_BASE + 0x08u)
@@ -354,6 +368,10 @@
 #define RV_DRAM_PAGE_PS 80000u    /* fast-page-mode cycle, 80 ns (reset of SCU_DRAM_PAGE_PS) */
 #define RV_DRAM_TIME_MAX_PS 1000000000u /* DRAM times are 1 ps .. 1 ms */
 
+/* --- RV_SCU_SECTION_CTRL / RV_RAYGEN_SECTION_CTRL values: the cross-section --- */
+#define RV_SECTION_ON (1u << 0)          /* draw the section plane */
+#define RV_SECTION_OVER_VOLUME (1u << 1) /* over the volume behind it (else the section alone) */
+
 /* --- Voxel spacing (world units per voxel), float32 bits; reset 1.0 --- */
 #define RV_SPACING_ONE 0x3F800000u
 
@@ -478,6 +496,13 @@
     X(SCU, CUT5_NX, RW, 0, "Cut plane 5 normal x, float32 bits")                              \
     X(SCU, CUT5_NY, RW, 0, "Cut plane 5 normal y, float32 bits")                              \
     X(SCU, CUT5_NZ, RW, 0, "Cut plane 5 normal z, float32 bits")                              \
+    X(SCU, SECTION_CTRL, RW, 0, "bit 0 ON, bit 1 OVER_VOLUME: the cross-section")             \
+    X(SCU, SECTION_PX, RW, 0, "Section plane point x, float32 bits")                          \
+    X(SCU, SECTION_PY, RW, 0, "Section plane point y, float32 bits")                          \
+    X(SCU, SECTION_PZ, RW, 0, "Section plane point z, float32 bits")                          \
+    X(SCU, SECTION_NX, RW, 0, "Section plane normal x, float32 bits")                         \
+    X(SCU, SECTION_NY, RW, 0, "Section plane normal y, float32 bits")                         \
+    X(SCU, SECTION_NZ, RW, 0, "Section plane normal z, float32 bits")                         \
     X(VMU, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                          \
     X(VMU, INDEX, RO, 0, "This node's number i: it holds slice i of each axis")              \
     X(VMU, DIM_X, RW, 0, "Volume size along x")                                              \
@@ -552,6 +577,13 @@
     X(RAYGEN, CUT5_NX, RW, 0, "Cut plane 5 normal x, float32 bits")                           \
     X(RAYGEN, CUT5_NY, RW, 0, "Cut plane 5 normal y, float32 bits")                           \
     X(RAYGEN, CUT5_NZ, RW, 0, "Cut plane 5 normal z, float32 bits")                           \
+    X(RAYGEN, SECTION_CTRL, RW, 0, "bit 0 ON, bit 1 OVER_VOLUME: the cross-section")          \
+    X(RAYGEN, SECTION_PX, RW, 0, "Section plane point x, float32 bits")                       \
+    X(RAYGEN, SECTION_PY, RW, 0, "Section plane point y, float32 bits")                       \
+    X(RAYGEN, SECTION_PZ, RW, 0, "Section plane point z, float32 bits")                       \
+    X(RAYGEN, SECTION_NX, RW, 0, "Section plane normal x, float32 bits")                      \
+    X(RAYGEN, SECTION_NY, RW, 0, "Section plane normal y, float32 bits")                      \
+    X(RAYGEN, SECTION_NZ, RW, 0, "Section plane normal z, float32 bits")                      \
     X(VCP, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                          \
     X(VCP, LEVELS, RO, 9, "Tree levels, log2 of the node count")                             \
     X(VCP, CTRL, RW, 0, "bit 0 DEPTH: also composite the opacity-weighted depth")             \
