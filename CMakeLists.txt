@@ -38,6 +38,37 @@ endif()
 add_subdirectory(driver)
 add_subdirectory(model)
 add_subdirectory(host)
+
+# cmake --install: the driver and the virtual platform (static libraries, headers), the
+# revolver program, a CMake package (find_package(revolver): revolver::driver, revolver::vp)
+# and a pkg-config file (revolver.pc).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS revolver_regs revolver_driver revolver_model revolver_vp revolver_warnings
+    EXPORT revolverTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES driver/include/revolver/revolver.h driver/include/revolver/revolver_regs.h
+    driver/include/revolver/revolver_hal.h model/host_link/revolver/revolver_vp.h
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/revolver)
+install(TARGETS revolver RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set_target_properties(revolver_driver PROPERTIES EXPORT_NAME driver)
+set_target_properties(revolver_vp PROPERTIES EXPORT_NAME vp)
+set_target_properties(revolver_model PROPERTIES EXPORT_NAME model)
+set_target_properties(revolver_regs PROPERTIES EXPORT_NAME regs)
+set_target_properties(revolver_warnings PROPERTIES EXPORT_NAME warnings)
+install(EXPORT revolverTargets NAMESPACE revolver::
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/revolver)
+configure_package_config_file(cmake/revolverConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/revolverConfig.cmake
+    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/revolver)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/revolverConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/revolverConfig.cmake
+    ${CMAKE_CURRENT_BINARY_DIR}/revolverConfigVersion.cmake
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/revolver)
+file(RELATIVE_PATH RV_PC_TO_PREFIX "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
+configure_file(cmake/revolver.pc.in ${CMAKE_CURRENT_BINARY_DIR}/revolver.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/revolver.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 if(REVOLVER_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)

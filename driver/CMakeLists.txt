@@ -1,7 +1,7 @@
 # The register map, shared by the model and the driver (plain C, also valid C++17).
 add_library(revolver_regs INTERFACE)
 target_include_directories(revolver_regs INTERFACE
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 
 # The firmware-style driver: C11, reaches the device only through revolver_hal.h.
 add_library(revolver_driver STATIC

@@ -16,7 +16,7 @@ add_library(revolver_model STATIC
     host_link/host_bridge.cpp
     platform.cpp
     sc_main.cpp)
-target_include_directories(revolver_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(revolver_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(revolver_model
     PUBLIC revolver_regs SystemC::systemc glm::glm
     PRIVATE revolver_warnings nlohmann_json::nlohmann_json)
@@ -25,7 +25,8 @@ target_link_options(revolver_model INTERFACE "LINKER:-u,sc_main")
 
 # The virtual platform's HAL port (C API in host_link/revolver/revolver_vp.h).
 add_library(revolver_vp STATIC host_link/vp_hal.cpp)
-target_include_directories(revolver_vp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/host_link)
+target_include_directories(revolver_vp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/host_link>
+    $<INSTALL_INTERFACE:include>)
 target_link_libraries(revolver_vp PUBLIC revolver_model PRIVATE revolver_warnings)
 
 # The plain renderer: the same algorithm with no SystemC (functional oracle and speed baseline).

@@ -67,3 +67,15 @@ rv_add_test(e2e_real_data_test LABEL e2e SOURCES e2e/real_data_test.cpp)
 target_link_libraries(e2e_real_data_test PRIVATE revolver_host)
 rv_add_test(e2e_cut_plane_test LABEL e2e SOURCES e2e/cut_plane_test.cpp)
 rv_add_test(e2e_cross_section_test LABEL e2e SOURCES e2e/cross_section_test.cpp)
+# cmake --install, then the C example built out of tree against the installed package.
+if(REVOLVER_SANITIZE)
+    set(rv_sanitize_flags "-fsanitize=address,undefined")
+else()
+    set(rv_sanitize_flags "")
+endif()
+add_test(NAME Install.OutOfTreeExample COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test -DC_COMPILER=${CMAKE_C_COMPILER}
+    "-DSANITIZE_FLAGS=${rv_sanitize_flags}" -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)
+set_tests_properties(Install.OutOfTreeExample PROPERTIES LABELS host TIMEOUT 300
+    ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")

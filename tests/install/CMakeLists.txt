@@ -1,0 +1,7 @@
+# A project outside the tree that uses the installed package, as a user's would.
+cmake_minimum_required(VERSION 3.25)
+project(revolver_consumer C CXX)
+find_package(revolver CONFIG REQUIRED)
+add_executable(render_minimal ${REVOLVER_EXAMPLE})
+target_link_libraries(render_minimal PRIVATE revolver::vp revolver::driver)
+set_target_properties(render_minimal PROPERTIES LINKER_LANGUAGE CXX)

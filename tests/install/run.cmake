@@ -1,0 +1,33 @@
+# ctest's Install.OutOfTreeExample: cmake --install into a scratch prefix, build host/examples/
+# render_minimal.c against it twice (find_package and pkg-config) and run both.
+# -D BUILD_DIR, SOURCE_DIR, WORK_DIR, C_COMPILER, SANITIZE_FLAGS (may be empty).
+file(REMOVE_RECURSE ${WORK_DIR})
+function(run)
+    execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    if(NOT rc EQUAL 0)
+        message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
+    endif()
+    set(last_output "${out}" PARENT_SCOPE)
+endfunction()
+run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix)
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/install -B ${WORK_DIR}/consumer -G Ninja
+    -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DREVOLVER_EXAMPLE=${SOURCE_DIR}/host/examples/render_minimal.c
+    "-DCMAKE_C_FLAGS=${SANITIZE_FLAGS}" "-DCMAKE_CXX_FLAGS=${SANITIZE_FLAGS}"
+    "-DCMAKE_EXE_LINKER_FLAGS=${SANITIZE_FLAGS}")
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/consumer)
+run(${WORK_DIR}/consumer/render_minimal)
+if(NOT last_output MATCHES "render_minimal: ok")
+    message(FATAL_ERROR "the example did not say ok: ${last_output}")
+endif()
+# pkg-config: the plain C compiler line a Makefile would use.
+set(ENV{PKG_CONFIG_PATH} ${WORK_DIR}/prefix/lib/pkgconfig)
+run(pkg-config --cflags --libs revolver)
+string(STRIP "${last_output}" flags)
+separate_arguments(flags UNIX_COMMAND "${flags}")
+separate_arguments(san UNIX_COMMAND "${SANITIZE_FLAGS}")
+run(${C_COMPILER} ${san} ${SOURCE_DIR}/host/examples/render_minimal.c ${flags} -o ${WORK_DIR}/pc_example)
+run(${WORK_DIR}/pc_example)
+if(NOT last_output MATCHES "render_minimal: ok")
+    message(FATAL_ERROR "the pkg-config build did not say ok: ${last_output}")
+endif()
+message(STATUS "installed package: find_package and pkg-config builds ran ok")
