@@ -3,7 +3,7 @@ add_library(revolver_host STATIC revolver/phantom.cpp revolver/image_writer.cpp
 target_include_directories(revolver_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/revolver)
 target_link_libraries(revolver_host
     PUBLIC revolver_regs nlohmann_json::nlohmann_json
-    PRIVATE revolver_warnings OpenEXR::OpenEXR PNG::PNG ZLIB::ZLIB)
+    PRIVATE revolver_warnings OpenEXR::OpenEXR PNG::PNG ZLIB::ZLIB GIF::GIF)
 
 add_executable(revolver revolver/main.cpp)
 target_link_libraries(revolver PRIVATE revolver_host revolver_driver revolver_vp

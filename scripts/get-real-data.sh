@@ -47,4 +47,8 @@ if [ -x build/host/revolver ]; then
             --report "out/real/$name.json" > /dev/null
         echo "$name: $(grep -E '"(simulated_ns|render_wall_seconds)"' "out/real/$name.json" | tr -d ' \n')"
     done
+    ./build/host/revolver orbit host/examples/scenes/ct-head-skin.json --frames 24 --size 192 \
+        -o out/real/orbit > /dev/null
+    cp out/real/orbit/orbit.gif "$images/real-ct-head-skin-orbit.gif"
+    echo "orbit: $images/real-ct-head-skin-orbit.gif"
 fi

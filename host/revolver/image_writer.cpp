@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 #include <ImfChannelList.h>
@@ -11,6 +12,7 @@
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
 #include <ImfStringAttribute.h>
+#include <gif_lib.h>
 #include <png.h>
 
 namespace rv::host {
@@ -98,6 +100,64 @@ void write_png_rgb8(const std::string& path, const std::vector<uint8_t>& pixels,
     if (!png_image_write_to_file(&image, path.c_str(), 0, pixels.data(), 0, nullptr)) {
         throw std::runtime_error("cannot write " + path + ": " + image.message);
     }
+}
+
+void write_gif(const std::string& path, const std::vector<std::vector<float>>& frames,
+               uint32_t width, uint32_t height, unsigned delay_ms)
+{
+    int err = 0;
+    GifFileType* gif = EGifOpenFileName(path.c_str(), false, &err);
+    if (gif == nullptr) throw std::runtime_error("cannot write " + path + ": " + GifErrorString(err));
+    auto fail = [&](const char* what) {
+        int close_err = 0;
+        EGifCloseFile(gif, &close_err);
+        throw std::runtime_error("cannot write " + path + ": " + what);
+    };
+    EGifSetGifVersion(gif, true);
+    if (EGifPutScreenDesc(gif, static_cast<int>(width), static_cast<int>(height), 8, 0, nullptr) == GIF_ERROR) {
+        fail("screen descriptor");
+    }
+    // NETSCAPE2.0: loop forever.
+    const unsigned char loop[3] = {1, 0, 0};
+    if (EGifPutExtensionLeader(gif, APPLICATION_EXT_FUNC_CODE) == GIF_ERROR ||
+        EGifPutExtensionBlock(gif, 11, "NETSCAPE2.0") == GIF_ERROR ||
+        EGifPutExtensionBlock(gif, 3, loop) == GIF_ERROR || EGifPutExtensionTrailer(gif) == GIF_ERROR) {
+        fail("loop extension");
+    }
+    const size_t pixels = static_cast<size_t>(width) * height;
+    std::vector<GifByteType> r(pixels), g(pixels), b(pixels), index(pixels);
+    for (const std::vector<float>& f : frames) {
+        for (size_t i = 0; i < pixels; ++i) {
+            r[i] = srgb8(f[4 * i + 0]);
+            g[i] = srgb8(f[4 * i + 1]);
+            b[i] = srgb8(f[4 * i + 2]);
+        }
+        int colours = 256;
+        GifColorType palette[256];
+        if (GifQuantizeBuffer(width, height, &colours, r.data(), g.data(), b.data(), index.data(),
+                              palette) == GIF_ERROR) {
+            fail("colour quantisation");
+        }
+        ColorMapObject* map = GifMakeMapObject(256, palette);
+        GraphicsControlBlock gcb{};
+        gcb.DelayTime = static_cast<int>(delay_ms / 10);
+        gcb.TransparentColor = NO_TRANSPARENT_COLOR;
+        GifByteType ext[4];
+        const size_t len = EGifGCBToExtension(&gcb, ext);
+        const bool ok = EGifPutExtension(gif, GRAPHICS_EXT_FUNC_CODE, static_cast<int>(len), ext) != GIF_ERROR &&
+                        EGifPutImageDesc(gif, 0, 0, static_cast<int>(width), static_cast<int>(height), false, map) != GIF_ERROR;
+        GifFreeMapObject(map);
+        if (!ok) fail("frame header");
+        for (uint32_t y = 0; y < height; ++y) {
+            if (EGifPutLine(gif, index.data() + static_cast<size_t>(y) * width, static_cast<int>(width)) == GIF_ERROR) {
+                fail("pixels");
+            }
+        }
+    }
+    if (EGifCloseFile(gif, &err) == GIF_ERROR) throw std::runtime_error("cannot write " + path + ": " + GifErrorString(err));
+    // giflib creates the file 0600; an image is for everyone to read, like the PNGs.
+    std::filesystem::permissions(path, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write |
+                                           std::filesystem::perms::group_read | std::filesystem::perms::others_read);
 }
 
 } // namespace rv::host

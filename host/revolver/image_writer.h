@@ -19,6 +19,11 @@ void write_png(const std::string& path, const std::vector<float>& rgba, uint32_t
 void write_png_rgb8(const std::string& path, const std::vector<uint8_t>& pixels, uint32_t width,
                     uint32_t height);
 
+// An animated GIF of equal-sized RGBA float frames (each quantised to its own 256 colours,
+// sRGB), looping forever, `delay_ms` between frames.
+void write_gif(const std::string& path, const std::vector<std::vector<float>>& frames,
+               uint32_t width, uint32_t height, unsigned delay_ms);
+
 struct image {
     uint32_t width = 0, height = 0;
     std::vector<float> rgba;

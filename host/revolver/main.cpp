@@ -2,7 +2,9 @@
 // revolver: the host program of the virtual platform. It reaches the machine only through the
 // driver API (revolver.h) and the virtual platform's HAL port (revolver_vp.h).
 #include <algorithm>
+#include <csignal>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -12,6 +14,8 @@
 #include <map>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -40,6 +44,40 @@ double seconds_since(clock_type::time_point t)
 // A failure with a message for the user; main() prints it and exits with 1.
 struct run_error : std::runtime_error {
     using std::runtime_error::runtime_error;
+};
+
+// Ctrl-C: the handler only sets the flag; long loops check it and stop cleanly (exit 130, no
+// partial outputs: those are still under their .partial names and are removed).
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void on_interrupt(int) { g_interrupted = 1; }
+struct interrupted {};
+void check_interrupt()
+{
+    if (g_interrupted) throw interrupted{};
+}
+
+// Progress on a terminal (stderr), nothing otherwise.
+class progress {
+public:
+    explicit progress(std::string label) : m_label(std::move(label)), m_tty(isatty(2) != 0) {}
+    void show(double fraction, const std::string& detail)
+    {
+        if (!m_tty) return;
+        const int width = 30, done = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * width);
+        std::fprintf(stderr, "\r%s [%s%s] %3.0f%% %s   ", m_label.c_str(), std::string(done, '#').c_str(),
+                     std::string(width - done, '.').c_str(), 100 * std::clamp(fraction, 0.0, 1.0),
+                     detail.c_str());
+        std::fflush(stderr);
+        m_shown = true;
+    }
+    ~progress()
+    {
+        if (m_shown) std::fprintf(stderr, "\r%*s\r", 80, "");
+    }
+
+private:
+    std::string m_label;
+    bool m_tty, m_shown = false;
 };
 
 void check(rv_status st, const std::string& what)
@@ -133,10 +171,38 @@ void prepare(session& m, const loaded_scene& l, double& upload_ns, double& lut_n
     check(rv_set_section(m.dev(), &l.s.section), "cross-section");
 }
 
+// The frame time the progress display expects: (rays + the 12-cycle drain) x the machine cycle
+// (docs/design.md, "Timing"); for display only, the report's figures are the device's.
+double expected_frame_ns(const loaded_scene& l)
+{
+    const rv_timing& t = l.s.timing;
+    const double access = t.dram_access_ps / 1e3, page = t.dram_page_ps / 1e3;
+    double cycle = access;
+    if (l.s.mode.model == RV_CONTINUOUS) {
+        cycle = t.layout == RV_LAYOUT_RANDOM ? 4 * access
+                : t.layout == RV_LAYOUT_PAGE_ROW ? access + 3 * page : 2 * (access + page);
+    }
+    return (static_cast<double>(l.s.view.width) * l.s.view.height + 12) * cycle;
+}
+
 std::vector<float> render_frame(session& m, const loaded_scene& l, rv_frame_info& info)
 {
     check(rv_render_start(m.dev()), "render");
-    check(rv_wait(m.dev(), 0xFFFFFFFFu), "render");
+    // Wait in slices of device time, for the progress display and Ctrl-C.
+    const double expected = expected_frame_ns(l);
+    const uint32_t slice_us = static_cast<uint32_t>(std::clamp(expected / 1e3 / 40, 100.0, 1e6));
+    const double start = m.now_ns();
+    progress bar("render");
+    for (;;) {
+        const rv_status st = rv_wait(m.dev(), slice_us);
+        if (st == RV_OK) break;
+        if (st != RV_ERR_TIMEOUT) check(st, "render");
+        check_interrupt();
+        const double done = m.now_ns() - start;
+        char detail[64];
+        std::snprintf(detail, sizeof detail, "device %.1f / %.1f ms", done / 1e6, expected / 1e6);
+        bar.show(done / expected, detail);
+    }
     std::vector<float> frame(4 * static_cast<size_t>(l.s.view.width) * l.s.view.height);
     check(rv_read_frame(m.dev(), frame.data(), frame.size()), "frame read");
     check(rv_frame_info_get(m.dev(), &info), "frame info");
@@ -749,6 +815,63 @@ int run_resample(const resample_options& opt)
     return 0;
 }
 
+struct orbit_options {
+    scene_options scene;
+    unsigned frames = 36;
+    std::string dir = "out/orbit";
+    unsigned delay_ms = 80;
+};
+
+// The eye turned about the camera's up axis through the centre, `frames` steps of 360 / frames
+// degrees: numbered PNGs, an animated GIF and a report per frame.
+int run_orbit(const orbit_options& opt)
+{
+    const loaded_scene l = load(opt.scene);
+    session m;
+    double upload_ns = 0, lut_ns = 0;
+    prepare(m, l, upload_ns, lut_ns);
+    std::filesystem::create_directories(opt.dir);
+    const rv_view& v0 = l.s.view;
+    double axis[3] = {v0.up[0], v0.up[1], v0.up[2]};
+    const double len = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+    for (double& a : axis) a /= len;
+    const double e[3] = {v0.eye[0] - v0.center[0], v0.eye[1] - v0.center[1], v0.eye[2] - v0.center[2]};
+    std::vector<std::vector<float>> frames;
+    nlohmann::json report = {{"scene", l.s.name}, {"frames", nlohmann::json::array()}};
+    progress bar("orbit");
+    for (unsigned k = 0; k < opt.frames; ++k) {
+        // Rodrigues: e cos a + (axis x e) sin a + axis (axis . e)(1 - cos a).
+        const double a = 2 * M_PI * k / opt.frames, c = std::cos(a), s = std::sin(a);
+        const double dot = axis[0] * e[0] + axis[1] * e[1] + axis[2] * e[2];
+        const double cr[3] = {axis[1] * e[2] - axis[2] * e[1], axis[2] * e[0] - axis[0] * e[2],
+                              axis[0] * e[1] - axis[1] * e[0]};
+        rv_view view = v0;
+        for (int i = 0; i < 3; ++i) {
+            view.eye[i] = static_cast<float>(v0.center[i] + e[i] * c + cr[i] * s + axis[i] * dot * (1 - c));
+        }
+        check(rv_set_view(m.dev(), &view), "view");
+        rv_frame_info info{};
+        const auto t = clock_type::now();
+        frames.push_back(render_frame(m, l, info));
+        char name[64];
+        std::snprintf(name, sizeof name, "frame_%04u.png", k);
+        output_set out;
+        rv::host::write_png(out.temp_for((std::filesystem::path(opt.dir) / name).string()),
+                            frames.back(), view.width, view.height);
+        out.commit();
+        report["frames"].push_back({{"file", name}, {"angle_deg", 360.0 * k / opt.frames},
+                                    {"simulated_ns", info.simulated_ns}, {"samples", info.samples},
+                                    {"wall_seconds", seconds_since(t)}});
+        bar.show(static_cast<double>(k + 1) / opt.frames, "frame " + std::to_string(k + 1) + "/" + std::to_string(opt.frames));
+        check_interrupt();
+    }
+    output_set out;
+    rv::host::write_gif(out.temp_for((std::filesystem::path(opt.dir) / "orbit.gif").string()), frames,
+                        v0.width, v0.height, opt.delay_ms);
+    write_report(out, report, (std::filesystem::path(opt.dir) / "orbit.json").string());
+    return 0;
+}
+
 struct upload_options {
     uint32_t side = 256;
     std::string report_path, trace_path;
@@ -804,6 +927,7 @@ void add_scene_options(CLI::App* cmd, scene_options& o)
 
 int main(int argc, char** argv)
 {
+    std::signal(SIGINT, on_interrupt);
     CLI::App app{"revolver: the ReVolver virtual platform (SystemC TLM-2.0 model of the 1995 "
                  "Kyoto University volume-rendering machine)"};
     app.require_subcommand(1);
@@ -906,6 +1030,15 @@ int main(int argc, char** argv)
     resample->add_option("--type", rs.type, "Raw files: voxel type")
         ->check(CLI::IsMember({"uint8", "uint16", "int16"}));
 
+    orbit_options ob;
+    CLI::App* orbit = app.add_subcommand(
+        "orbit", "Render an orbit around the scene's centre: numbered PNGs, an animated GIF and a "
+                 "report per frame");
+    add_scene_options(orbit, ob.scene);
+    orbit->add_option("--frames", ob.frames, "Frames in the orbit")->check(CLI::Range(1u, 3600u));
+    orbit->add_option("-o,--output", ob.dir, "Output folder");
+    orbit->add_option("--delay-ms", ob.delay_ms, "GIF delay between frames")->check(CLI::Range(10u, 10000u));
+
     CLI::App* default_scene = app.add_subcommand(
         "default-scene", "Print the built-in default scene as a scene file to start from");
 
@@ -928,6 +1061,7 @@ int main(int argc, char** argv)
         if (reference->parsed()) return run_reference(rf);
         if (compare->parsed()) return run_compare(cp);
         if (info->parsed()) return run_info(io);
+        if (orbit->parsed()) return run_orbit(ob);
         if (resample->parsed()) {
             if (!rs.dims.empty() && (rs.dims.size() != 3 || rs.type.empty())) {
                 throw run_error("resample: a raw file needs --dims NX NY NZ and --type");
@@ -938,6 +1072,9 @@ int main(int argc, char** argv)
             std::cout << rv::host::default_scene_json().dump(2) << '\n';
             return 0;
         }
+    } catch (const interrupted&) {
+        std::cerr << "revolver: interrupted\n";
+        return 130;
     } catch (const std::exception& e) {
         std::cerr << "revolver: " << e.what() << '\n';
         return 1;

@@ -302,6 +302,48 @@ TEST_F(Cli, TooLargeVolumesSayHowToResampleAndResampleFits)
     EXPECT_EQ(static_cast<unsigned char>(voxels[10 + 300 * 2]), 21);
 }
 
+TEST_F(Cli, OrbitWritesNumberedFramesAGifAndAReport)
+{
+    const std::string scene = write_scene("s.json", small_scene().dump());
+    ASSERT_EQ(run("orbit " + scene + " --frames 4 --size 24 -o " + path("orbit")), 0) << m_err;
+    for (const char* f : {"frame_0000.png", "frame_0003.png", "orbit.gif", "orbit.json"}) {
+        EXPECT_TRUE(fs::exists(path("orbit") + "/" + f)) << f;
+    }
+    EXPECT_FALSE(fs::exists(path("orbit") + "/frame_0004.png"));
+    std::ifstream gif(path("orbit") + "/orbit.gif", std::ios::binary);
+    char magic[6];
+    gif.read(magic, 6);
+    EXPECT_EQ(std::string(magic, 6), "GIF89a");
+    const json r = json::parse(std::ifstream(path("orbit") + "/orbit.json"));
+    ASSERT_EQ(r["frames"].size(), 4u);
+    EXPECT_EQ(r["frames"][2]["angle_deg"], 180.0);
+    EXPECT_EQ(r["frames"][1]["simulated_ns"], (24 * 24 + 12) * 480);
+    EXPECT_TRUE(m_err.empty()) << "no progress display when stderr is not a terminal: " << m_err;
+}
+
+TEST_F(Cli, CtrlCStopsCleanlyWithoutPartialFiles)
+{
+    // A small volume and a 2048 x 2048 frame: seconds of rendering, interrupted after one.
+    json d = small_scene();
+    d["camera"]["width"] = d["camera"]["height"] = 2048;
+    const std::string scene = write_scene("big.json", d.dump());
+    const std::string out = path("int.exr");
+    const std::string cmd = "timeout --preserve-status -s INT 1 " + std::string(RV_REVOLVER_EXE) +
+                            " render " + scene + " -o " + out +
+                            " --png " + path("int.png") + " > " + path("o.txt") + " 2> " + path("e.txt");
+    const int status = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 130);
+    std::ifstream e(path("e.txt"));
+    std::stringstream err;
+    err << e.rdbuf();
+    EXPECT_NE(err.str().find("interrupted"), std::string::npos) << err.str();
+    for (const auto& entry : fs::directory_iterator(m_dir)) {
+        const std::string name = entry.path().filename().string();
+        EXPECT_TRUE(name.rfind("int.", 0) != 0) << "left behind: " << name;
+    }
+}
+
 TEST_F(Cli, DefaultSceneRoundTrips)
 {
     ASSERT_EQ(run("default-scene"), 0);
