@@ -47,6 +47,10 @@ if [ -x build/host/revolver ]; then
             --report "out/real/$name.json" > /dev/null
         echo "$name: $(grep -E '"(simulated_ns|render_wall_seconds)"' "out/real/$name.json" | tr -d ' \n')"
     done
+    # The bone preset in the other model and projection too.
+    ./build/host/revolver render host/examples/scenes/ct-head-bone.json --model discrete \
+        --projection parallel -o out/real/ct-head-bone-discrete-parallel.exr \
+        --png "$images/real-ct-head-bone-discrete-parallel.png" > /dev/null
     ./build/host/revolver orbit host/examples/scenes/ct-head-skin.json --frames 24 --size 192 \
         -o out/real/orbit > /dev/null
     cp out/real/orbit/orbit.gif "$images/real-ct-head-skin-orbit.gif"

@@ -779,12 +779,13 @@ int run_info(const info_options& opt)
         {"dims", v.dims},
         {"type", rv::host::voxel_type_name(v.file_type)},
         {"spacing", v.spacing},
+        {"orientation", v.orientation.empty() ? "(none in the header)" : v.orientation},
         {"voxels", count},
         {"value_range", {vlo, vhi}},
         {"scaling", {{"slope", v.slope}, {"intercept", v.intercept}}},
         {"histogram", {{"bins", bins}, {"low", vlo}, {"high", vhi}, {"counts", histogram}}},
-        {"note", "origin and orientation are reported by the formats but not applied; the "
-                 "spacing is (world = index x spacing)"},
+        {"note", "the orientation is reported, not applied; the spacing is (world = index x "
+                 "spacing)"},
     };
     std::cout << info.dump(2) << '\n';
     return 0;

@@ -133,7 +133,19 @@ private:
 
 void read_volume(const reader& r, const std::string& base_dir, scene& s)
 {
-    r.allow({"file", "dims", "type", "phantom", "spacing"});
+    r.allow({"file", "dims", "type", "phantom", "spacing", "window"});
+    if (r.has("window")) {
+        const nlohmann::json& w = r.at("window");
+        if (w.is_string() && w.get<std::string>() == "auto") {
+            s.window = scene::window_mode::automatic;
+        } else {
+            if (!w.is_array() || w.size() != 2) r.fail("must be [low, high] or \"auto\"", "window");
+            s.window_low = r.number_of(w[0], "window[0]");
+            s.window_high = r.number_of(w[1], "window[1]");
+            if (!(s.window_high > s.window_low)) r.fail("high must be above low", "window");
+            s.window = scene::window_mode::given;
+        }
+    }
     if (r.has("spacing")) {
         const auto sp = r.vec3("spacing");
         for (int i = 0; i < 3; ++i) {
@@ -434,7 +446,7 @@ nlohmann::json default_scene_json()
     };
 }
 
-volume load_volume(const scene& s)
+static volume load_unwindowed(const scene& s)
 {
     switch (s.volume_source) {
     case scene::source::raw: return load_raw(s.volume_path, s.dims, s.type);
@@ -445,7 +457,20 @@ volume load_volume(const scene& s)
     v.dims = s.dims;
     v.voxels = s.phantom == "radial-ball" ? radial_ball(s.dims[0], s.dims[1], s.dims[2])
                                           : shepp_logan(s.dims[0], s.dims[1], s.dims[2]);
+    v.format = "phantom";
     return v;
+}
+
+volume load_volume(const scene& s)
+{
+    volume v = load_unwindowed(s);
+    if (s.window == scene::window_mode::none) return v;
+    double low = s.window_low, high = s.window_high;
+    if (s.window == scene::window_mode::automatic) {
+        value_range(v, low, high);
+        if (!(high > low)) high = low + 1; // a constant volume
+    }
+    return apply_window(v, low, high);
 }
 
 std::vector<rv_lut_entry> build_lut(const scene& s, const volume& v)

@@ -48,6 +48,9 @@ struct scene {
     bool spacing_given = false;
     std::vector<rv_plane> cut_planes; // at most 6
     rv_section section{};             // "cross_section"
+    // "volume.window": the data's [low, high] onto 8 bits ("auto": the data's range).
+    enum class window_mode { none, given, automatic } window = window_mode::none;
+    double window_low = 0, window_high = 0;
 };
 
 // "page-pairs", "random", "page-row".

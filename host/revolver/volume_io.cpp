@@ -289,6 +289,9 @@ volume load_nrrd(const std::string& path)
                                                     : std::vector<uint8_t>(data, data + size);
     volume v = from_file_bytes(what, dims, type, big_endian, bytes);
     v.format = "nrrd";
+    for (const char* key : {"space", "space directions", "space origin"}) {
+        if (fields.count(key)) v.orientation += std::string(v.orientation.empty() ? "" : "; ") + key + ": " + fields[key];
+    }
     if (fields.count("spacings")) {
         std::istringstream s(fields["spacings"]);
         std::array<double, 3> sp{};
@@ -420,6 +423,7 @@ volume load_nifti(const std::string& path)
         v.intercept = std::isfinite(inter) ? inter : 0.0;
     }
     v.format = "nifti";
+    v.orientation = "qform_code " + std::to_string(i16(252)) + ", sform_code " + std::to_string(i16(254));
     return v;
 }
 
@@ -516,6 +520,9 @@ volume load_metaimage(const std::string& path)
         if ((s >> sp[0] >> sp[1] >> sp[2]) && sp[0] > 0 && sp[1] > 0 && sp[2] > 0) v.spacing = sp;
     }
     v.format = "metaimage";
+    for (const char* key : {"AnatomicalOrientation", "TransformMatrix", "Offset"}) {
+        if (fields.count(key)) v.orientation += std::string(v.orientation.empty() ? "" : "; ") + key + " = " + fields[key];
+    }
     return v;
 }
 
@@ -526,6 +533,42 @@ volume load_volume_file(const std::string& path)
     if (ends_with(path, ".mha") || ends_with(path, ".mhd")) return load_metaimage(path);
     throw volume_error(path + ": unknown volume format (.nrrd, .nhdr, .nii, .nii.gz, .hdr, .mha, .mhd; "
                        "raw files need \"dims\" and \"type\")");
+}
+
+void value_range(const volume& v, double& low, double& high)
+{
+    const size_t count = static_cast<size_t>(v.dims[0]) * v.dims[1] * v.dims[2];
+    uint32_t lo = UINT32_MAX, hi = 0;
+    for (size_t i = 0; i < count; ++i) {
+        const uint32_t s = v.voxel_bytes == 2 ? static_cast<uint32_t>(v.voxels[2 * i] | (v.voxels[2 * i + 1] << 8))
+                                              : v.voxels[i];
+        lo = std::min(lo, s);
+        hi = std::max(hi, s);
+    }
+    const double a = v.slope * (static_cast<double>(lo) - v.value_offset) + v.intercept;
+    const double b = v.slope * (static_cast<double>(hi) - v.value_offset) + v.intercept;
+    low = std::min(a, b);
+    high = std::max(a, b);
+}
+
+volume apply_window(const volume& v, double low, double high)
+{
+    if (!(high > low)) throw volume_error("window [" + std::to_string(low) + ", " + std::to_string(high) + "] is empty");
+    volume out = v;
+    const size_t count = static_cast<size_t>(v.dims[0]) * v.dims[1] * v.dims[2];
+    out.voxels.assign(count, 0);
+    for (size_t i = 0; i < count; ++i) {
+        const double s = v.voxel_bytes == 2 ? static_cast<double>(v.voxels[2 * i] | (v.voxels[2 * i + 1] << 8))
+                                            : v.voxels[i];
+        const double value = v.slope * (s - v.value_offset) + v.intercept;
+        out.voxels[i] = static_cast<uint8_t>(std::lround(std::clamp((value - low) / (high - low), 0.0, 1.0) * 255.0));
+    }
+    out.voxel_bytes = 1;
+    out.file_type = voxel_type::u8;
+    out.value_offset = 0;
+    out.slope = (high - low) / 255.0;
+    out.intercept = low;
+    return out;
 }
 
 volume halve(const volume& v)

@@ -37,6 +37,7 @@ struct volume {
     // intercept (NIfTI's scl_slope / scl_inter; 1 and 0 elsewhere).
     double slope = 1.0, intercept = 0.0;
     std::string format;                           // "raw", "nrrd", "nifti", "metaimage", "phantom"
+    std::string orientation;                      // what the header says (reported, not applied)
 };
 
 constexpr uint32_t k_max_side = 512; // the VMU has 512 nodes (s.4.2.2)
@@ -56,6 +57,13 @@ private:
 // Half the size along each axis (odd sides round up), each voxel the rounded mean of its
 // 2 x 2 x 2 block; the spacing doubles.
 volume halve(const volume& v);
+// The data's window [low, high] (its own units) mapped linearly onto 8 bits: the machine's
+// native voxel, half the banks of 16-bit data. The scaling then says what each of the 256 table
+// indices stands for (low + i (high - low) / 255).
+volume apply_window(const volume& v, double low, double high);
+// The smallest and largest value in the data's own units.
+void value_range(const volume& v, double& low, double& high);
+
 // A NRRD file (raw encoding) of the volume, in its file type and spacing.
 void write_nrrd(const std::string& path, const volume& v);
 

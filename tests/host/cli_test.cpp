@@ -321,6 +321,23 @@ TEST_F(Cli, OrbitWritesNumberedFramesAGifAndAReport)
     EXPECT_TRUE(m_err.empty()) << "no progress display when stderr is not a terminal: " << m_err;
 }
 
+TEST_F(Cli, AProgressBarOnATerminal)
+{
+    // `script` gives the program a pseudo-terminal, as a user's shell would.
+    if (std::system("command -v script > /dev/null") != 0) GTEST_SKIP() << "no `script` (util-linux)";
+    json d = small_scene();
+    d["camera"]["width"] = d["camera"]["height"] = 256;
+    const std::string scene = write_scene("p.json", d.dump());
+    const std::string cmd = "script -qfec '" + std::string(RV_REVOLVER_EXE) + " render " + scene +
+                            " -o " + path("p.exr") + " > /dev/null' /dev/null > " + path("tty.txt");
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    std::ifstream in(path("tty.txt"));
+    std::stringstream tty;
+    tty << in.rdbuf();
+    EXPECT_NE(tty.str().find("render ["), std::string::npos) << tty.str();
+    EXPECT_NE(tty.str().find("device"), std::string::npos) << tty.str();
+}
+
 TEST_F(Cli, CtrlCStopsCleanlyWithoutPartialFiles)
 {
     // A small volume and a 2048 x 2048 frame: seconds of rendering, interrupted after one.

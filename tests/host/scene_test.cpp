@@ -288,6 +288,30 @@ TEST(Scene, LutPointsAreSampledAtEveryIntegerValue)
     EXPECT_EQ(lut16[32768 + 1000].opacity, 1.0f);
 }
 
+TEST(Scene, WindowedLutPointsStayInTheDataUnits)
+{
+    json d = minimal();
+    d["volume"]["window"] = {-1000, 1000};
+    d["lut"]["points"] = {{-1000, 0, 0, 0, 0}, {1000, 1, 1, 1, 1}};
+    const scene s = parse_scene(d, "/", "s.json");
+    EXPECT_EQ(s.window, scene::window_mode::given);
+    volume w; // what apply_window gives: 256 indices spanning -1000..1000
+    w.voxel_bytes = 1;
+    w.slope = 2000.0 / 255;
+    w.intercept = -1000;
+    const auto lut = build_lut(s, w);
+    ASSERT_EQ(lut.size(), 256u);
+    EXPECT_FLOAT_EQ(lut[0].opacity, 0.0f);
+    EXPECT_FLOAT_EQ(lut[255].opacity, 1.0f);
+    EXPECT_NEAR(lut[128].opacity, (128 * 2000.0 / 255) / 2000.0, 1e-6);
+    d["volume"]["window"] = "auto";
+    EXPECT_EQ(parse_scene(d, "/", "s.json").window, scene::window_mode::automatic);
+    d["volume"]["window"] = {10, 10};
+    expect_error(d, {"volume.window", "above"});
+    d["volume"]["window"] = "wide";
+    expect_error(d, {"volume.window", "auto"});
+}
+
 TEST(Scene, TheDefaultSceneIsValid)
 {
     const scene s = parse_scene(default_scene_json(), ".", "default");

@@ -269,6 +269,23 @@ TEST_F(VolumeFiles, MetaImageLocalDetachedAndCompressed)
     EXPECT_EQ(s16.voxels[0] | (s16.voxels[1] << 8), 1 + 32768);
 }
 
+TEST_F(VolumeFiles, AWindowMapsTheDataOntoEightBits)
+{
+    // int16 Hounsfield values -1000, 0, 1000, 3000 (stored offset by 32768).
+    const std::string le("\x18\xfc\x00\x00\xe8\x03\xb8\x0b", 8);
+    const volume v = load_raw(write("hu.raw", le), {4, 1, 1}, voxel_type::i16);
+    double lo, hi;
+    value_range(v, lo, hi);
+    EXPECT_DOUBLE_EQ(lo, -1000);
+    EXPECT_DOUBLE_EQ(hi, 3000);
+    const volume w = apply_window(v, -1000, 1000);
+    EXPECT_EQ(w.voxel_bytes, 1u);
+    EXPECT_EQ(w.voxels, (std::vector<uint8_t>{0, 128, 255, 255})) << "0 HU: 127.5 rounds up; 3000 clamps";
+    EXPECT_DOUBLE_EQ(w.intercept, -1000);
+    EXPECT_DOUBLE_EQ(w.slope * 255, 2000);
+    expect_error([&] { apply_window(v, 5, 5); }, "empty");
+}
+
 TEST_F(VolumeFiles, MetaImageProblemsAreNamed)
 {
     const std::string data = bytes_0_to(12);
