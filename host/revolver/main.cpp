@@ -777,7 +777,8 @@ int run_info(const info_options& opt)
         {"file", opt.path},
         {"format", v.format},
         {"dims", v.dims},
-        {"type", rv::host::voxel_type_name(v.file_type)},
+        {"type", v.stored_from.empty() ? std::string(rv::host::voxel_type_name(v.file_type))
+                                       : v.stored_from + " (mapped onto uint16 over its range)"},
         {"spacing", v.spacing},
         {"orientation", v.orientation.empty() ? "(none in the header)" : v.orientation},
         {"voxels", count},

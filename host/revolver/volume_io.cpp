@@ -383,14 +383,24 @@ volume load_nifti(const std::string& path)
         dims[a] = static_cast<uint32_t>(n);
     }
     const int datatype = i16(70);
-    voxel_type type;
+    voxel_type type = voxel_type::u16;
+    // Types wider than the machine's 16 bits (or signed 8-bit) are read as numbers and mapped
+    // linearly from their range onto 16 bits; the scaling keeps the data's own units.
+    unsigned wide_bytes = 0;
+    const char* wide_name = nullptr;
     switch (datatype) {
     case 2: type = voxel_type::u8; break;
     case 4: type = voxel_type::i16; break;
     case 512: type = voxel_type::u16; break;
+    case 256: wide_bytes = 1; wide_name = "int8"; break;
+    case 8: wide_bytes = 4; wide_name = "int32"; break;
+    case 768: wide_bytes = 4; wide_name = "uint32"; break;
+    case 16: wide_bytes = 4; wide_name = "float32"; break;
+    case 64: wide_bytes = 8; wide_name = "float64"; break;
     default:
         throw volume_error(path + ": NIfTI datatype " + std::to_string(datatype) +
-                           " is not supported (2 uint8, 4 int16, 512 uint16)");
+                           " is not supported (2 uint8, 4 int16, 8 int32, 16 float32, 64 float64, "
+                           "256 int8, 512 uint16, 768 uint32)");
     }
     voxel_count(path, dims);
     std::vector<uint8_t> data;
@@ -402,7 +412,7 @@ volume load_nifti(const std::string& path)
         }
         data.assign(file.begin() + static_cast<ptrdiff_t>(vox_offset), file.end());
         // A single file may carry padding or extensions after the voxels: take what is needed.
-        const uint64_t need = voxel_count(path, dims) * file_bytes_of(type);
+        const uint64_t need = voxel_count(path, dims) * (wide_bytes ? wide_bytes : file_bytes_of(type));
         if (data.size() > need) data.resize(need);
     } else {
         std::string img = path;
@@ -412,15 +422,56 @@ volume load_nifti(const std::string& path)
         what = img;
         data = read_maybe_gzip(img);
     }
-    volume v = from_file_bytes(what, dims, type, swap, data);
+    volume v;
+    if (wide_bytes == 0) {
+        v = from_file_bytes(what, dims, type, swap, data);
+    } else {
+        const uint64_t count = voxel_count(path, dims);
+        if (data.size() < count * wide_bytes) {
+            throw volume_error(what + ": truncated: " + std::to_string(data.size()) + " bytes of voxel data, " +
+                               wide_name + " " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) +
+                               "x" + std::to_string(dims[2]) + " needs " + std::to_string(count * wide_bytes));
+        }
+        std::vector<double> x(count);
+        for (uint64_t i = 0; i < count; ++i) {
+            uint8_t b[8];
+            std::memcpy(b, data.data() + i * wide_bytes, wide_bytes);
+            if (swap) std::reverse(b, b + wide_bytes);
+            switch (datatype) {
+            case 256: x[i] = static_cast<int8_t>(b[0]); break;
+            case 8: { int32_t t; std::memcpy(&t, b, 4); x[i] = t; break; }
+            case 768: { uint32_t t; std::memcpy(&t, b, 4); x[i] = t; break; }
+            case 16: { float t; std::memcpy(&t, b, 4); x[i] = t; break; }
+            default: { double t; std::memcpy(&t, b, 8); x[i] = t; break; }
+            }
+            if (!std::isfinite(x[i])) {
+                throw volume_error(what + ": voxel " + std::to_string(i) + " is not a finite number");
+            }
+        }
+        const double lo = *std::min_element(x.begin(), x.end()), hi = *std::max_element(x.begin(), x.end());
+        const double step = hi > lo ? (hi - lo) / 65535.0 : 1.0;
+        v.dims = dims;
+        v.file_type = voxel_type::u16;
+        v.voxel_bytes = 2;
+        v.voxels.resize(2 * count);
+        for (uint64_t i = 0; i < count; ++i) {
+            const auto q = static_cast<uint16_t>(std::lround((x[i] - lo) / step));
+            v.voxels[2 * i] = static_cast<uint8_t>(q);
+            v.voxels[2 * i + 1] = static_cast<uint8_t>(q >> 8);
+        }
+        v.slope = step;
+        v.intercept = lo;
+        v.stored_from = wide_name;
+    }
     for (int a = 0; a < 3; ++a) {
         const float p = std::fabs(f32(80 + 4 * a));
         if (std::isfinite(p) && p > 0) v.spacing[a] = p;
     }
     const float slope = f32(112), inter = f32(116);
     if (std::isfinite(slope) && slope != 0.0f) {
-        v.slope = slope;
-        v.intercept = std::isfinite(inter) ? inter : 0.0;
+        // physical = scl_slope x + scl_inter, on top of any range mapping of x.
+        v.intercept = slope * v.intercept + (std::isfinite(inter) ? inter : 0.0);
+        v.slope = slope * v.slope;
     }
     v.format = "nifti";
     v.orientation = "qform_code " + std::to_string(i16(252)) + ", sform_code " + std::to_string(i16(254));

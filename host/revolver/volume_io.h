@@ -38,6 +38,7 @@ struct volume {
     double slope = 1.0, intercept = 0.0;
     std::string format;                           // "raw", "nrrd", "nifti", "metaimage", "phantom"
     std::string orientation;                      // what the header says (reported, not applied)
+    std::string stored_from;                      // a wider file type mapped onto 16 bits, if any
 };
 
 constexpr uint32_t k_max_side = 512; // the VMU has 512 nodes (s.4.2.2)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -222,14 +223,29 @@ TEST_F(VolumeFiles, NiftiPlainAndGzipBothByteOrdersWithSpacingAndScaling)
     EXPECT_EQ(load_volume_file(path_of("a.nii")).voxels, a.voxels);
 }
 
+TEST_F(VolumeFiles, NiftiFloatDataIsMappedOntoSixteenBitsInItsOwnUnits)
+{
+    const float values[4] = {-2.5f, 0.0f, 7.5f, 10.0f};
+    std::string raw(reinterpret_cast<const char*>(values), sizeof values);
+    const volume v = load_nifti(write("f.nii", nifti(16, 32, {4, 1, 1}, raw)));
+    EXPECT_EQ(v.voxel_bytes, 2u);
+    EXPECT_EQ(v.stored_from, "float32");
+    auto value = [&](int i) { return v.slope * ((v.voxels[2 * i] | (v.voxels[2 * i + 1] << 8)) - v.value_offset) + v.intercept; };
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(value(i), values[i], 12.5 / 65535) << i; // half a step
+    std::string nan_raw = raw;
+    const float nan = std::nanf("");
+    std::memcpy(&nan_raw[4], &nan, 4);
+    expect_error([&] { load_nifti(write("n.nii", nifti(16, 32, {4, 1, 1}, nan_raw))); }, "not a finite number");
+}
+
 TEST_F(VolumeFiles, NiftiProblemsAreNamed)
 {
     expect_error([&] { load_nifti(write("s.nii", "short")); }, "348");
     std::string bad = nifti(2, 8, {2, 2, 2}, std::string(8, 'x'));
     bad[0] = 7;
     expect_error([&] { load_nifti(write("m.nii", bad)); }, "sizeof_hdr");
-    expect_error([&] { load_nifti(write("f.nii", nifti(16, 32, {2, 2, 2}, std::string(32, 'x')))); },
-                 "datatype 16");
+    expect_error([&] { load_nifti(write("f.nii", nifti(128, 24, {2, 2, 2}, std::string(24, 'x')))); },
+                 "datatype 128");
     expect_error([&] { load_nifti(write("t.nii", nifti(2, 8, {2, 2, 2}, std::string(7, 'x')))); },
                  "truncated");
     expect_error([&] { load_nifti(write("d.nii", nifti(2, 8, {600, 1, 1}, std::string(600, 'x')))); },
