@@ -46,14 +46,24 @@ struct run_error : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// Ctrl-C: the handler only sets the flag; long loops check it and stop cleanly (exit 130, no
-// partial outputs: those are still under their .partial names and are removed).
+// Ctrl-C: the handler only sets the flag; long loops check it and stop cleanly: the outputs
+// still under their .partial names are removed and the program exits with 130. It exits
+// directly rather than unwinding: an exception thrown after the SystemC kernel has switched
+// stacks upsets AddressSanitizer, and there is nothing else to undo.
 volatile std::sig_atomic_t g_interrupted = 0;
 extern "C" void on_interrupt(int) { g_interrupted = 1; }
-struct interrupted {};
+std::vector<std::string>& partial_files()
+{
+    static std::vector<std::string> files;
+    return files;
+}
 void check_interrupt()
 {
-    if (g_interrupted) throw interrupted{};
+    if (!g_interrupted) return;
+    for (const std::string& f : partial_files()) std::remove(f.c_str());
+    std::fprintf(stderr, "\nrevolver: interrupted\n");
+    std::fflush(nullptr);
+    std::_Exit(130);
 }
 
 // Progress on a terminal (stderr), nothing otherwise.
@@ -247,19 +257,31 @@ public:
         if (path.empty()) return {};
         const std::string temp = path + ".partial";
         m_files.emplace_back(temp, path);
+        partial_files().push_back(temp);
         return temp;
     }
     void commit()
     {
-        for (const auto& [temp, final_path] : m_files) std::filesystem::rename(temp, final_path);
+        for (const auto& [temp, final_path] : m_files) {
+            std::filesystem::rename(temp, final_path);
+            forget(temp);
+        }
         m_files.clear();
     }
     ~output_set()
     {
-        for (const auto& [temp, final_path] : m_files) std::remove(temp.c_str());
+        for (const auto& [temp, final_path] : m_files) {
+            std::remove(temp.c_str());
+            forget(temp);
+        }
     }
 
 private:
+    static void forget(const std::string& temp)
+    {
+        auto& all = partial_files();
+        all.erase(std::remove(all.begin(), all.end(), temp), all.end());
+    }
     std::vector<std::pair<std::string, std::string>> m_files;
 };
 
@@ -1074,9 +1096,6 @@ int main(int argc, char** argv)
             std::cout << rv::host::default_scene_json().dump(2) << '\n';
             return 0;
         }
-    } catch (const interrupted&) {
-        std::cerr << "revolver: interrupted\n";
-        return 130;
     } catch (const std::exception& e) {
         std::cerr << "revolver: " << e.what() << '\n';
         return 1;
