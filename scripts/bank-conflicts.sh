@@ -4,11 +4,6 @@
 # prints the Markdown table. Needs a build (scripts/run-main.sh); about 10 minutes (6 on this machine).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# The plot needs Debian's matplotlib (idempotent: installs only if missing).
-if ! /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
-    SUDO=""
-    if [ "$(id -u)" != 0 ]; then SUDO=sudo; fi
-    $SUDO apt-get update -q && DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q python3-matplotlib
-fi
+bash scripts/ensure-matplotlib.sh
 ./build/host/revolver bench conflicts --sizes 256 512 --step 7.5 --csv docs/bank-conflicts.csv "$@" > /dev/null
 /usr/bin/python3 scripts/plot_conflicts.py docs/bank-conflicts.csv docs/images/bank-conflicts.png

@@ -5,11 +5,7 @@
 # Needs a build (scripts/run-main.sh); a few minutes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-if ! /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
-    SUDO=""
-    if [ "$(id -u)" != 0 ]; then SUDO=sudo; fi
-    $SUDO apt-get update -q && DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q python3-matplotlib
-fi
+bash scripts/ensure-matplotlib.sh
 # Two sizes: the volume and image size are a source of error too.
 ./build/host/revolver bench speed-vs-error --side 128 --image 256 --csv docs/speed-vs-error.csv "$@" > /dev/null
 ./build/host/revolver bench speed-vs-error --side 256 --image 512 --csv docs/speed-vs-error.csv --append "$@" > /dev/null

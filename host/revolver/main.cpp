@@ -23,6 +23,7 @@
 #include "image_writer.h"
 #include "image_compare.h"
 #include "phantom.h"
+#include "common/timing.h"
 #include "plain/plain_renderer.h"
 #include "reference/reference_renderer.h"
 #include "revolver/revolver.h"
@@ -186,13 +187,9 @@ void prepare(session& m, const loaded_scene& l, double& upload_ns, double& lut_n
 double expected_frame_ns(const loaded_scene& l)
 {
     const rv_timing& t = l.s.timing;
-    const double access = t.dram_access_ps / 1e3, page = t.dram_page_ps / 1e3;
-    double cycle = access;
-    if (l.s.mode.model == RV_CONTINUOUS) {
-        cycle = t.layout == RV_LAYOUT_RANDOM ? 4 * access
-                : t.layout == RV_LAYOUT_PAGE_ROW ? access + 3 * page : 2 * (access + page);
-    }
-    return (static_cast<double>(l.s.view.width) * l.s.view.height + 12) * cycle;
+    const double cycle_ns = rv::machine_cycle_ps(l.s.mode.model == RV_CONTINUOUS, t.dram_access_ps,
+                                                 t.dram_page_ps, static_cast<uint32_t>(t.layout)) / 1e3;
+    return (static_cast<double>(l.s.view.width) * l.s.view.height + 12) * cycle_ns;
 }
 
 std::vector<float> render_frame(session& m, const loaded_scene& l, rv_frame_info& info)
@@ -296,6 +293,40 @@ void write_report(output_set& out, const nlohmann::json& report, const std::stri
     out.commit();
     std::cout << report.dump(2) << '\n';
 }
+
+// A bench's CSV: to stdout, or to a file written as .partial and renamed by commit(); with
+// `append` the lines are added to an existing file. Lines written to a file are echoed to stdout.
+class csv_output {
+public:
+    csv_output(output_set& out, const std::string& path, bool append) : m_path(path)
+    {
+        if (path.empty()) return;
+        const std::string temp = out.temp_for(path);
+        if (append && std::filesystem::exists(path)) {
+            std::filesystem::copy_file(path, temp, std::filesystem::copy_options::overwrite_existing);
+        }
+        m_file.open(temp, append ? std::ios::app : std::ios::trunc);
+        if (!m_file) throw run_error("cannot write " + path);
+    }
+    void header(const char* line) { stream() << line << '\n'; }
+    void line(const char* text)
+    {
+        stream() << text;
+        if (!m_path.empty()) std::cout << text << std::flush;
+    }
+    // Closes the file (if any) and checks it was written.
+    void finish()
+    {
+        if (m_path.empty()) return;
+        m_file.close();
+        if (!m_file) throw run_error("cannot write " + m_path);
+    }
+
+private:
+    std::ostream& stream() { return m_path.empty() ? std::cout : m_file; }
+    std::string m_path;
+    std::ofstream m_file;
+};
 
 struct render_options {
     scene_options scene;
@@ -508,15 +539,10 @@ int run_conflicts(const conflict_options& opt)
                           {"skewed", RV_MEMORY_SKEWED, "equal-step", RV_SAMPLING_EQUAL_STEP},
                           {"slices", RV_MEMORY_SLICES, "principal-axis", RV_SAMPLING_PRINCIPAL},
                           {"slices", RV_MEMORY_SLICES, "equal-step", RV_SAMPLING_EQUAL_STEP}};
-    std::ofstream csv_file;
     output_set out;
-    if (!opt.csv_path.empty()) {
-        csv_file.open(out.temp_for(opt.csv_path));
-        if (!csv_file) throw run_error("cannot write " + opt.csv_path);
-    }
-    std::ostream& csv = opt.csv_path.empty() ? std::cout : csv_file;
-    csv << "size,sweep,angle_deg,memory,sampling,model,rays,samples,conflicts,conflicts_per_ray,"
-           "stall_cycles,frame_ms\n";
+    csv_output csv(out, opt.csv_path, false);
+    csv.header("size,sweep,angle_deg,memory,sampling,model,rays,samples,conflicts,conflicts_per_ray,"
+               "stall_cycles,frame_ms");
     const double pi = 3.14159265358979323846;
     for (uint32_t n : opt.sizes) {
         loaded_scene l;
@@ -567,18 +593,12 @@ int run_conflicts(const conflict_options& opt)
                                   static_cast<double>(info.bank_conflicts) / info.rays,
                                   static_cast<unsigned long long>(info.stall_cycles),
                                   info.simulated_ns / 1e6);
-                    csv << line;
-                    if (!opt.csv_path.empty()) {
-                        std::cout << line << std::flush;
-                    }
+                    csv.line(line);
                 }
             }
         }
     }
-    if (!opt.csv_path.empty()) {
-        csv_file.close();
-        if (!csv_file) throw run_error("cannot write " + opt.csv_path);
-    }
+    csv.finish();
     out.commit();
     return 0;
 }
@@ -658,7 +678,7 @@ struct speed_error_options {
     uint32_t image = 256;
     double step = 0.125;
     std::string csv_path;
-    bool append = false, no_header = false;
+    bool append = false;
 };
 
 // Speed against error (docs/results.md): for each scene and datapath configuration, the
@@ -680,20 +700,10 @@ int run_speed_vs_error(const speed_error_options& opt)
                                           {RV_PRECISION_FIXED8, "fixed8"}})
                 configs.push_back(config{model, correction, p, name});
     output_set out;
-    std::ofstream csv_file;
-    if (!opt.csv_path.empty()) {
-        const std::string temp = out.temp_for(opt.csv_path);
-        if (opt.append && std::filesystem::exists(opt.csv_path)) {
-            std::filesystem::copy_file(opt.csv_path, temp,
-                                       std::filesystem::copy_options::overwrite_existing);
-        }
-        csv_file.open(temp, opt.append ? std::ios::app : std::ios::trunc);
-        if (!csv_file) throw run_error("cannot write " + opt.csv_path);
-    }
-    std::ostream& csv = opt.csv_path.empty() ? std::cout : csv_file;
-    if (!opt.no_header) {
-        csv << "scene,side,image,model,opacity_correction,precision,simulated_ms,wall_seconds,"
-               "rmse,psnr_db,max_abs,reference_wall_seconds\n";
+    csv_output csv(out, opt.csv_path, opt.append);
+    if (!opt.append) {
+        csv.header("scene,side,image,model,opacity_correction,precision,simulated_ms,wall_seconds,"
+                   "rmse,psnr_db,max_abs,reference_wall_seconds");
     }
     for (const char* name : {"shepp-logan", "radial-ball"}) {
         loaded_scene l;
@@ -746,14 +756,10 @@ int run_speed_vs_error(const speed_error_options& opt)
                           wall, e["rmse"].get<double>(),
                           e["psnr_db"].is_null() ? 999.0 : e["psnr_db"].get<double>(),
                           e["max_abs"].get<double>(), ref_wall);
-            csv << line;
-            if (!opt.csv_path.empty()) std::cout << line << std::flush;
+            csv.line(line);
         }
     }
-    if (!opt.csv_path.empty()) {
-        csv_file.close();
-        if (!csv_file) throw run_error("cannot write " + opt.csv_path);
-    }
+    csv.finish();
     out.commit();
     return 0;
 }
@@ -1076,10 +1082,7 @@ int main(int argc, char** argv)
         if (render->parsed()) return run_render(rd);
         if (bench_frame->parsed()) return run_bench(bn);
         if (bench_conflicts->parsed()) return run_conflicts(cf);
-        if (bench_error->parsed()) {
-            se.no_header = se.append;
-            return run_speed_vs_error(se);
-        }
+        if (bench_error->parsed()) return run_speed_vs_error(se);
         if (upload->parsed()) return run_upload(up);
         if (paper->parsed()) return run_paper_table();
         if (reference->parsed()) return run_reference(rf);

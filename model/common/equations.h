@@ -434,59 +434,6 @@ inline ka leaf_of(const lut_entry& e, double step)
     return leaf_of(c);
 }
 
-// ---------------------------------------------------------------------------------------------
-// Fixed-point datapath (docs/design.md, "Datapath precision"): the LUT's outputs and the tree's
-// arithmetic in unsigned fractions of `bits` bits, `one` = 2^bits - 1 standing for 1.0. A value
-// is rounded to the nearest step and saturated to [0, 1]; a node rounds each product to the
-// nearest step (ties up) and saturates K at 1. Nothing can wrap.
-// ---------------------------------------------------------------------------------------------
-struct ka_fixed {
-    uint32_t r, g, b, alpha;
-};
-
-inline uint32_t to_fixed(float x, uint32_t one)
-{
-    const double v = std::clamp(static_cast<double>(x), 0.0, 1.0) * one;
-    return static_cast<uint32_t>(std::lround(v));
-}
-
-inline uint32_t mul_fixed(uint32_t a, uint32_t b, uint32_t one)
-{
-    return static_cast<uint32_t>((static_cast<uint64_t>(a) * b + one / 2) / one);
-}
-
-inline ka_fixed combine_fixed(const ka_fixed& f, const ka_fixed& b, uint32_t one)
-{
-    auto add_sat = [one](uint32_t x, uint32_t y) { return std::min<uint32_t>(one, x + y); };
-    return ka_fixed{add_sat(f.r, mul_fixed(f.alpha, b.r, one)),
-                    add_sat(f.g, mul_fixed(f.alpha, b.g, one)),
-                    add_sat(f.b, mul_fixed(f.alpha, b.b, one)), mul_fixed(f.alpha, b.alpha, one)};
-}
-
-// One ray through a fixed-point tree of `bits` bits: leaves quantised, eq. (4) pairwise.
-inline ka tree_composite_fixed(const ka* samples, const slice_range& s, int n, unsigned bits,
-                               std::vector<ka_fixed>& scratch)
-{
-    if (s.count == 0) return clear_leaf;
-    const uint32_t one = (1u << bits) - 1;
-    size_t leaves = 1;
-    while (leaves < static_cast<size_t>(n)) leaves *= 2;
-    scratch.assign(leaves, ka_fixed{0, 0, 0, one});
-    const int first = s.step > 0 ? s.first : n - 1 - s.first;
-    for (int j = 0; j < s.count; ++j) {
-        const ka& k = samples[j];
-        scratch[static_cast<size_t>(first + j)] =
-            ka_fixed{to_fixed(k.r, one), to_fixed(k.g, one), to_fixed(k.b, one), to_fixed(k.alpha, one)};
-    }
-    for (size_t width = scratch.size(); width > 1; width /= 2) {
-        for (size_t l = 0; l < width / 2; ++l) {
-            scratch[l] = combine_fixed(scratch[2 * l], scratch[2 * l + 1], one);
-        }
-    }
-    const float scale = 1.0f / static_cast<float>(one);
-    const ka_fixed& r = scratch[0];
-    return ka{r.r * scale, r.g * scale, r.b * scale, r.alpha * scale};
-}
 
 // ---------------------------------------------------------------------------------------------
 // VCP tree (s.4.3): eq. (4) pairwise, level by level. With depth-gradient shading each node also
@@ -553,6 +500,58 @@ inline Leaf tree_composite(const Leaf* samples, const slice_range& s, int n, con
     const int first = first_leaf(s, n);
     for (int j = 0; j < s.count; ++j) scratch[static_cast<size_t>(first + j)] = samples[j];
     return tree_reduce(scratch);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Fixed-point datapath (docs/design.md, "Datapath precision"): the LUT's outputs and the tree's
+// arithmetic in unsigned fractions of `bits` bits, `one` = 2^bits - 1 standing for 1.0. A value
+// is rounded to the nearest step and saturated to [0, 1]; a node rounds each product to the
+// nearest step (ties up) and saturates K at 1. Nothing can wrap.
+// ---------------------------------------------------------------------------------------------
+struct ka_fixed {
+    uint32_t r, g, b, alpha;
+};
+
+inline uint32_t to_fixed(float x, uint32_t one)
+{
+    const double v = std::clamp(static_cast<double>(x), 0.0, 1.0) * one;
+    return static_cast<uint32_t>(std::lround(v));
+}
+
+inline uint32_t mul_fixed(uint32_t a, uint32_t b, uint32_t one)
+{
+    return static_cast<uint32_t>((static_cast<uint64_t>(a) * b + one / 2) / one);
+}
+
+inline ka_fixed combine_fixed(const ka_fixed& f, const ka_fixed& b, uint32_t one)
+{
+    auto add_sat = [one](uint32_t x, uint32_t y) { return std::min<uint32_t>(one, x + y); };
+    return ka_fixed{add_sat(f.r, mul_fixed(f.alpha, b.r, one)),
+                    add_sat(f.g, mul_fixed(f.alpha, b.g, one)),
+                    add_sat(f.b, mul_fixed(f.alpha, b.b, one)), mul_fixed(f.alpha, b.alpha, one)};
+}
+
+// One ray through a fixed-point tree of `bits` bits: leaves quantised, eq. (4) pairwise.
+inline ka tree_composite_fixed(const ka* samples, const slice_range& s, int n, unsigned bits,
+                               std::vector<ka_fixed>& scratch)
+{
+    if (s.count == 0) return clear_leaf;
+    const uint32_t one = (1u << bits) - 1;
+    scratch.assign(tree_leaves(n), ka_fixed{0, 0, 0, one});
+    const int first = first_leaf(s, n);
+    for (int j = 0; j < s.count; ++j) {
+        const ka& k = samples[j];
+        scratch[static_cast<size_t>(first + j)] =
+            ka_fixed{to_fixed(k.r, one), to_fixed(k.g, one), to_fixed(k.b, one), to_fixed(k.alpha, one)};
+    }
+    for (size_t width = scratch.size(); width > 1; width /= 2) {
+        for (size_t l = 0; l < width / 2; ++l) {
+            scratch[l] = combine_fixed(scratch[2 * l], scratch[2 * l + 1], one);
+        }
+    }
+    const float scale = 1.0f / static_cast<float>(one);
+    const ka_fixed& r = scratch[0];
+    return ka{r.r * scale, r.g * scale, r.b * scale, r.alpha * scale};
 }
 
 // ---------------------------------------------------------------------------------------------

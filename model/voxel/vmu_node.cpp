@@ -48,13 +48,7 @@ uint32_t vmu_node::voxel(axis a, uint32_t u, uint32_t v) const
 
 float vmu_node::sample(const ray_record& ray, bool continuous) const
 {
-    const eq::slice_range& s = ray.slices;
-    const axis a = static_cast<axis>(s.axis);
-    double pu, pv;
-    eq::slice_point(ray.geom, s, static_cast<int>(m_index), pu, pv);
-    return eq::slice_sample([this, a](int u, int v) { return voxel(a, u, v); }, pu, pv,
-                            static_cast<int>(m_dims[s.u]), static_cast<int>(m_dims[s.v]),
-                            continuous);
+    return sample_logged(ray, continuous, [](const uint32_t*) {}); // nothing to log
 }
 
 tlm::tlm_response_status vmu_node::serve_memory(bool is_write, uint64_t addr,
