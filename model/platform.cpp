@@ -41,6 +41,7 @@ platform::platform(sc_core::sc_module_name name, const platform_config& config)
       link_leaves("link_leaves", "lut", "vcp", true),
       link_pixels("link_pixels", "vcp", "shading", true),
       link_frame("link_frame", "shading", "frame", false),
+      link_children("link_children", "shading", "raygen", true),
       debug_port("debug_port"),
       m_config(config)
 {
@@ -83,6 +84,8 @@ platform::platform(sc_core::sc_module_name name, const platform_config& config)
     link_pixels.out.bind(shading.pixels_in);
     shading.frame_out.bind(link_frame.in); // shaded rows -> frame memory
     link_frame.out.bind(frame.pixels_in);
+    shading.children_out.bind(link_children.in); // ray tracing: reflected and refracted rays
+    link_children.out.bind(raygen.children_in);
     shading.set_frame_done([this](const sc_core::sc_time& when,
                                   const shading_unit::frame_figures& f) {
         control.frame_done(when, f.rays, f.samples, f.conflicts, f.stall_cycles);
@@ -106,7 +109,7 @@ void platform::set_trace(trace_sink* sink)
 {
     host_bus.set_trace(sink);
     internal_bus.set_trace(sink);
-    for (link_monitor* l : {&link_rays, &link_values, &link_leaves, &link_pixels, &link_frame}) {
+    for (link_monitor* l : {&link_rays, &link_values, &link_leaves, &link_pixels, &link_frame, &link_children}) {
         l->set_trace(sink);
     }
 }
@@ -117,7 +120,7 @@ std::map<std::string, uint64_t> platform::transaction_counts() const
     host_bus.add_counts(by_range);
     internal_bus.add_counts(by_range);
     for (const link_monitor* l :
-         {&link_rays, &link_values, &link_leaves, &link_pixels, &link_frame}) {
+         {&link_rays, &link_values, &link_leaves, &link_pixels, &link_frame, &link_children}) {
         if (l->transactions() != 0) by_range[l->target()] += l->transactions();
     }
     std::map<std::string, uint64_t> by_unit;

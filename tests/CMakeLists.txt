@@ -79,3 +79,5 @@ add_test(NAME Install.OutOfTreeExample COMMAND ${CMAKE_COMMAND}
     "-DSANITIZE_FLAGS=${rv_sanitize_flags}" -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)
 set_tests_properties(Install.OutOfTreeExample PROPERTIES LABELS host TIMEOUT 300
     ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+rv_add_test(e2e_raytrace_test LABEL e2e SOURCES e2e/raytrace_test.cpp)
+target_link_libraries(e2e_raytrace_test PRIVATE revolver_host)

@@ -43,6 +43,7 @@ rv_status rv_status_from_device(uint32_t device_error)
     case RV_SCU_ERR_UNSUPPORTED:
         return RV_ERR_UNSUPPORTED;
     case RV_SCU_ERR_BAD_TIMING:
+    case RV_SCU_ERR_BAD_RAYTRACE:
         return RV_ERR_BAD_VALUE;
     default:
         return RV_ERR_DEVICE;

@@ -24,6 +24,7 @@ struct rv_device {
     bool view_valid;
     rv_view view;
     rv_mode mode;
+    bool raytrace_valid; /* rv_set_raytrace succeeded */
     bool render_running;
     bool frame_valid;
     uint32_t frame_width, frame_height;

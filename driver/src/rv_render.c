@@ -48,7 +48,8 @@ rv_status rv_write_render_mode(rv_device *dev)
                     ((uint32_t)dev->mode.memory << RV_MODE_MEMORY_SHIFT) |
                     ((dev->mode.count_bank_loads ? 1u : 0u) << RV_MODE_ACCOUNT_SHIFT) |
                     ((dev->mode.opacity_correction ? 1u : 0u) << RV_MODE_OPACITY_CORRECT_SHIFT) |
-                    ((uint32_t)dev->mode.precision << RV_MODE_PRECISION_SHIFT);
+                    ((uint32_t)dev->mode.precision << RV_MODE_PRECISION_SHIFT) |
+                    ((dev->mode.raytrace ? 1u : 0u) << RV_MODE_RAYTRACE_SHIFT);
     return rv_reg_write(dev, RV_SCU_RENDER_MODE, mode);
 }
 
@@ -127,8 +128,17 @@ rv_status rv_set_mode(rv_device *dev, const rv_mode *mode)
         (mode->count_bank_loads != 0 && mode->count_bank_loads != 1) ||
         (mode->opacity_correction != 0 && mode->opacity_correction != 1) ||
         (mode->precision != RV_PRECISION_FLOAT && mode->precision != RV_PRECISION_FIXED8 &&
-         mode->precision != RV_PRECISION_FIXED12 && mode->precision != RV_PRECISION_FIXED16)) {
+         mode->precision != RV_PRECISION_FIXED12 && mode->precision != RV_PRECISION_FIXED16) ||
+        (mode->raytrace != 0 && mode->raytrace != 1)) {
         return RV_ERR_BAD_VALUE;
+    }
+    /* Ray tracing reads the crossed voxel and its 4 neighbours (s.4.2.2) of the machine's own
+     * memory and sampling, in float, with no shading (s.4.1). */
+    if (mode->raytrace &&
+        (mode->model != RV_DISCRETE || mode->depth_gradient_shading ||
+         mode->sampling != RV_SAMPLING_PRINCIPAL || mode->memory != RV_MEMORY_TRIPLE ||
+         mode->count_bank_loads || mode->precision != RV_PRECISION_FLOAT)) {
+        return RV_ERR_UNSUPPORTED;
     }
     if (mode->depth_gradient_shading &&
         (!isfinite(mode->shading_ambient) || !isfinite(mode->shading_diffuse) ||
@@ -256,6 +266,35 @@ rv_status rv_set_timing(rv_device *dev, const rv_timing *timing)
     return RV_OK;
 }
 
+rv_status rv_set_raytrace(rv_device *dev, const rv_raytrace *rt)
+{
+    if (dev == NULL || rt == NULL) {
+        return RV_ERR_NULL;
+    }
+    if (dev->render_running) {
+        return RV_ERR_BUSY;
+    }
+    if (!isfinite(rt->delta) || !(rt->delta > 0.0f) || rt->max_bounces > RV_RT_MAX_BOUNCES ||
+        rt->skip > RV_RT_MAX_SKIP ||
+        (rt->weighting != RV_WEIGHT_FRESNEL && rt->weighting != RV_WEIGHT_FIXED) ||
+        !isfinite(rt->reflect) || !isfinite(rt->transmit) || rt->reflect < 0.0f ||
+        rt->transmit < 0.0f || !(rt->reflect + rt->transmit <= 1.0f)) {
+        return RV_ERR_BAD_VALUE;
+    }
+    dev->raytrace_valid = false;
+    rv_status st;
+    if ((st = rv_reg_write(dev, RV_SCU_RT_DELTA, f32_bits(rt->delta))) != RV_OK ||
+        (st = rv_reg_write(dev, RV_SCU_RT_BOUNCES, rt->max_bounces)) != RV_OK ||
+        (st = rv_reg_write(dev, RV_SCU_RT_SKIP, rt->skip)) != RV_OK ||
+        (st = rv_reg_write(dev, RV_SCU_RT_WEIGHTING, (uint32_t)rt->weighting)) != RV_OK ||
+        (st = rv_reg_write(dev, RV_SCU_RT_REFLECT, f32_bits(rt->reflect))) != RV_OK ||
+        (st = rv_reg_write(dev, RV_SCU_RT_TRANSMIT, f32_bits(rt->transmit))) != RV_OK) {
+        return st;
+    }
+    dev->raytrace_valid = true;
+    return RV_OK;
+}
+
 rv_status rv_render_start(rv_device *dev)
 {
     if (dev == NULL) {
@@ -276,6 +315,9 @@ rv_status rv_render_start(rv_device *dev)
     }
     if (!dev->view_valid) {
         return RV_ERR_NO_VIEW;
+    }
+    if (dev->mode.raytrace && !dev->raytrace_valid) {
+        return RV_ERR_NO_RAYTRACE;
     }
     rv_status st = rv_command(dev, RV_SCU_CMD_RENDER);
     if (st != RV_OK) {

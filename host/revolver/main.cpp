@@ -180,6 +180,7 @@ void prepare(session& m, const loaded_scene& l, double& upload_ns, double& lut_n
     check(rv_set_cut_planes(m.dev(), l.s.cut_planes.data(), static_cast<uint32_t>(l.s.cut_planes.size())),
           "cut planes");
     check(rv_set_section(m.dev(), &l.s.section), "cross-section");
+    if (l.s.mode.raytrace) check(rv_set_raytrace(m.dev(), &l.s.raytrace), "ray tracing");
 }
 
 // The frame time the progress display expects: (rays + the 12-cycle drain) x the machine cycle
@@ -188,7 +189,8 @@ double expected_frame_ns(const loaded_scene& l)
 {
     const rv_timing& t = l.s.timing;
     const double cycle_ns = rv::machine_cycle_ps(l.s.mode.model == RV_CONTINUOUS, t.dram_access_ps,
-                                                 t.dram_page_ps, static_cast<uint32_t>(t.layout)) / 1e3;
+                                                 t.dram_page_ps, static_cast<uint32_t>(t.layout),
+                                                 l.s.mode.raytrace != 0) / 1e3;
     return (static_cast<double>(l.s.view.width) * l.s.view.height + 12) * cycle_ns;
 }
 
@@ -353,16 +355,16 @@ int run_render(const render_options& opt)
     const uint32_t w = l.s.view.width, h = l.s.view.height;
     rv::host::write_exr(out.temp_for(opt.exr_path), frame, w, h,
                         {{"revolver:scene", l.s.name},
-                         {"revolver:mode", "volume"},
+                         {"revolver:mode", l.s.mode.raytrace ? "raytrace" : "volume"},
                          {"revolver:model", l.s.model_name},
                          {"revolver:simulated_ns", std::to_string(info.simulated_ns)}});
     if (!opt.png_path.empty()) rv::host::write_png(out.temp_for(opt.png_path), frame, w, h);
     if (!opt.trace_path.empty() && rv_vp_trace_write(m.vp(), out.temp_for(opt.trace_path).c_str()) != 0) {
         throw run_error("cannot write the trace " + opt.trace_path);
     }
-    const nlohmann::json report = {
+    nlohmann::json report = {
         {"scene", l.s.name},
-        {"mode", "volume"},
+        {"mode", l.s.mode.raytrace ? "raytrace" : "volume"},
         {"model", l.s.model_name},
         {"projection", l.s.projection},
         {"lut_index", l.s.index_name},
@@ -394,6 +396,19 @@ int run_render(const render_options& opt)
         {"render_wall_seconds", render_wall},
         {"wall_seconds", seconds_since(wall_start)},
     };
+    if (l.s.mode.raytrace) {
+        const double pixels = static_cast<double>(w) * h;
+        report["raytrace"] = {
+            {"delta", l.s.raytrace.delta},
+            {"max_bounces", l.s.raytrace.max_bounces},
+            {"skip", l.s.raytrace.skip},
+            {"weighting", l.s.raytrace.weighting == RV_WEIGHT_FIXED ? "fixed" : "fresnel"},
+            {"reflect", l.s.raytrace.reflect},
+            {"transmit", l.s.raytrace.transmit},
+            {"rays_per_pixel", info.rays / pixels},
+            {"max_rays_per_pixel", (2u << l.s.raytrace.max_bounces) - 1},
+        };
+    }
     write_report(out, report, opt.report_path);
     return 0;
 }
@@ -426,6 +441,7 @@ int run_bench(const bench_options& opt)
     auto settings = rv::plain::settings_from(l.s.view, l.s.mode, l.s.spacing);
     settings.cut_planes = rv::plain::planes_from(l.s.cut_planes.data(), l.s.cut_planes.size());
     rv::plain::set_section(settings, l.s.section);
+    rv::plain::set_raytrace(settings, l.s.raytrace);
     rv::plain::frame plain;
     for (unsigned i = 0; i < opt.runs; ++i) {
         // Interleaved, so that a change in the machine's load affects both alike.

@@ -64,9 +64,6 @@ std::vector<uint8_t> shepp_logan(uint32_t nx, uint32_t ny, uint32_t nz)
     return v;
 }
 
-} // namespace rv::host
-
-namespace rv::host {
 
 // A ball whose value falls linearly with the distance from the volume's centre: 255 at the
 // centre, 128 at radius 0.4 of the smallest side (voxel centres at i + 0.5). Its iso-surfaces
@@ -85,6 +82,56 @@ std::vector<uint8_t> radial_ball(uint32_t nx, uint32_t ny, uint32_t nz)
                 const double value = 255.0 - 127.0 * r / radius;
                 v[i + static_cast<size_t>(nx) * (j + static_cast<size_t>(ny) * k)] =
                     static_cast<uint8_t>(std::lround(std::clamp(value, 0.0, 255.0)));
+            }
+        }
+    }
+    return v;
+}
+
+std::vector<uint8_t> nested_shells(uint32_t nx, uint32_t ny, uint32_t nz)
+{
+    std::vector<uint8_t> v(static_cast<size_t>(nx) * ny * nz);
+    const double period = std::max(8.0, std::min({nx, ny, nz}) / 16.0);
+    const double cx = nx / 2.0, cy = ny / 2.0, cz = nz / 2.0;
+    for (uint32_t k = 0; k < nz; ++k) {
+        for (uint32_t j = 0; j < ny; ++j) {
+            for (uint32_t i = 0; i < nx; ++i) {
+                const double r = std::sqrt((i + 0.5 - cx) * (i + 0.5 - cx) +
+                                           (j + 0.5 - cy) * (j + 0.5 - cy) +
+                                           (k + 0.5 - cz) * (k + 0.5 - cz));
+                v[i + static_cast<size_t>(nx) * (j + static_cast<size_t>(ny) * k)] =
+                    std::fmod(r, period) >= period / 2 ? 200 : 0;
+            }
+        }
+    }
+    return v;
+}
+
+std::vector<uint8_t> glass_ball(uint32_t nx, uint32_t ny, uint32_t nz)
+{
+    std::vector<uint8_t> v(static_cast<size_t>(nx) * ny * nz);
+    const double n = std::min({nx, ny, nz});
+    const double pi = 3.14159265358979323846;
+    const double period = n / 8.0, edge = std::max(2.0, n / 32.0);
+    for (uint32_t k = 0; k < nz; ++k) {
+        for (uint32_t j = 0; j < ny; ++j) {
+            for (uint32_t i = 0; i < nx; ++i) {
+                const double x = i + 0.5, y = j + 0.5, z = k + 0.5;
+                auto dist = [&](double fx, double fy, double fz) {
+                    return std::sqrt((x - fx * nx) * (x - fx * nx) + (y - fy * ny) * (y - fy * ny) +
+                                     (z - fz * nz) * (z - fz * nz));
+                };
+                double value = 0;
+                if (dist(0.5, 0.28, 0.5) <= 0.17 * n) {
+                    value = 250;
+                } else {
+                    // The cloud: a checker of soft lumps, fading in over `edge` voxels.
+                    const double fade = std::clamp((0.3 * n - dist(0.5, 0.64, 0.5)) / edge, 0.0, 1.0);
+                    const double pattern = std::sin(2 * pi * x / period) * std::sin(2 * pi * z / period);
+                    value = fade * (60.0 + 40.0 * pattern);
+                }
+                v[i + static_cast<size_t>(nx) * (j + static_cast<size_t>(ny) * k)] =
+                    static_cast<uint8_t>(std::lround(value));
             }
         }
     }

@@ -157,7 +157,7 @@ void read_volume(const reader& r, const std::string& base_dir, scene& s)
     if (r.has("phantom") == r.has("file")) r.fail("give either \"file\" or \"phantom\"");
     if (r.has("phantom")) {
         s.volume_source = scene::source::phantom;
-        s.phantom = r.text("phantom", {"shepp-logan", "radial-ball"});
+        s.phantom = r.text("phantom", {"shepp-logan", "radial-ball", "nested-shells", "glass-ball"});
         s.dims = r.dims("dims");
         if (r.has("type") && r.text("type") != "uint8") r.fail("a phantom is uint8", "type");
         return;
@@ -282,17 +282,57 @@ void set_projection(scene& s, const std::string& projection)
     s.view.projection = projection == "perspective" ? RV_PERSPECTIVE : RV_PARALLEL;
 }
 
+// "raytrace": the parameters of s.5, and what ray tracing cannot be combined with (the device
+// would refuse it; the scene says why).
+static void read_raytrace(const reader& top, scene& s)
+{
+    s.mode.raytrace = 1;
+    if (!top.has("raytrace")) top.fail("is missing: ray tracing needs at least \"delta\"", "raytrace");
+    const reader rt = top.child("raytrace");
+    rt.allow({"delta", "max_bounces", "skip", "weighting", "reflect", "transmit"});
+    const double delta = rt.number("delta");
+    if (!(delta > 0)) rt.fail("must be > 0 (in the volume's value units)", "delta");
+    s.raytrace.delta = static_cast<float>(delta);
+    s.raytrace.max_bounces = rt.has("max_bounces") ? rt.integer("max_bounces", 0, RV_RT_MAX_BOUNCES)
+                                                   : RV_RT_DEFAULT_BOUNCES;
+    s.raytrace.skip = rt.has("skip") ? rt.integer("skip", 0, RV_RT_MAX_SKIP) : 1;
+    const std::string w = rt.has("weighting") ? rt.text("weighting", {"fresnel", "fixed"}) : "fresnel";
+    s.raytrace.weighting = w == "fixed" ? RV_WEIGHT_FIXED : RV_WEIGHT_FRESNEL;
+    if (w != "fixed" && (rt.has("reflect") || rt.has("transmit"))) {
+        rt.fail("only with \"weighting\": \"fixed\"", rt.has("reflect") ? "reflect" : "transmit");
+    }
+    if (w == "fixed") {
+        const double r = rt.number("reflect"), t = rt.number("transmit");
+        if (r < 0 || r > 1) rt.fail("must be in [0, 1]", "reflect");
+        if (t < 0 || t > 1) rt.fail("must be in [0, 1]", "transmit");
+        if (r + t > 1) rt.fail("reflect + transmit must be <= 1", "transmit");
+        s.raytrace.reflect = static_cast<float>(r);
+        s.raytrace.transmit = static_cast<float>(t);
+    }
+    if (s.mode.model != RV_DISCRETE) {
+        top.fail("ray tracing reads the crossed voxel and its 4 neighbours (s.4.2.2): only the "
+                 "discrete model", "model");
+    }
+    if (s.mode.depth_gradient_shading) top.fail("ray tracing does no shading (s.4.1)", "shading.depth_gradient");
+    if (s.mode.sampling != RV_SAMPLING_PRINCIPAL || s.mode.memory != RV_MEMORY_TRIPLE ||
+        s.mode.count_bank_loads) {
+        top.fail("ray tracing runs on the machine's own memory and sampling", "vmu");
+    }
+    if (s.mode.precision != RV_PRECISION_FLOAT) top.fail("ray tracing composites in float", "datapath.precision");
+    if (s.section.enabled) top.fail("ray tracing has no cross-section", "cross_section");
+}
+
 scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const std::string& origin)
 {
     const reader top(doc, "", origin);
     top.allow({"name", "volume", "model", "mode", "lut", "camera", "shading", "background",
-               "timing", "vmu", "datapath", "cut_planes", "cross_section"});
+               "timing", "vmu", "datapath", "cut_planes", "cross_section", "raytrace"});
     scene s;
     s.name = top.has("name") ? top.text("name") : origin;
     read_volume(top.child("volume"), base_dir, s);
     const std::string model = top.has("model") ? top.text("model", {"discrete", "continuous"}) : "discrete";
     const std::string mode = top.has("mode") ? top.text("mode", {"volume", "raytrace"}) : "volume";
-    if (mode == "raytrace") top.fail("\"raytrace\" is not implemented yet (the ray-tracing issue)", "mode");
+    if (top.has("raytrace") && mode != "raytrace") top.fail("needs \"mode\": \"raytrace\"", "raytrace");
     read_lut(top.child("lut"), s);
     read_camera(top.child("camera"), s);
     if (model == "discrete" && s.index_name == "interpolated") {
@@ -388,6 +428,7 @@ scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const 
         }
         s.mode.count_bank_loads = v.boolean("count_bank_loads", false) ? 1 : 0;
     }
+    if (mode == "raytrace") read_raytrace(top, s);
     if (top.has("background")) {
         const auto bg = top.vec3("background");
         for (int i = 0; i < 3; ++i) {
@@ -455,8 +496,10 @@ static volume load_unwindowed(const scene& s)
     }
     volume v;
     v.dims = s.dims;
-    v.voxels = s.phantom == "radial-ball" ? radial_ball(s.dims[0], s.dims[1], s.dims[2])
-                                          : shepp_logan(s.dims[0], s.dims[1], s.dims[2]);
+    v.voxels = s.phantom == "radial-ball"     ? radial_ball(s.dims[0], s.dims[1], s.dims[2])
+               : s.phantom == "nested-shells" ? nested_shells(s.dims[0], s.dims[1], s.dims[2])
+               : s.phantom == "glass-ball"    ? glass_ball(s.dims[0], s.dims[1], s.dims[2])
+                                              : shepp_logan(s.dims[0], s.dims[1], s.dims[2]);
     v.format = "phantom";
     return v;
 }

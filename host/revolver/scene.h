@@ -48,6 +48,8 @@ struct scene {
     bool spacing_given = false;
     std::vector<rv_plane> cut_planes; // at most 6
     rv_section section{};             // "cross_section"
+    // "mode": "raytrace" and its "raytrace" parameters (s.5).
+    rv_raytrace raytrace{0.0f, RV_RT_DEFAULT_BOUNCES, 1, RV_WEIGHT_FRESNEL, 0.0f, 0.0f};
     // "volume.window": the data's [low, high] onto 8 bits ("auto": the data's range).
     enum class window_mode { none, given, automatic } window = window_mode::none;
     double window_low = 0, window_high = 0;

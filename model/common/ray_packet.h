@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/equations.h"
+#include "common/raytrace.h"
 
 namespace rv {
 
@@ -21,6 +22,15 @@ struct ray_record {
     bool section = false;
     eq::vec3 section_point{0, 0, 0}; // voxel-index space
     double section_t = 0;
+    // Ray tracing (s.5, docs/design.md "Ray tracing"). Set by the ray generator:
+    uint8_t generation = 0;  // 0 primary, k: after k intersections
+    bool traced = false;     // ray tracing: its surfaces are looked for (s.5.1)
+    bool spawns = false;     // a hit issues higher-order rays (generation < max bounces)
+    int candidates_from = 1; // the first sample that may be a candidate
+    float weight = 1.0f;     // its share of the pixel
+    // Set by the VMU: the samples it read of the main ray (from first_value) and of each
+    // parallel ray (4 per sample, from first_parallel in ray_batch::parallel_values).
+    uint32_t read_main = 0, read_parallel = 0, first_parallel = 0;
 };
 
 struct ray_batch {
@@ -37,12 +47,22 @@ struct ray_batch {
     bool opacity_correct = false; // the LUT raises each transparency to the sample's step
     unsigned fixed_bits = 0;      // 0: float datapath; else the LUT's and tree's fraction bits
     bool first = false;    // the frame's first batch
+    // Ray tracing: on, the surface threshold, and the row's generation of rays.
+    bool raytrace = false;
+    float rt_delta = 0.0f;
+    uint32_t row = 0;
     // Filled by the VMU: bank-conflicting reads and the stall cycles they cost (this row).
     uint64_t conflicts = 0, stall_cycles = 0;
     // Filled by the VMU nodes: one value per sample, in depth order.
     std::vector<float> values;
+    // Ray tracing, filled by the VMU nodes: the parallel rays' samples.
+    std::vector<float> parallel_values;
     // Filled by the LUT: (K, alpha) per sample.
     std::vector<eq::ka> leaves;
+    // Ray tracing, filled by the LUT: per main-ray sample slot, the refractive index and the
+    // surface-candidate flags (bit 0 the main ray, bit 1 + p parallel ray p).
+    std::vector<float> refraction;
+    std::vector<uint8_t> candidates;
     // The cross-section (RV_SECTION_*), its value per ray (VMU) and leaf per ray (LUT).
     uint32_t section_ctrl = 0;
     std::vector<float> section_values;
@@ -51,6 +71,8 @@ struct ray_batch {
     std::vector<eq::ka> composited;
     // Filled by the VCP tree when its DEPTH bit is set: the opacity-weighted depth D of each ray.
     std::vector<float> depth;
+    // Ray tracing, filled by the VCP tree: each ray's hits.
+    std::vector<rt::hit_record> hits;
     bool last = false;     // the frame's last batch
 };
 

@@ -2,6 +2,7 @@
 #include "control/scu.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "common/timing.h"
@@ -290,10 +291,33 @@ void scu::start_render()
         (mode & ~(RV_MODE_MODEL_MASK | RV_MODE_PROJ_MASK | RV_MODE_INDEX_MASK |
                   RV_MODE_SHADING_MASK | RV_MODE_SAMPLING_MASK | RV_MODE_MEMORY_MASK |
                   RV_MODE_ACCOUNT_MASK | RV_MODE_OPACITY_CORRECT_MASK |
-                  RV_MODE_PRECISION_MASK)) != 0 ||
+                  RV_MODE_PRECISION_MASK | RV_MODE_RAYTRACE_MASK)) != 0 ||
         ((mode & RV_MODE_INDEX_MASK) >> RV_MODE_INDEX_SHIFT) > RV_MODE_INDEX_DIFFERENCE) {
         fail(RV_SCU_ERR_UNSUPPORTED);
         return;
+    }
+    const bool raytrace = (mode & RV_MODE_RAYTRACE_MASK) != 0;
+    // Ray tracing reads the crossed voxel and its 4 neighbours (s.4.2.2 (3)) of the machine's
+    // own memory and sampling, composites in float and does no shading (s.4.1).
+    if (raytrace && ((mode & (RV_MODE_MODEL_MASK | RV_MODE_SHADING_MASK | RV_MODE_SAMPLING_MASK |
+                              RV_MODE_MEMORY_MASK | RV_MODE_ACCOUNT_MASK |
+                              RV_MODE_PRECISION_MASK)) != 0 ||
+                     (m_regs.get(RV_SCU_SECTION_CTRL) & RV_SECTION_ON) != 0)) {
+        fail(RV_SCU_ERR_UNSUPPORTED);
+        return;
+    }
+    if (raytrace) {
+        const float delta = bits_to_float(m_regs.get(RV_SCU_RT_DELTA));
+        const float reflect = bits_to_float(m_regs.get(RV_SCU_RT_REFLECT));
+        const float transmit = bits_to_float(m_regs.get(RV_SCU_RT_TRANSMIT));
+        if (!(delta > 0.0f) || !std::isfinite(delta) ||
+            m_regs.get(RV_SCU_RT_BOUNCES) > RV_RT_MAX_BOUNCES ||
+            m_regs.get(RV_SCU_RT_SKIP) > RV_RT_MAX_SKIP ||
+            m_regs.get(RV_SCU_RT_WEIGHTING) > RV_RT_WEIGHT_FIXED || !(reflect >= 0.0f) ||
+            !(transmit >= 0.0f) || !(reflect + transmit <= 1.0f)) {
+            fail(RV_SCU_ERR_BAD_RAYTRACE);
+            return;
+        }
     }
     if (m_regs.get(RV_SCU_CUT_COUNT) > RV_MAX_CUT_PLANES) {
         fail(RV_SCU_ERR_BAD_VIEW);
@@ -312,7 +336,7 @@ void scu::start_render()
     const bool continuous = ((mode & RV_MODE_MODEL_MASK) >> RV_MODE_MODEL_SHIFT) ==
                             RV_MODE_MODEL_CONTINUOUS;
     // Machine cycle = voxel read time (s.4.4).
-    const uint64_t cycle64 = machine_cycle_ps(continuous, access_ps, page_ps, layout);
+    const uint64_t cycle64 = machine_cycle_ps(continuous, access_ps, page_ps, layout, raytrace);
     if (cycle64 > 0xFFFFFFFFull) {
         fail(RV_SCU_ERR_BAD_TIMING);
         return;
@@ -330,6 +354,13 @@ void scu::start_render()
                           {shaded ? RV_SHADE_CTRL_DEPTH_GRADIENT : 0u, reg(RV_SCU_BG_R),
                            reg(RV_SCU_BG_G), reg(RV_SCU_BG_B), reg(RV_SCU_SHADE_AMBIENT),
                            reg(RV_SCU_SHADE_DIFFUSE)}) &&
+        // The ray-tracing parameters only when they are used.
+        (!raytrace ||
+         (internal_write32s(RV_LUT_BASE + RV_LUT_RT_DELTA, {reg(RV_SCU_RT_DELTA)}) &&
+          internal_write32s(RV_SHADE_BASE + RV_SHADE_RT_WEIGHTING,
+                            {reg(RV_SCU_RT_WEIGHTING), reg(RV_SCU_RT_REFLECT), reg(RV_SCU_RT_TRANSMIT)}) &&
+          internal_write32s(RV_RAYGEN_BASE + RV_RAYGEN_RT_DELTA,
+                            {reg(RV_SCU_RT_DELTA), reg(RV_SCU_RT_BOUNCES), reg(RV_SCU_RT_SKIP)}))) &&
         internal_write32s(RV_RAYGEN_BASE + RV_RAYGEN_MODE,
                           {mode, w, h, m_dims[0], m_dims[1], m_dims[2], cycle_ps}) &&
         internal_write32s(RV_RAYGEN_BASE + RV_RAYGEN_EYE_X,

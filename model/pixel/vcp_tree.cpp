@@ -20,6 +20,12 @@ void vcp_tree::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& de
     const bool with_depth = (m_regs.get(RV_VCP_CTRL) & RV_VCP_CTRL_DEPTH) != 0;
     batch.composited.resize(batch.rays.size());
     batch.depth.assign(with_depth ? batch.rays.size() : 0, 0.0f);
+    if (batch.raytrace) {
+        select_and_composite(batch);
+        delay += cycles(m_regs.get(RV_VCP_LATENCY), batch.cycle_ps);
+        pixels_out->b_transport(gp, delay);
+        return;
+    }
     for (size_t r = 0; r < batch.rays.size(); ++r) {
         const ray_record& ray = batch.rays[r];
         const eq::slice_range& s = ray.slices;
@@ -56,6 +62,28 @@ void vcp_tree::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& de
         batch.composited[r] = eq::combine(front, batch.composited[r]);
     }
     pixels_out->b_transport(gp, delay);
+}
+
+// Ray tracing (s.5.1): alongside compositing the tree selects each ray's nearest surface
+// candidate; the pixel value is eq. (1) up to the sample before the main ray's hit (the later
+// leaves are clear). Without a hit the ray is composited to its end.
+void vcp_tree::select_and_composite(ray_batch& batch)
+{
+    batch.hits.resize(batch.rays.size());
+    for (size_t r = 0; r < batch.rays.size(); ++r) {
+        const ray_record& ray = batch.rays[r];
+        const uint32_t o = ray.first_value;
+        rt::hit_record& h = batch.hits[r];
+        h = ray.traced ? rt::select_hits(batch.candidates.data() + o, static_cast<int>(ray.read_main),
+                                         static_cast<int>(ray.read_parallel), batch.values.data() + o,
+                                         batch.refraction.data() + o,
+                                         batch.parallel_values.data() + ray.first_parallel)
+                       : rt::hit_record{};
+        eq::slice_range s = ray.slices;
+        s.count = h.main >= 0 ? h.main : static_cast<int>(ray.read_main);
+        const int n = eq::tree_span(s, static_cast<int>(batch.dims[s.axis]));
+        batch.composited[r] = eq::tree_composite(batch.leaves.data() + o, s, n, eq::clear_leaf, m_level);
+    }
 }
 
 } // namespace rv

@@ -22,6 +22,7 @@ public:
 
 private:
     void link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
+    void select_and_composite(ray_batch& batch);
     std::vector<eq::ka> m_level;       // the leaves of one ray
     std::vector<eq::kad> m_depth_level; // the same with the depth channel
     std::vector<eq::kad> m_depth_leaves;

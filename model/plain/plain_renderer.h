@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/equations.h"
+#include "common/raytrace.h"
 #include "revolver/revolver.h"
 
 namespace rv::plain {
@@ -35,12 +36,22 @@ struct settings {
     unsigned fixed_bits = 0; // 0: float
     float ambient = 0.0f, diffuse = 0.0f;
     float background[3] = {0.0f, 0.0f, 0.0f};
+    bool raytrace = false; // as rv_mode.raytrace, with the parameters of rv_set_raytrace
+    rt::params rt;
+    bool record_surfaces = false; // keep each pixel's primary hit (frame::surfaces), for tests
+};
+
+// A pixel's primary ray's surface, when it had one.
+struct primary_surface {
+    bool hit = false;
+    rt::surface surface{};
 };
 
 struct frame {
     uint32_t width = 0, height = 0;
     std::vector<float> rgba; // row 0 at the top
     uint64_t rays = 0, samples = 0;
+    std::vector<primary_surface> surfaces; // with settings::record_surfaces
 };
 
 // The settings the device would run with after rv_set_view and rv_set_mode (its registers hold
@@ -50,6 +61,9 @@ settings settings_from(const rv_view& view, const rv_mode& mode,
 
 // The cross-section of rv_set_section into the settings.
 void set_section(settings& s, const rv_section& section);
+
+// The ray-tracing parameters of rv_set_raytrace into the settings.
+void set_raytrace(settings& s, const rv_raytrace& raytrace);
 
 // Cut planes as rv_set_cut_planes takes them.
 std::vector<eq::plane> planes_from(const rv_plane* planes, size_t count);

@@ -8,8 +8,9 @@
 namespace rv {
 
 ray_generator::ray_generator(sc_core::sc_module_name name)
-    : mmio_unit(name, "RAYGEN", RV_RAYGEN_SIZE), out("out")
+    : mmio_unit(name, "RAYGEN", RV_RAYGEN_SIZE), out("out"), children_in("children_in")
 {
+    children_in.register_b_transport(this, &ray_generator::children_transport);
     m_regs.on_write(RV_RAYGEN_CTRL, [this](uint32_t v) {
         if ((v & RV_RAYGEN_CTRL_START) && !m_busy) {
             m_busy = true;
@@ -46,8 +47,31 @@ void ray_generator::run()
     }
 }
 
+// The shading stage hands back a row's next generation (s.4.1): the generator issues it next.
+void ray_generator::children_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&)
+{
+    std::swap(m_children, *batch_of(gp.get_data_ptr()));
+    m_have_children = true;
+    gp.set_response_status(tlm::TLM_OK_RESPONSE);
+}
+
+void ray_generator::issue(ray_batch& batch, const sc_core::sc_time& cycle)
+{
+    sc_core::wait(cycle * static_cast<double>(batch.rays.size()));
+    tlm::tlm_generic_payload gp;
+    gp.set_command(tlm::TLM_WRITE_COMMAND);
+    gp.set_data_ptr(reinterpret_cast<unsigned char*>(&batch));
+    gp.set_data_length(sizeof batch);
+    gp.set_streaming_width(sizeof batch);
+    sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
+    out->b_transport(gp, delay);
+}
+
 // One batch per image row: the row's rays enter the pipeline one per machine cycle, so the row
-// is handed on when its last ray has entered.
+// is handed on when its last ray has entered. Ray tracing: then the row's higher-order rays,
+// generation by generation, until a generation has no children. The model issues a row's
+// generations back to back; the machine would interleave them with the next rows' rays to hide
+// the pipeline's round trip, so only the rays count, one cycle each (docs/design.md, "Timing").
 void ray_generator::generate_frame()
 {
     const eq::camera cam = camera();
@@ -71,6 +95,10 @@ void ray_generator::generate_frame()
     batch.fixed_bits = bits[(mode & RV_MODE_PRECISION_MASK) >> RV_MODE_PRECISION_SHIFT];
     const bool equal_step = ((mode & RV_MODE_SAMPLING_MASK) >> RV_MODE_SAMPLING_SHIFT) ==
                             RV_MODE_SAMPLING_EQUAL_STEP;
+    batch.raytrace = (mode & RV_MODE_RAYTRACE_MASK) != 0;
+    batch.rt_delta = bits_to_float(m_regs.get(RV_RAYGEN_RT_DELTA));
+    const unsigned bounces = m_regs.get(RV_RAYGEN_RT_BOUNCES);
+    const unsigned skip = m_regs.get(RV_RAYGEN_RT_SKIP);
     batch.section_ctrl = m_regs.get(RV_RAYGEN_SECTION_CTRL);
     auto reg_f = [this](uint32_t r) { return static_cast<double>(bits_to_float(m_regs.get(r))); };
     const eq::plane section{{reg_f(RV_RAYGEN_SECTION_PX), reg_f(RV_RAYGEN_SECTION_PY), reg_f(RV_RAYGEN_SECTION_PZ)},
@@ -85,6 +113,17 @@ void ray_generator::generate_frame()
         };
         planes[i] = eq::plane{{f(0), f(1), f(2)}, {f(3), f(4), f(5)}};
     }
+    // A ray's samples and its place in the batch's value memory.
+    auto place = [&](ray_batch& b, ray_record& r, uint32_t& samples) {
+        r.slices = equal_step ? eq::equal_step_samples(r.geom, b.dims)
+                              : eq::sample_slices(r.geom, b.dims);
+        eq::clip_samples(r.slices, r.geom, b.spacing, planes, cuts);
+        r.traced = b.raytrace;
+        r.spawns = b.raytrace && r.generation < bounces;
+        r.candidates_from = rt::first_candidate(r.generation, skip);
+        r.first_value = samples;
+        samples += static_cast<uint32_t>(r.slices.count);
+    };
     for (uint32_t row = 0; row < cam.height; ++row) {
         batch.rays.clear();
         uint32_t samples = 0;
@@ -92,30 +131,33 @@ void ray_generator::generate_frame()
             ray_record r;
             r.pixel = col + cam.width * row;
             r.geom = eq::index_ray(eq::camera_ray(cam, col, row), batch.spacing);
-            r.slices = equal_step ? eq::equal_step_samples(r.geom, batch.dims)
-                                  : eq::sample_slices(r.geom, batch.dims);
-            eq::clip_samples(r.slices, r.geom, batch.spacing, planes, cuts);
+            place(batch, r, samples);
             if (section_on) {
                 r.section = eq::section_hit(r.geom, batch.spacing, section, batch.dims,
                                             r.section_t, r.section_point);
                 if (!section_over) r.slices.count = 0; // the section alone
                 else eq::clip_to_behind(r.slices, r.geom, batch.spacing, section);
             }
-            r.first_value = samples;
-            samples += static_cast<uint32_t>(r.slices.count);
             batch.rays.push_back(r);
         }
         batch.values.assign(samples, 0.0f);
         batch.first = row == 0;
         batch.last = row + 1 == cam.height;
-        sc_core::wait(cycle * static_cast<double>(cam.width));
-        tlm::tlm_generic_payload gp;
-        gp.set_command(tlm::TLM_WRITE_COMMAND);
-        gp.set_data_ptr(reinterpret_cast<unsigned char*>(&batch));
-        gp.set_data_length(sizeof batch);
-        gp.set_streaming_width(sizeof batch);
-        sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
-        out->b_transport(gp, delay);
+        batch.row = row;
+        m_have_children = false;
+        issue(batch, cycle);
+        // The row's higher-order rays: the shading stage returned them during the transport.
+        while (m_have_children) {
+            m_have_children = false;
+            ray_batch next = std::move(m_children);
+            m_children = ray_batch{};
+            samples = 0;
+            for (ray_record& r : next.rays) place(batch, r, samples);
+            batch.rays.swap(next.rays);
+            batch.values.assign(samples, 0.0f);
+            batch.first = false;
+            issue(batch, cycle);
+        }
     }
 }
 

@@ -6,7 +6,8 @@
 namespace rv {
 
 shading_unit::shading_unit(sc_core::sc_module_name name)
-    : mmio_unit(name, "SHADE", RV_SHADE_SIZE), pixels_in("pixels_in"), frame_out("frame_out")
+    : mmio_unit(name, "SHADE", RV_SHADE_SIZE), pixels_in("pixels_in"), frame_out("frame_out"),
+      children_out("children_out")
 {
     pixels_in.register_b_transport(this, &shading_unit::link_transport);
 }
@@ -24,6 +25,11 @@ void shading_unit::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time
     m_figures.rays += batch.rays.size();
     m_figures.conflicts += batch.conflicts;
     m_figures.stall_cycles += batch.stall_cycles;
+    if (batch.raytrace) {
+        trace_transport(batch, delay);
+        gp.set_response_status(tlm::TLM_OK_RESPONSE);
+        return;
+    }
     if (!batch.rays.empty()) {
         row r;
         r.first_pixel = batch.rays.front().pixel;
@@ -60,6 +66,60 @@ void shading_unit::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time
         if (m_frame_done) {
             m_frame_done(sc_core::sc_time_stamp() + delay, m_figures);
         }
+        m_figures = frame_figures{};
+    }
+}
+
+// Ray tracing (s.5.2): no shading. Each ray adds its weighted colour to its pixel's sum; at a
+// hit the unit finds the normal from the 5 rays' hits and issues the reflected and refracted
+// rays back to the ray generator. A row is written when a generation has no children.
+void shading_unit::trace_transport(const ray_batch& batch, sc_core::sc_time& delay)
+{
+    rt::params p;
+    p.weights = m_regs.get(RV_SHADE_RT_WEIGHTING) == RV_RT_WEIGHT_FIXED ? rt::weighting::fixed
+                                                                         : rt::weighting::fresnel;
+    p.reflect = bits_to_float(m_regs.get(RV_SHADE_RT_REFLECT));
+    p.transmit = bits_to_float(m_regs.get(RV_SHADE_RT_TRANSMIT));
+    if (!batch.rays.empty() && batch.rays.front().generation == 0) {
+        m_trace_first_pixel = batch.rays.front().pixel;
+        m_trace_sums.assign(batch.rays.size(), rt::pixel_sum{});
+    }
+    m_children.rays.clear();
+    for (size_t r = 0; r < batch.rays.size(); ++r) {
+        const ray_record& ray = batch.rays[r];
+        const rt::hit_record& h = batch.hits[r];
+        // At the bounce limit a hit ends the ray: what lies beyond counts as background.
+        const bool hit = ray.spawns && h.main >= 0;
+        rt::add_ray(m_trace_sums[ray.pixel - m_trace_first_pixel], ray.weight, batch.composited[r], !hit);
+        if (!hit) continue;
+        rt::child_ray kids[2];
+        const unsigned n = rt::children_of(ray.geom, ray.slices, batch.dims, batch.spacing, h,
+                                           ray.weight, batch.composited[r].alpha, p, kids);
+        for (unsigned k = 0; k < n; ++k) {
+            ray_record c;
+            c.pixel = ray.pixel;
+            c.geom = rt::child_geometry(kids[k], batch.spacing);
+            c.generation = static_cast<uint8_t>(ray.generation + 1);
+            c.weight = kids[k].weight;
+            m_children.rays.push_back(c);
+        }
+    }
+    if (!m_children.rays.empty()) {
+        tlm::tlm_generic_payload back;
+        back.set_command(tlm::TLM_WRITE_COMMAND);
+        back.set_data_ptr(reinterpret_cast<unsigned char*>(&m_children));
+        back.set_data_length(sizeof m_children);
+        back.set_streaming_width(sizeof m_children);
+        children_out->b_transport(back, delay);
+        return;
+    }
+    row out;
+    out.first_pixel = m_trace_first_pixel;
+    out.composited.resize(m_trace_sums.size());
+    for (size_t i = 0; i < m_trace_sums.size(); ++i) out.composited[i] = rt::as_leaf(m_trace_sums[i]);
+    emit_row(nullptr, out, nullptr, delay);
+    if (batch.last) {
+        if (m_frame_done) m_frame_done(sc_core::sc_time_stamp() + delay, m_figures);
         m_figures = frame_figures{};
     }
 }

@@ -21,6 +21,8 @@ class shading_unit : public mmio_unit {
 public:
     tlm_utils::simple_target_socket<shading_unit> pixels_in;   // from the VCP tree
     tlm_utils::simple_initiator_socket<shading_unit> frame_out; // to the frame buffer's pixels
+    // Ray tracing (s.4.1): the higher-order rays, back to the ray generator.
+    tlm_utils::simple_initiator_socket<shading_unit> children_out;
 
     explicit shading_unit(sc_core::sc_module_name name);
 
@@ -45,11 +47,17 @@ private:
     void link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
     // Shade `cur` (with its neighbour rows, either may be null) and write it to the frame.
     void emit_row(const row* up, const row& cur, const row* down, sc_core::sc_time& delay);
+    // Ray tracing: one generation of a row's rays; emits the row when it has no children.
+    void trace_transport(const ray_batch& batch, sc_core::sc_time& delay);
 
     std::function<void(const sc_core::sc_time&, const frame_figures&)> m_frame_done;
     std::deque<row> m_window; // depth-gradient shading needs the rows above and below
     std::vector<float> m_out;
     frame_figures m_figures;
+    // Ray tracing: the pixel sums of the row whose generations are in flight.
+    uint32_t m_trace_first_pixel = 0;
+    std::vector<rt::pixel_sum> m_trace_sums;
+    ray_batch m_children;
 };
 
 } // namespace rv

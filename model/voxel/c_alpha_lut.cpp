@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "voxel/c_alpha_lut.h"
 
+#include <cmath>
+
 #include "revolver/revolver_regs.h"
 
 namespace rv {
@@ -32,6 +34,12 @@ void c_alpha_lut::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&
         batch.section_leaves[r] = eq::section_leaf(lookup(batch.section_values[r]),
                                                    (batch.section_ctrl & RV_SECTION_OVER_VOLUME) != 0);
     }
+    if (batch.raytrace) {
+        mark_candidates(batch, by_difference);
+        delay += cycles(m_regs.get(RV_LUT_LATENCY), batch.cycle_ps);
+        leaves_out->b_transport(gp, delay);
+        return;
+    }
     for (const ray_record& ray : batch.rays) {
         const float* v = batch.values.data() + ray.first_value;
         eq::ka* leaf = batch.leaves.data() + ray.first_value;
@@ -49,6 +57,40 @@ void c_alpha_lut::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&
     }
     delay += cycles(m_regs.get(RV_LUT_LATENCY), batch.cycle_ps);
     leaves_out->b_transport(gp, delay);
+}
+
+// Ray tracing: the leaves and refractive indices of the main ray's samples, and the surface
+// candidates of all 5 rays (s.5.1): |v_j - v_(j-1)| >= delta, compared with the threshold the
+// SCU set in RT_DELTA. The refractive index is the entry of the sample's value.
+void c_alpha_lut::mark_candidates(ray_batch& batch, bool by_difference)
+{
+    const float delta = bits_to_float(m_regs.get(RV_LUT_RT_DELTA));
+    batch.leaves.resize(batch.values.size());
+    batch.refraction.resize(batch.values.size());
+    batch.candidates.assign(batch.values.size(), 0);
+    for (const ray_record& ray : batch.rays) {
+        const float* v = batch.values.data() + ray.first_value;
+        eq::ka* leaf = batch.leaves.data() + ray.first_value;
+        float* index = batch.refraction.data() + ray.first_value;
+        uint8_t* flag = batch.candidates.data() + ray.first_value;
+        const double step = batch.opacity_correct ? eq::sample_step(ray.geom, ray.slices) : 1.0;
+        for (uint32_t j = 0; j < ray.read_main; ++j) {
+            const lut_entry e = lookup(eq::lut_index(by_difference, v, static_cast<int>(j)));
+            leaf[j] = batch.opacity_correct ? eq::leaf_of(e, step) : eq::leaf_of(e);
+            index[j] = by_difference ? lookup(v[j]).refractive_index : e.refractive_index;
+            if (ray.traced && rt::is_candidate(v, static_cast<int>(j), ray.candidates_from, delta)) {
+                flag[j] |= 1u;
+            }
+        }
+        const float* par = batch.parallel_values.data() + ray.first_parallel;
+        for (uint32_t j = 0; j < ray.read_parallel; ++j) {
+            for (unsigned p = 0; p < 4; ++p) {
+                if (rt::is_candidate(par + p, static_cast<int>(j), ray.candidates_from, delta, 4)) {
+                    flag[j] |= static_cast<uint8_t>(2u << p);
+                }
+            }
+        }
+    }
 }
 
 // The table memory is streamed as RV_LUT_ENTRY_BYTES per entry, little-endian float32 words;

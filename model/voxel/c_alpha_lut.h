@@ -27,6 +27,7 @@ public:
 
 private:
     void link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
+    void mark_candidates(ray_batch& batch, bool by_difference);
 
     tlm::tlm_response_status serve_memory(bool is_write, uint64_t offset, unsigned char* data,
                                           unsigned len, bool debug) override;

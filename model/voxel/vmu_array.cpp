@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "voxel/vmu_array.h"
 
+#include <algorithm>
+
 #include "revolver/revolver_regs.h"
 
 namespace rv {
@@ -20,6 +22,12 @@ void vmu_array::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& dela
     const unsigned banks = static_cast<unsigned>(m_nodes.size());
     // Reads a triple-storage node makes in one machine cycle: the bank capacity per cycle.
     const uint32_t capacity = batch.continuous ? 4 : 1;
+    if (batch.raytrace) {
+        read_traced(batch);
+        delay += mmio_unit::cycles(m_nodes[0].regs().get(RV_VMU_LATENCY), batch.cycle_ps);
+        values_out->b_transport(gp, delay);
+        return;
+    }
     batch.section_values.assign((batch.section_ctrl & RV_SECTION_ON) ? batch.rays.size() : 0, 0.0f);
     for (size_t r = 0; r < batch.section_values.size(); ++r) {
         const ray_record& ray = batch.rays[r];
@@ -74,6 +82,45 @@ void vmu_array::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& dela
     delay += mmio_unit::cycles(m_nodes[0].regs().get(RV_VMU_LATENCY) + m_frame_stalls,
                                batch.cycle_ps);
     values_out->b_transport(gp, delay);
+}
+
+// Every node reads the crossed voxel and its 4 neighbours in the same cycle. The model reads
+// only what can change the result (docs/design.md, "Ray tracing"): the main ray's samples up to
+// its first surface candidate and one more (beyond them nothing is composited or located), and the
+// parallel rays' samples up to k_neighbour_slices + 1 past that hit (beyond it their hits do not
+// count). Without a hit the
+// parallel rays are not needed. The plain renderer reads everything, so the tests that compare
+// the two show that nothing read later could have mattered.
+void vmu_array::read_traced(ray_batch& batch)
+{
+    batch.parallel_values.clear();
+    for (ray_record& ray : batch.rays) {
+        const eq::slice_range& s = ray.slices;
+        float* main = batch.values.data() + ray.first_value;
+        ray.read_parallel = 0;
+        ray.first_parallel = static_cast<uint32_t>(batch.parallel_values.size());
+        int hit = -1;
+        int j = 0;
+        for (; j < s.count && hit < 0; ++j) {
+            main[j] = m_nodes[s.first + j * s.step].sample(ray, false);
+            if (ray.traced && rt::is_candidate(main, j, ray.candidates_from, batch.rt_delta)) hit = j;
+        }
+        // One sample past the hit locates the surface between its two samples (rt::crossing).
+        if (hit >= 0 && j < s.count) {
+            main[j] = m_nodes[s.first + j * s.step].sample(ray, false);
+            ++j;
+        }
+        ray.read_main = static_cast<uint32_t>(j);
+        if (hit < 0 || !ray.spawns) continue; // no normal needed
+        const int limit = std::min(s.count, hit + rt::k_neighbour_slices + 2);
+        batch.parallel_values.resize(ray.first_parallel + 4 * static_cast<size_t>(limit));
+        for (int k = 0; k < limit; ++k) {
+            float centre;
+            m_nodes[s.first + k * s.step].sample_cross(
+                ray, centre, batch.parallel_values.data() + ray.first_parallel + 4 * k);
+        }
+        ray.read_parallel = static_cast<uint32_t>(limit);
+    }
 }
 
 } // namespace rv

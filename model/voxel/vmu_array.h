@@ -26,6 +26,8 @@ public:
 
 private:
     void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
+    // Ray tracing: the 5-voxel reads of every ray (s.4.2.2 (3)).
+    void read_traced(ray_batch& batch);
     sc_core::sc_vector<vmu_node>& m_nodes;
     bank_load m_load;
     uint64_t m_frame_stalls = 0; // stall cycles so far in this frame: they delay every later row

@@ -29,6 +29,9 @@ public:
     // This node's sample of a ray on its slice of the ray's principal axis (s.4.2.2): 1 voxel
     // in the discrete model, the 4 grid values around the point, bilinear, in the continuous.
     float sample(const ray_record& ray, bool continuous) const;
+    // Ray tracing (s.4.2.2 (3)): the crossed voxel and its 4 in-slice neighbours, i.e. the
+    // samples of the main ray and of the 4 parallel rays (rt::parallel order).
+    void sample_cross(const ray_record& ray, float& main, float parallel[4]) const;
     // The same, telling `log` the (x, y, z) of every voxel it reads (for bank accounting).
     template <class Log>
     float sample_logged(const ray_record& ray, bool continuous, const Log& log) const

@@ -98,6 +98,29 @@ TEST(Scene, EveryKeyIsRead)
     EXPECT_EQ(parse_scene(d, "/", "s.json").mode.lut_index, RV_INDEX_DIFFERENCE);
 }
 
+TEST(Scene, RaytraceKeysAreRead)
+{
+    json d = minimal();
+    d["mode"] = "raytrace";
+    d["raytrace"] = {{"delta", 40}, {"max_bounces", 5}, {"skip", 2}, {"weighting", "fixed"},
+                     {"reflect", 0.25}, {"transmit", 0.5}};
+    d["volume"] = {{"phantom", "glass-ball"}, {"dims", {8, 8, 8}}};
+    const scene s = parse_scene(d, "/", "s.json");
+    EXPECT_EQ(s.mode.raytrace, 1);
+    EXPECT_EQ(s.raytrace.delta, 40.0f);
+    EXPECT_EQ(s.raytrace.max_bounces, 5u);
+    EXPECT_EQ(s.raytrace.skip, 2u);
+    EXPECT_EQ(s.raytrace.weighting, RV_WEIGHT_FIXED);
+    EXPECT_EQ(s.raytrace.reflect, 0.25f);
+    EXPECT_EQ(s.raytrace.transmit, 0.5f);
+    EXPECT_EQ(s.phantom, "glass-ball");
+    d["raytrace"] = {{"delta", 40}};
+    const scene t = parse_scene(d, "/", "s.json");
+    EXPECT_EQ(t.raytrace.max_bounces, 3u) << "the paper's 3 intersections by default";
+    EXPECT_EQ(t.raytrace.skip, 1u);
+    EXPECT_EQ(t.raytrace.weighting, RV_WEIGHT_FRESNEL);
+}
+
 TEST(Scene, MissingRequiredKeysAreNamed)
 {
     for (const char* key : {"volume", "lut", "camera"}) {
@@ -212,7 +235,28 @@ TEST(Scene, OtherProblemsAreNamed)
     expect_error(d, {"lut.index", "continuous"});
     d = minimal();
     d["mode"] = "raytrace";
-    expect_error(d, {"mode", "not implemented"});
+    expect_error(d, {"raytrace", "delta"});
+    d["raytrace"] = {{"delta", 0}};
+    expect_error(d, {"raytrace.delta", "> 0"});
+    d["raytrace"] = {{"delta", 50}, {"max_bounces", 8}};
+    expect_error(d, {"raytrace.max_bounces"});
+    d["raytrace"] = {{"delta", 50}, {"reflect", 0.5}};
+    expect_error(d, {"raytrace.reflect", "fixed"});
+    d["raytrace"] = {{"delta", 50}, {"weighting", "fixed"}, {"reflect", 0.5}, {"transmit", 0.7}};
+    expect_error(d, {"raytrace.transmit", "<= 1"});
+    d["raytrace"] = {{"delta", 50}, {"weighting", "phong"}};
+    expect_error(d, {"raytrace.weighting", "phong"});
+    d["raytrace"] = {{"delta", 50}, {"bounce", 2}};
+    expect_error(d, {"raytrace", "bounce"});
+    d["raytrace"] = {{"delta", 50}};
+    d["model"] = "continuous";
+    expect_error(d, {"model", "discrete"});
+    d.erase("model");
+    d["shading"] = {{"depth_gradient", true}};
+    expect_error(d, {"shading.depth_gradient", "no shading"});
+    d = minimal();
+    d["raytrace"] = {{"delta", 50}};
+    expect_error(d, {"raytrace", "mode"});
     d = minimal();
     d["model"] = "voxel";
     expect_error(d, {"model", "voxel"});

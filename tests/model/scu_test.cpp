@@ -19,7 +19,7 @@ TEST(Scu, RegisterAccessRules)
     EXPECT_EQ(v, 512u);
     EXPECT_FALSE(host.write32(RV_SCU_ID, 1)) << "ID is read-only";
     EXPECT_FALSE(host.read32(RV_SCU_CMD, v)) << "CMD is write-only";
-    EXPECT_FALSE(host.read32(0x0FC, v)) << "a hole in the register block";
+    EXPECT_FALSE(host.read32(0x028, v)) << "a hole in the register block";
     EXPECT_FALSE(host.read32(0x00200000, v)) << "a hole in the host map";
     ASSERT_TRUE(host.write32(RV_SCU_VOL_DIM_X, 77));
     ASSERT_TRUE(host.read32(RV_SCU_VOL_DIM_X, v));

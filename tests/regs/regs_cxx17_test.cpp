@@ -41,7 +41,7 @@ TEST(RegisterMap, BankRules)
     unsigned char data[8] = {1, 0, 0, 0, 2, 0, 0, 0};
     EXPECT_EQ(b.access(true, RV_SCU_ID, data, 4, false), tlm::TLM_COMMAND_ERROR_RESPONSE);
     EXPECT_EQ(b.access(false, RV_SCU_CMD, data, 4, false), tlm::TLM_COMMAND_ERROR_RESPONSE);
-    EXPECT_EQ(b.access(false, 0x0F0, data, 4, false), tlm::TLM_ADDRESS_ERROR_RESPONSE);
+    EXPECT_EQ(b.access(false, 0x028, data, 4, false), tlm::TLM_ADDRESS_ERROR_RESPONSE);
     EXPECT_EQ(b.access(false, RV_SCU_ID, data, 2, false), tlm::TLM_BURST_ERROR_RESPONSE);
     // A two-word burst over consecutive registers.
     EXPECT_EQ(b.access(true, RV_SCU_VOL_DIM_X, data, 8, false), tlm::TLM_OK_RESPONSE);

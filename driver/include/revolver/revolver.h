@@ -38,6 +38,7 @@ typedef enum rv_status {
     RV_ERR_DEVICE = 19,        /**< the device reported an error (see rv_device_error) */
     RV_ERR_UNSUPPORTED = 20,   /**< the device does not implement the requested mode */
     RV_ERR_NO_MEMORY = 21,     /**< the driver could not allocate its state */
+    RV_ERR_NO_RAYTRACE = 22,   /**< ray tracing is on but rv_set_raytrace was never called */
 } rv_status;
 
 /** Opaque device handle. */
@@ -112,7 +113,25 @@ typedef struct rv_mode {
     int opacity_correction;     /**< 1: correct each sample's opacity for its step length
                                      (docs/design.md, "Opacity correction"); 0: the paper's LUT */
     rv_precision precision;     /**< the LUT outputs' and the VCP tree's arithmetic */
+    int raytrace;               /**< 1: volume ray tracing (s.5; parameters from rv_set_raytrace);
+                                     needs the discrete model, no shading, the machine's sampling,
+                                     memory and float precision */
 } rv_mode;
+
+/** How the reflected and refracted rays weigh into the pixel (docs/design.md, "Weights"). */
+typedef enum rv_weighting {
+    RV_WEIGHT_FRESNEL = 0, /**< Fresnel reflectance from the two refractive indices; the rest refracts */
+    RV_WEIGHT_FIXED = 1    /**< the fixed shares `reflect` and `transmit` */
+} rv_weighting;
+
+/** Volume ray tracing (s.5, docs/design.md "Ray tracing"). */
+typedef struct rv_raytrace {
+    float delta;          /**< surface threshold on adjacent sample values, finite, > 0 */
+    uint32_t max_bounces; /**< intersections traced per pixel, 0..7 (3: at most 15 rays) */
+    uint32_t skip;        /**< differences a higher-order ray ignores next to its origin, 0..8 */
+    rv_weighting weighting;
+    float reflect, transmit; /**< RV_WEIGHT_FIXED: shares, each >= 0, sum <= 1 */
+} rv_raytrace;
 
 /** The VMU nodes' DRAM (s.4.4): the machine cycle follows from it (docs/design.md, "Timing"). */
 typedef enum rv_dram_layout {
@@ -130,7 +149,7 @@ typedef struct rv_timing {
 /** What the device reports about the last frame. */
 typedef struct rv_frame_info {
     uint64_t simulated_ns;      /**< first ray issued to last pixel written (upload excluded) */
-    uint32_t rays;              /**< rays issued: one per pixel */
+    uint32_t rays;              /**< rays issued: one per pixel, plus the higher-order rays */
     uint64_t samples;           /**< samples composited */
     uint32_t machine_cycle_ps;  /**< the frame's machine cycle */
     uint32_t parameter_load_ns; /**< the SCU passing the parameters on, before the first ray */
@@ -175,6 +194,8 @@ typedef struct rv_section {
 rv_status rv_set_section(rv_device *dev, const rv_section *section);
 /** Set the DRAM timing (the defaults after open are the paper's 160 / 80 ns, page pairs). */
 rv_status rv_set_timing(rv_device *dev, const rv_timing *timing);
+/** Ray-tracing parameters; used when rv_mode.raytrace is 1. */
+rv_status rv_set_raytrace(rv_device *dev, const rv_raytrace *raytrace);
 /** Start rendering one frame; returns at once. */
 rv_status rv_render_start(rv_device *dev);
 /** Wait for the frame started by rv_render_start (timeout in device microseconds). */

@@ -112,6 +112,12 @@
 #define RV_SCU_SPACING_X 0x0DCu
 #define RV_SCU_SPACING_Y 0x0E0u
 #define RV_SCU_SPACING_Z 0x0E4u
+#define RV_SCU_RT_DELTA 0x0E8u
+#define RV_SCU_RT_BOUNCES 0x0ECu
+#define RV_SCU_RT_SKIP 0x0F0u
+#define RV_SCU_RT_WEIGHTING 0x0F4u
+#define RV_SCU_RT_REFLECT 0x0F8u
+#define RV_SCU_RT_TRANSMIT 0x0FCu
 #define RV_SCU_CUT_COUNT 0x100u
 #define RV_SCU_CUT_BASE 0x104u /* plane i: 6 float32 words at BASE + 24 i: point x, y, z, normal x, y, z */
 #define RV_SCU_CUT0_PX (RV_SCU_CUT_BASE + 0x00u)
@@ -175,6 +181,7 @@
 #define RV_LUT_ENTRIES 0x004u
 #define RV_LUT_INDEX_MODE 0x008u
 #define RV_LUT_LATENCY 0x00Cu
+#define RV_LUT_RT_DELTA 0x010u
 
 /* Ray generator */
 #define RV_RAYGEN_ID 0x000u
@@ -201,6 +208,9 @@
 #define RV_RAYGEN_SPACING_X 0x06Cu
 #define RV_RAYGEN_SPACING_Y 0x070u
 #define RV_RAYGEN_SPACING_Z 0x074u
+#define RV_RAYGEN_RT_DELTA 0x078u
+#define RV_RAYGEN_RT_BOUNCES 0x07Cu
+#define RV_RAYGEN_RT_SKIP 0x080u
 #define RV_RAYGEN_CUT_COUNT 0x100u
 #define RV_RAYGEN_CUT_BASE 0x104u /* as RV_SCU_CUT_BASE */
 #define RV_RAYGEN_SECTION_CTRL 0x200u
@@ -262,6 +272,9 @@
 #define RV_SHADE_AMBIENT 0x014u
 #define RV_SHADE_DIFFUSE 0x018u
 #define RV_SHADE_LATENCY 0x01Cu
+#define RV_SHADE_RT_WEIGHTING 0x020u
+#define RV_SHADE_RT_REFLECT 0x024u
+#define RV_SHADE_RT_TRANSMIT 0x028u
 
 /* Frame buffer */
 #define RV_FB_ID 0x000u
@@ -310,6 +323,7 @@
 #define RV_SCU_ERR_INTERNAL_BUS 0x0Bu /* a unit answered an internal transaction with an error */
 #define RV_SCU_ERR_UNSUPPORTED 0x0Cu  /* the command or mode is not implemented */
 #define RV_SCU_ERR_BAD_TIMING 0x0Du   /* DRAM times or layout out of range */
+#define RV_SCU_ERR_BAD_RAYTRACE 0x0Eu /* ray-tracing parameters (RT_*) out of range */
 
 /* --- RV_SCU_VOL_FORMAT values --- */
 #define RV_VOL_FORMAT_U8 0u  /* 1 byte per voxel */
@@ -354,6 +368,16 @@
 #define RV_MODE_PRECISION_FIXED8 1u  /* unsigned fractions of 8 bits */
 #define RV_MODE_PRECISION_FIXED12 2u /* 12 bits */
 #define RV_MODE_PRECISION_FIXED16 3u /* 16 bits */
+/* Bit 12: volume ray tracing (s.5): surfaces, reflected and refracted rays. */
+#define RV_MODE_RAYTRACE_SHIFT 12u
+#define RV_MODE_RAYTRACE_MASK (0x1u << RV_MODE_RAYTRACE_SHIFT)
+
+/* --- Ray tracing (s.5): RV_SCU_RT_* --- */
+#define RV_RT_MAX_BOUNCES 7u        /* at most 2^8 - 1 = 255 rays per pixel */
+#define RV_RT_DEFAULT_BOUNCES 3u    /* the paper's assumption (s.5.3): 15 rays per pixel */
+#define RV_RT_MAX_SKIP 8u
+#define RV_RT_WEIGHT_FRESNEL 0u     /* Fresnel reflectance, the rest refracted */
+#define RV_RT_WEIGHT_FIXED 1u       /* RT_REFLECT and RT_TRANSMIT */
 
 /* --- RV_VCP_CTRL and RV_SHADE_CTRL values --- */
 #define RV_VCP_CTRL_DEPTH (1u << 0)    /* composite the depth channel too */
@@ -424,7 +448,7 @@
     X(SCU, STREAM_LEFT, RO, 0, "Bytes the active stream still expects")                     \
     X(SCU, IMG_WIDTH, RW, 0, "Image width in pixels, 1..8192")                               \
     X(SCU, IMG_HEIGHT, RW, 0, "Image height in pixels, 1..8192")                             \
-    X(SCU, RENDER_MODE, RW, 0, "bit 0 model, bit 1 projection, bits 2-3 LUT index, bit 4 shading") \
+    X(SCU, RENDER_MODE, RW, 0, "bit 0 model, 1 projection, 2-3 LUT index, 4 shading, 5 sampling, 6-7 memory, 8 account, 9 opacity correction, 10-11 precision, 12 ray tracing") \
     X(SCU, EYE_X, RW, 0, "Eye x, float32 bits")                                             \
     X(SCU, EYE_Y, RW, 0, "Eye y, float32 bits")                                             \
     X(SCU, EYE_Z, RW, 0, "Eye z, float32 bits")                                             \
@@ -459,6 +483,12 @@
     X(SCU, SPACING_X, RW, RV_SPACING_ONE, "Voxel spacing along x (world units), float32 bits")\
     X(SCU, SPACING_Y, RW, RV_SPACING_ONE, "Voxel spacing along y, float32 bits")              \
     X(SCU, SPACING_Z, RW, RV_SPACING_ONE, "Voxel spacing along z, float32 bits")              \
+    X(SCU, RT_DELTA, RW, 0, "Ray tracing: surface threshold delta on adjacent values, float32 bits") \
+    X(SCU, RT_BOUNCES, RW, RV_RT_DEFAULT_BOUNCES, "Ray tracing: intersections traced, 0..7")   \
+    X(SCU, RT_SKIP, RW, 1, "Ray tracing: differences a higher-order ray ignores at its origin, 0..8") \
+    X(SCU, RT_WEIGHTING, RW, RV_RT_WEIGHT_FRESNEL, "Ray tracing: 0 Fresnel, 1 fixed coefficients") \
+    X(SCU, RT_REFLECT, RW, 0, "Ray tracing, fixed weighting: reflected share, float32 bits")  \
+    X(SCU, RT_TRANSMIT, RW, 0, "Ray tracing, fixed weighting: refracted share, float32 bits") \
     X(SCU, CUT_COUNT, RW, 0, "Cut planes in use, 0..6")                                       \
     X(SCU, CUT0_PX, RW, 0, "Cut plane 0 point x, float32 bits")                               \
     X(SCU, CUT0_PY, RW, 0, "Cut plane 0 point y, float32 bits")                               \
@@ -516,6 +546,7 @@
     X(LUT, ENTRIES, RW, 0, "Entries in the table: 256 or 65536")                             \
     X(LUT, INDEX_MODE, RW, 0, "Index mode, as RENDER_MODE bits 2-3")                         \
     X(LUT, LATENCY, RO, RV_LUT_LATENCY_CYCLES, "Stage latency in machine cycles")             \
+    X(LUT, RT_DELTA, RW, 0, "Ray tracing: surface-candidate threshold delta, float32 bits")   \
     X(RAYGEN, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                       \
     X(RAYGEN, CTRL, RW, 0, "bit 0 START: generate the frame's rays")                         \
     X(RAYGEN, STATUS, RO, 0, "bit 0 BUSY")                                                   \
@@ -540,6 +571,9 @@
     X(RAYGEN, SPACING_X, RW, RV_SPACING_ONE, "Voxel spacing along x, float32 bits")           \
     X(RAYGEN, SPACING_Y, RW, RV_SPACING_ONE, "Voxel spacing along y, float32 bits")           \
     X(RAYGEN, SPACING_Z, RW, RV_SPACING_ONE, "Voxel spacing along z, float32 bits")           \
+    X(RAYGEN, RT_DELTA, RW, 0, "Ray tracing: delta, passed with the rays, float32 bits")     \
+    X(RAYGEN, RT_BOUNCES, RW, RV_RT_DEFAULT_BOUNCES, "Ray tracing: intersections traced")      \
+    X(RAYGEN, RT_SKIP, RW, 1, "Ray tracing: differences a higher-order ray ignores")          \
     X(RAYGEN, CUT_COUNT, RW, 0, "Cut planes in use, 0..6")                                    \
     X(RAYGEN, CUT0_PX, RW, 0, "Cut plane 0 point x, float32 bits")                            \
     X(RAYGEN, CUT0_PY, RW, 0, "Cut plane 0 point y, float32 bits")                            \
@@ -596,6 +630,9 @@
     X(SHADE, AMBIENT, RW, 0, "Ambient term of the shading factor, float32 bits")              \
     X(SHADE, DIFFUSE, RW, 0, "Diffuse term of the shading factor, float32 bits")              \
     X(SHADE, LATENCY, RO, RV_SHADE_LATENCY_CYCLES, "Stage latency in machine cycles")         \
+    X(SHADE, RT_WEIGHTING, RW, RV_RT_WEIGHT_FRESNEL, "Ray tracing: as RV_SCU_RT_WEIGHTING")   \
+    X(SHADE, RT_REFLECT, RW, 0, "Ray tracing: fixed reflected share, float32 bits")           \
+    X(SHADE, RT_TRANSMIT, RW, 0, "Ray tracing: fixed refracted share, float32 bits")          \
     X(FB, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                           \
     X(FB, WIDTH, RW, 0, "Frame width in pixels")                                             \
     X(FB, HEIGHT, RW, 0, "Frame height in pixels")                                           \
