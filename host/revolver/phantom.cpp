@@ -122,8 +122,11 @@ std::vector<uint8_t> glass_ball(uint32_t nx, uint32_t ny, uint32_t nz)
                                      (z - fz * nz) * (z - fz * nz));
                 };
                 double value = 0;
-                if (dist(0.5, 0.28, 0.5) <= 0.17 * n) {
-                    value = 250;
+                // The glass's edge voxels hold their share inside (partial volume, as a scanner
+                // sees an edge), which lets the hits lie between samples (rt::crossing).
+                const double glass = std::clamp(0.17 * n - dist(0.5, 0.28, 0.5) + 0.5, 0.0, 1.0);
+                if (glass > 0) {
+                    value = 250 * glass;
                 } else {
                     // The cloud: a checker of soft lumps, fading in over `edge` voxels.
                     const double fade = std::clamp((0.3 * n - dist(0.5, 0.64, 0.5)) / edge, 0.0, 1.0);

@@ -20,7 +20,7 @@ std::vector<uint8_t> radial_ball(uint32_t nx, uint32_t ny, uint32_t nz);
 // r mod p >= p / 2, else 0. Seen from the centre, every ray meets a surface every p / 2.
 std::vector<uint8_t> nested_shells(uint32_t nx, uint32_t ny, uint32_t nz);
 // A glass ball in front of a translucent patterned cloud, for ray tracing: the ball (value 250,
-// radius 0.17 n) at (0.5, 0.28, 0.5) n; the cloud a ball of radius 0.3 n at (0.5, 0.64, 0.5) n of
+// radius 0.17 n, its edge voxels holding their share inside) at (0.5, 0.28, 0.5) n; the cloud a ball of radius 0.3 n at (0.5, 0.64, 0.5) n of
 // values 20..100 in a checker of soft lumps (period n / 8), fading in over n / 32 voxels. The
 // cloud's values change by less than 50 per voxel for n >= 64, so a delta of 100 finds only the
 // glass.
