@@ -184,14 +184,17 @@ void prepare(session& m, const loaded_scene& l, double& upload_ns, double& lut_n
 }
 
 // The frame time the progress display expects: (rays + the 12-cycle drain) x the machine cycle
-// (docs/design.md, "Timing"); for display only, the report's figures are the device's.
+// (docs/design.md, "Timing"), at most with ray tracing; for display only, the report's figures
+// are the device's.
 double expected_frame_ns(const loaded_scene& l)
 {
     const rv_timing& t = l.s.timing;
     const double cycle_ns = rv::machine_cycle_ps(l.s.mode.model == RV_CONTINUOUS, t.dram_access_ps,
                                                  t.dram_page_ps, static_cast<uint32_t>(t.layout),
                                                  l.s.mode.raytrace != 0) / 1e3;
-    return (static_cast<double>(l.s.view.width) * l.s.view.height + 12) * cycle_ns;
+    // Ray tracing: the worst case, 2^(b+1) - 1 rays a pixel (the display shows the share of it).
+    const double rays_per_pixel = l.s.mode.raytrace ? (2u << l.s.raytrace.max_bounces) - 1 : 1;
+    return (static_cast<double>(l.s.view.width) * l.s.view.height * rays_per_pixel + 12) * cycle_ns;
 }
 
 std::vector<float> render_frame(session& m, const loaded_scene& l, rv_frame_info& info)

@@ -141,6 +141,7 @@ TEST(RaytraceVpAgainstPlain, SameBitsAndRays)
         uint32_t nx, ny, nz;
         bool perspective, cut, anisotropic, opacity_correction, u16, difference_index;
         rv_raytrace rt;
+        bool diagonal = false; // parallel rays with |dx| = |dy|: a tie of the principal axis
     };
     const variant variants[] = {
         {"glass ball, perspective, Fresnel", 64, 64, 64, true, false, false, false, false, false, fresnel(100)},
@@ -151,6 +152,7 @@ TEST(RaytraceVpAgainstPlain, SameBitsAndRays)
          rv_raytrace{100, 5, 0, RV_WEIGHT_FRESNEL, 0, 0}},
         {"16-bit volume, difference index", 40, 40, 40, true, false, false, false, true, true, fresnel(100 * 257)},
         {"no bounces: eq. (1) only", 64, 64, 64, true, false, false, false, false, false, fresnel(100, 0)},
+        {"principal-axis ties, parallel", 64, 64, 64, false, false, false, false, false, false, fresnel(100), true},
     };
     for (const variant& v : variants) {
         SCOPED_TRACE(v.name);
@@ -174,7 +176,8 @@ TEST(RaytraceVpAgainstPlain, SameBitsAndRays)
         s.mode.opacity_correction = v.opacity_correction ? 1 : 0;
         s.mode.lut_index = v.difference_index ? RV_INDEX_DIFFERENCE : RV_INDEX_VALUE;
         const float c[3] = {v.nx / 2.0f, v.ny / 2.0f, v.nz / 2.0f};
-        const float eye[3] = {c[0] + 15, c[1] - 2.2f * v.ny, c[2] + 20};
+        const float eye[3] = {v.diagonal ? c[0] - 2.2f * v.nx : c[0] + 15, c[1] - 2.2f * v.ny,
+                              v.diagonal ? c[2] : c[2] + 20};
         s.view = v.perspective ? perspective_view(eye, c, 48, 40) : parallel_view(v.nx, eye, 48, 60);
         if (!v.perspective) for (int i = 0; i < 3; ++i) s.view.center[i] = c[i];
         std::vector<rv_plane> cuts;
@@ -241,6 +244,61 @@ TEST(RaytraceNormals, BallAlongAnAxisWithinTheQuantisationBound)
     const auto& centre = f.surfaces[n / 2 + n * (n / 2)];
     ASSERT_TRUE(centre.hit);
     EXPECT_LT(angle_deg(centre.surface.normal, {0, 0, 1}), 1e-9);
+}
+
+// The normal's fallbacks (docs/design.md, "Ray tracing"): a parallel ray that missed, or hit
+// another surface more than 4 slices away, is not used; with no product left the gradient of the
+// 5-voxel reads is; with that zero too the normal faces the ray. Never NaN, never zero-length.
+TEST(RaytraceNormals, FallbacksAreFiniteUnitVectors)
+{
+    using rv::rt::hit_record;
+    const uint32_t dims[3] = {16, 16, 16};
+    const double spacing[3] = {1, 1, 1};
+    const rv::eq::ray_geometry ray{{8.3, 7.6, -4}, {0, 0, 1}};
+    const rv::eq::slice_range s = rv::eq::sample_slices(ray, dims);
+    ASSERT_EQ(s.axis, 2u);
+    hit_record h;
+    h.main = 5;
+    h.v_main[0] = 0;
+    h.v_main[1] = 200;
+    for (auto& v : h.v_par) {
+        v[0] = 0;
+        v[1] = 200;
+    }
+    // All four at the same slice: the plane z = 5 exactly, facing the ray.
+    for (int& p : h.par) p = 5;
+    auto sf = rv::rt::surface_at(ray, s, dims, spacing, h);
+    EXPECT_EQ(sf.source, rv::rt::normal_source::parallel_rays);
+    EXPECT_NEAR(sf.normal.z, -1.0, 1e-15);
+    // W met a surface 7 slices further (another surface), E missed: S and N remain, opposite each
+    // other, so no product: the gradient, along z here.
+    h.par[rv::rt::west] = 12;
+    h.par[rv::rt::east] = -1;
+    sf = rv::rt::surface_at(ray, s, dims, spacing, h);
+    EXPECT_EQ(sf.source, rv::rt::normal_source::gradient);
+    EXPECT_NEAR(sf.normal.z, -1.0, 1e-15);
+    // Three neighbours (W missing): two products.
+    h.par[rv::rt::east] = 6;
+    h.par[rv::rt::west] = -1;
+    sf = rv::rt::surface_at(ray, s, dims, spacing, h);
+    EXPECT_EQ(sf.source, rv::rt::normal_source::partial);
+    EXPECT_NEAR(rv::rt::length(sf.normal), 1.0, 1e-12);
+    EXPECT_LT(sf.normal.z, 0.0);
+    EXPECT_GT(sf.normal.x, 0.0) << "the surface recedes towards +x, so the normal facing the ray leans to +x";
+    // Nothing usable and flat values: the normal faces the ray.
+    for (int& p : h.par) p = -1;
+    h.v_main[0] = h.v_main[1] = 100;
+    for (auto& v : h.v_par) v[0] = v[1] = 100;
+    sf = rv::rt::surface_at(ray, s, dims, spacing, h);
+    EXPECT_EQ(sf.source, rv::rt::normal_source::facing);
+    EXPECT_EQ(sf.normal.z, -1.0);
+    // A parallel ray outside the volume's side does not count either.
+    const rv::eq::ray_geometry edge{{0.2, 7.6, -4}, {0, 0, 1}};
+    for (int& p : h.par) p = 5;
+    h.v_main[1] = 200;
+    sf = rv::rt::surface_at(edge, rv::eq::sample_slices(edge, dims), dims, spacing, h);
+    EXPECT_EQ(sf.source, rv::rt::normal_source::partial) << "W lies at x = -0.8";
+    EXPECT_NEAR(sf.normal.z, -1.0, 1e-15);
 }
 
 // Oblique views: the figures docs/design.md quotes (median and 90th percentile of the error), for
@@ -469,6 +527,25 @@ TEST(RaytraceHardCases, NestedShellsGiveFifteenRaysAPixel)
     EXPECT_EQ(t.info.rays, 15u * 24 * 24);
     EXPECT_EQ(t.plain.rays, 15u * 24 * 24);
     EXPECT_EQ(t.vp, t.plain.rgba);
+}
+
+// The higher-order rays travel on their own link, shading -> ray generation, one transaction per
+// generation of a row, and each such batch goes round the pipeline once more.
+TEST(RaytraceTrace, ChildrenTakeTheFeedbackLink)
+{
+    scene s = slab_scene(20, 1.5f);
+    rv::test::vp_device d;
+    const rv_raytrace rt = fresnel(100);
+    rv::test::check(rv_set_raytrace(d.dev(), &rt), "raytrace");
+    rv_frame_info info{};
+    rv::test::render_vp(d, s, &info);
+    const uint64_t rows = s.view.height;
+    const uint64_t children = d.machine().link_children.transactions();
+    EXPECT_EQ(children, rows) << "one generation of children per row: the slab's face";
+    EXPECT_EQ(d.machine().link_rays.transactions(), rows + children);
+    EXPECT_EQ(d.machine().link_pixels.transactions(), rows + children);
+    EXPECT_EQ(d.machine().link_frame.transactions(), rows) << "each row written once";
+    EXPECT_EQ(info.rays, 3u * 16 * 16);
 }
 
 // Driver and device refuse what ray tracing cannot do, with a clear status, and stay usable.
