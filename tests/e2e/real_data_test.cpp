@@ -43,6 +43,7 @@ TEST_P(RealData, RendersTheHeadFromEverySide)
     check(rv_load_lut(d.dev(), lut.data(), lut.size()), "lut");
     check(rv_set_spacing(d.dev(), spacing), "spacing");
     check(rv_set_mode(d.dev(), &s.mode), "mode");
+    if (s.mode.raytrace) check(rv_set_raytrace(d.dev(), &s.raytrace), "ray tracing");
     const double c[3] = {s.view.center[0], s.view.center[1], s.view.center[2]};
     const double e[3] = {s.view.eye[0] - c[0], s.view.eye[1] - c[1], s.view.eye[2] - c[2]};
     const double radius = std::hypot(e[0], e[1]);
@@ -82,6 +83,7 @@ INSTANTIATE_TEST_SUITE_P(
     Scenes, RealData,
     testing::Values(real_scene{"ct-head-bone.json", "out/data/cranium.nhdr", "invesalius-examples"},
                     real_scene{"ct-head-skin.json", "out/data/cranium.nhdr", "invesalius-examples"},
+                    real_scene{"ct-head-glass.json", "out/data/cranium.nhdr", "invesalius-examples"},
                     real_scene{"mri-head.json", "/usr/share/mricron/templates/ch2.nii.gz", "mricron-data"},
                     real_scene{"mri-head-translucent.json", "/usr/share/mricron/templates/ch2.nii.gz",
                                "mricron-data"}),
