@@ -672,6 +672,10 @@ int run_reference(const reference_options& opt)
     const auto wall_start = clock_type::now();
     const loaded_scene l = load(opt.scene);
     if (l.s.section.enabled) throw run_error("reference: the cross-section has no reference; remove it");
+    if (l.s.mode.raytrace) {
+        throw run_error("reference: ray tracing has no reference renderer (its surfaces and normals are "
+                        "the machine's own definition); use \"mode\": \"volume\"");
+    }
     rv::reference::settings settings;
     try {
         settings = rv::reference::settings_from(l.s.view, l.s.mode, opt.step, l.s.spacing);

@@ -135,6 +135,38 @@ TEST_F(Cli, RendersASceneWithEveryOutput)
     EXPECT_GT(covered, alpha.size() / 4) << "the phantom is in view";
 }
 
+// A ray-traced scene: the report says so and gives its figures; the EXR header names the mode;
+// the reference renderer refuses it; a raytrace scene with the continuous model fails naming it.
+TEST_F(Cli, RendersARayTracedScene)
+{
+    json d = json::parse(R"({
+        "volume": {"phantom": "glass-ball", "dims": [32, 32, 32]},
+        "mode": "raytrace",
+        "raytrace": {"delta": 100},
+        "lut": {"points": [[0, 0, 0, 0, 0, 1], [19, 0, 0, 0, 0, 1], [20, 0.2, 0.4, 1, 0.05, 1],
+                           [110, 1, 0.5, 0.1, 0.1, 1], [111, 0, 0, 0, 0, 1], [200, 1, 1, 1, 0.01, 1.5]]},
+        "camera": {"eye": [16, -40, 20], "center": [16, 16, 16], "up": [0, 0, 1],
+                   "fov_deg": 40, "width": 24, "height": 24}
+    })");
+    const std::string scene = write_scene("rt.json", d.dump());
+    ASSERT_EQ(run("render " + scene + " -o " + path("rt.exr") + " --report " + path("rt.out.json")), 0) << m_err;
+    const json report = json::parse(std::ifstream(path("rt.out.json")));
+    EXPECT_EQ(report["mode"], "raytrace");
+    EXPECT_EQ(report["machine_cycle_ns"], 640.0);
+    EXPECT_GT(report["rays"].get<double>(), 24.0 * 24.0) << "the glass ball is hit";
+    EXPECT_EQ(report["raytrace"]["max_rays_per_pixel"], 15);
+    EXPECT_EQ(report["simulated_ns"], (report["rays"].get<uint64_t>() + 12) * 640);
+    Imf::InputFile exr(path("rt.exr").c_str());
+    const auto* mode = exr.header().findTypedAttribute<Imf::StringAttribute>("revolver:mode");
+    ASSERT_NE(mode, nullptr);
+    EXPECT_EQ(mode->value(), "raytrace");
+    EXPECT_EQ(run("reference " + scene + " -o " + path("ref.exr")), 1);
+    EXPECT_NE(m_err.find("ray tracing"), std::string::npos) << m_err;
+    EXPECT_FALSE(fs::exists(path("ref.exr")));
+    d["model"] = "continuous";
+    expect_failure(write_scene("rtc.json", d.dump()), "discrete");
+}
+
 TEST_F(Cli, TheScenesDramTimesSetTheFrameTime)
 {
     // Continuous model, page pairs: cycle = 2 x (100 + 30) = 260 ns; random: 4 x 100 = 400 ns.
