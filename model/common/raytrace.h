@@ -22,10 +22,10 @@ enum parallel : unsigned { west = 0, east = 1, south = 2, north = 3 };
 constexpr int k_offset[4][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
 
 // A parallel ray's hit counts for the normal only within this many slices of the main ray's
-// hit; further away it has met another surface (docs/design.md, "Normals").
+// hit; further away it has met another surface (docs/design.md, "Ray tracing").
 constexpr int k_neighbour_slices = 4;
 
-// How higher-order rays weigh into the pixel (not in the paper: docs/design.md, "Weights").
+// How higher-order rays weigh into the pixel (not in the paper: docs/design.md, "Ray tracing").
 enum class weighting : uint32_t { fresnel = 0, fixed = 1 };
 
 struct params {
@@ -253,7 +253,7 @@ inline scatter scatter_at(const vec3& d, const vec3& n, float n_before, float n_
     return out;
 }
 
-// The shares of the reflected and the refracted ray (docs/design.md, "Weights").
+// The shares of the reflected and the refracted ray (docs/design.md, "Ray tracing").
 inline void shares(const scatter& sc, const params& p, float& reflected, float& refracted)
 {
     if (p.weights == weighting::fixed) {

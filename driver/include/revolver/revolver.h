@@ -118,7 +118,7 @@ typedef struct rv_mode {
                                      memory and float precision */
 } rv_mode;
 
-/** How the reflected and refracted rays weigh into the pixel (docs/design.md, "Weights"). */
+/** How the reflected and refracted rays weigh into the pixel (docs/design.md, "Ray tracing"). */
 typedef enum rv_weighting {
     RV_WEIGHT_FRESNEL = 0, /**< Fresnel reflectance from the two refractive indices; the rest refracts */
     RV_WEIGHT_FIXED = 1    /**< the fixed shares `reflect` and `transmit` */
