@@ -72,7 +72,7 @@ inline void cross_read(const Fetch& voxel, double pu, double pv, int nu, int nv,
 struct hit_record {
     int main = -1;              // sample index of the main ray's hit (-1: none)
     int par[4] = {-1, -1, -1, -1}; // the parallel rays' hits
-    float n_before = 1.0f, n_after = 1.0f; // refractive indices of samples main-1 and main
+    float n_before = 1.0f, n_after = 1.0f; // refractive indices before and after the surface
     float v_main[2] = {0, 0};   // values of samples main-1, main (the gradient fallback)
     float v_par[4][2] = {};     // the parallel rays' values there
     // Where between samples hit-1 and hit each ray's surface lies (0: at hit-1, 1: at hit).
@@ -116,8 +116,10 @@ inline hit_record select_hits(const uint8_t* flags, int main_count, int parallel
             h.at_par[p] = crossing(par + p, h.par[p], parallel_count, 4);
         }
     }
-    h.n_before = refraction[j - 1];
-    h.n_after = refraction[j];
+    // The media on either side: the samples beyond the candidate pair (j-2 and j+1, clamped to
+    // the ray), past a partial-volume voxel that mixes the two.
+    h.n_before = refraction[std::max(j - 2, 0)];
+    h.n_after = refraction[std::min(j + 1, main_count - 1)];
     h.v_main[0] = values[j - 1];
     h.v_main[1] = values[j];
     if (j >= parallel_count) return h; // the parallel rays were not read: no normal needed
