@@ -301,6 +301,26 @@ TEST(RaytraceNormals, FallbacksAreFiniteUnitVectors)
     EXPECT_NEAR(sf.normal.z, -1.0, 1e-15);
 }
 
+// A partial-volume edge: the candidate pair holds a voxel half inside; the hit lies where the
+// values cross the level halfway between the media, and the indices are the media's own, not the
+// mixed voxel's.
+TEST(RaytraceNormals, PartialVolumeEdgeUsesTheMediaOnEitherSide)
+{
+    const float values[6] = {0, 0, 125, 250, 250, 250};
+    const float index[6] = {1.0f, 1.0f, 1.25f, 1.5f, 1.5f, 1.5f};
+    uint8_t flags[6] = {0, 0, 1, 1, 0, 0}; // |125 - 0| and |250 - 125| >= delta 100
+    const float par[24] = {};
+    const rv::rt::hit_record h = rv::rt::select_hits(flags, 6, 0, values, index, par);
+    EXPECT_EQ(h.main, 2);
+    EXPECT_EQ(h.n_before, 1.0f);
+    EXPECT_EQ(h.n_after, 1.5f);
+    EXPECT_EQ(h.at_main, 1.0f) << "level 125 is reached at sample 2";
+    const float step[4] = {0, 0, 250, 250};
+    EXPECT_EQ(rv::rt::crossing(step, 2, 4), 0.5f) << "a step edge: the pair's midpoint";
+    const float ramp[4] = {0, 50, 250, 250};
+    EXPECT_FLOAT_EQ(rv::rt::crossing(ramp, 2, 4), 75.0f / 200.0f);
+}
+
 // Oblique views: the figures docs/design.md quotes (median and 90th percentile of the error), for
 // a binary ball and a partial-volume one. Every normal is a finite unit vector facing the ray.
 TEST(RaytraceNormals, ObliqueViewFiguresAndUnitNormals)
