@@ -30,115 +30,90 @@ constexpr ellipsoid k_table[] = {
     {0.1, 0.0230, 0.046, 0.020, 0.06, -0.6050, 0.00, 0.0},
 };
 
-} // namespace
+struct point {
+    double x, y, z;
+};
 
-std::vector<uint8_t> shepp_logan(uint32_t nx, uint32_t ny, uint32_t nz)
+double distance(const point& a, const point& b)
+{
+    return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
+}
+
+// nx x ny x nz voxels, x fastest, each `value_at` its centre (i + 0.5, j + 0.5, k + 0.5),
+// rounded to 8 bits.
+template <class Value>
+std::vector<uint8_t> generate(uint32_t nx, uint32_t ny, uint32_t nz, const Value& value_at)
 {
     std::vector<uint8_t> v(static_cast<size_t>(nx) * ny * nz);
-    const double pi = std::acos(-1.0);
     for (uint32_t k = 0; k < nz; ++k) {
-        // Voxel centres mapped onto [-1, 1].
-        const double z = (2.0 * k + 1.0) / nz - 1.0;
         for (uint32_t j = 0; j < ny; ++j) {
-            const double y = (2.0 * j + 1.0) / ny - 1.0;
             for (uint32_t i = 0; i < nx; ++i) {
-                const double x = (2.0 * i + 1.0) / nx - 1.0;
-                double value = 0.0;
-                for (const ellipsoid& e : k_table) {
-                    const double phi = e.phi_deg * pi / 180.0;
-                    const double dx = x - e.x0, dy = y - e.y0, dz = z - e.z0;
-                    const double u = std::cos(phi) * dx + std::sin(phi) * dy;
-                    const double w = -std::sin(phi) * dx + std::cos(phi) * dy;
-                    const double r = (u * u) / (e.a * e.a) + (w * w) / (e.b * e.b) +
-                                     (dz * dz) / (e.c * e.c);
-                    if (r <= 1.0) {
-                        value += e.intensity;
-                    }
-                }
-                const double scaled = std::clamp(value, 0.0, 1.0) * 255.0;
                 v[i + static_cast<size_t>(nx) * (j + static_cast<size_t>(ny) * k)] =
-                    static_cast<uint8_t>(std::lround(scaled));
+                    static_cast<uint8_t>(std::lround(value_at(point{i + 0.5, j + 0.5, k + 0.5})));
             }
         }
     }
     return v;
 }
 
+} // namespace
+
+std::vector<uint8_t> shepp_logan(uint32_t nx, uint32_t ny, uint32_t nz)
+{
+    const double pi = std::acos(-1.0);
+    return generate(nx, ny, nz, [&](const point& p) {
+        // Voxel centres mapped onto [-1, 1].
+        const double x = 2.0 * p.x / nx - 1.0, y = 2.0 * p.y / ny - 1.0, z = 2.0 * p.z / nz - 1.0;
+        double value = 0.0;
+        for (const ellipsoid& e : k_table) {
+            const double phi = e.phi_deg * pi / 180.0;
+            const double dx = x - e.x0, dy = y - e.y0, dz = z - e.z0;
+            const double u = std::cos(phi) * dx + std::sin(phi) * dy;
+            const double w = -std::sin(phi) * dx + std::cos(phi) * dy;
+            const double r = (u * u) / (e.a * e.a) + (w * w) / (e.b * e.b) + (dz * dz) / (e.c * e.c);
+            if (r <= 1.0) value += e.intensity;
+        }
+        return std::clamp(value, 0.0, 1.0) * 255.0;
+    });
+}
 
 // A ball whose value falls linearly with the distance from the volume's centre: 255 at the
 // centre, 128 at radius 0.4 of the smallest side (voxel centres at i + 0.5). Its iso-surfaces
 // are concentric spheres, which makes it a test object for shading and sampling.
 std::vector<uint8_t> radial_ball(uint32_t nx, uint32_t ny, uint32_t nz)
 {
-    std::vector<uint8_t> v(static_cast<size_t>(nx) * ny * nz);
     const double radius = 0.4 * std::min({nx, ny, nz});
-    const double cx = nx / 2.0, cy = ny / 2.0, cz = nz / 2.0;
-    for (uint32_t k = 0; k < nz; ++k) {
-        for (uint32_t j = 0; j < ny; ++j) {
-            for (uint32_t i = 0; i < nx; ++i) {
-                const double r = std::sqrt((i + 0.5 - cx) * (i + 0.5 - cx) +
-                                           (j + 0.5 - cy) * (j + 0.5 - cy) +
-                                           (k + 0.5 - cz) * (k + 0.5 - cz));
-                const double value = 255.0 - 127.0 * r / radius;
-                v[i + static_cast<size_t>(nx) * (j + static_cast<size_t>(ny) * k)] =
-                    static_cast<uint8_t>(std::lround(std::clamp(value, 0.0, 255.0)));
-            }
-        }
-    }
-    return v;
+    const point centre{nx / 2.0, ny / 2.0, nz / 2.0};
+    return generate(nx, ny, nz, [&](const point& p) {
+        return std::clamp(255.0 - 127.0 * distance(p, centre) / radius, 0.0, 255.0);
+    });
 }
 
 std::vector<uint8_t> nested_shells(uint32_t nx, uint32_t ny, uint32_t nz)
 {
-    std::vector<uint8_t> v(static_cast<size_t>(nx) * ny * nz);
     const double period = std::max(8.0, std::min({nx, ny, nz}) / 16.0);
-    const double cx = nx / 2.0, cy = ny / 2.0, cz = nz / 2.0;
-    for (uint32_t k = 0; k < nz; ++k) {
-        for (uint32_t j = 0; j < ny; ++j) {
-            for (uint32_t i = 0; i < nx; ++i) {
-                const double r = std::sqrt((i + 0.5 - cx) * (i + 0.5 - cx) +
-                                           (j + 0.5 - cy) * (j + 0.5 - cy) +
-                                           (k + 0.5 - cz) * (k + 0.5 - cz));
-                v[i + static_cast<size_t>(nx) * (j + static_cast<size_t>(ny) * k)] =
-                    std::fmod(r, period) >= period / 2 ? 200 : 0;
-            }
-        }
-    }
-    return v;
+    const point centre{nx / 2.0, ny / 2.0, nz / 2.0};
+    return generate(nx, ny, nz, [&](const point& p) {
+        return std::fmod(distance(p, centre), period) >= period / 2 ? 200.0 : 0.0;
+    });
 }
 
 std::vector<uint8_t> glass_ball(uint32_t nx, uint32_t ny, uint32_t nz)
 {
-    std::vector<uint8_t> v(static_cast<size_t>(nx) * ny * nz);
     const double n = std::min({nx, ny, nz});
     const double pi = 3.14159265358979323846;
     const double period = n / 8.0, edge = std::max(2.0, n / 32.0);
-    for (uint32_t k = 0; k < nz; ++k) {
-        for (uint32_t j = 0; j < ny; ++j) {
-            for (uint32_t i = 0; i < nx; ++i) {
-                const double x = i + 0.5, y = j + 0.5, z = k + 0.5;
-                auto dist = [&](double fx, double fy, double fz) {
-                    return std::sqrt((x - fx * nx) * (x - fx * nx) + (y - fy * ny) * (y - fy * ny) +
-                                     (z - fz * nz) * (z - fz * nz));
-                };
-                double value = 0;
-                // The glass's edge voxels hold their share inside (partial volume, as a scanner
-                // sees an edge), which lets the hits lie between samples (rt::crossing).
-                const double glass = std::clamp(0.17 * n - dist(0.5, 0.28, 0.5) + 0.5, 0.0, 1.0);
-                if (glass > 0) {
-                    value = 250 * glass;
-                } else {
-                    // The cloud: a checker of soft lumps, fading in over `edge` voxels.
-                    const double fade = std::clamp((0.3 * n - dist(0.5, 0.64, 0.5)) / edge, 0.0, 1.0);
-                    const double pattern = std::sin(2 * pi * x / period) * std::sin(2 * pi * z / period);
-                    value = fade * (60.0 + 40.0 * pattern);
-                }
-                v[i + static_cast<size_t>(nx) * (j + static_cast<size_t>(ny) * k)] =
-                    static_cast<uint8_t>(std::lround(value));
-            }
-        }
-    }
-    return v;
+    const point glass_centre{0.5 * nx, 0.28 * ny, 0.5 * nz}, cloud_centre{0.5 * nx, 0.64 * ny, 0.5 * nz};
+    return generate(nx, ny, nz, [&](const point& p) {
+        // The glass's edge voxels hold their share inside (partial volume, as a scanner sees an
+        // edge), which lets the hits lie between samples (rt::crossing).
+        const double glass = std::clamp(0.17 * n - distance(p, glass_centre) + 0.5, 0.0, 1.0);
+        if (glass > 0) return 250 * glass;
+        // The cloud: a checker of soft lumps, fading in over `edge` voxels.
+        const double fade = std::clamp((0.3 * n - distance(p, cloud_centre)) / edge, 0.0, 1.0);
+        const double pattern = std::sin(2 * pi * p.x / period) * std::sin(2 * pi * p.z / period);
+        return fade * (60.0 + 40.0 * pattern);
+    });
 }
 
 } // namespace rv::host

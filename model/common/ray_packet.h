@@ -24,7 +24,6 @@ struct ray_record {
     double section_t = 0;
     // Ray tracing (s.5, docs/design.md "Ray tracing"). Set by the ray generator:
     uint8_t generation = 0;  // 0 primary, k: after k intersections
-    bool traced = false;     // ray tracing: its surfaces are looked for (s.5.1)
     bool spawns = false;     // a hit issues higher-order rays (generation < max bounces)
     int candidates_from = 1; // the first sample that may be a candidate
     float weight = 1.0f;     // its share of the pixel
@@ -47,10 +46,9 @@ struct ray_batch {
     bool opacity_correct = false; // the LUT raises each transparency to the sample's step
     unsigned fixed_bits = 0;      // 0: float datapath; else the LUT's and tree's fraction bits
     bool first = false;    // the frame's first batch
-    // Ray tracing: on, the surface threshold, and the row's generation of rays.
+    // Ray tracing: on (every ray's surfaces are looked for, s.5.1), and the surface threshold.
     bool raytrace = false;
     float rt_delta = 0.0f;
-    uint32_t row = 0;
     // Filled by the VMU: bank-conflicting reads and the stall cycles they cost (this row).
     uint64_t conflicts = 0, stall_cycles = 0;
     // Filled by the VMU nodes: one value per sample, in depth order.

@@ -92,6 +92,12 @@ inline float crossing(const float* v, int j, int count, int stride = 1)
     return std::clamp((level - a) / (b - a), 0.0f, 1.0f); // b != a: j is a candidate
 }
 
+// Whether parallel ray p's hit is near enough the main one to be the same surface.
+inline bool near_main_hit(const hit_record& h, unsigned p)
+{
+    return h.par[p] >= 1 && std::abs(h.par[p] - h.main) <= k_neighbour_slices;
+}
+
 // The VCP tree's selection (s.5.1): each of the 5 rays' candidate nearest the eye, among the
 // main ray's `main_count` samples and the parallel rays' `parallel_count`; then what the shading
 // stage needs about the main hit. `par` holds the parallel rays' values, 4 per sample. A parallel
@@ -104,18 +110,8 @@ inline hit_record select_hits(const uint8_t* flags, int main_count, int parallel
         if (flags[j] & 1u) h.main = j;
     }
     if (h.main < 0) return h;
-    for (unsigned p = 0; p < 4; ++p) {
-        for (int j = 0; j < parallel_count && h.par[p] < 0; ++j) {
-            if (flags[j] & (2u << p)) h.par[p] = j;
-        }
-    }
     const int j = h.main;
     h.at_main = crossing(values, j, main_count);
-    for (unsigned p = 0; p < 4; ++p) {
-        if (h.par[p] >= 1 && std::abs(h.par[p] - j) <= k_neighbour_slices) {
-            h.at_par[p] = crossing(par + p, h.par[p], parallel_count, 4);
-        }
-    }
     // The media on either side: the samples beyond the candidate pair (j-2 and j+1, clamped to
     // the ray), past a partial-volume voxel that mixes the two.
     h.n_before = refraction[std::max(j - 2, 0)];
@@ -124,6 +120,10 @@ inline hit_record select_hits(const uint8_t* flags, int main_count, int parallel
     h.v_main[1] = values[j];
     if (j >= parallel_count) return h; // the parallel rays were not read: no normal needed
     for (unsigned p = 0; p < 4; ++p) {
+        for (int k = 0; k < parallel_count && h.par[p] < 0; ++k) {
+            if (flags[k] & (2u << p)) h.par[p] = k;
+        }
+        if (near_main_hit(h, p)) h.at_par[p] = crossing(par + p, h.par[p], parallel_count, 4);
         h.v_par[p][0] = par[4 * (j - 1) + p];
         h.v_par[p][1] = par[4 * j + p];
     }
@@ -176,7 +176,7 @@ inline surface surface_at(const eq::ray_geometry& ray, const eq::slice_range& s,
     bool valid[4];
     vec3 arm[4]; // A -> W, E, S, N in world space
     for (unsigned p = 0; p < 4; ++p) {
-        valid[p] = h.par[p] >= 1 && std::abs(h.par[p] - h.main) <= k_neighbour_slices;
+        valid[p] = near_main_hit(h, p);
         if (!valid[p]) continue;
         const vec3 q = hit_point(ray, s, h.par[p], k_offset[p][0], k_offset[p][1], h.at_par[p]);
         valid[p] = q[s.u] >= 0.0 && q[s.u] <= dims[s.u] && q[s.v] >= 0.0 && q[s.v] <= dims[s.v];
@@ -313,9 +313,7 @@ inline unsigned children_of(const eq::ray_geometry& ray, const eq::slice_range& 
     unsigned n = 0;
     const float wr = reach * kr, wt = reach * kt;
     if (wr > 0.0f && std::isfinite(wr)) out[n++] = child_ray{sf.point, sc.reflected, wr};
-    if (wt > 0.0f && std::isfinite(wt) && !sc.total_internal_reflection) {
-        out[n++] = child_ray{sf.point, sc.refracted, wt};
-    }
+    if (wt > 0.0f && std::isfinite(wt)) out[n++] = child_ray{sf.point, sc.refracted, wt}; // 0 under TIR
     return n;
 }
 

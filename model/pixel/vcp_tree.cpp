@@ -74,11 +74,10 @@ void vcp_tree::select_and_composite(ray_batch& batch)
         const ray_record& ray = batch.rays[r];
         const uint32_t o = ray.first_value;
         rt::hit_record& h = batch.hits[r];
-        h = ray.traced ? rt::select_hits(batch.candidates.data() + o, static_cast<int>(ray.read_main),
-                                         static_cast<int>(ray.read_parallel), batch.values.data() + o,
-                                         batch.refraction.data() + o,
-                                         batch.parallel_values.data() + ray.first_parallel)
-                       : rt::hit_record{};
+        h = rt::select_hits(batch.candidates.data() + o, static_cast<int>(ray.read_main),
+                            static_cast<int>(ray.read_parallel), batch.values.data() + o,
+                            batch.refraction.data() + o,
+                            batch.parallel_values.data() + ray.first_parallel);
         eq::slice_range s = ray.slices;
         s.count = h.main >= 0 ? h.main : static_cast<int>(ray.read_main);
         const int n = eq::tree_span(s, static_cast<int>(batch.dims[s.axis]));

@@ -77,6 +77,16 @@ uint32_t voxel_of(const volume_view& volume, size_t index)
     return volume.voxel_bytes == 2 ? static_cast<uint32_t>(p[0] | (p[1] << 8)) : p[0];
 }
 
+// The camera's image, every pixel 0.
+frame blank_frame(const eq::camera& cam)
+{
+    frame out;
+    out.width = cam.width;
+    out.height = cam.height;
+    out.rgba.assign(4 * static_cast<size_t>(cam.width) * cam.height, 0.0f);
+    return out;
+}
+
 // Ray tracing (s.5), the machine's algorithm pixel by pixel: each pixel's rays generation by
 // generation, in the order the ray generator issues them. Unlike the VMU model it reads all 5
 // rays' samples in full, so comparing the two shows that what the model skips cannot matter.
@@ -85,10 +95,7 @@ frame render_traced(const volume_view& volume, const std::vector<eq::lut_entry>&
 {
     const uint32_t* dims = volume.dims;
     const eq::camera& cam = s.camera;
-    frame out;
-    out.width = cam.width;
-    out.height = cam.height;
-    out.rgba.assign(4 * static_cast<size_t>(cam.width) * cam.height, 0.0f);
+    frame out = blank_frame(cam);
     if (s.record_surfaces) out.surfaces.resize(static_cast<size_t>(cam.width) * cam.height);
     struct pending {
         eq::ray_geometry geom;
@@ -192,10 +199,7 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
     if (s.raytrace) return render_traced(volume, table, s);
     const uint32_t* dims = volume.dims;
     const eq::camera& cam = s.camera;
-    frame out;
-    out.width = cam.width;
-    out.height = cam.height;
-    out.rgba.assign(4 * static_cast<size_t>(cam.width) * cam.height, 0.0f);
+    frame out = blank_frame(cam);
     const size_t pixels = static_cast<size_t>(cam.width) * cam.height;
     std::vector<eq::kad> composited(pixels);
     std::vector<eq::surface_point> points(s.depth_gradient ? pixels : 0);

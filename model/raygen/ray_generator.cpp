@@ -118,7 +118,6 @@ void ray_generator::generate_frame()
         r.slices = equal_step ? eq::equal_step_samples(r.geom, b.dims)
                               : eq::sample_slices(r.geom, b.dims);
         eq::clip_samples(r.slices, r.geom, b.spacing, planes, cuts);
-        r.traced = b.raytrace;
         r.spawns = b.raytrace && r.generation < bounces;
         r.candidates_from = rt::first_candidate(r.generation, skip);
         r.first_value = samples;
@@ -143,7 +142,6 @@ void ray_generator::generate_frame()
         batch.values.assign(samples, 0.0f);
         batch.first = row == 0;
         batch.last = row + 1 == cam.height;
-        batch.row = row;
         m_have_children = false;
         issue(batch, cycle);
         // The row's higher-order rays: the shading stage returned them during the transport.

@@ -78,7 +78,7 @@ void c_alpha_lut::mark_candidates(ray_batch& batch, bool by_difference)
             const lut_entry e = lookup(eq::lut_index(by_difference, v, static_cast<int>(j)));
             leaf[j] = batch.opacity_correct ? eq::leaf_of(e, step) : eq::leaf_of(e);
             index[j] = by_difference ? lookup(v[j]).refractive_index : e.refractive_index;
-            if (ray.traced && rt::is_candidate(v, static_cast<int>(j), ray.candidates_from, delta)) {
+            if (rt::is_candidate(v, static_cast<int>(j), ray.candidates_from, delta)) {
                 flag[j] |= 1u;
             }
         }

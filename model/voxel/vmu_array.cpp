@@ -103,7 +103,7 @@ void vmu_array::read_traced(ray_batch& batch)
         int j = 0;
         for (; j < s.count && hit < 0; ++j) {
             main[j] = m_nodes[s.first + j * s.step].sample(ray, false);
-            if (ray.traced && rt::is_candidate(main, j, ray.candidates_from, batch.rt_delta)) hit = j;
+            if (rt::is_candidate(main, j, ray.candidates_from, batch.rt_delta)) hit = j;
         }
         // One sample past the hit locates the surface between its two samples (rt::crossing).
         if (hit >= 0 && j < s.count) {

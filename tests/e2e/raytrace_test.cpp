@@ -393,6 +393,16 @@ TEST(RaytraceHardCases, SecondaryRayDoesNotRedetectItsSurface)
         EXPECT_EQ(t.info.rays, 3u * 16 * 16);
         EXPECT_EQ(t.plain.rays, 3u * 16 * 16);
     }
+    // A partial-volume face (the voxels at x = 32 half full, 100 of 200): the level halfway
+    // between the media (100) is reached on that voxel's sample, so both children start there,
+    // each next to a difference of 100 = delta. Skipping it (skip 1) gives 3 rays a pixel again;
+    // without the skip both children find the face again.
+    scene s = slab_scene(0, 1.5f);
+    for (size_t i = 32; i < s.voxels.size(); i += 64) s.voxels[i] = 100;
+    EXPECT_EQ(render_both(s, fresnel(100)).info.rays, 3u * 16 * 16);
+    rv_raytrace no_skip = fresnel(100);
+    no_skip.skip = 0;
+    EXPECT_GT(render_both(s, no_skip).info.rays, 3u * 16 * 16) << "the case needs the skip";
 }
 
 // A mirror (fixed shares: reflect 1) in clear space: every pixel is the background exactly, as
@@ -529,20 +539,28 @@ TEST(RaytraceHardCases, IndexRatioOneIsVolumeRendering)
     EXPECT_GT(t.info.rays, 48u * 48u) << "the glass was hit";
 }
 
+// The nested shells of side n seen from their centre towards `at`, `pixels` square, fov 60:
+// shells of index 1, opacity `opacity`.
+scene shells_from_inside(uint32_t n, uint32_t pixels, float opacity, const float at[3])
+{
+    scene s;
+    s.desc = rv_volume_desc{n, n, n, RV_VOXEL_U8};
+    s.voxels = rv::host::nested_shells(n, n, n);
+    s.lut = glass_lut(100, 1.0f, opacity);
+    const float c = n / 2.0f;
+    const float eye[3] = {c, c, c};
+    s.view = perspective_view(eye, at, pixels, 60);
+    s.mode.raytrace = 1;
+    return s;
+}
+
 // The nested shells seen from their centre: every ray of the first 3 generations hits a surface
 // (the shells are closed about the eye), so each pixel issues 1 + 2 + 4 + 8 = 15 rays (s.5.3).
 // Fixed shares and one refractive index: no total internal reflection cuts a ray tree short.
 TEST(RaytraceHardCases, NestedShellsGiveFifteenRaysAPixel)
 {
-    const uint32_t n = 64;
-    scene s;
-    s.desc = rv_volume_desc{n, n, n, RV_VOXEL_U8};
-    s.voxels = rv::host::nested_shells(n, n, n);
-    s.lut = glass_lut(100, 1.0f, 0.05f);
-    const float eye[3] = {32, 32, 32};
     const float at[3] = {32.3f, 64, 35};
-    s.view = perspective_view(eye, at, 24, 60);
-    s.mode.raytrace = 1;
+    const scene s = shells_from_inside(64, 24, 0.05f, at);
     const traced t = render_both(s, rv_raytrace{100, 3, 1, RV_WEIGHT_FIXED, 0.3f, 0.7f});
     EXPECT_EQ(t.info.rays, 15u * 24 * 24);
     EXPECT_EQ(t.plain.rays, 15u * 24 * 24);
@@ -620,15 +638,8 @@ TEST(RaytraceDriver, BadParametersAndCombinations)
 // DRAM, 3 intersections per pixel: 512^2 x 15 rays of 640 ns = 2516.58 ms (printed: 2520 ms).
 TEST(PaperTable, RayTracingFrameTimeWithinOnePercent)
 {
-    const uint32_t n = 512;
-    scene s;
-    s.desc = rv_volume_desc{n, n, n, RV_VOXEL_U8};
-    s.voxels = rv::host::nested_shells(n, n, n);
-    s.lut = glass_lut(100, 1.0f, 0.02f);
-    const float eye[3] = {256, 256, 256};
     const float at[3] = {256.3f, 512, 270};
-    s.view = perspective_view(eye, at, n, 60);
-    s.mode.raytrace = 1;
+    const scene s = shells_from_inside(512, 512, 0.02f, at);
     rv::test::vp_device d;
     const rv_raytrace rt{100, 3, 1, RV_WEIGHT_FIXED, 0.3f, 0.7f};
     rv::test::check(rv_set_raytrace(d.dev(), &rt), "raytrace");
