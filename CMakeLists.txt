@@ -45,7 +45,7 @@ add_subdirectory(host)
 # and a pkg-config file (revolver.pc).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS revolver_regs revolver_driver revolver_model revolver_vp revolver_warnings
+install(TARGETS revolver_regs revolver_driver revolver_kernels revolver_model revolver_vp revolver_warnings
     EXPORT revolverTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES driver/include/revolver/revolver.h driver/include/revolver/revolver_regs.h
@@ -56,6 +56,7 @@ set_target_properties(revolver_driver PROPERTIES EXPORT_NAME driver)
 set_target_properties(revolver_vp PROPERTIES EXPORT_NAME vp)
 set_target_properties(revolver_model PROPERTIES EXPORT_NAME model)
 set_target_properties(revolver_regs PROPERTIES EXPORT_NAME regs)
+set_target_properties(revolver_kernels PROPERTIES EXPORT_NAME kernels)
 set_target_properties(revolver_warnings PROPERTIES EXPORT_NAME warnings)
 install(EXPORT revolverTargets NAMESPACE revolver::
     DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/revolver)

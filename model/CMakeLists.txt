@@ -1,3 +1,12 @@
+# The stages' per-ray kernels (SystemC-free): the units and the plain renderer both call them.
+add_library(revolver_kernels STATIC
+    kernels/raygen_kernel.cpp
+    kernels/lut_kernel.cpp
+    kernels/vcp_kernel.cpp
+    kernels/shading_kernel.cpp)
+target_include_directories(revolver_kernels PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_link_libraries(revolver_kernels PUBLIC revolver_regs glm::glm PRIVATE revolver_warnings)
+
 # The SystemC TLM-2.0 model: one file pair per hardware unit, folders by stage (Fig. 2).
 add_library(revolver_model STATIC
     common/reg.cpp
@@ -18,7 +27,7 @@ add_library(revolver_model STATIC
     sc_main.cpp)
 target_include_directories(revolver_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(revolver_model
-    PUBLIC revolver_regs SystemC::systemc glm::glm
+    PUBLIC revolver_regs revolver_kernels SystemC::systemc glm::glm
     PRIVATE revolver_warnings nlohmann_json::nlohmann_json)
 # libsystemc.so's main() needs an sc_main; pull ours (sc_main.cpp) into every program.
 target_link_options(revolver_model INTERFACE "LINKER:-u,sc_main")
@@ -32,9 +41,9 @@ target_link_libraries(revolver_vp PUBLIC revolver_model PRIVATE revolver_warning
 # The plain renderer: the same algorithm with no SystemC (functional oracle and speed baseline).
 add_library(revolver_plain STATIC plain/plain_renderer.cpp)
 target_include_directories(revolver_plain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(revolver_plain PUBLIC revolver_regs PRIVATE revolver_warnings)
+target_link_libraries(revolver_plain PUBLIC revolver_regs revolver_kernels PRIVATE revolver_warnings)
 
 # The high-accuracy reference renderer (double, equal small steps, trilinear): the ground truth.
 add_library(revolver_reference STATIC reference/reference_renderer.cpp)
 target_include_directories(revolver_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(revolver_reference PUBLIC revolver_plain PRIVATE revolver_warnings)
+target_link_libraries(revolver_reference PUBLIC revolver_regs glm::glm PRIVATE revolver_warnings)

@@ -36,12 +36,12 @@ platform::platform(sc_core::sc_module_name name, const platform_config& config)
       vcp("vcp"),                                        // VCP tree
       shading("shading"),                                // shading stage
       frame("frame"),                                    // frame buffer
-      link_rays("link_rays", "raygen", "vmu_beam", true),
-      link_values("link_values", "vmu_beam", "lut", true),
-      link_leaves("link_leaves", "lut", "vcp", true),
-      link_pixels("link_pixels", "vcp", "shading", true),
-      link_frame("link_frame", "shading", "frame", false),
-      link_children("link_children", "shading", "raygen", true),
+      link_rays("link_rays", "raygen", "vmu_beam", link_monitor::payload::rays),
+      link_values("link_values", "vmu_beam", "lut", link_monitor::payload::rays),
+      link_leaves("link_leaves", "lut", "vcp", link_monitor::payload::rays),
+      link_pixels("link_pixels", "vcp", "shading", link_monitor::payload::rays),
+      link_frame("link_frame", "shading", "frame", link_monitor::payload::bytes),
+      link_children("link_children", "shading", "raygen", link_monitor::payload::children),
       debug_port("debug_port"),
       m_config(config)
 {
@@ -64,6 +64,8 @@ platform::platform(sc_core::sc_module_name name, const platform_config& config)
         internal_bus.out.bind(nodes[i].in);
         internal_bus.map(t++, RV_VMU_NODE_BASE(i), RV_VMU_NODE_STRIDE, "vmu" + std::to_string(i));
     }
+    internal_bus.out.bind(vmu.in);
+    internal_bus.map(t++, RV_BEAM_BASE, RV_BEAM_SIZE, "vmu_beam");
     internal_bus.out.bind(lut.in);
     internal_bus.map(t++, RV_LUT_BASE, RV_LUT_TABLE_BASE + RV_LUT_TABLE_SIZE - RV_LUT_BASE, "lut");
     internal_bus.out.bind(vcp.in);

@@ -683,7 +683,7 @@ int run_reference(const reference_options& opt)
     } catch (const std::invalid_argument& e) {
         throw run_error(std::string("reference: ") + e.what());
     }
-    const rv::plain::volume_view view{{l.v.dims[0], l.v.dims[1], l.v.dims[2]}, l.v.voxel_bytes,
+    const rv::reference::volume_view view{{l.v.dims[0], l.v.dims[1], l.v.dims[2]}, l.v.voxel_bytes,
                                       l.v.voxels.data()};
     const rv::reference::frame f = rv::reference::render(view, l.lut, settings);
     output_set out;
@@ -788,7 +788,7 @@ int run_speed_vs_error(const speed_error_options& opt)
         // The truth: the continuous field, trilinear, small steps.
         rv_mode truth_mode = l.s.mode;
         truth_mode.model = RV_CONTINUOUS;
-        const rv::plain::volume_view view{{l.v.dims[0], l.v.dims[1], l.v.dims[2]}, l.v.voxel_bytes,
+        const rv::reference::volume_view view{{l.v.dims[0], l.v.dims[1], l.v.dims[2]}, l.v.voxel_bytes,
                                           l.v.voxels.data()};
         auto t = clock_type::now();
         const rv::reference::frame truth = rv::reference::render(

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // A point-to-point pipeline link (s.4.1, Fig. 2) between two units: passes each transaction on
 // unchanged, counts it, and hands it to the trace sink like a bus transaction. A link carries a
-// batch of rays, so the traced length is the batch's ray count, not bytes.
+// batch of rays, so the traced length is the batch's ray count (the feedback link: its children),
+// not bytes.
 #ifndef RV_MODEL_COMMON_LINK_MONITOR_H
 #define RV_MODEL_COMMON_LINK_MONITOR_H
 
@@ -12,7 +13,7 @@
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/simple_target_socket.h>
 
-#include "common/ray_packet.h"
+#include "common/ray_link.h"
 #include "common/trace.h"
 
 namespace rv {
@@ -22,11 +23,13 @@ public:
     tlm_utils::simple_target_socket<link_monitor> in;
     tlm_utils::simple_initiator_socket<link_monitor> out;
 
-    // `carries_rays`: the payload is a ray_batch (else plain bytes, e.g. pixels to the frame).
+    // What the traced length counts.
+    enum class payload { rays, children, bytes };
+
     link_monitor(sc_core::sc_module_name name, std::string initiator, std::string target,
-                 bool carries_rays)
+                 payload kind)
         : sc_module(name), in("in"), out("out"), m_initiator(std::move(initiator)),
-          m_target(std::move(target)), m_carries_rays(carries_rays)
+          m_target(std::move(target)), m_kind(kind)
     {
         in.register_b_transport(this, &link_monitor::b_transport);
     }
@@ -42,9 +45,7 @@ private:
         size_t id = 0;
         if (m_trace != nullptr) {
             const sc_core::sc_time begin = sc_core::sc_time_stamp() + delay;
-            const uint32_t length =
-                m_carries_rays ? static_cast<uint32_t>(batch_of(gp.get_data_ptr())->rays.size())
-                               : gp.get_data_length();
+            const uint32_t length = traced_length(gp);
             id = m_trace->begin(trace_event{m_initiator, m_target, gp.get_command(),
                                             gp.get_address(), length, begin, begin,
                                             tlm::TLM_INCOMPLETE_RESPONSE});
@@ -55,8 +56,16 @@ private:
         }
     }
 
+    uint32_t traced_length(tlm::tlm_generic_payload& gp) const
+    {
+        const ray_batch* batch = m_kind == payload::bytes ? nullptr : batch_of(gp);
+        if (batch == nullptr) return gp.get_data_length();
+        return static_cast<uint32_t>(m_kind == payload::rays ? batch->rays.size()
+                                                             : batch->children.size());
+    }
+
     const std::string m_initiator, m_target;
-    const bool m_carries_rays;
+    const payload m_kind;
     trace_sink* m_trace = nullptr;
     uint64_t m_count = 0;
 };

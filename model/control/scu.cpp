@@ -345,22 +345,32 @@ void scu::start_render()
     m_frame_cycle_ps = cycle_ps;
     const sc_time render_start = m_engine_time;
     auto reg = [this](uint32_t offset) { return m_regs.get(offset); };
+    // Each unit gets the RENDER_MODE fields it uses in its own mode register (the shared
+    // header's RV_<UNIT>_..._FIELDS), and the machine cycle its latency is counted in.
+    const uint32_t section = reg(RV_SCU_SECTION_CTRL);
+    const uint32_t lut_mode = (mode & RV_LUT_MODE_FIELDS) |
+                              ((section & RV_SECTION_OVER_VOLUME) ? RV_LUT_MODE_SECTION_OVER : 0u);
     const bool ok =
         internal_write32s(RV_FB_BASE + RV_FB_WIDTH, {w, h, RV_FB_CTRL_CONFIGURE}) &&
-        internal_write32s(RV_LUT_BASE + RV_LUT_INDEX_MODE, {mode & RV_MODE_INDEX_MASK}) &&
+        internal_write32s(RV_BEAM_BASE + RV_BEAM_MODE,
+                          {mode & RV_BEAM_MODE_FIELDS, reg(RV_SCU_RT_DELTA), cycle_ps}) &&
+        internal_write32s(RV_LUT_BASE + RV_LUT_MODE, {lut_mode, cycle_ps}) &&
         // The depth channel is composited only when the shading stage needs it.
-        internal_write32s(RV_VCP_BASE + RV_VCP_CTRL, {shaded ? RV_VCP_CTRL_DEPTH : 0u}) &&
+        internal_write32s(RV_VCP_BASE + RV_VCP_CTRL,
+                          {(shaded ? RV_VCP_CTRL_DEPTH : 0u) | (mode & RV_VCP_CTRL_FIELDS), cycle_ps}) &&
         internal_write32s(RV_SHADE_BASE + RV_SHADE_CTRL,
-                          {shaded ? RV_SHADE_CTRL_DEPTH_GRADIENT : 0u, reg(RV_SCU_BG_R),
-                           reg(RV_SCU_BG_G), reg(RV_SCU_BG_B), reg(RV_SCU_SHADE_AMBIENT),
-                           reg(RV_SCU_SHADE_DIFFUSE)}) &&
+                          {(shaded ? RV_SHADE_CTRL_DEPTH_GRADIENT : 0u) | (mode & RV_SHADE_CTRL_FIELDS),
+                           reg(RV_SCU_BG_R), reg(RV_SCU_BG_G), reg(RV_SCU_BG_B),
+                           reg(RV_SCU_SHADE_AMBIENT), reg(RV_SCU_SHADE_DIFFUSE), cycle_ps,
+                           reg(RV_SCU_SPACING_X), reg(RV_SCU_SPACING_Y), reg(RV_SCU_SPACING_Z)}) &&
         // The ray-tracing parameters only when they are used.
         (!raytrace ||
          (internal_write32s(RV_LUT_BASE + RV_LUT_RT_DELTA, {reg(RV_SCU_RT_DELTA)}) &&
           internal_write32s(RV_SHADE_BASE + RV_SHADE_RT_WEIGHTING,
-                            {reg(RV_SCU_RT_WEIGHTING), reg(RV_SCU_RT_REFLECT), reg(RV_SCU_RT_TRANSMIT)}) &&
-          internal_write32s(RV_RAYGEN_BASE + RV_RAYGEN_RT_DELTA,
-                            {reg(RV_SCU_RT_DELTA), reg(RV_SCU_RT_BOUNCES), reg(RV_SCU_RT_SKIP)}))) &&
+                            {reg(RV_SCU_RT_WEIGHTING), reg(RV_SCU_RT_REFLECT), reg(RV_SCU_RT_TRANSMIT),
+                             m_dims[0], m_dims[1], m_dims[2]}) &&
+          internal_write32s(RV_RAYGEN_BASE + RV_RAYGEN_RT_BOUNCES,
+                            {reg(RV_SCU_RT_BOUNCES), reg(RV_SCU_RT_SKIP)}))) &&
         internal_write32s(RV_RAYGEN_BASE + RV_RAYGEN_MODE,
                           {mode, w, h, m_dims[0], m_dims[1], m_dims[2], cycle_ps}) &&
         internal_write32s(RV_RAYGEN_BASE + RV_RAYGEN_EYE_X,
@@ -371,7 +381,7 @@ void scu::start_render()
                            reg(RV_SCU_SPACING_Y), reg(RV_SCU_SPACING_Z)}) &&
         forward_cut_planes() &&
         internal_write32s(RV_RAYGEN_BASE + RV_RAYGEN_SECTION_CTRL,
-                          {reg(RV_SCU_SECTION_CTRL), reg(RV_SCU_SECTION_PX), reg(RV_SCU_SECTION_PY),
+                          {section, reg(RV_SCU_SECTION_PX), reg(RV_SCU_SECTION_PY),
                            reg(RV_SCU_SECTION_PZ), reg(RV_SCU_SECTION_NX), reg(RV_SCU_SECTION_NY),
                            reg(RV_SCU_SECTION_NZ)}) &&
         internal_write32s(RV_RAYGEN_BASE + RV_RAYGEN_CTRL, {RV_RAYGEN_CTRL_START});

@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: MIT
-// VCP tree (s.4.3, Fig. 7): log2(n) levels of nodes, each evaluating eq. (4) once, pairwise.
+// VCP tree (s.4.3, Fig. 7): log2(n) levels of nodes, each evaluating eq. (4) once, pairwise. The
+// per-ray work is kernel::vcp_composite; this unit owns its control registers and the timing.
 #ifndef RV_MODEL_PIXEL_VCP_TREE_H
 #define RV_MODEL_PIXEL_VCP_TREE_H
-
-#include <vector>
 
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/simple_target_socket.h>
 
 #include "common/mmio_unit.h"
-#include "common/ray_packet.h"
+#include "common/reg_field.h"
+#include "kernels/vcp_kernel.h"
 
 namespace rv {
 
@@ -20,13 +20,16 @@ public:
 
     explicit vcp_tree(sc_core::sc_module_name name);
 
+    // The modes as the registers hold them.
+    kernel::vcp_config config() const;
+
 private:
     void link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
-    void select_and_composite(ray_batch& batch);
-    std::vector<eq::ka> m_level;       // the leaves of one ray
-    std::vector<eq::kad> m_depth_level; // the same with the depth channel
-    std::vector<eq::kad> m_depth_leaves;
-    std::vector<eq::ka_fixed> m_fixed_level;
+
+    const reg_value<uint32_t> m_ctrl, m_cycle_ps, m_latency;
+    const reg_field<uint32_t> m_precision;
+    const reg_field<bool> m_raytrace;
+    kernel::vcp_scratch m_scratch;
 };
 
 } // namespace rv

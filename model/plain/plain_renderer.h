@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The plain renderer: the machine's algorithm (same sampling, same LUT, same tree order, same
-// shading) as one C++ loop, with no SystemC. It is the functional oracle the virtual platform is
+// shading) as one C++ loop over the units' own kernels (model/kernels/), with no SystemC. It is the functional oracle the virtual platform is
 // tested against and the speed baseline the model is measured against (docs/results.md). It is
 // not a high-accuracy reference: it reproduces the hardware's approximations on purpose.
 #ifndef RV_MODEL_PLAIN_PLAIN_RENDERER_H

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Ray generation stage (s.4.1, s.4.2.1): one ray per pixel, parallel or perspective, with its
-// principal axis and the slices it samples. One ray enters the pipeline per machine cycle.
+// principal axis and the slices it samples. One ray enters the pipeline per machine cycle. The
+// per-ray work is kernel::generate_row; this unit owns the frame's registers and the timing.
 #ifndef RV_MODEL_RAYGEN_RAY_GENERATOR_H
 #define RV_MODEL_RAYGEN_RAY_GENERATOR_H
 
@@ -8,7 +9,8 @@
 #include <tlm_utils/simple_target_socket.h>
 
 #include "common/mmio_unit.h"
-#include "common/ray_packet.h"
+#include "common/reg_field.h"
+#include "kernels/raygen_kernel.h"
 
 namespace rv {
 
@@ -21,20 +23,25 @@ public:
     SC_HAS_PROCESS(ray_generator);
     explicit ray_generator(sc_core::sc_module_name name);
 
-    // The camera as the registers hold it.
-    eq::camera camera() const;
+    // The frame as the registers hold it.
+    kernel::raygen_config config() const;
+    // Whether the last frame stopped early because a later stage answered with an error.
+    bool failed() const { return m_failed; }
 
 private:
     void run();
     void generate_frame();
     void children_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
-    // Issue `batch` to the VMU: its rays enter one per machine cycle.
-    void issue(ray_batch& batch, const sc_core::sc_time& cycle);
+    // Issue `batch` to the VMU: its rays enter one per machine cycle. False on an error answer.
+    bool issue(ray_batch& batch, const sc_core::sc_time& cycle);
 
+    const reg_field<uint32_t> m_projection, m_sampling;
+    const reg_field<bool> m_raytrace;
+    const reg_value<uint32_t> m_cycle_ps, m_bounces, m_skip, m_cut_count, m_section_ctrl;
     sc_core::sc_event m_start;
-    ray_batch m_children; // the higher-order rays of the row's last generation
-    bool m_have_children = false;
+    std::vector<ray_record> m_children; // the higher-order rays of the row's last generation
     bool m_busy = false;
+    bool m_failed = false;
 };
 
 } // namespace rv

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/view.h"
+
 namespace rv::reference {
 
 settings settings_from(const rv_view& view, const rv_mode& mode, double step,
@@ -21,10 +23,9 @@ settings settings_from(const rv_view& view, const rv_mode& mode, double step,
     if (!(step > 0.0 && step <= 1.0)) {
         throw std::invalid_argument("the reference step must be in (0, 1] voxels");
     }
-    const plain::settings p = plain::settings_from(view, mode);
     settings s;
-    s.camera = p.camera;
-    s.continuous = p.continuous;
+    s.camera = eq::camera_of(view);
+    s.continuous = mode.model == RV_CONTINUOUS;
     s.step = step;
     for (int i = 0; i < 3; ++i) s.background[i] = view.background[i];
     for (int i = 0; i < 3 && spacing != nullptr; ++i) s.spacing[i] = spacing[i];
@@ -53,7 +54,7 @@ lut_double lookup(const std::vector<rv_lut_entry>& lut, double value)
 
 } // namespace
 
-frame render(const plain::volume_view& volume, const std::vector<rv_lut_entry>& lut,
+frame render(const volume_view& volume, const std::vector<rv_lut_entry>& lut,
              const settings& s)
 {
     if (lut.empty()) throw std::invalid_argument("reference: empty LUT");

@@ -13,10 +13,16 @@
 #include <vector>
 
 #include "common/equations.h"
-#include "plain/plain_renderer.h"
 #include "revolver/revolver.h"
 
 namespace rv::reference {
+
+// A volume as the host uploads it: index = x + nx (y + ny z), little-endian 16-bit voxels.
+struct volume_view {
+    uint32_t dims[3];
+    unsigned voxel_bytes; // 1 or 2
+    const uint8_t* data;
+};
 
 struct settings {
     eq::camera camera;
@@ -39,7 +45,7 @@ settings settings_from(const rv_view& view, const rv_mode& mode, double step,
                        const float spacing[3] = nullptr);
 
 // Renders `volume` with the LUT given as the user gives it (opacity, not transparency).
-frame render(const plain::volume_view& volume, const std::vector<rv_lut_entry>& lut,
+frame render(const volume_view& volume, const std::vector<rv_lut_entry>& lut,
              const settings& s);
 
 } // namespace rv::reference

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: MIT
 // Shading stage (s.4.1): turns each ray's composited (K, alpha) into a pixel over the background,
 // with depth-gradient shading when it is on, writes the pixels to the frame buffer and reports
-// the end of the frame to the SCU.
+// the end of the frame to the SCU. Ray tracing (s.5.2): sums each pixel's rays and returns the
+// higher-order rays to the ray generator. The per-ray work is in kernels/shading_kernel.h; this
+// unit owns its registers, the line buffer and the timing.
 #ifndef RV_MODEL_SHADING_SHADING_UNIT_H
 #define RV_MODEL_SHADING_SHADING_UNIT_H
 
-#include <deque>
 #include <functional>
 #include <vector>
 
@@ -13,7 +14,8 @@
 #include <tlm_utils/simple_target_socket.h>
 
 #include "common/mmio_unit.h"
-#include "common/ray_packet.h"
+#include "common/reg_field.h"
+#include "kernels/shading_kernel.h"
 
 namespace rv {
 
@@ -35,29 +37,24 @@ public:
     {
         m_frame_done = std::move(done);
     }
+    // The modes as the registers hold them.
+    kernel::shading_config config() const;
 
 private:
-    // One image row as the line buffer holds it.
-    struct row {
-        uint32_t first_pixel = 0;
-        std::vector<eq::ka> composited;
-        std::vector<eq::surface_point> points; // only with depth-gradient shading
-    };
-
     void link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
-    // Shade `cur` (with its neighbour rows, either may be null) and write it to the frame.
-    void emit_row(const row* up, const row& cur, const row* down, sc_core::sc_time& delay);
-    // Ray tracing: one generation of a row's rays; emits the row when it has no children.
-    void trace_transport(const ray_batch& batch, sc_core::sc_time& delay);
+    // Write `cur` (shaded with its neighbour rows, either may be null) to the frame buffer.
+    bool emit_row(const kernel::shading_config& c, const kernel::shaded_row* up,
+                  const kernel::shaded_row& cur, const kernel::shaded_row* down,
+                  sc_core::sc_time& delay);
+    void end_frame(const sc_core::sc_time& when);
 
+    const reg_value<uint32_t> m_ctrl, m_weighting, m_cycle_ps, m_latency;
+    const reg_field<bool> m_raytrace;
     std::function<void(const sc_core::sc_time&, const frame_figures&)> m_frame_done;
-    std::deque<row> m_window; // depth-gradient shading needs the rows above and below
+    kernel::line_buffer m_lines;
     std::vector<float> m_out;
     frame_figures m_figures;
-    // Ray tracing: the pixel sums of the row whose generations are in flight.
-    uint32_t m_trace_first_pixel = 0;
-    std::vector<rt::pixel_sum> m_trace_sums;
-    ray_batch m_children;
+    kernel::trace_sums m_trace; // ray tracing: the row whose generations are in flight
 };
 
 } // namespace rv

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
-// c/alpha-LUT (s.4.2.3, Fig. 6): colour, transparency and refractive index per voxel value.
+// c/alpha-LUT (s.4.2.3, Fig. 6): colour, transparency and refractive index per voxel value. The
+// per-sample work is kernel::lut_classify; this unit owns the table memory, its mode registers
+// and the timing.
 #ifndef RV_MODEL_VOXEL_C_ALPHA_LUT_H
 #define RV_MODEL_VOXEL_C_ALPHA_LUT_H
 
@@ -9,7 +11,8 @@
 #include <tlm_utils/simple_target_socket.h>
 
 #include "common/mmio_unit.h"
-#include "common/ray_packet.h"
+#include "common/reg_field.h"
+#include "kernels/lut_kernel.h"
 
 namespace rv {
 
@@ -24,13 +27,18 @@ public:
 
     // The entry at a fractional index: linear between the two neighbours, clamped to the table.
     lut_entry lookup(float index) const;
+    // The modes as the registers hold them.
+    kernel::lut_config config() const;
 
 private:
     void link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
-    void mark_candidates(ray_batch& batch, bool by_difference);
 
     tlm::tlm_response_status serve_memory(bool is_write, uint64_t offset, unsigned char* data,
                                           unsigned len, bool debug) override;
+    const reg_field<uint32_t> m_index;
+    const reg_field<bool> m_opacity_correct, m_raytrace;
+    const reg_value<uint32_t> m_mode, m_cycle_ps, m_latency;
+    const reg_value<float> m_rt_delta;
     std::vector<lut_entry> m_table; // ENTRIES entries, allocated when ENTRIES is written
 };
 

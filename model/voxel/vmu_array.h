@@ -3,7 +3,8 @@
 // sample on its slice k of the principal axis from its own bank. Then the batch goes to the LUT.
 // Under a what-if architecture (another memory organisation, or equal-step sampling) it also
 // counts which bank each read would hit, and a ray whose reads crowd one bank stalls the
-// pipeline until that bank has served them (s.6.1).
+// pipeline until that bank has served them (s.6.1). The per-ray work is kernel::vmu_read; this
+// unit owns the beam's mode registers (RV_BEAM_*) and the timing.
 #ifndef RV_MODEL_VOXEL_VMU_ARRAY_H
 #define RV_MODEL_VOXEL_VMU_ARRAY_H
 
@@ -12,23 +13,42 @@
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/simple_target_socket.h>
 
+#include "common/mmio_unit.h"
+#include "common/reg_field.h"
+#include "kernels/vmu_kernel.h"
 #include "voxel/bank_map.h"
 #include "voxel/vmu_node.h"
 
 namespace rv {
 
-class vmu_array : public sc_core::sc_module {
+class vmu_array : public mmio_unit {
 public:
     tlm_utils::simple_target_socket<vmu_array> rays_in;      // from the ray generator
     tlm_utils::simple_initiator_socket<vmu_array> values_out; // to the c/alpha-LUT
 
     vmu_array(sc_core::sc_module_name name, sc_core::sc_vector<vmu_node>& nodes);
 
+    // The beam's modes as its registers hold them.
+    kernel::vmu_config config() const;
+
 private:
+    // The nodes' banks as the kernel reads them: node k's bank of axis a.
+    struct node_banks {
+        const sc_core::sc_vector<vmu_node>& nodes;
+        uint32_t voxel(unsigned a, unsigned k, uint32_t u, uint32_t v) const
+        {
+            return nodes[k].voxel(static_cast<axis>(a), u, v);
+        }
+        uint32_t dim(unsigned a) const { return nodes[0].dim(static_cast<axis>(a)); }
+    };
+
     void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
-    // Ray tracing: the 5-voxel reads of every ray (s.4.2.2 (3)).
-    void read_traced(ray_batch& batch);
+
     sc_core::sc_vector<vmu_node>& m_nodes;
+    const reg_field<bool> m_continuous, m_account, m_raytrace;
+    const reg_field<uint32_t> m_memory;
+    const reg_value<float> m_rt_delta;
+    const reg_value<uint32_t> m_cycle_ps;
     bank_load m_load;
     uint64_t m_frame_stalls = 0; // stall cycles so far in this frame: they delay every later row
 };

@@ -46,21 +46,6 @@ uint32_t vmu_node::voxel(axis a, uint32_t u, uint32_t v) const
     return m_voxel_bytes == 2 ? static_cast<uint32_t>(p[0] | (p[1] << 8)) : p[0];
 }
 
-float vmu_node::sample(const ray_record& ray, bool continuous) const
-{
-    return sample_logged(ray, continuous, [](const uint32_t*) {}); // nothing to log
-}
-
-void vmu_node::sample_cross(const ray_record& ray, float& main, float parallel[4]) const
-{
-    const eq::slice_range& s = ray.slices;
-    const axis a = static_cast<axis>(s.axis);
-    double pu, pv;
-    eq::slice_point(ray.geom, s, static_cast<int>(m_index), pu, pv);
-    rt::cross_read([&](int u, int v) { return voxel(a, u, v); }, pu, pv,
-                   static_cast<int>(m_dims[s.u]), static_cast<int>(m_dims[s.v]), main, parallel);
-}
-
 tlm::tlm_response_status vmu_node::serve_memory(bool is_write, uint64_t addr,
                                                 unsigned char* data, unsigned len, bool)
 {

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// One VMU node (s.4.2.2, Figs. 4-5): banks X, Y, Z holding slice i of each axis.
+// One VMU node (s.4.2.2, Figs. 4-5): banks X, Y, Z holding slice i of each axis. The beam read
+// (vmu_array, kernel::vmu_read) reads them through voxel().
 #ifndef RV_MODEL_VOXEL_VMU_NODE_H
 #define RV_MODEL_VOXEL_VMU_NODE_H
 
@@ -8,7 +9,6 @@
 #include <vector>
 
 #include "common/mmio_unit.h"
-#include "common/ray_packet.h"
 
 namespace rv {
 
@@ -26,31 +26,6 @@ public:
     uint32_t voxel(axis a, uint32_t u, uint32_t v) const;
     uint32_t dim(axis a) const { return m_dims[a]; }
     unsigned voxel_bytes() const { return m_voxel_bytes; }
-    // This node's sample of a ray on its slice of the ray's principal axis (s.4.2.2): 1 voxel
-    // in the discrete model, the 4 grid values around the point, bilinear, in the continuous.
-    float sample(const ray_record& ray, bool continuous) const;
-    // Ray tracing (s.4.2.2 (3)): the crossed voxel and its 4 in-slice neighbours, i.e. the
-    // samples of the main ray and of the 4 parallel rays (rt::parallel order).
-    void sample_cross(const ray_record& ray, float& main, float parallel[4]) const;
-    // The same, telling `log` the (x, y, z) of every voxel it reads (for bank accounting).
-    template <class Log>
-    float sample_logged(const ray_record& ray, bool continuous, const Log& log) const
-    {
-        const eq::slice_range& s = ray.slices;
-        const axis a = static_cast<axis>(s.axis);
-        double pu, pv;
-        eq::slice_point(ray.geom, s, static_cast<int>(m_index), pu, pv);
-        return eq::slice_sample(
-            [&](int u, int v) {
-                uint32_t at[3];
-                at[s.axis] = m_index;
-                at[s.u] = static_cast<uint32_t>(u);
-                at[s.v] = static_cast<uint32_t>(v);
-                log(at);
-                return voxel(a, u, v);
-            },
-            pu, pv, static_cast<int>(m_dims[s.u]), static_cast<int>(m_dims[s.v]), continuous);
-    }
 
 private:
     tlm::tlm_response_status serve_memory(bool is_write, uint64_t offset, unsigned char* data,

@@ -13,7 +13,7 @@ using namespace rv::test;
 
 rv::reference::frame reference_of(const scene& s, double step = 0.125)
 {
-    const rv::plain::volume_view v{{s.desc.nx, s.desc.ny, s.desc.nz}, 1, s.voxels.data()};
+    const rv::reference::volume_view v{{s.desc.nx, s.desc.ny, s.desc.nz}, 1, s.voxels.data()};
     rv_mode mode = s.mode;
     mode.opacity_correction = 0;
     mode.precision = RV_PRECISION_FLOAT;

@@ -146,7 +146,7 @@ TEST(HardCases, LongRaysNearlyClearAndOpaqueInEveryPrecision)
         }
         const float eye[3] = {2, 2, -3}, c[3] = {2, 2, 10}, up[3] = {0, 1, 0};
         look(s, eye, c, up, false, 2, 2, 2);
-        const rv::plain::volume_view v{{4, 4, 512}, 1, s.voxels.data()};
+        const rv::reference::volume_view v{{4, 4, 512}, 1, s.voxels.data()};
         const rv::reference::frame ref =
             rv::reference::render(v, s.lut, rv::reference::settings_from(s.view, s.mode, 0.125));
         for (rv_precision p : {RV_PRECISION_FLOAT, RV_PRECISION_FIXED16, RV_PRECISION_FIXED12,
@@ -195,7 +195,7 @@ void expect_within_correction_bound(const scene& s, const char* what)
 {
     vp_device d;
     const std::vector<float> f = render_vp(d, s);
-    const rv::plain::volume_view v{{s.desc.nx, s.desc.ny, s.desc.nz}, 1, s.voxels.data()};
+    const rv::reference::volume_view v{{s.desc.nx, s.desc.ny, s.desc.nz}, 1, s.voxels.data()};
     rv_mode mode = s.mode;
     mode.opacity_correction = 0;
     const rv::reference::frame ref =

@@ -83,7 +83,8 @@ TEST(RenderTrace, OneLinkTransactionPerRowAndStage)
     ASSERT_EQ(rv_wait(d.dev(), 1000000), RV_OK);
     auto after = d.machine().transaction_counts();
     const uint64_t beam_before = before.count("vmu_beam") ? before.at("vmu_beam") : 0;
-    EXPECT_EQ(after["vmu_beam"] - beam_before, height) << "one beam read per row";
+    EXPECT_EQ(after["vmu_beam"] - beam_before, height + 1)
+        << "one beam read per row, and the SCU's write of the beam's mode registers";
     std::vector<std::string> links;
     for (const rv::trace_event& e : d.recorder().events()) {
         if (e.initiator == "raygen" || e.initiator == "vmu_beam" || e.initiator == "lut" ||

@@ -101,7 +101,8 @@ TEST_F(Cli, RendersASceneWithEveryOutput)
     EXPECT_EQ(report["pipeline_fill_drain_ns"], 12 * 480);
     EXPECT_EQ(report["ray_issue_ns"], 20 * 16 * 480);
     EXPECT_GT(report["parameter_load_ns"].get<double>(), 0.0);
-    EXPECT_EQ(report["transactions"]["vmu_beam"], 16) << "one beam read per image row";
+    EXPECT_EQ(report["transactions"]["vmu_beam"], 16 + 1)
+        << "one beam read per image row, and the SCU's write of the beam's mode registers";
     EXPECT_GT(report["samples"].get<uint64_t>(), 0u);
 
     // The EXR: float RGBA of the image's size, with the scene's name, mode and simulated time.

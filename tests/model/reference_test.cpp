@@ -14,7 +14,7 @@ using rv::reference::settings;
 struct volume {
     uint32_t dims[3];
     std::vector<uint8_t> voxels;
-    rv::plain::volume_view view() const { return {{dims[0], dims[1], dims[2]}, 1, voxels.data()}; }
+    rv::reference::volume_view view() const { return {{dims[0], dims[1], dims[2]}, 1, voxels.data()}; }
 };
 
 // The ray's length inside [0, n]^3 from t >= 0, by the slab method (written out here, not the

@@ -22,7 +22,7 @@ TEST(SystemBus, HolesAnswerAddressErrorAndAreTraced)
     vp_device d;
     rv_vp_trace_start(d.vp());
     uint32_t v = 0;
-    EXPECT_EQ(d.machine().debug_access(tlm::TLM_READ_COMMAND, 0x05000000, &v, 4), 0u);
+    EXPECT_EQ(d.machine().debug_access(tlm::TLM_READ_COMMAND, 0x06000000, &v, 4), 0u);
     EXPECT_EQ(d.machine().debug_access(tlm::TLM_READ_COMMAND, RV_LUT_BASE + RV_LUT_ID, &v, 4), 4u);
     EXPECT_EQ(v, RV_ID_VALUE);
     EXPECT_FALSE(d.machine().host.read32(0x0FFFFFF0, v)) << "inside the SCU's range, a hole";

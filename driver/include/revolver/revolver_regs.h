@@ -10,7 +10,7 @@
  * Machine constants
  * ------------------------------------------------------------------------------------------- */
 #define RV_ID_VALUE 0x52564C56u   /* "RVLV" in every unit's ID register */
-#define RV_VERSION_VALUE 0x00010000u /* register-map version 1.0 */
+#define RV_VERSION_VALUE 0x00010001u /* register-map version 1.1 */
 #define RV_MAX_NODES 512u         /* VMU nodes in the full machine: one per slice (s.4.2.2) */
 #define RV_MAX_SIDE 512u          /* largest volume side: one node holds one slice */
 #define RV_MAX_IMAGE_SIDE 8192u   /* largest image side */
@@ -42,6 +42,8 @@
 #define RV_VCP_SIZE 0x00001000u
 #define RV_SHADE_BASE 0x04000000u       /* shading unit registers */
 #define RV_SHADE_SIZE 0x00001000u
+#define RV_BEAM_BASE 0x05000000u        /* VMU beam read: the modes of every node's read */
+#define RV_BEAM_SIZE 0x00001000u
 #define RV_FB_BASE 0x08000000u          /* frame buffer registers */
 #define RV_FB_SIZE 0x00001000u
 #define RV_FB_MEM_BASE 0x40000000u      /* frame buffer pixel memory */
@@ -176,12 +178,20 @@
 #define RV_VMU_BANK_STATUS 0x01Cu
 #define RV_VMU_LATENCY 0x020u
 
+/* VMU beam read (the node array as one pipeline stage) */
+#define RV_BEAM_ID 0x000u
+#define RV_BEAM_MODE 0x004u
+#define RV_BEAM_RT_DELTA 0x008u
+#define RV_BEAM_CYCLE_PS 0x00Cu
+
 /* c/alpha-LUT */
 #define RV_LUT_ID 0x000u
 #define RV_LUT_ENTRIES 0x004u
-#define RV_LUT_INDEX_MODE 0x008u
-#define RV_LUT_LATENCY 0x00Cu
+#define RV_LUT_MODE 0x008u
+#define RV_LUT_INDEX_MODE RV_LUT_MODE /* its name before register-map 1.1 */
+#define RV_LUT_CYCLE_PS 0x00Cu
 #define RV_LUT_RT_DELTA 0x010u
+#define RV_LUT_LATENCY 0x014u
 
 /* Ray generator */
 #define RV_RAYGEN_ID 0x000u
@@ -208,7 +218,6 @@
 #define RV_RAYGEN_SPACING_X 0x06Cu
 #define RV_RAYGEN_SPACING_Y 0x070u
 #define RV_RAYGEN_SPACING_Z 0x074u
-#define RV_RAYGEN_RT_DELTA 0x078u
 #define RV_RAYGEN_RT_BOUNCES 0x07Cu
 #define RV_RAYGEN_RT_SKIP 0x080u
 #define RV_RAYGEN_CUT_COUNT 0x100u
@@ -261,7 +270,8 @@
 #define RV_VCP_ID 0x000u
 #define RV_VCP_LEVELS 0x004u
 #define RV_VCP_CTRL 0x008u
-#define RV_VCP_LATENCY 0x00Cu
+#define RV_VCP_CYCLE_PS 0x00Cu
+#define RV_VCP_LATENCY 0x010u
 
 /* Shading unit */
 #define RV_SHADE_ID 0x000u
@@ -271,10 +281,17 @@
 #define RV_SHADE_BG_B 0x010u
 #define RV_SHADE_AMBIENT 0x014u
 #define RV_SHADE_DIFFUSE 0x018u
-#define RV_SHADE_LATENCY 0x01Cu
-#define RV_SHADE_RT_WEIGHTING 0x020u
-#define RV_SHADE_RT_REFLECT 0x024u
-#define RV_SHADE_RT_TRANSMIT 0x028u
+#define RV_SHADE_CYCLE_PS 0x01Cu
+#define RV_SHADE_SPACING_X 0x020u
+#define RV_SHADE_SPACING_Y 0x024u
+#define RV_SHADE_SPACING_Z 0x028u
+#define RV_SHADE_RT_WEIGHTING 0x02Cu
+#define RV_SHADE_RT_REFLECT 0x030u
+#define RV_SHADE_RT_TRANSMIT 0x034u
+#define RV_SHADE_DIM_X 0x038u
+#define RV_SHADE_DIM_Y 0x03Cu
+#define RV_SHADE_DIM_Z 0x040u
+#define RV_SHADE_LATENCY 0x044u
 
 /* Frame buffer */
 #define RV_FB_ID 0x000u
@@ -368,6 +385,14 @@
 #define RV_MODE_PRECISION_FIXED8 1u  /* unsigned fractions of 8 bits */
 #define RV_MODE_PRECISION_FIXED12 2u /* 12 bits */
 #define RV_MODE_PRECISION_FIXED16 3u /* 16 bits */
+/* The fraction bits of a PRECISION code (0: float). */
+static inline uint32_t rv_precision_bits(uint32_t code)
+{
+    return code == RV_MODE_PRECISION_FIXED8    ? 8u
+           : code == RV_MODE_PRECISION_FIXED12 ? 12u
+           : code == RV_MODE_PRECISION_FIXED16 ? 16u
+                                               : 0u;
+}
 /* Bit 12: volume ray tracing (s.5): surfaces, reflected and refracted rays. */
 #define RV_MODE_RAYTRACE_SHIFT 12u
 #define RV_MODE_RAYTRACE_MASK (0x1u << RV_MODE_RAYTRACE_SHIFT)
@@ -379,7 +404,14 @@
 #define RV_RT_WEIGHT_FRESNEL 0u     /* Fresnel reflectance, the rest refracted */
 #define RV_RT_WEIGHT_FIXED 1u       /* RT_REFLECT and RT_TRANSMIT */
 
-/* --- RV_VCP_CTRL and RV_SHADE_CTRL values --- */
+/* --- Each unit's own mode register: the RENDER_MODE fields it uses, at their RENDER_MODE
+ * positions, plus its own bits. The SCU writes them when a frame starts. --- */
+#define RV_BEAM_MODE_FIELDS (RV_MODE_MODEL_MASK | RV_MODE_MEMORY_MASK | RV_MODE_ACCOUNT_MASK | \
+                             RV_MODE_RAYTRACE_MASK)
+#define RV_LUT_MODE_FIELDS (RV_MODE_INDEX_MASK | RV_MODE_OPACITY_CORRECT_MASK | RV_MODE_RAYTRACE_MASK)
+#define RV_LUT_MODE_SECTION_OVER (1u << 16) /* the section's leaf keeps the table's opacity */
+#define RV_VCP_CTRL_FIELDS (RV_MODE_PRECISION_MASK | RV_MODE_RAYTRACE_MASK)
+#define RV_SHADE_CTRL_FIELDS RV_MODE_RAYTRACE_MASK
 #define RV_VCP_CTRL_DEPTH (1u << 0)    /* composite the depth channel too */
 #define RV_SHADE_CTRL_DEPTH_GRADIENT (1u << 0) /* depth-gradient shading on */
 
@@ -542,11 +574,16 @@
     X(VMU, BANK_CTRL, WO, 0, "bit 0 CONFIGURE: allocate the banks this node needs")         \
     X(VMU, BANK_STATUS, RO, 0, "bit 0/1/2: X/Y/Z bank present")                              \
     X(VMU, LATENCY, RO, RV_VMU_LATENCY_CYCLES, "Stage latency in machine cycles")             \
+    X(BEAM, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                         \
+    X(BEAM, MODE, RW, 0, "As RENDER_MODE bits 0 model, 6-7 memory, 8 account, 12 ray tracing") \
+    X(BEAM, RT_DELTA, RW, 0, "Ray tracing: surface threshold delta, float32 bits")            \
+    X(BEAM, CYCLE_PS, RW, 0, "Machine cycle in picoseconds")                                  \
     X(LUT, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                          \
     X(LUT, ENTRIES, RW, 0, "Entries in the table: 256 or 65536")                             \
-    X(LUT, INDEX_MODE, RW, 0, "Index mode, as RENDER_MODE bits 2-3")                         \
-    X(LUT, LATENCY, RO, RV_LUT_LATENCY_CYCLES, "Stage latency in machine cycles")             \
+    X(LUT, MODE, RW, 0, "As RENDER_MODE bits 2-3 index, 9 opacity correction, 12 ray tracing; bit 16 SECTION_OVER") \
+    X(LUT, CYCLE_PS, RW, 0, "Machine cycle in picoseconds")                                   \
     X(LUT, RT_DELTA, RW, 0, "Ray tracing: surface-candidate threshold delta, float32 bits")   \
+    X(LUT, LATENCY, RO, RV_LUT_LATENCY_CYCLES, "Stage latency in machine cycles")             \
     X(RAYGEN, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                       \
     X(RAYGEN, CTRL, RW, 0, "bit 0 START: generate the frame's rays")                         \
     X(RAYGEN, STATUS, RO, 0, "bit 0 BUSY")                                                   \
@@ -571,7 +608,6 @@
     X(RAYGEN, SPACING_X, RW, RV_SPACING_ONE, "Voxel spacing along x, float32 bits")           \
     X(RAYGEN, SPACING_Y, RW, RV_SPACING_ONE, "Voxel spacing along y, float32 bits")           \
     X(RAYGEN, SPACING_Z, RW, RV_SPACING_ONE, "Voxel spacing along z, float32 bits")           \
-    X(RAYGEN, RT_DELTA, RW, 0, "Ray tracing: delta, passed with the rays, float32 bits")     \
     X(RAYGEN, RT_BOUNCES, RW, RV_RT_DEFAULT_BOUNCES, "Ray tracing: intersections traced")      \
     X(RAYGEN, RT_SKIP, RW, 1, "Ray tracing: differences a higher-order ray ignores")          \
     X(RAYGEN, CUT_COUNT, RW, 0, "Cut planes in use, 0..6")                                    \
@@ -620,19 +656,27 @@
     X(RAYGEN, SECTION_NZ, RW, 0, "Section plane normal z, float32 bits")                      \
     X(VCP, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                          \
     X(VCP, LEVELS, RO, 9, "Tree levels, log2 of the node count")                             \
-    X(VCP, CTRL, RW, 0, "bit 0 DEPTH: also composite the opacity-weighted depth")             \
+    X(VCP, CTRL, RW, 0, "bit 0 DEPTH: also composite the opacity-weighted depth; as RENDER_MODE bits 10-11 precision, 12 ray tracing") \
+    X(VCP, CYCLE_PS, RW, 0, "Machine cycle in picoseconds")                                   \
     X(VCP, LATENCY, RO, 9, "Stage latency in machine cycles: one per tree level")             \
     X(SHADE, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                        \
-    X(SHADE, CTRL, RW, 0, "bit 0: depth-gradient shading on")                                \
+    X(SHADE, CTRL, RW, 0, "bit 0: depth-gradient shading on; as RENDER_MODE bit 12 ray tracing") \
     X(SHADE, BG_R, RW, 0, "Background red, float32 bits")                                   \
     X(SHADE, BG_G, RW, 0, "Background green, float32 bits")                                 \
     X(SHADE, BG_B, RW, 0, "Background blue, float32 bits")                                  \
     X(SHADE, AMBIENT, RW, 0, "Ambient term of the shading factor, float32 bits")              \
     X(SHADE, DIFFUSE, RW, 0, "Diffuse term of the shading factor, float32 bits")              \
-    X(SHADE, LATENCY, RO, RV_SHADE_LATENCY_CYCLES, "Stage latency in machine cycles")         \
+    X(SHADE, CYCLE_PS, RW, 0, "Machine cycle in picoseconds")                                 \
+    X(SHADE, SPACING_X, RW, RV_SPACING_ONE, "Voxel spacing along x, float32 bits")            \
+    X(SHADE, SPACING_Y, RW, RV_SPACING_ONE, "Voxel spacing along y, float32 bits")            \
+    X(SHADE, SPACING_Z, RW, RV_SPACING_ONE, "Voxel spacing along z, float32 bits")            \
     X(SHADE, RT_WEIGHTING, RW, RV_RT_WEIGHT_FRESNEL, "Ray tracing: as RV_SCU_RT_WEIGHTING")   \
     X(SHADE, RT_REFLECT, RW, 0, "Ray tracing: fixed reflected share, float32 bits")           \
     X(SHADE, RT_TRANSMIT, RW, 0, "Ray tracing: fixed refracted share, float32 bits")          \
+    X(SHADE, DIM_X, RW, 0, "Ray tracing: volume size along x")                                \
+    X(SHADE, DIM_Y, RW, 0, "Ray tracing: volume size along y")                                \
+    X(SHADE, DIM_Z, RW, 0, "Ray tracing: volume size along z")                                \
+    X(SHADE, LATENCY, RO, RV_SHADE_LATENCY_CYCLES, "Stage latency in machine cycles")         \
     X(FB, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                           \
     X(FB, WIDTH, RW, 0, "Frame width in pixels")                                             \
     X(FB, HEIGHT, RW, 0, "Frame height in pixels")                                           \

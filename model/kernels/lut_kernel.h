@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: MIT
+// c/alpha-LUT kernel (s.4.2.3, Fig. 6): each sample's table entry, indexed by its value or by
+// |v_i - v_(i-1)| along the ray, becomes the leaf of eq. (1): K_i = c_i (1 - alpha_i), alpha_i;
+// with ray tracing also each sample's refractive index and the surface candidates of all 5 rays
+// (s.5.1). SystemC-free: the LUT unit and the plain renderer call it.
+#ifndef RV_MODEL_KERNELS_LUT_KERNEL_H
+#define RV_MODEL_KERNELS_LUT_KERNEL_H
+
+#include <cstddef>
+
+#include "kernels/ray_batch.h"
+
+namespace rv::kernel {
+
+// What the LUT's registers hold for a frame.
+struct lut_config {
+    bool by_difference = false;   // index by |v_i - v_(i-1)| (s.4.2.3)
+    bool opacity_correct = false; // raise each transparency to the sample's step
+    bool section_over = false;    // the section's leaf keeps the table's opacity
+    bool raytrace = false;
+    float rt_delta = 0.0f;        // ray tracing: the surface-candidate threshold
+};
+
+// The table as the LUT's memory holds it.
+struct lut_table {
+    const eq::lut_entry* entries;
+    size_t count;
+    eq::lut_entry lookup(float index) const { return eq::lut_lookup(entries, count, index); }
+};
+
+// Leaves (and, with ray tracing, refractive indices and candidate flags) of every sample of the
+// batch, and the section's leaf of every ray that has one.
+void lut_classify(const lut_config& c, const lut_table& table, ray_batch& batch);
+
+} // namespace rv::kernel
+
+#endif
