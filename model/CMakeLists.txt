@@ -32,9 +32,9 @@ target_link_libraries(revolver_vp PUBLIC revolver_model PRIVATE revolver_warning
 # The plain renderer: the same algorithm with no SystemC (functional oracle and speed baseline).
 add_library(revolver_plain STATIC plain/plain_renderer.cpp)
 target_include_directories(revolver_plain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(revolver_plain PUBLIC revolver_regs PRIVATE revolver_warnings)
+target_link_libraries(revolver_plain PUBLIC revolver_regs glm::glm PRIVATE revolver_warnings)
 
 # The high-accuracy reference renderer (double, equal small steps, trilinear): the ground truth.
 add_library(revolver_reference STATIC reference/reference_renderer.cpp)
 target_include_directories(revolver_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(revolver_reference PUBLIC revolver_plain PRIVATE revolver_warnings)
+target_link_libraries(revolver_reference PUBLIC revolver_plain glm::glm PRIVATE revolver_warnings)
