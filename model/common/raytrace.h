@@ -10,7 +10,10 @@
 #include <cmath>
 #include <cstdint>
 
-#include "common/equations.h"
+#include "common/camera.h"
+#include "common/compositing.h"
+#include "common/sampling.h"
+#include "common/vec3.h"
 
 namespace rv::rt {
 
@@ -136,20 +139,16 @@ inline vec3 hit_point(const eq::ray_geometry& ray, const eq::slice_range& s, int
                       int dv, float at)
 {
     const double ta = eq::sample_t(ray, s, j - 1), tb = eq::sample_t(ray, s, j);
-    vec3 p = eq::add(ray.origin, eq::scale(ray.direction, ta + at * (tb - ta)));
-    double c[3] = {p.x, p.y, p.z};
-    c[s.u] += du;
-    c[s.v] += dv;
-    return {c[0], c[1], c[2]};
+    vec3 p = ray.origin + ray.direction * (ta + at * (tb - ta));
+    p[s.u] += du;
+    p[s.v] += dv;
+    return p;
 }
 
 inline vec3 to_world(const vec3& p, const double spacing[3])
 {
     return {p.x * spacing[0], p.y * spacing[1], p.z * spacing[2]};
 }
-
-inline double dot(const vec3& a, const vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline double length(const vec3& a) { return std::sqrt(dot(a, a)); }
 
 // How the normal was found (for tests and the report).
 enum class normal_source { parallel_rays, partial, gradient, facing };
@@ -180,7 +179,7 @@ inline surface surface_at(const eq::ray_geometry& ray, const eq::slice_range& s,
         if (!valid[p]) continue;
         const vec3 q = hit_point(ray, s, h.par[p], k_offset[p][0], k_offset[p][1], h.at_par[p]);
         valid[p] = q[s.u] >= 0.0 && q[s.u] <= dims[s.u] && q[s.v] >= 0.0 && q[s.v] <= dims[s.v];
-        arm[p] = eq::sub(to_world(q, spacing), a);
+        arm[p] = to_world(q, spacing) - a;
     }
     // The formula's terms in its order: AN x AW, AW x AS, AS x AE, AE x AN.
     static const unsigned pairs[4][2] = {{north, west}, {west, south}, {south, east}, {east, north}};
@@ -188,10 +187,10 @@ inline surface surface_at(const eq::ray_geometry& ray, const eq::slice_range& s,
     unsigned terms = 0;
     for (const auto& pr : pairs) {
         if (!valid[pr[0]] || !valid[pr[1]]) continue;
-        sum = eq::add(sum, eq::cross(arm[pr[0]], arm[pr[1]]));
+        sum += glm::cross(arm[pr[0]], arm[pr[1]]);
         ++terms;
     }
-    double len = length(sum);
+    double len = glm::length(sum);
     out.source = terms == 4 ? normal_source::parallel_rays : normal_source::partial;
     if (terms == 0 || !(len > 0.0) || !std::isfinite(len)) {
         // Central differences of the values the node read at samples main-1 and main.
@@ -202,16 +201,16 @@ inline surface surface_at(const eq::ray_geometry& ray, const eq::slice_range& s,
                   (h.v_par[south][0] + h.v_par[south][1])) / 4.0 / spacing[s.v];
         g[s.axis] = (static_cast<double>(h.v_main[1]) - h.v_main[0]) * s.step / spacing[s.axis];
         sum = {g[0], g[1], g[2]};
-        len = length(sum);
+        len = glm::length(sum);
         out.source = normal_source::gradient;
         if (!(len > 0.0) || !std::isfinite(len)) {
-            sum = eq::scale(d_world, -1.0);
+            sum = d_world * -1.0;
             len = 1.0;
             out.source = normal_source::facing;
         }
     }
-    vec3 n = eq::scale(sum, 1.0 / len);
-    if (dot(n, d_world) > 0.0) n = eq::scale(n, -1.0); // facing the incoming ray
+    vec3 n = sum * (1.0 / len);
+    if (glm::dot(n, d_world) > 0.0) n = n * -1.0; // facing the incoming ray
     out.normal = n;
     return out;
 }
@@ -227,8 +226,8 @@ struct scatter {
 inline scatter scatter_at(const vec3& d, const vec3& n, float n_before, float n_after)
 {
     scatter out;
-    const double cos_i = std::clamp(-dot(d, n), 0.0, 1.0);
-    out.reflected = eq::normalize(eq::add(d, eq::scale(n, 2.0 * cos_i)));
+    const double cos_i = std::clamp(-glm::dot(d, n), 0.0, 1.0);
+    out.reflected = eq::normalize(d + n * (2.0 * cos_i));
     if (n_before == n_after) {
         // No interface: the ray goes straight on, exactly, and nothing reflects.
         out.refracted = d;
@@ -242,7 +241,7 @@ inline scatter scatter_at(const vec3& d, const vec3& n, float n_before, float n_
         return out;
     }
     const double cos_t = std::sqrt(k);
-    out.refracted = eq::normalize(eq::add(eq::scale(d, eta), eq::scale(n, eta * cos_i - cos_t)));
+    out.refracted = eq::normalize(d * eta + n * (eta * cos_i - cos_t));
     // Fresnel's equations for unpolarised light; at grazing incidence everything reflects.
     const double n1 = n_before, n2 = n_after;
     const double s_den = n1 * cos_i + n2 * cos_t, p_den = n1 * cos_t + n2 * cos_i;

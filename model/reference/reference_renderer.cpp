@@ -130,7 +130,7 @@ frame render(const plain::volume_view& volume, const std::vector<rv_lut_entry>& 
                 out.samples += segments;
                 for (uint64_t i = 0; i < segments && transparency > 0.0; ++i) {
                     const double t = t_in + (static_cast<double>(i) + 0.5) * h;
-                    const lut_double e = lookup(lut, value_at(eq::add(ray.origin, eq::scale(ray.direction, t))));
+                    const lut_double e = lookup(lut, value_at(ray.origin + ray.direction * t));
                     const double a = e.opacity >= 1.0 ? 1.0 : 1.0 - std::pow(1.0 - e.opacity, h);
                     col[0] += transparency * a * e.r;
                     col[1] += transparency * a * e.g;

@@ -70,7 +70,7 @@ rv_raytrace fresnel(float delta, uint32_t bounces = 3)
 
 double angle_deg(const rv::eq::vec3& a, const rv::eq::vec3& b)
 {
-    const double c = rv::rt::dot(a, b) / (rv::rt::length(a) * rv::rt::length(b));
+    const double c = glm::dot(a, b) / (glm::length(a) * glm::length(b));
     return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
 }
 
@@ -229,7 +229,7 @@ TEST(RaytraceNormals, BallAlongAnAxisWithinTheQuantisationBound)
     unsigned count = 0;
     for (const auto& p : f.surfaces) {
         if (!p.hit) continue;
-        const rv::eq::vec3 analytic = rv::eq::sub(p.surface.point, {c, c, c});
+        const rv::eq::vec3 analytic = p.surface.point - rv::eq::vec3{c, c, c};
         if (angle_deg(analytic, {0, 0, 1}) > 60) continue;
         const double e = angle_deg(p.surface.normal, analytic);
         worst = std::max(worst, e);
@@ -282,7 +282,7 @@ TEST(RaytraceNormals, FallbacksAreFiniteUnitVectors)
     h.par[rv::rt::west] = -1;
     sf = rv::rt::surface_at(ray, s, dims, spacing, h);
     EXPECT_EQ(sf.source, rv::rt::normal_source::partial);
-    EXPECT_NEAR(rv::rt::length(sf.normal), 1.0, 1e-12);
+    EXPECT_NEAR(glm::length(sf.normal), 1.0, 1e-12);
     EXPECT_LT(sf.normal.z, 0.0);
     EXPECT_GT(sf.normal.x, 0.0) << "the surface recedes towards +x, so the normal facing the ray leans to +x";
     // Nothing usable and flat values: the normal faces the ray.
@@ -340,18 +340,18 @@ TEST(RaytraceNormals, ObliqueViewFiguresAndUnitNormals)
         settings.record_surfaces = true;
         const rv::plain::volume_view vol{{n, n, n}, 1, s.voxels.data()};
         const auto f = rv::plain::render(vol, rv::plain::hardware_table(s.lut.data(), s.lut.size()), settings);
-        const rv::eq::vec3 d = rv::eq::normalize(rv::eq::sub({c, c, c}, {eye[0], eye[1], eye[2]}));
+        const rv::eq::vec3 d = rv::eq::normalize(rv::eq::vec3{c, c, c} - rv::eq::vec3{eye[0], eye[1], eye[2]});
         std::vector<double> errs;
         unsigned fallback = 0;
         for (const auto& p : f.surfaces) {
             if (!p.hit) continue;
             const rv::eq::vec3& nn = p.surface.normal;
             ASSERT_TRUE(std::isfinite(nn.x) && std::isfinite(nn.y) && std::isfinite(nn.z));
-            EXPECT_NEAR(rv::rt::length(nn), 1.0, 1e-12);
-            EXPECT_LE(rv::rt::dot(nn, d), 0.0) << "faces the incoming ray";
+            EXPECT_NEAR(glm::length(nn), 1.0, 1e-12);
+            EXPECT_LE(glm::dot(nn, d), 0.0) << "faces the incoming ray";
             fallback += p.surface.source != rv::rt::normal_source::parallel_rays;
-            const rv::eq::vec3 analytic = rv::eq::sub(p.surface.point, {c, c, c});
-            if (angle_deg(analytic, rv::eq::scale(d, -1)) <= 60) errs.push_back(angle_deg(nn, analytic));
+            const rv::eq::vec3 analytic = p.surface.point - rv::eq::vec3{c, c, c};
+            if (angle_deg(analytic, d * -1.0) <= 60) errs.push_back(angle_deg(nn, analytic));
         }
         std::sort(errs.begin(), errs.end());
         ASSERT_GT(errs.size(), 3000u);

@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: MIT
+// The c/alpha-LUT (s.4.2.3, Fig. 6): table entries, the index of a sample (value or adjacent
+// difference), the interpolated lookup, the tree's leaf of eq. (1) and the opt-in opacity
+// correction (docs/design.md, "Opacity correction"). SystemC-free.
+#ifndef RV_MODEL_COMMON_LUT_H
+#define RV_MODEL_COMMON_LUT_H
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "common/camera.h"
+#include "common/compositing.h"
+#include "common/sampling.h"
+#include "common/vec3.h"
+
+namespace rv::eq {
+
+// ---------------------------------------------------------------------------------------------
+// c/alpha-LUT (s.4.2.3)
+// ---------------------------------------------------------------------------------------------
+// One table entry as the hardware holds it (alpha is transparency, 1 = clear).
+struct lut_entry {
+    float r, g, b, alpha, refractive_index;
+};
+
+// The table index of sample j: its value, or |v_j - v_(j-1)| along the ray (0 for the first).
+inline float lut_index(bool by_difference, const float* values, int j)
+{
+    if (!by_difference) return values[j];
+    return j == 0 ? 0.0f : std::fabs(values[j] - values[j - 1]);
+}
+
+// The entry at a fractional index: linear between the two neighbours, clamped to the table.
+inline lut_entry lut_lookup(const lut_entry* table, size_t entries, float index)
+{
+    const float top = static_cast<float>(entries - 1);
+    const float x = std::clamp(index, 0.0f, top);
+    const size_t i0 = static_cast<size_t>(std::floor(x));
+    const size_t i1 = std::min(i0 + 1, entries - 1);
+    const float f = x - static_cast<float>(i0);
+    const lut_entry& a = table[i0];
+    const lut_entry& b = table[i1];
+    if (f == 0.0f) return a;
+    auto mix = [f](float p, float q) { return p + f * (q - p); };
+    return lut_entry{mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b), mix(a.alpha, b.alpha),
+                     mix(a.refractive_index, b.refractive_index)};
+}
+
+// The leaf of eq. (1): K_i = c_i (1 - alpha_i), alpha_i.
+inline ka leaf_of(const lut_entry& e)
+{
+    const float opacity = 1.0f - e.alpha;
+    return ka{e.r * opacity, e.g * opacity, e.b * opacity, e.alpha};
+}
+
+// The section sample's leaf: alone, the LUT's colour, opaque (a slice image); over the volume,
+// the LUT's colour and opacity, in front of what lies behind.
+inline ka section_leaf(const lut_entry& e, bool over_volume)
+{
+    return over_volume ? leaf_of(e) : ka{e.r, e.g, e.b, 0.0f};
+}
+
+// The step length a sample of this ray stands for, in voxels: 1 / |d_major| for principal-axis
+// sampling (1 .. sqrt 3), 1 for equal steps.
+inline double sample_step(const ray_geometry& ray, const slice_range& s)
+{
+    // In voxel-index units (anisotropic voxels count as one each), as the LUT's opacity is.
+    const double len = glm::length(ray.direction);
+    return s.equal_step ? len : len / std::fabs(ray.direction[s.axis]);
+}
+
+// The opt-in opacity correction (docs/design.md, "Opacity correction"): the LUT's transparency
+// is per voxel of distance, so a sample standing for `step` voxels gets alpha^step.
+inline ka leaf_of(const lut_entry& e, double step)
+{
+    lut_entry c = e;
+    c.alpha = static_cast<float>(std::pow(static_cast<double>(e.alpha), step));
+    return leaf_of(c);
+}
+
+} // namespace rv::eq
+
+#endif
