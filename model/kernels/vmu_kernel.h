@@ -32,6 +32,21 @@ struct vmu_config {
 
 namespace detail {
 
+// Reads voxel (u, v) of slice k of the ray's principal axis, telling `log` its (x, y, z).
+template <class Banks, class Log>
+auto logged_fetch(const Banks& banks, const eq::slice_range& s, const Log& log)
+{
+    return [&banks, &s, &log](int k, int u, int v) {
+        uint32_t at[3];
+        at[s.axis] = static_cast<uint32_t>(k);
+        at[s.u] = static_cast<uint32_t>(u);
+        at[s.v] = static_cast<uint32_t>(v);
+        log(at);
+        return banks.voxel(s.axis, static_cast<unsigned>(k), static_cast<uint32_t>(u),
+                           static_cast<uint32_t>(v));
+    };
+}
+
 // Node k's sample of `ray` (on its slice k), telling `log` the (x, y, z) of every voxel it reads.
 template <class Banks, class Log>
 float slice_read(const Banks& banks, const ray_record& ray, int k, bool continuous, const Log& log)
@@ -39,17 +54,10 @@ float slice_read(const Banks& banks, const ray_record& ray, int k, bool continuo
     const eq::slice_range& s = ray.slices;
     double pu, pv;
     eq::slice_point(ray.geom, s, k, pu, pv);
-    return eq::slice_sample(
-        [&](int u, int v) {
-            uint32_t at[3];
-            at[s.axis] = static_cast<uint32_t>(k);
-            at[s.u] = static_cast<uint32_t>(u);
-            at[s.v] = static_cast<uint32_t>(v);
-            log(at);
-            return banks.voxel(s.axis, static_cast<unsigned>(k), static_cast<uint32_t>(u),
-                               static_cast<uint32_t>(v));
-        },
-        pu, pv, static_cast<int>(banks.dim(s.u)), static_cast<int>(banks.dim(s.v)), continuous);
+    const auto fetch = logged_fetch(banks, s, log);
+    return eq::slice_sample([&](int u, int v) { return fetch(k, u, v); }, pu, pv,
+                            static_cast<int>(banks.dim(s.u)), static_cast<int>(banks.dim(s.v)),
+                            continuous);
 }
 
 // A sample between slices (equal steps, the section's point): the principal-axis banks of the
@@ -60,17 +68,7 @@ float point_read(const Banks& banks, const ray_record& ray, const eq::vec3& p, b
 {
     const eq::slice_range& s = ray.slices;
     const uint32_t dims[3] = {banks.dim(0), banks.dim(1), banks.dim(2)};
-    return eq::point_sample(
-        [&](int k, int u, int v) {
-            uint32_t at[3];
-            at[s.axis] = static_cast<uint32_t>(k);
-            at[s.u] = static_cast<uint32_t>(u);
-            at[s.v] = static_cast<uint32_t>(v);
-            log(at);
-            return banks.voxel(s.axis, static_cast<unsigned>(k), static_cast<uint32_t>(u),
-                               static_cast<uint32_t>(v));
-        },
-        p, s, dims, continuous);
+    return eq::point_sample(logged_fetch(banks, s, log), p, s, dims, continuous);
 }
 
 // Node k's crossed voxel and its 4 in-slice neighbours: the main ray's and the parallel rays'

@@ -11,16 +11,12 @@
 
 #include "common/equations.h"
 #include "common/raytrace.h"
+#include "common/volume_view.h"
 #include "revolver/revolver.h"
 
 namespace rv::plain {
 
-// A volume as the host uploads it: index = x + nx (y + ny z), little-endian 16-bit voxels.
-struct volume_view {
-    uint32_t dims[3];
-    unsigned voxel_bytes; // 1 or 2
-    const uint8_t* data;
-};
+using rv::volume_view; // the host-order volume (common/volume_view.h)
 
 struct settings {
     eq::camera camera;
