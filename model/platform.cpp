@@ -41,7 +41,6 @@ platform::platform(sc_core::sc_module_name name, const platform_config& config)
       link_leaves("link_leaves", "lut", "vcp", link_monitor::payload::rays),
       link_pixels("link_pixels", "vcp", "shading", link_monitor::payload::rays),
       link_frame("link_frame", "shading", "frame", link_monitor::payload::bytes),
-      link_children("link_children", "shading", "raygen", link_monitor::payload::children),
       debug_port("debug_port"),
       m_config(config)
 {
@@ -86,8 +85,6 @@ platform::platform(sc_core::sc_module_name name, const platform_config& config)
     link_pixels.out.bind(shading.pixels_in);
     shading.frame_out.bind(link_frame.in); // shaded rows -> frame memory
     link_frame.out.bind(frame.pixels_in);
-    shading.children_out.bind(link_children.in); // ray tracing: reflected and refracted rays
-    link_children.out.bind(raygen.children_in);
     shading.set_frame_done([this](const sc_core::sc_time& when,
                                   const shading_unit::frame_figures& f) {
         control.frame_done(when, f.rays, f.samples, f.conflicts, f.stall_cycles);
@@ -111,7 +108,7 @@ void platform::set_trace(trace_sink* sink)
 {
     host_bus.set_trace(sink);
     internal_bus.set_trace(sink);
-    for (link_monitor* l : {&link_rays, &link_values, &link_leaves, &link_pixels, &link_frame, &link_children}) {
+    for (link_monitor* l : {&link_rays, &link_values, &link_leaves, &link_pixels, &link_frame}) {
         l->set_trace(sink);
     }
 }
@@ -122,7 +119,7 @@ std::map<std::string, uint64_t> platform::transaction_counts() const
     host_bus.add_counts(by_range);
     internal_bus.add_counts(by_range);
     for (const link_monitor* l :
-         {&link_rays, &link_values, &link_leaves, &link_pixels, &link_frame, &link_children}) {
+         {&link_rays, &link_values, &link_leaves, &link_pixels, &link_frame}) {
         if (l->transactions() != 0) by_range[l->target()] += l->transactions();
     }
     std::map<std::string, uint64_t> by_unit;

@@ -47,7 +47,6 @@ public:
     frame_buffer frame;
     // The pipeline's point-to-point links, in the order of Fig. 2.
     link_monitor link_rays, link_values, link_leaves, link_pixels, link_frame;
-    link_monitor link_children; // ray tracing: higher-order rays, shading -> ray generation
 
     // Debug port on the internal bus (transport_dbg only: no time, no side effects).
     tlm_utils::simple_initiator_socket<platform> debug_port;

@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: MIT
 // A point-to-point pipeline link (s.4.1, Fig. 2) between two units: passes each transaction on
 // unchanged, counts it, and hands it to the trace sink like a bus transaction. A link carries a
-// batch of rays, so the traced length is the batch's ray count (the feedback link: its children),
-// not bytes.
+// batch of rays, so the traced length is the batch's ray count, not bytes.
 #ifndef RV_MODEL_COMMON_LINK_MONITOR_H
 #define RV_MODEL_COMMON_LINK_MONITOR_H
 
@@ -24,7 +23,7 @@ public:
     tlm_utils::simple_initiator_socket<link_monitor> out;
 
     // What the traced length counts.
-    enum class payload { rays, children, bytes };
+    enum class payload { rays, bytes };
 
     link_monitor(sc_core::sc_module_name name, std::string initiator, std::string target,
                  payload kind)
@@ -60,8 +59,7 @@ private:
     {
         const ray_batch* batch = m_kind == payload::bytes ? nullptr : batch_of(gp);
         if (batch == nullptr) return gp.get_data_length();
-        return static_cast<uint32_t>(m_kind == payload::rays ? batch->rays.size()
-                                                             : batch->children.size());
+        return static_cast<uint32_t>(batch->rays.size());
     }
 
     const std::string m_initiator, m_target;

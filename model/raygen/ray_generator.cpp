@@ -9,7 +9,7 @@
 namespace rv {
 
 ray_generator::ray_generator(sc_core::sc_module_name name)
-    : mmio_unit(name, "RAYGEN", RV_RAYGEN_SIZE), out("out"), children_in("children_in"),
+    : mmio_unit(name, "RAYGEN", RV_RAYGEN_SIZE), out("out"),
       m_projection(RV_REG_FIELD(uint32_t, m_regs, RV_RAYGEN_MODE, MODE_PROJ)),
       m_sampling(RV_REG_FIELD(uint32_t, m_regs, RV_RAYGEN_MODE, MODE_SAMPLING)),
       m_raytrace(RV_REG_FIELD(bool, m_regs, RV_RAYGEN_MODE, MODE_RAYTRACE)),
@@ -17,7 +17,6 @@ ray_generator::ray_generator(sc_core::sc_module_name name)
       m_skip(m_regs, RV_RAYGEN_RT_SKIP), m_cut_count(m_regs, RV_RAYGEN_CUT_COUNT),
       m_section_ctrl(m_regs, RV_RAYGEN_SECTION_CTRL)
 {
-    children_in.register_b_transport(this, &ray_generator::children_transport);
     m_regs.on_write(RV_RAYGEN_CTRL, [this](uint32_t v) {
         if ((v & RV_RAYGEN_CTRL_START) && !m_busy) {
             m_busy = true;
@@ -72,18 +71,6 @@ void ray_generator::run()
     }
 }
 
-// The shading stage hands back a row's next generation (s.4.1): the generator issues it next.
-void ray_generator::children_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&)
-{
-    ray_batch* batch = batch_of(gp);
-    if (batch == nullptr) {
-        gp.set_response_status(tlm::TLM_COMMAND_ERROR_RESPONSE);
-        return;
-    }
-    m_children.swap(batch->children);
-    gp.set_response_status(tlm::TLM_OK_RESPONSE);
-}
-
 bool ray_generator::issue(ray_batch& batch, const sc_core::sc_time& cycle)
 {
     sc_core::wait(cycle * static_cast<double>(batch.rays.size()));
@@ -105,21 +92,13 @@ void ray_generator::generate_frame()
     m_failed = false;
     for (uint32_t row = 0; row < c.camera.height; ++row) {
         kernel::generate_row(c, row, batch);
-        m_children.clear();
-        if (!issue(batch, cycle)) {
-            m_failed = true;
-            return;
-        }
-        // The row's higher-order rays: the shading stage returned them during the transport.
-        for (;;) {
-            batch.children.swap(m_children);
-            m_children.clear();
-            if (!kernel::next_generation(c, batch)) break;
+        // Then the row's higher-order rays: the shading stage returned them in the batch (s.4.1).
+        do {
             if (!issue(batch, cycle)) {
                 m_failed = true;
                 return;
             }
-        }
+        } while (kernel::next_generation(c, batch));
     }
 }
 

@@ -17,8 +17,6 @@ namespace rv {
 class ray_generator : public mmio_unit {
 public:
     tlm_utils::simple_initiator_socket<ray_generator> out; // link to the VMU nodes
-    // Ray tracing (s.4.1): the higher-order rays the shading stage returns.
-    tlm_utils::simple_target_socket<ray_generator> children_in;
 
     SC_HAS_PROCESS(ray_generator);
     explicit ray_generator(sc_core::sc_module_name name);
@@ -31,7 +29,6 @@ public:
 private:
     void run();
     void generate_frame();
-    void children_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
     // Issue `batch` to the VMU: its rays enter one per machine cycle. False on an error answer.
     bool issue(ray_batch& batch, const sc_core::sc_time& cycle);
 
@@ -39,7 +36,6 @@ private:
     const reg_field<bool> m_raytrace;
     const reg_value<uint32_t> m_cycle_ps, m_bounces, m_skip, m_cut_count, m_section_ctrl;
     sc_core::sc_event m_start;
-    std::vector<ray_record> m_children; // the higher-order rays of the row's last generation
     bool m_busy = false;
     bool m_failed = false;
 };

@@ -8,7 +8,7 @@ namespace rv {
 
 shading_unit::shading_unit(sc_core::sc_module_name name)
     : mmio_unit(name, "SHADE", RV_SHADE_SIZE), pixels_in("pixels_in"), frame_out("frame_out"),
-      children_out("children_out"), m_ctrl(m_regs, RV_SHADE_CTRL),
+      m_ctrl(m_regs, RV_SHADE_CTRL),
       m_weighting(m_regs, RV_SHADE_RT_WEIGHTING), m_cycle_ps(m_regs, RV_SHADE_CYCLE_PS),
       m_latency(m_regs, RV_SHADE_LATENCY),
       m_raytrace(RV_REG_FIELD(bool, m_regs, RV_SHADE_CTRL, MODE_RAYTRACE))
@@ -37,7 +37,8 @@ kernel::shading_config shading_unit::config() const
 
 // Without shading a row is written as it arrives; with depth-gradient shading the line buffer
 // holds it until its lower neighbour has arrived (kernel::line_buffer). Ray tracing: a row is
-// written when a generation has no children; until then they go back to the ray generator.
+// written when a generation has no children; until then they go back to the ray generator in
+// the batch the link returns.
 void shading_unit::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay)
 {
     ray_batch* in = batch_of(gp);
@@ -58,7 +59,7 @@ void shading_unit::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time
     if (c.raytrace) {
         kernel::shaded_row row;
         if (!kernel::trace_generation(c, m_trace, batch, row)) {
-            gp.set_response_status(send_batch(children_out, batch, delay));
+            gp.set_response_status(tlm::TLM_OK_RESPONSE); // the children go back in the batch
             return;
         }
         ok = emit_row(c, nullptr, row, nullptr, delay);

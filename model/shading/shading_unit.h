@@ -2,7 +2,7 @@
 // Shading stage (s.4.1): turns each ray's composited (K, alpha) into a pixel over the background,
 // with depth-gradient shading when it is on, writes the pixels to the frame buffer and reports
 // the end of the frame to the SCU. Ray tracing (s.5.2): sums each pixel's rays and returns the
-// higher-order rays to the ray generator. The per-ray work is in kernels/shading_kernel.h; this
+// higher-order rays to the ray generator in the batch (ray_batch::children), as the link's answer. The per-ray work is in kernels/shading_kernel.h; this
 // unit owns its registers, the line buffer and the timing.
 #ifndef RV_MODEL_SHADING_SHADING_UNIT_H
 #define RV_MODEL_SHADING_SHADING_UNIT_H
@@ -23,8 +23,6 @@ class shading_unit : public mmio_unit {
 public:
     tlm_utils::simple_target_socket<shading_unit> pixels_in;   // from the VCP tree
     tlm_utils::simple_initiator_socket<shading_unit> frame_out; // to the frame buffer's pixels
-    // Ray tracing (s.4.1): the higher-order rays, back to the ray generator.
-    tlm_utils::simple_initiator_socket<shading_unit> children_out;
 
     explicit shading_unit(sc_core::sc_module_name name);
 

@@ -567,9 +567,9 @@ TEST(RaytraceHardCases, NestedShellsGiveFifteenRaysAPixel)
     EXPECT_EQ(t.vp, t.plain.rgba);
 }
 
-// The higher-order rays travel on their own link, shading -> ray generation, one transaction per
-// generation of a row, and each such batch goes round the pipeline once more.
-TEST(RaytraceTrace, ChildrenTakeTheFeedbackLink)
+// The higher-order rays come back to the ray generator in the batch the link returns, and each
+// generation of a row goes round the pipeline once more.
+TEST(RaytraceTrace, ChildrenGoRoundThePipelineAgain)
 {
     scene s = slab_scene(20, 1.5f);
     rv::test::vp_device d;
@@ -578,8 +578,7 @@ TEST(RaytraceTrace, ChildrenTakeTheFeedbackLink)
     rv_frame_info info{};
     rv::test::render_vp(d, s, &info);
     const uint64_t rows = s.view.height;
-    const uint64_t children = d.machine().link_children.transactions();
-    EXPECT_EQ(children, rows) << "one generation of children per row: the slab's face";
+    const uint64_t children = rows; // one generation of children per row: the slab's face
     EXPECT_EQ(d.machine().link_rays.transactions(), rows + children);
     EXPECT_EQ(d.machine().link_pixels.transactions(), rows + children);
     EXPECT_EQ(d.machine().link_frame.transactions(), rows) << "each row written once";
