@@ -18,12 +18,34 @@ _Static_assert(RV_FB_MEM_SIZE >= (uint64_t)RV_MAX_IMAGE_SIDE * RV_MAX_IMAGE_SIDE
                "the frame buffer holds an 8192 x 8192 frame");
 
 /* Every register of the list has an offset inside its unit's block. */
-#define RV_CHECK_REG(unit, name, access, reset, desc)                                          \
+#define RV_CHECK_REG(unit, name, offset, access, reset, desc)                                  \
     _Static_assert(RV_##unit##_##name < 0x1000u && RV_##unit##_##name % 4u == 0u,          \
                    #unit "_" #name " is a word inside its block");
 RV_REGISTER_LIST(RV_CHECK_REG)
 
+/* The cut-plane macros give the offsets the old per-plane names had, and the names remain. */
+_Static_assert(RV_SCU_CUT_PX(0) == 0x104u && RV_SCU_CUT_NZ(5) == 0x190u, "SCU cut planes");
+_Static_assert(RV_RAYGEN_CUT_PY(2) == 0x138u && RV_RAYGEN_CUT2_PY == RV_RAYGEN_CUT_PY(2),
+               "ray generator cut planes");
+
 int rv_regs_c11_compiled(void)
 {
     return RV_ACCESS_W1C;
+}
+
+/* The header's functions as a C caller gets them (compared with C++ in regs_cxx17_test.cpp). */
+uint64_t rv_regs_c11_machine_cycle_ps(int continuous, uint32_t access_ps, uint32_t page_ps,
+                                      uint32_t layout, int raytrace)
+{
+    return rv_machine_cycle_ps(continuous != 0, access_ps, page_ps, layout, raytrace != 0);
+}
+
+uint32_t rv_regs_c11_precision_bits(uint32_t code)
+{
+    return rv_precision_bits(code);
+}
+
+uint32_t rv_regs_c11_precision_code(uint32_t fraction_bits)
+{
+    return rv_precision_code(fraction_bits);
 }

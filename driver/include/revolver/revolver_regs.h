@@ -1,10 +1,20 @@
 /* SPDX-License-Identifier: MIT
  * ReVolver register map: the one header shared by the SystemC model and the C driver.
- * Plain C11 that also compiles as C++17. docs/register-map.md is generated from this file. */
+ * Plain C11 that also compiles as C++17. docs/register-map.md is generated from this file.
+ * Every register is written once, in RV_REGISTER_LIST (offset, access, reset, description); the
+ * offset constants RV_<UNIT>_<NAME>, the model's register banks and the docs come from it. */
 #ifndef REVOLVER_REVOLVER_REGS_H
 #define REVOLVER_REVOLVER_REGS_H
 
+#include <stdbool.h>
 #include <stdint.h>
+
+/* A compile-time check in C11 and in C++17. */
+#ifdef __cplusplus
+#define RV_STATIC_ASSERT(cond, message) static_assert(cond, message)
+#else
+#define RV_STATIC_ASSERT(cond, message) _Static_assert(cond, message)
+#endif
 
 /* ---------------------------------------------------------------------------------------------
  * Machine constants
@@ -57,230 +67,280 @@
 #define RV_VMU_BANK_SIZE 0x00080000u    /* 512 x 512 voxels x 2 bytes */
 
 /* ---------------------------------------------------------------------------------------------
- * Register offsets, relative to the unit's base
+ * Cut planes: RV_MAX_CUT_PLANES planes of RV_CUT_PLANE_WORDS float32 words each (point x, y, z,
+ * normal x, y, z), plane i at <UNIT>_CUT_BASE + RV_CUT_PLANE_STRIDE i; the block is in the SCU
+ * (the host writes it) and again in the ray generator (the SCU forwards it).
  * ------------------------------------------------------------------------------------------- */
-/* SCU (host bus) */
-#define RV_SCU_ID 0x000u
-#define RV_SCU_VERSION 0x004u
-#define RV_SCU_CTRL 0x008u
-#define RV_SCU_STATUS 0x00Cu
-#define RV_SCU_IRQ_STATUS 0x010u
-#define RV_SCU_ERROR 0x014u
-#define RV_SCU_CMD 0x018u
-#define RV_SCU_CMD_FREE 0x01Cu
-#define RV_SCU_NODES 0x020u
-#define RV_SCU_VOL_DIM_X 0x030u
-#define RV_SCU_VOL_DIM_Y 0x034u
-#define RV_SCU_VOL_DIM_Z 0x038u
-#define RV_SCU_VOL_FORMAT 0x03Cu
-#define RV_SCU_LUT_ENTRIES 0x040u
-#define RV_SCU_STREAM_LEFT 0x044u
-#define RV_SCU_IMG_WIDTH 0x050u
-#define RV_SCU_IMG_HEIGHT 0x054u
-#define RV_SCU_RENDER_MODE 0x058u
-#define RV_SCU_EYE_X 0x060u
-#define RV_SCU_EYE_Y 0x064u
-#define RV_SCU_EYE_Z 0x068u
-#define RV_SCU_CENTER_X 0x06Cu
-#define RV_SCU_CENTER_Y 0x070u
-#define RV_SCU_CENTER_Z 0x074u
-#define RV_SCU_UP_X 0x078u
-#define RV_SCU_UP_Y 0x07Cu
-#define RV_SCU_UP_Z 0x080u
-#define RV_SCU_FOV_DEG 0x084u
-#define RV_SCU_VIEW_HEIGHT 0x088u
-#define RV_SCU_BG_R 0x08Cu
-#define RV_SCU_BG_G 0x090u
-#define RV_SCU_BG_B 0x094u
-#define RV_SCU_SHADE_AMBIENT 0x098u
-#define RV_SCU_SHADE_DIFFUSE 0x09Cu
-#define RV_SCU_FRAME_NS_LO 0x0A0u
-#define RV_SCU_FRAME_NS_HI 0x0A4u
-#define RV_SCU_FRAME_RAYS 0x0A8u
-#define RV_SCU_FRAME_SAMPLES_LO 0x0ACu
-#define RV_SCU_FRAME_SAMPLES_HI 0x0B0u
-#define RV_SCU_FRAME_CYCLE_PS 0x0B4u
-#define RV_SCU_FRAME_PARAM_NS 0x0B8u
-#define RV_SCU_FRAME_FILL_NS 0x0BCu
-#define RV_SCU_DRAM_ACCESS_PS 0x0C0u
-#define RV_SCU_DRAM_PAGE_PS 0x0C4u
-#define RV_SCU_DRAM_LAYOUT 0x0C8u
-#define RV_SCU_FRAME_CONFLICTS_LO 0x0CCu
-#define RV_SCU_FRAME_CONFLICTS_HI 0x0D0u
-#define RV_SCU_FRAME_STALLS_LO 0x0D4u
-#define RV_SCU_FRAME_STALLS_HI 0x0D8u
-#define RV_SCU_SPACING_X 0x0DCu
-#define RV_SCU_SPACING_Y 0x0E0u
-#define RV_SCU_SPACING_Z 0x0E4u
-#define RV_SCU_RT_DELTA 0x0E8u
-#define RV_SCU_RT_BOUNCES 0x0ECu
-#define RV_SCU_RT_SKIP 0x0F0u
-#define RV_SCU_RT_WEIGHTING 0x0F4u
-#define RV_SCU_RT_REFLECT 0x0F8u
-#define RV_SCU_RT_TRANSMIT 0x0FCu
-#define RV_SCU_CUT_COUNT 0x100u
-#define RV_SCU_CUT_BASE 0x104u /* plane i: 6 float32 words at BASE + 24 i: point x, y, z, normal x, y, z */
-#define RV_SCU_CUT0_PX (RV_SCU_CUT_BASE + 0x00u)
-#define RV_SCU_CUT0_PY (RV_SCU_CUT_BASE + 0x04u)
-#define RV_SCU_CUT0_PZ (RV_SCU_CUT_BASE + 0x08u)
-#define RV_SCU_CUT0_NX (RV_SCU_CUT_BASE + 0x0Cu)
-#define RV_SCU_CUT0_NY (RV_SCU_CUT_BASE + 0x10u)
-#define RV_SCU_CUT0_NZ (RV_SCU_CUT_BASE + 0x14u)
-#define RV_SCU_CUT1_PX (RV_SCU_CUT_BASE + 0x18u)
-#define RV_SCU_CUT1_PY (RV_SCU_CUT_BASE + 0x1Cu)
-#define RV_SCU_CUT1_PZ (RV_SCU_CUT_BASE + 0x20u)
-#define RV_SCU_CUT1_NX (RV_SCU_CUT_BASE + 0x24u)
-#define RV_SCU_CUT1_NY (RV_SCU_CUT_BASE + 0x28u)
-#define RV_SCU_CUT1_NZ (RV_SCU_CUT_BASE + 0x2Cu)
-#define RV_SCU_CUT2_PX (RV_SCU_CUT_BASE + 0x30u)
-#define RV_SCU_CUT2_PY (RV_SCU_CUT_BASE + 0x34u)
-#define RV_SCU_CUT2_PZ (RV_SCU_CUT_BASE + 0x38u)
-#define RV_SCU_CUT2_NX (RV_SCU_CUT_BASE + 0x3Cu)
-#define RV_SCU_CUT2_NY (RV_SCU_CUT_BASE + 0x40u)
-#define RV_SCU_CUT2_NZ (RV_SCU_CUT_BASE + 0x44u)
-#define RV_SCU_CUT3_PX (RV_SCU_CUT_BASE + 0x48u)
-#define RV_SCU_CUT3_PY (RV_SCU_CUT_BASE + 0x4Cu)
-#define RV_SCU_CUT3_PZ (RV_SCU_CUT_BASE + 0x50u)
-#define RV_SCU_CUT3_NX (RV_SCU_CUT_BASE + 0x54u)
-#define RV_SCU_CUT3_NY (RV_SCU_CUT_BASE + 0x58u)
-#define RV_SCU_CUT3_NZ (RV_SCU_CUT_BASE + 0x5Cu)
-#define RV_SCU_CUT4_PX (RV_SCU_CUT_BASE + 0x60u)
-#define RV_SCU_CUT4_PY (RV_SCU_CUT_BASE + 0x64u)
-#define RV_SCU_CUT4_PZ (RV_SCU_CUT_BASE + 0x68u)
-#define RV_SCU_CUT4_NX (RV_SCU_CUT_BASE + 0x6Cu)
-#define RV_SCU_CUT4_NY (RV_SCU_CUT_BASE + 0x70u)
-#define RV_SCU_CUT4_NZ (RV_SCU_CUT_BASE + 0x74u)
-#define RV_SCU_CUT5_PX (RV_SCU_CUT_BASE + 0x78u)
-#define RV_SCU_CUT5_PY (RV_SCU_CUT_BASE + 0x7Cu)
-#define RV_SCU_CUT5_PZ (RV_SCU_CUT_BASE + 0x80u)
-#define RV_SCU_CUT5_NX (RV_SCU_CUT_BASE + 0x84u)
-#define RV_SCU_CUT5_NY (RV_SCU_CUT_BASE + 0x88u)
-#define RV_SCU_CUT5_NZ (RV_SCU_CUT_BASE + 0x8Cu)
 #define RV_MAX_CUT_PLANES 6u
-#define RV_SCU_SECTION_CTRL 0x200u
-#define RV_SCU_SECTION_PX 0x204u
-#define RV_SCU_SECTION_PY 0x208u
-#define RV_SCU_SECTION_PZ 0x20Cu
-#define RV_SCU_SECTION_NX 0x210u
-#define RV_SCU_SECTION_NY 0x214u
-#define RV_SCU_SECTION_NZ 0x218u
+#define RV_CUT_PLANE_WORDS 6u
+#define RV_CUT_PLANE_STRIDE 24u   /* bytes from one plane to the next: RV_CUT_PLANE_WORDS words */
+#define RV_SCU_CUT_BASE 0x104u    /* plane 0, right after RV_SCU_CUT_COUNT */
+#define RV_RAYGEN_CUT_BASE 0x104u /* plane 0, right after RV_RAYGEN_CUT_COUNT */
+/* Word w (0..5) of plane i of the block at base. */
+#define RV_CUT_PLANE_REG(base, i, w)                                                               \
+    ((base) + RV_CUT_PLANE_STRIDE * (uint32_t)(i) + 4u * (uint32_t)(w))
+#define RV_SCU_CUT_PX(i) RV_CUT_PLANE_REG(RV_SCU_CUT_BASE, i, 0)
+#define RV_SCU_CUT_PY(i) RV_CUT_PLANE_REG(RV_SCU_CUT_BASE, i, 1)
+#define RV_SCU_CUT_PZ(i) RV_CUT_PLANE_REG(RV_SCU_CUT_BASE, i, 2)
+#define RV_SCU_CUT_NX(i) RV_CUT_PLANE_REG(RV_SCU_CUT_BASE, i, 3)
+#define RV_SCU_CUT_NY(i) RV_CUT_PLANE_REG(RV_SCU_CUT_BASE, i, 4)
+#define RV_SCU_CUT_NZ(i) RV_CUT_PLANE_REG(RV_SCU_CUT_BASE, i, 5)
+#define RV_RAYGEN_CUT_PX(i) RV_CUT_PLANE_REG(RV_RAYGEN_CUT_BASE, i, 0)
+#define RV_RAYGEN_CUT_PY(i) RV_CUT_PLANE_REG(RV_RAYGEN_CUT_BASE, i, 1)
+#define RV_RAYGEN_CUT_PZ(i) RV_CUT_PLANE_REG(RV_RAYGEN_CUT_BASE, i, 2)
+#define RV_RAYGEN_CUT_NX(i) RV_CUT_PLANE_REG(RV_RAYGEN_CUT_BASE, i, 3)
+#define RV_RAYGEN_CUT_NY(i) RV_CUT_PLANE_REG(RV_RAYGEN_CUT_BASE, i, 4)
+#define RV_RAYGEN_CUT_NZ(i) RV_CUT_PLANE_REG(RV_RAYGEN_CUT_BASE, i, 5)
 
-/* VMU node (internal bus, per node) */
-#define RV_VMU_ID 0x000u
-#define RV_VMU_INDEX 0x004u
-#define RV_VMU_DIM_X 0x008u
-#define RV_VMU_DIM_Y 0x00Cu
-#define RV_VMU_DIM_Z 0x010u
-#define RV_VMU_FORMAT 0x014u
-#define RV_VMU_BANK_CTRL 0x018u
-#define RV_VMU_BANK_STATUS 0x01Cu
-#define RV_VMU_LATENCY 0x020u
+/* The register list's entries of plane i, named <UNIT>_CUT<i>_PX .. _NZ (the names before the
+ * macros above, kept: RV_SCU_CUT2_NX is RV_SCU_CUT_NX(2)); all RV_MAX_CUT_PLANES of a unit. */
+#define RV_CUT_PLANE_ENTRIES_(X, unit, i)                                                          \
+    X(unit, CUT##i##_PX, RV_##unit##_CUT_PX(i), RW, 0, "Cut plane " #i " point x, float32 bits")  \
+    X(unit, CUT##i##_PY, RV_##unit##_CUT_PY(i), RW, 0, "Cut plane " #i " point y, float32 bits")  \
+    X(unit, CUT##i##_PZ, RV_##unit##_CUT_PZ(i), RW, 0, "Cut plane " #i " point z, float32 bits")  \
+    X(unit, CUT##i##_NX, RV_##unit##_CUT_NX(i), RW, 0, "Cut plane " #i " normal x, float32 bits") \
+    X(unit, CUT##i##_NY, RV_##unit##_CUT_NY(i), RW, 0, "Cut plane " #i " normal y, float32 bits") \
+    X(unit, CUT##i##_NZ, RV_##unit##_CUT_NZ(i), RW, 0, "Cut plane " #i " normal z, float32 bits")
+#define RV_CUT_PLANE_LIST_(X, unit)                                                                \
+    RV_CUT_PLANE_ENTRIES_(X, unit, 0) RV_CUT_PLANE_ENTRIES_(X, unit, 1)                            \
+    RV_CUT_PLANE_ENTRIES_(X, unit, 2) RV_CUT_PLANE_ENTRIES_(X, unit, 3)                            \
+    RV_CUT_PLANE_ENTRIES_(X, unit, 4) RV_CUT_PLANE_ENTRIES_(X, unit, 5)
+RV_STATIC_ASSERT(RV_MAX_CUT_PLANES == 6u, "RV_CUT_PLANE_LIST_ writes out planes 0..5");
+RV_STATIC_ASSERT(RV_CUT_PLANE_STRIDE == 4u * RV_CUT_PLANE_WORDS, "a plane's words fill its stride");
 
-/* c/alpha-LUT */
-#define RV_LUT_ID 0x000u
-#define RV_LUT_ENTRIES 0x004u
-#define RV_LUT_INDEX_MODE 0x008u
-#define RV_LUT_LATENCY 0x00Cu
-#define RV_LUT_RT_DELTA 0x010u
+/* ---------------------------------------------------------------------------------------------
+ * Register list: X(UNIT, NAME, OFFSET, ACCESS, RESET, "description"), one entry per register;
+ * OFFSET is relative to the unit's base. The constants RV_<UNIT>_<NAME> below, the model's
+ * register banks and docs/register-map.md are generated from it: a register is added here only.
+ * ACCESS: RO read-only, RW read-write, WO write-only, W1C write 1 to clear.
+ * ------------------------------------------------------------------------------------------- */
+#define RV_ACCESS_RO 0
+#define RV_ACCESS_RW 1
+#define RV_ACCESS_WO 2
+#define RV_ACCESS_W1C 3
 
-/* Ray generator */
-#define RV_RAYGEN_ID 0x000u
-#define RV_RAYGEN_CTRL 0x004u
-#define RV_RAYGEN_STATUS 0x008u
-#define RV_RAYGEN_MODE 0x00Cu
-#define RV_RAYGEN_WIDTH 0x010u
-#define RV_RAYGEN_HEIGHT 0x014u
-#define RV_RAYGEN_DIM_X 0x018u
-#define RV_RAYGEN_DIM_Y 0x01Cu
-#define RV_RAYGEN_DIM_Z 0x020u
-#define RV_RAYGEN_CYCLE_PS 0x024u
-#define RV_RAYGEN_EYE_X 0x040u
-#define RV_RAYGEN_EYE_Y 0x044u
-#define RV_RAYGEN_EYE_Z 0x048u
-#define RV_RAYGEN_CENTER_X 0x04Cu
-#define RV_RAYGEN_CENTER_Y 0x050u
-#define RV_RAYGEN_CENTER_Z 0x054u
-#define RV_RAYGEN_UP_X 0x058u
-#define RV_RAYGEN_UP_Y 0x05Cu
-#define RV_RAYGEN_UP_Z 0x060u
-#define RV_RAYGEN_FOV_DEG 0x064u
-#define RV_RAYGEN_VIEW_HEIGHT 0x068u
-#define RV_RAYGEN_SPACING_X 0x06Cu
-#define RV_RAYGEN_SPACING_Y 0x070u
-#define RV_RAYGEN_SPACING_Z 0x074u
-#define RV_RAYGEN_RT_DELTA 0x078u
-#define RV_RAYGEN_RT_BOUNCES 0x07Cu
-#define RV_RAYGEN_RT_SKIP 0x080u
-#define RV_RAYGEN_CUT_COUNT 0x100u
-#define RV_RAYGEN_CUT_BASE 0x104u /* as RV_SCU_CUT_BASE */
-#define RV_RAYGEN_SECTION_CTRL 0x200u
-#define RV_RAYGEN_SECTION_PX 0x204u
-#define RV_RAYGEN_SECTION_PY 0x208u
-#define RV_RAYGEN_SECTION_PZ 0x20Cu
-#define RV_RAYGEN_SECTION_NX 0x210u
-#define RV_RAYGEN_SECTION_NY 0x214u
-#define RV_RAYGEN_SECTION_NZ 0x218u
-#define RV_RAYGEN_CUT0_PX (RV_RAYGEN_CUT_BASE + 0x00u)
-#define RV_RAYGEN_CUT0_PY (RV_RAYGEN_CUT_BASE + 0x04u)
-#define RV_RAYGEN_CUT0_PZ (RV_RAYGEN_CUT_BASE + 0x08u)
-#define RV_RAYGEN_CUT0_NX (RV_RAYGEN_CUT_BASE + 0x0Cu)
-#define RV_RAYGEN_CUT0_NY (RV_RAYGEN_CUT_BASE + 0x10u)
-#define RV_RAYGEN_CUT0_NZ (RV_RAYGEN_CUT_BASE + 0x14u)
-#define RV_RAYGEN_CUT1_PX (RV_RAYGEN_CUT_BASE + 0x18u)
-#define RV_RAYGEN_CUT1_PY (RV_RAYGEN_CUT_BASE + 0x1Cu)
-#define RV_RAYGEN_CUT1_PZ (RV_RAYGEN_CUT_BASE + 0x20u)
-#define RV_RAYGEN_CUT1_NX (RV_RAYGEN_CUT_BASE + 0x24u)
-#define RV_RAYGEN_CUT1_NY (RV_RAYGEN_CUT_BASE + 0x28u)
-#define RV_RAYGEN_CUT1_NZ (RV_RAYGEN_CUT_BASE + 0x2Cu)
-#define RV_RAYGEN_CUT2_PX (RV_RAYGEN_CUT_BASE + 0x30u)
-#define RV_RAYGEN_CUT2_PY (RV_RAYGEN_CUT_BASE + 0x34u)
-#define RV_RAYGEN_CUT2_PZ (RV_RAYGEN_CUT_BASE + 0x38u)
-#define RV_RAYGEN_CUT2_NX (RV_RAYGEN_CUT_BASE + 0x3Cu)
-#define RV_RAYGEN_CUT2_NY (RV_RAYGEN_CUT_BASE + 0x40u)
-#define RV_RAYGEN_CUT2_NZ (RV_RAYGEN_CUT_BASE + 0x44u)
-#define RV_RAYGEN_CUT3_PX (RV_RAYGEN_CUT_BASE + 0x48u)
-#define RV_RAYGEN_CUT3_PY (RV_RAYGEN_CUT_BASE + 0x4Cu)
-#define RV_RAYGEN_CUT3_PZ (RV_RAYGEN_CUT_BASE + 0x50u)
-#define RV_RAYGEN_CUT3_NX (RV_RAYGEN_CUT_BASE + 0x54u)
-#define RV_RAYGEN_CUT3_NY (RV_RAYGEN_CUT_BASE + 0x58u)
-#define RV_RAYGEN_CUT3_NZ (RV_RAYGEN_CUT_BASE + 0x5Cu)
-#define RV_RAYGEN_CUT4_PX (RV_RAYGEN_CUT_BASE + 0x60u)
-#define RV_RAYGEN_CUT4_PY (RV_RAYGEN_CUT_BASE + 0x64u)
-#define RV_RAYGEN_CUT4_PZ (RV_RAYGEN_CUT_BASE + 0x68u)
-#define RV_RAYGEN_CUT4_NX (RV_RAYGEN_CUT_BASE + 0x6Cu)
-#define RV_RAYGEN_CUT4_NY (RV_RAYGEN_CUT_BASE + 0x70u)
-#define RV_RAYGEN_CUT4_NZ (RV_RAYGEN_CUT_BASE + 0x74u)
-#define RV_RAYGEN_CUT5_PX (RV_RAYGEN_CUT_BASE + 0x78u)
-#define RV_RAYGEN_CUT5_PY (RV_RAYGEN_CUT_BASE + 0x7Cu)
-#define RV_RAYGEN_CUT5_PZ (RV_RAYGEN_CUT_BASE + 0x80u)
-#define RV_RAYGEN_CUT5_NX (RV_RAYGEN_CUT_BASE + 0x84u)
-#define RV_RAYGEN_CUT5_NY (RV_RAYGEN_CUT_BASE + 0x88u)
-#define RV_RAYGEN_CUT5_NZ (RV_RAYGEN_CUT_BASE + 0x8Cu)
+#define RV_REGISTER_LIST(X)                                                                        \
+    X(SCU, ID, 0x000u, RO, RV_ID_VALUE, "Identification, reads 0x52564C56 ('RVLV')")               \
+    X(SCU, VERSION, 0x004u, RO, RV_VERSION_VALUE, "Register-map version, major << 16 | minor")     \
+    X(SCU, CTRL, 0x008u, RW, 0, "bit 0 RESET (self-clearing), bit 1 IRQ_EN")                       \
+    X(SCU, STATUS, 0x00Cu, RO, 0, "bit 0 BUSY, 1 VOLUME_VALID, 2 LUT_VALID, 3 FRAME_VALID, 4 STREAM, 5 ERROR") \
+    X(SCU, IRQ_STATUS, 0x010u, W1C, 0, "bit 0 DONE, bit 1 ERROR; write 1 to clear")                \
+    X(SCU, ERROR, 0x014u, RO, 0, "Code of the last failed command (RV_SCU_ERR_*)")                 \
+    X(SCU, CMD, 0x018u, WO, 0, "Command FIFO: write a RV_SCU_CMD_* code")                          \
+    X(SCU, CMD_FREE, 0x01Cu, RO, RV_SCU_CMD_FIFO_DEPTH, "Free entries in the command FIFO")        \
+    X(SCU, NODES, 0x020u, RO, RV_MAX_NODES, "Number of VMU nodes (largest volume side)")           \
+    X(SCU, VOL_DIM_X, 0x030u, RW, 0, "Volume size along x, 1..NODES")                              \
+    X(SCU, VOL_DIM_Y, 0x034u, RW, 0, "Volume size along y, 1..NODES")                              \
+    X(SCU, VOL_DIM_Z, 0x038u, RW, 0, "Volume size along z, 1..NODES")                              \
+    X(SCU, VOL_FORMAT, 0x03Cu, RW, 0, "Voxel format: 0 uint8, 1 uint16 little-endian")             \
+    X(SCU, LUT_ENTRIES, 0x040u, RW, 0, "Entries of the next LUT stream: 256 or 65536")             \
+    X(SCU, STREAM_LEFT, 0x044u, RO, 0, "Bytes the active stream still expects")                    \
+    X(SCU, IMG_WIDTH, 0x050u, RW, 0, "Image width in pixels, 1..8192")                             \
+    X(SCU, IMG_HEIGHT, 0x054u, RW, 0, "Image height in pixels, 1..8192")                           \
+    X(SCU, RENDER_MODE, 0x058u, RW, 0, "bit 0 model, 1 projection, 2-3 LUT index, 4 shading, 5 sampling, 6-7 memory, 8 account, 9 opacity correction, 10-11 precision, 12 ray tracing") \
+    X(SCU, EYE_X, 0x060u, RW, 0, "Eye x, float32 bits")                                            \
+    X(SCU, EYE_Y, 0x064u, RW, 0, "Eye y, float32 bits")                                            \
+    X(SCU, EYE_Z, 0x068u, RW, 0, "Eye z, float32 bits")                                            \
+    X(SCU, CENTER_X, 0x06Cu, RW, 0, "Look-at centre x, float32 bits")                              \
+    X(SCU, CENTER_Y, 0x070u, RW, 0, "Look-at centre y, float32 bits")                              \
+    X(SCU, CENTER_Z, 0x074u, RW, 0, "Look-at centre z, float32 bits")                              \
+    X(SCU, UP_X, 0x078u, RW, 0, "Up vector x, float32 bits")                                       \
+    X(SCU, UP_Y, 0x07Cu, RW, 0, "Up vector y, float32 bits")                                       \
+    X(SCU, UP_Z, 0x080u, RW, 0, "Up vector z, float32 bits")                                       \
+    X(SCU, FOV_DEG, 0x084u, RW, 0, "Vertical field of view in degrees (perspective), float32 bits") \
+    X(SCU, VIEW_HEIGHT, 0x088u, RW, 0, "View height in voxels (parallel), float32 bits")           \
+    X(SCU, BG_R, 0x08Cu, RW, 0, "Background red, float32 bits")                                    \
+    X(SCU, BG_G, 0x090u, RW, 0, "Background green, float32 bits")                                  \
+    X(SCU, BG_B, 0x094u, RW, 0, "Background blue, float32 bits")                                   \
+    X(SCU, SHADE_AMBIENT, 0x098u, RW, 0, "Depth-gradient shading: ambient term, float32 bits")     \
+    X(SCU, SHADE_DIFFUSE, 0x09Cu, RW, 0, "Depth-gradient shading: diffuse term, float32 bits")     \
+    X(SCU, FRAME_NS_LO, 0x0A0u, RO, 0, "Simulated time of the last frame in ns, low word")         \
+    X(SCU, FRAME_NS_HI, 0x0A4u, RO, 0, "Simulated time of the last frame in ns, high word")        \
+    X(SCU, FRAME_RAYS, 0x0A8u, RO, 0, "Rays issued for the last frame")                            \
+    X(SCU, FRAME_SAMPLES_LO, 0x0ACu, RO, 0, "Samples composited in the last frame, low word")      \
+    X(SCU, FRAME_SAMPLES_HI, 0x0B0u, RO, 0, "Samples composited in the last frame, high word")     \
+    X(SCU, FRAME_CYCLE_PS, 0x0B4u, RO, 0, "Machine cycle of the last frame in picoseconds")        \
+    X(SCU, FRAME_PARAM_NS, 0x0B8u, RO, 0, "Parameter load of the last frame (before its first ray), ns") \
+    X(SCU, FRAME_FILL_NS, 0x0BCu, RO, 0, "Pipeline fill and drain of the last frame, ns")          \
+    X(SCU, DRAM_ACCESS_PS, 0x0C0u, RW, RV_DRAM_ACCESS_PS, "VMU DRAM random-access time, ps")       \
+    X(SCU, DRAM_PAGE_PS, 0x0C4u, RW, RV_DRAM_PAGE_PS, "VMU DRAM fast-page-mode cycle, ps")         \
+    X(SCU, DRAM_LAYOUT, 0x0C8u, RW, 0, "Continuous model reads, as RV_DRAM_LAYOUT_*")              \
+    X(SCU, FRAME_CONFLICTS_LO, 0x0CCu, RO, 0, "Bank-conflicting reads of the last frame, low word") \
+    X(SCU, FRAME_CONFLICTS_HI, 0x0D0u, RO, 0, "Bank-conflicting reads of the last frame, high word") \
+    X(SCU, FRAME_STALLS_LO, 0x0D4u, RO, 0, "Stall cycles of the last frame (conflicts), low word") \
+    X(SCU, FRAME_STALLS_HI, 0x0D8u, RO, 0, "Stall cycles of the last frame (conflicts), high word") \
+    X(SCU, SPACING_X, 0x0DCu, RW, RV_SPACING_ONE, "Voxel spacing along x (world units), float32 bits") \
+    X(SCU, SPACING_Y, 0x0E0u, RW, RV_SPACING_ONE, "Voxel spacing along y, float32 bits")           \
+    X(SCU, SPACING_Z, 0x0E4u, RW, RV_SPACING_ONE, "Voxel spacing along z, float32 bits")           \
+    X(SCU, RT_DELTA, 0x0E8u, RW, 0, "Ray tracing: surface threshold delta on adjacent values, float32 bits") \
+    X(SCU, RT_BOUNCES, 0x0ECu, RW, RV_RT_DEFAULT_BOUNCES, "Ray tracing: intersections traced, 0..7") \
+    X(SCU, RT_SKIP, 0x0F0u, RW, 1, "Ray tracing: differences a higher-order ray ignores at its origin, 0..8") \
+    X(SCU, RT_WEIGHTING, 0x0F4u, RW, RV_RT_WEIGHT_FRESNEL, "Ray tracing: 0 Fresnel, 1 fixed coefficients") \
+    X(SCU, RT_REFLECT, 0x0F8u, RW, 0, "Ray tracing, fixed weighting: reflected share, float32 bits") \
+    X(SCU, RT_TRANSMIT, 0x0FCu, RW, 0, "Ray tracing, fixed weighting: refracted share, float32 bits") \
+    X(SCU, CUT_COUNT, 0x100u, RW, 0, "Cut planes in use, 0..6")                                    \
+    RV_CUT_PLANE_LIST_(X, SCU)                                                                     \
+    X(SCU, SECTION_CTRL, 0x200u, RW, 0, "bit 0 ON, bit 1 OVER_VOLUME: the cross-section")          \
+    X(SCU, SECTION_PX, 0x204u, RW, 0, "Section plane point x, float32 bits")                       \
+    X(SCU, SECTION_PY, 0x208u, RW, 0, "Section plane point y, float32 bits")                       \
+    X(SCU, SECTION_PZ, 0x20Cu, RW, 0, "Section plane point z, float32 bits")                       \
+    X(SCU, SECTION_NX, 0x210u, RW, 0, "Section plane normal x, float32 bits")                      \
+    X(SCU, SECTION_NY, 0x214u, RW, 0, "Section plane normal y, float32 bits")                      \
+    X(SCU, SECTION_NZ, 0x218u, RW, 0, "Section plane normal z, float32 bits")                      \
+    X(VMU, ID, 0x000u, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                        \
+    X(VMU, INDEX, 0x004u, RO, 0, "This node's number i: it holds slice i of each axis")            \
+    X(VMU, DIM_X, 0x008u, RW, 0, "Volume size along x")                                            \
+    X(VMU, DIM_Y, 0x00Cu, RW, 0, "Volume size along y")                                            \
+    X(VMU, DIM_Z, 0x010u, RW, 0, "Volume size along z")                                            \
+    X(VMU, FORMAT, 0x014u, RW, 0, "Voxel format, as RV_SCU_VOL_FORMAT")                            \
+    X(VMU, BANK_CTRL, 0x018u, WO, 0, "bit 0 CONFIGURE: allocate the banks this node needs")        \
+    X(VMU, BANK_STATUS, 0x01Cu, RO, 0, "bit 0/1/2: X/Y/Z bank present")                            \
+    X(VMU, LATENCY, 0x020u, RO, RV_VMU_LATENCY_CYCLES, "Stage latency in machine cycles")          \
+    X(LUT, ID, 0x000u, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                        \
+    X(LUT, ENTRIES, 0x004u, RW, 0, "Entries in the table: 256 or 65536")                           \
+    X(LUT, INDEX_MODE, 0x008u, RW, 0, "Index mode, as RENDER_MODE bits 2-3")                       \
+    X(LUT, LATENCY, 0x00Cu, RO, RV_LUT_LATENCY_CYCLES, "Stage latency in machine cycles")          \
+    X(LUT, RT_DELTA, 0x010u, RW, 0, "Ray tracing: surface-candidate threshold delta, float32 bits") \
+    X(RAYGEN, ID, 0x000u, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                     \
+    X(RAYGEN, CTRL, 0x004u, RW, 0, "bit 0 START: generate the frame's rays")                       \
+    X(RAYGEN, STATUS, 0x008u, RO, 0, "bit 0 BUSY")                                                 \
+    X(RAYGEN, MODE, 0x00Cu, RW, 0, "As RV_SCU_RENDER_MODE")                                        \
+    X(RAYGEN, WIDTH, 0x010u, RW, 0, "Image width")                                                 \
+    X(RAYGEN, HEIGHT, 0x014u, RW, 0, "Image height")                                               \
+    X(RAYGEN, DIM_X, 0x018u, RW, 0, "Volume size along x")                                         \
+    X(RAYGEN, DIM_Y, 0x01Cu, RW, 0, "Volume size along y")                                         \
+    X(RAYGEN, DIM_Z, 0x020u, RW, 0, "Volume size along z")                                         \
+    X(RAYGEN, CYCLE_PS, 0x024u, RW, 0, "Machine cycle in picoseconds: one ray enters per cycle")   \
+    X(RAYGEN, EYE_X, 0x040u, RW, 0, "Eye x, float32 bits")                                         \
+    X(RAYGEN, EYE_Y, 0x044u, RW, 0, "Eye y, float32 bits")                                         \
+    X(RAYGEN, EYE_Z, 0x048u, RW, 0, "Eye z, float32 bits")                                         \
+    X(RAYGEN, CENTER_X, 0x04Cu, RW, 0, "Centre x, float32 bits")                                   \
+    X(RAYGEN, CENTER_Y, 0x050u, RW, 0, "Centre y, float32 bits")                                   \
+    X(RAYGEN, CENTER_Z, 0x054u, RW, 0, "Centre z, float32 bits")                                   \
+    X(RAYGEN, UP_X, 0x058u, RW, 0, "Up x, float32 bits")                                           \
+    X(RAYGEN, UP_Y, 0x05Cu, RW, 0, "Up y, float32 bits")                                           \
+    X(RAYGEN, UP_Z, 0x060u, RW, 0, "Up z, float32 bits")                                           \
+    X(RAYGEN, FOV_DEG, 0x064u, RW, 0, "Field of view, float32 bits")                               \
+    X(RAYGEN, VIEW_HEIGHT, 0x068u, RW, 0, "Parallel view height, float32 bits")                    \
+    X(RAYGEN, SPACING_X, 0x06Cu, RW, RV_SPACING_ONE, "Voxel spacing along x, float32 bits")        \
+    X(RAYGEN, SPACING_Y, 0x070u, RW, RV_SPACING_ONE, "Voxel spacing along y, float32 bits")        \
+    X(RAYGEN, SPACING_Z, 0x074u, RW, RV_SPACING_ONE, "Voxel spacing along z, float32 bits")        \
+    X(RAYGEN, RT_DELTA, 0x078u, RW, 0, "Ray tracing: delta, passed with the rays, float32 bits")   \
+    X(RAYGEN, RT_BOUNCES, 0x07Cu, RW, RV_RT_DEFAULT_BOUNCES, "Ray tracing: intersections traced")  \
+    X(RAYGEN, RT_SKIP, 0x080u, RW, 1, "Ray tracing: differences a higher-order ray ignores")       \
+    X(RAYGEN, CUT_COUNT, 0x100u, RW, 0, "Cut planes in use, 0..6")                                 \
+    RV_CUT_PLANE_LIST_(X, RAYGEN)                                                                  \
+    X(RAYGEN, SECTION_CTRL, 0x200u, RW, 0, "bit 0 ON, bit 1 OVER_VOLUME: the cross-section")       \
+    X(RAYGEN, SECTION_PX, 0x204u, RW, 0, "Section plane point x, float32 bits")                    \
+    X(RAYGEN, SECTION_PY, 0x208u, RW, 0, "Section plane point y, float32 bits")                    \
+    X(RAYGEN, SECTION_PZ, 0x20Cu, RW, 0, "Section plane point z, float32 bits")                    \
+    X(RAYGEN, SECTION_NX, 0x210u, RW, 0, "Section plane normal x, float32 bits")                   \
+    X(RAYGEN, SECTION_NY, 0x214u, RW, 0, "Section plane normal y, float32 bits")                   \
+    X(RAYGEN, SECTION_NZ, 0x218u, RW, 0, "Section plane normal z, float32 bits")                   \
+    X(VCP, ID, 0x000u, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                        \
+    X(VCP, LEVELS, 0x004u, RO, RV_VCP_LEVELS_MAX, "Tree levels, log2 of the node count")                 \
+    X(VCP, CTRL, 0x008u, RW, 0, "bit 0 DEPTH: also composite the opacity-weighted depth")          \
+    X(VCP, LATENCY, 0x00Cu, RO, RV_VCP_LATENCY_CYCLES, "Stage latency in machine cycles: one per tree level")\
+    X(SHADE, ID, 0x000u, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                      \
+    X(SHADE, CTRL, 0x004u, RW, 0, "bit 0: depth-gradient shading on")                              \
+    X(SHADE, BG_R, 0x008u, RW, 0, "Background red, float32 bits")                                  \
+    X(SHADE, BG_G, 0x00Cu, RW, 0, "Background green, float32 bits")                                \
+    X(SHADE, BG_B, 0x010u, RW, 0, "Background blue, float32 bits")                                 \
+    X(SHADE, AMBIENT, 0x014u, RW, 0, "Ambient term of the shading factor, float32 bits")           \
+    X(SHADE, DIFFUSE, 0x018u, RW, 0, "Diffuse term of the shading factor, float32 bits")           \
+    X(SHADE, LATENCY, 0x01Cu, RO, RV_SHADE_LATENCY_CYCLES, "Stage latency in machine cycles")      \
+    X(SHADE, RT_WEIGHTING, 0x020u, RW, RV_RT_WEIGHT_FRESNEL, "Ray tracing: as RV_SCU_RT_WEIGHTING") \
+    X(SHADE, RT_REFLECT, 0x024u, RW, 0, "Ray tracing: fixed reflected share, float32 bits")        \
+    X(SHADE, RT_TRANSMIT, 0x028u, RW, 0, "Ray tracing: fixed refracted share, float32 bits")       \
+    X(FB, ID, 0x000u, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                         \
+    X(FB, WIDTH, 0x004u, RW, 0, "Frame width in pixels")                                           \
+    X(FB, HEIGHT, 0x008u, RW, 0, "Frame height in pixels")                                         \
+    X(FB, CTRL, 0x00Cu, WO, 0, "bit 0 CONFIGURE: allocate WIDTH x HEIGHT RGBA float32 pixels")
 
-/* VCP tree */
-#define RV_VCP_ID 0x000u
-#define RV_VCP_LEVELS 0x004u
-#define RV_VCP_CTRL 0x008u
-#define RV_VCP_LATENCY 0x00Cu
+/* The offsets, RV_<UNIT>_<NAME>: in C++ uint32_t constants, in C enumerators (int). Both work in
+ * constant expressions, case labels and static assertions, neither in #if. */
+#ifdef __cplusplus
+#define RV_REG_OFFSET_CONSTANT_(unit, name, offset, access, reset, description)                   \
+    static constexpr uint32_t RV_##unit##_##name = (offset);
+RV_REGISTER_LIST(RV_REG_OFFSET_CONSTANT_)
+#else
+#define RV_REG_OFFSET_CONSTANT_(unit, name, offset, access, reset, description)                   \
+    RV_##unit##_##name = (offset),
+enum rv_register_offset { RV_REGISTER_LIST(RV_REG_OFFSET_CONSTANT_) };
+#endif
+#undef RV_REG_OFFSET_CONSTANT_
 
-/* Shading unit */
-#define RV_SHADE_ID 0x000u
-#define RV_SHADE_CTRL 0x004u
-#define RV_SHADE_BG_R 0x008u
-#define RV_SHADE_BG_G 0x00Cu
-#define RV_SHADE_BG_B 0x010u
-#define RV_SHADE_AMBIENT 0x014u
-#define RV_SHADE_DIFFUSE 0x018u
-#define RV_SHADE_LATENCY 0x01Cu
-#define RV_SHADE_RT_WEIGHTING 0x020u
-#define RV_SHADE_RT_REFLECT 0x024u
-#define RV_SHADE_RT_TRANSMIT 0x028u
-
-/* Frame buffer */
-#define RV_FB_ID 0x000u
-#define RV_FB_WIDTH 0x004u
-#define RV_FB_HEIGHT 0x008u
-#define RV_FB_CTRL 0x00Cu
+/* ---------------------------------------------------------------------------------------------
+ * Bursts over neighbouring registers. The SCU passes a frame's parameters on to the units as
+ * bursts (model/control/scu.cpp: start_render, forward_cut_planes, the volume upload), and it and
+ * the driver (driver/src) address the cut planes and the section from their first word. Every
+ * layout they rely on is checked here: reordering the list breaks the build, not the machine.
+ * ------------------------------------------------------------------------------------------- */
+#define RV_ASSERT_NEXT_(prev, next)                                                                \
+    RV_STATIC_ASSERT((next) == (prev) + 4u, #next " must follow " #prev ": a burst runs over both")
+/* VMU node geometry, one burst per node: DIM_X, DIM_Y, DIM_Z, FORMAT, BANK_CTRL. */
+RV_ASSERT_NEXT_(RV_VMU_DIM_X, RV_VMU_DIM_Y);
+RV_ASSERT_NEXT_(RV_VMU_DIM_Y, RV_VMU_DIM_Z);
+RV_ASSERT_NEXT_(RV_VMU_DIM_Z, RV_VMU_FORMAT);
+RV_ASSERT_NEXT_(RV_VMU_FORMAT, RV_VMU_BANK_CTRL);
+/* Frame buffer: WIDTH, HEIGHT, CTRL. */
+RV_ASSERT_NEXT_(RV_FB_WIDTH, RV_FB_HEIGHT);
+RV_ASSERT_NEXT_(RV_FB_HEIGHT, RV_FB_CTRL);
+/* Shading unit: CTRL, BG_R, BG_G, BG_B, AMBIENT, DIFFUSE; RT_WEIGHTING, RT_REFLECT, RT_TRANSMIT. */
+RV_ASSERT_NEXT_(RV_SHADE_CTRL, RV_SHADE_BG_R);
+RV_ASSERT_NEXT_(RV_SHADE_BG_R, RV_SHADE_BG_G);
+RV_ASSERT_NEXT_(RV_SHADE_BG_G, RV_SHADE_BG_B);
+RV_ASSERT_NEXT_(RV_SHADE_BG_B, RV_SHADE_AMBIENT);
+RV_ASSERT_NEXT_(RV_SHADE_AMBIENT, RV_SHADE_DIFFUSE);
+RV_ASSERT_NEXT_(RV_SHADE_RT_WEIGHTING, RV_SHADE_RT_REFLECT);
+RV_ASSERT_NEXT_(RV_SHADE_RT_REFLECT, RV_SHADE_RT_TRANSMIT);
+/* Ray generator: RT_DELTA, RT_BOUNCES, RT_SKIP. */
+RV_ASSERT_NEXT_(RV_RAYGEN_RT_DELTA, RV_RAYGEN_RT_BOUNCES);
+RV_ASSERT_NEXT_(RV_RAYGEN_RT_BOUNCES, RV_RAYGEN_RT_SKIP);
+/* Ray generator: MODE, WIDTH, HEIGHT, DIM_X, DIM_Y, DIM_Z, CYCLE_PS. */
+RV_ASSERT_NEXT_(RV_RAYGEN_MODE, RV_RAYGEN_WIDTH);
+RV_ASSERT_NEXT_(RV_RAYGEN_WIDTH, RV_RAYGEN_HEIGHT);
+RV_ASSERT_NEXT_(RV_RAYGEN_HEIGHT, RV_RAYGEN_DIM_X);
+RV_ASSERT_NEXT_(RV_RAYGEN_DIM_X, RV_RAYGEN_DIM_Y);
+RV_ASSERT_NEXT_(RV_RAYGEN_DIM_Y, RV_RAYGEN_DIM_Z);
+RV_ASSERT_NEXT_(RV_RAYGEN_DIM_Z, RV_RAYGEN_CYCLE_PS);
+/* Ray generator: the camera and the spacing, EYE_X .. SPACING_Z. */
+RV_ASSERT_NEXT_(RV_RAYGEN_EYE_X, RV_RAYGEN_EYE_Y);
+RV_ASSERT_NEXT_(RV_RAYGEN_EYE_Y, RV_RAYGEN_EYE_Z);
+RV_ASSERT_NEXT_(RV_RAYGEN_EYE_Z, RV_RAYGEN_CENTER_X);
+RV_ASSERT_NEXT_(RV_RAYGEN_CENTER_X, RV_RAYGEN_CENTER_Y);
+RV_ASSERT_NEXT_(RV_RAYGEN_CENTER_Y, RV_RAYGEN_CENTER_Z);
+RV_ASSERT_NEXT_(RV_RAYGEN_CENTER_Z, RV_RAYGEN_UP_X);
+RV_ASSERT_NEXT_(RV_RAYGEN_UP_X, RV_RAYGEN_UP_Y);
+RV_ASSERT_NEXT_(RV_RAYGEN_UP_Y, RV_RAYGEN_UP_Z);
+RV_ASSERT_NEXT_(RV_RAYGEN_UP_Z, RV_RAYGEN_FOV_DEG);
+RV_ASSERT_NEXT_(RV_RAYGEN_FOV_DEG, RV_RAYGEN_VIEW_HEIGHT);
+RV_ASSERT_NEXT_(RV_RAYGEN_VIEW_HEIGHT, RV_RAYGEN_SPACING_X);
+RV_ASSERT_NEXT_(RV_RAYGEN_SPACING_X, RV_RAYGEN_SPACING_Y);
+RV_ASSERT_NEXT_(RV_RAYGEN_SPACING_Y, RV_RAYGEN_SPACING_Z);
+/* Cut planes: the SCU copies its block word for word after the ray generator's CUT_COUNT, in
+ * one burst; both blocks have the same layout (the macros above) and stay clear of the section. */
+RV_ASSERT_NEXT_(RV_RAYGEN_CUT_COUNT, RV_RAYGEN_CUT_BASE);
+RV_ASSERT_NEXT_(RV_SCU_CUT_COUNT, RV_SCU_CUT_BASE);
+RV_STATIC_ASSERT(RV_SCU_CUT_NZ(RV_MAX_CUT_PLANES - 1u) < RV_SCU_SECTION_CTRL,
+                 "the SCU's cut planes end before its section registers");
+RV_STATIC_ASSERT(RV_RAYGEN_CUT_NZ(RV_MAX_CUT_PLANES - 1u) < RV_RAYGEN_SECTION_CTRL,
+                 "the ray generator's cut planes end before its section registers");
+/* The section, SECTION_CTRL, PX, PY, PZ, NX, NY, NZ: the SCU forwards it in one burst, the driver
+ * writes the SCU's from SECTION_CTRL on. */
+RV_ASSERT_NEXT_(RV_SCU_SECTION_CTRL, RV_SCU_SECTION_PX);
+RV_ASSERT_NEXT_(RV_SCU_SECTION_PX, RV_SCU_SECTION_PY);
+RV_ASSERT_NEXT_(RV_SCU_SECTION_PY, RV_SCU_SECTION_PZ);
+RV_ASSERT_NEXT_(RV_SCU_SECTION_PZ, RV_SCU_SECTION_NX);
+RV_ASSERT_NEXT_(RV_SCU_SECTION_NX, RV_SCU_SECTION_NY);
+RV_ASSERT_NEXT_(RV_SCU_SECTION_NY, RV_SCU_SECTION_NZ);
+RV_ASSERT_NEXT_(RV_RAYGEN_SECTION_CTRL, RV_RAYGEN_SECTION_PX);
+RV_ASSERT_NEXT_(RV_RAYGEN_SECTION_PX, RV_RAYGEN_SECTION_PY);
+RV_ASSERT_NEXT_(RV_RAYGEN_SECTION_PY, RV_RAYGEN_SECTION_PZ);
+RV_ASSERT_NEXT_(RV_RAYGEN_SECTION_PZ, RV_RAYGEN_SECTION_NX);
+RV_ASSERT_NEXT_(RV_RAYGEN_SECTION_NX, RV_RAYGEN_SECTION_NY);
+RV_ASSERT_NEXT_(RV_RAYGEN_SECTION_NY, RV_RAYGEN_SECTION_NZ);
+#undef RV_ASSERT_NEXT_
 
 /* ---------------------------------------------------------------------------------------------
  * Register values
@@ -368,9 +428,42 @@
 #define RV_MODE_PRECISION_FIXED8 1u  /* unsigned fractions of 8 bits */
 #define RV_MODE_PRECISION_FIXED12 2u /* 12 bits */
 #define RV_MODE_PRECISION_FIXED16 3u /* 16 bits */
+#define RV_PRECISION_CODE_NONE 0xFFFFFFFFu /* rv_precision_code: no datapath of that width */
+/* The datapath's fraction bits for a precision code (RENDER_MODE bits 10-11): 0 (float), 8, 12
+ * or 16. The one definition of the encoding; any other code reads as float. */
+static inline uint32_t rv_precision_bits(uint32_t code)
+{
+    switch (code) {
+    case RV_MODE_PRECISION_FIXED8: return 8u;
+    case RV_MODE_PRECISION_FIXED12: return 12u;
+    case RV_MODE_PRECISION_FIXED16: return 16u;
+    default: return 0u;
+    }
+}
+/* Its inverse: the code of the datapath with fraction_bits bits (0: float), else
+ * RV_PRECISION_CODE_NONE. */
+static inline uint32_t rv_precision_code(uint32_t fraction_bits)
+{
+    for (uint32_t code = RV_MODE_PRECISION_FLOAT; code <= RV_MODE_PRECISION_FIXED16; ++code) {
+        if (rv_precision_bits(code) == fraction_bits) {
+            return code;
+        }
+    }
+    return RV_PRECISION_CODE_NONE;
+}
 /* Bit 12: volume ray tracing (s.5): surfaces, reflected and refracted rays. */
 #define RV_MODE_RAYTRACE_SHIFT 12u
 #define RV_MODE_RAYTRACE_MASK (0x1u << RV_MODE_RAYTRACE_SHIFT)
+/* The RENDER_MODE fields ray tracing excludes (s.4.1, s.4.2.2): with RAYTRACE set each must be 0,
+ * that is the discrete model, no shading, principal-axis sampling, triple memory, no bank
+ * accounting and the float datapath. Ray tracing also excludes the cross-section (RV_SECTION_ON).
+ * The driver's rv_check_mode and the SCU's RENDER check both test this mask. */
+#define RV_MODE_RAYTRACE_EXCLUDES                                                                 \
+    (RV_MODE_MODEL_MASK | RV_MODE_SHADING_MASK | RV_MODE_SAMPLING_MASK | RV_MODE_MEMORY_MASK |    \
+     RV_MODE_ACCOUNT_MASK | RV_MODE_PRECISION_MASK)
+RV_STATIC_ASSERT(RV_MODE_MODEL_DISCRETE == 0u && RV_MODE_SAMPLING_PRINCIPAL == 0u &&
+                     RV_MODE_MEMORY_TRIPLE == 0u && RV_MODE_PRECISION_FLOAT == 0u,
+                 "what ray tracing runs on is the 0 of each field it excludes");
 
 /* --- Ray tracing (s.5): RV_SCU_RT_* --- */
 #define RV_RT_MAX_BOUNCES 7u        /* at most 2^8 - 1 = 255 rays per pixel */
@@ -404,10 +497,39 @@
 #define RV_DRAM_LAYOUT_RANDOM 1u     /* no page mode: 4 x access */
 #define RV_DRAM_LAYOUT_PAGE_ROW 2u   /* all 4 in one page: access + 3 x page */
 
+/* The machine cycle in ps (s.4.4): the voxel read time of a VMU node, from the DRAM times and
+ * layout (RV_SCU_DRAM_*). Discrete model: one random access. Continuous model: 4 reads, which the
+ * layout makes two page-mode pairs (the paper's 2 x (160 + 80) = 480 ns), 4 random accesses, or
+ * one access and 3 page-mode cycles. Ray tracing (s.5.3): 5 reads, the crossed voxel and its
+ * neighbours above and below in page mode, the left and right ones random: 3 x 160 + 2 x 80 =
+ * 640 ns. */
+static inline uint64_t rv_machine_cycle_ps(bool continuous, uint32_t access_ps, uint32_t page_ps,
+                                           uint32_t layout, bool raytrace)
+{
+    if (raytrace) {
+        return 3ull * access_ps + 2ull * page_ps;
+    }
+    if (!continuous) {
+        return access_ps;
+    }
+    switch (layout) {
+    case RV_DRAM_LAYOUT_RANDOM: return 4ull * access_ps;
+    case RV_DRAM_LAYOUT_PAGE_ROW: return (uint64_t)access_ps + 3ull * page_ps;
+    default: return 2ull * ((uint64_t)access_ps + page_ps);
+    }
+}
+
 /* --- Pipeline stage latencies in machine cycles (reset values of the units' LATENCY) --- */
 #define RV_VMU_LATENCY_CYCLES 1u   /* the voxel read: the machine cycle itself */
 #define RV_LUT_LATENCY_CYCLES 1u   /* one table read */
+#define RV_VCP_LEVELS_MAX 9u       /* the VCP tree of the full machine: log2(RV_MAX_NODES) levels */
+#define RV_VCP_LATENCY_CYCLES RV_VCP_LEVELS_MAX /* one per tree level */
 #define RV_SHADE_LATENCY_CYCLES 1u /* one pixel operation */
+/* The pipeline's drain: the last pixel is written this many cycles after the last ray entered,
+ * so a frame takes (rays + stall cycles + RV_PIPELINE_LATENCY_CYCLES) machine cycles, 12 extra. */
+#define RV_PIPELINE_LATENCY_CYCLES                                                                \
+    (RV_VMU_LATENCY_CYCLES + RV_LUT_LATENCY_CYCLES + RV_VCP_LATENCY_CYCLES + RV_SHADE_LATENCY_CYCLES)
+RV_STATIC_ASSERT((1u << RV_VCP_LEVELS_MAX) == RV_MAX_NODES, "the VCP tree has a leaf per node");
 
 /* --- RV_VMU_BANK_CTRL values --- */
 #define RV_VMU_BANK_CTRL_CONFIGURE (1u << 0) /* (re)allocate the banks for DIM_X/Y/Z, FORMAT */
@@ -419,223 +541,5 @@
 
 /* --- RV_FB_CTRL values --- */
 #define RV_FB_CTRL_CONFIGURE (1u << 0) /* (re)allocate WIDTH x HEIGHT pixels */
-
-/* ---------------------------------------------------------------------------------------------
- * Register list: X(UNIT, NAME, ACCESS, RESET, "description"), offset RV_<UNIT>_<NAME>.
- * The model builds its register tables from it; docs/register-map.md is generated from it.
- * ACCESS: RO read-only, RW read-write, WO write-only, W1C write 1 to clear.
- * ------------------------------------------------------------------------------------------- */
-#define RV_ACCESS_RO 0
-#define RV_ACCESS_RW 1
-#define RV_ACCESS_WO 2
-#define RV_ACCESS_W1C 3
-
-#define RV_REGISTER_LIST(X)                                                                  \
-    X(SCU, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56 ('RVLV')")                 \
-    X(SCU, VERSION, RO, RV_VERSION_VALUE, "Register-map version, major << 16 | minor")      \
-    X(SCU, CTRL, RW, 0, "bit 0 RESET (self-clearing), bit 1 IRQ_EN")                         \
-    X(SCU, STATUS, RO, 0, "bit 0 BUSY, 1 VOLUME_VALID, 2 LUT_VALID, 3 FRAME_VALID, 4 STREAM, 5 ERROR") \
-    X(SCU, IRQ_STATUS, W1C, 0, "bit 0 DONE, bit 1 ERROR; write 1 to clear")                   \
-    X(SCU, ERROR, RO, 0, "Code of the last failed command (RV_SCU_ERR_*)")                   \
-    X(SCU, CMD, WO, 0, "Command FIFO: write a RV_SCU_CMD_* code")                           \
-    X(SCU, CMD_FREE, RO, RV_SCU_CMD_FIFO_DEPTH, "Free entries in the command FIFO")          \
-    X(SCU, NODES, RO, RV_MAX_NODES, "Number of VMU nodes (largest volume side)")             \
-    X(SCU, VOL_DIM_X, RW, 0, "Volume size along x, 1..NODES")                                 \
-    X(SCU, VOL_DIM_Y, RW, 0, "Volume size along y, 1..NODES")                                 \
-    X(SCU, VOL_DIM_Z, RW, 0, "Volume size along z, 1..NODES")                                 \
-    X(SCU, VOL_FORMAT, RW, 0, "Voxel format: 0 uint8, 1 uint16 little-endian")              \
-    X(SCU, LUT_ENTRIES, RW, 0, "Entries of the next LUT stream: 256 or 65536")               \
-    X(SCU, STREAM_LEFT, RO, 0, "Bytes the active stream still expects")                     \
-    X(SCU, IMG_WIDTH, RW, 0, "Image width in pixels, 1..8192")                               \
-    X(SCU, IMG_HEIGHT, RW, 0, "Image height in pixels, 1..8192")                             \
-    X(SCU, RENDER_MODE, RW, 0, "bit 0 model, 1 projection, 2-3 LUT index, 4 shading, 5 sampling, 6-7 memory, 8 account, 9 opacity correction, 10-11 precision, 12 ray tracing") \
-    X(SCU, EYE_X, RW, 0, "Eye x, float32 bits")                                             \
-    X(SCU, EYE_Y, RW, 0, "Eye y, float32 bits")                                             \
-    X(SCU, EYE_Z, RW, 0, "Eye z, float32 bits")                                             \
-    X(SCU, CENTER_X, RW, 0, "Look-at centre x, float32 bits")                                \
-    X(SCU, CENTER_Y, RW, 0, "Look-at centre y, float32 bits")                                \
-    X(SCU, CENTER_Z, RW, 0, "Look-at centre z, float32 bits")                                \
-    X(SCU, UP_X, RW, 0, "Up vector x, float32 bits")                                        \
-    X(SCU, UP_Y, RW, 0, "Up vector y, float32 bits")                                        \
-    X(SCU, UP_Z, RW, 0, "Up vector z, float32 bits")                                        \
-    X(SCU, FOV_DEG, RW, 0, "Vertical field of view in degrees (perspective), float32 bits")  \
-    X(SCU, VIEW_HEIGHT, RW, 0, "View height in voxels (parallel), float32 bits")             \
-    X(SCU, BG_R, RW, 0, "Background red, float32 bits")                                     \
-    X(SCU, BG_G, RW, 0, "Background green, float32 bits")                                   \
-    X(SCU, BG_B, RW, 0, "Background blue, float32 bits")                                    \
-    X(SCU, SHADE_AMBIENT, RW, 0, "Depth-gradient shading: ambient term, float32 bits")        \
-    X(SCU, SHADE_DIFFUSE, RW, 0, "Depth-gradient shading: diffuse term, float32 bits")        \
-    X(SCU, FRAME_NS_LO, RO, 0, "Simulated time of the last frame in ns, low word")           \
-    X(SCU, FRAME_NS_HI, RO, 0, "Simulated time of the last frame in ns, high word")          \
-    X(SCU, FRAME_RAYS, RO, 0, "Rays issued for the last frame")                              \
-    X(SCU, FRAME_SAMPLES_LO, RO, 0, "Samples composited in the last frame, low word")        \
-    X(SCU, FRAME_SAMPLES_HI, RO, 0, "Samples composited in the last frame, high word")       \
-    X(SCU, FRAME_CYCLE_PS, RO, 0, "Machine cycle of the last frame in picoseconds")           \
-    X(SCU, FRAME_PARAM_NS, RO, 0, "Parameter load of the last frame (before its first ray), ns")\
-    X(SCU, FRAME_FILL_NS, RO, 0, "Pipeline fill and drain of the last frame, ns")             \
-    X(SCU, DRAM_ACCESS_PS, RW, RV_DRAM_ACCESS_PS, "VMU DRAM random-access time, ps")          \
-    X(SCU, DRAM_PAGE_PS, RW, RV_DRAM_PAGE_PS, "VMU DRAM fast-page-mode cycle, ps")            \
-    X(SCU, DRAM_LAYOUT, RW, 0, "Continuous model reads, as RV_DRAM_LAYOUT_*")                 \
-    X(SCU, FRAME_CONFLICTS_LO, RO, 0, "Bank-conflicting reads of the last frame, low word")   \
-    X(SCU, FRAME_CONFLICTS_HI, RO, 0, "Bank-conflicting reads of the last frame, high word")  \
-    X(SCU, FRAME_STALLS_LO, RO, 0, "Stall cycles of the last frame (conflicts), low word")    \
-    X(SCU, FRAME_STALLS_HI, RO, 0, "Stall cycles of the last frame (conflicts), high word")   \
-    X(SCU, SPACING_X, RW, RV_SPACING_ONE, "Voxel spacing along x (world units), float32 bits")\
-    X(SCU, SPACING_Y, RW, RV_SPACING_ONE, "Voxel spacing along y, float32 bits")              \
-    X(SCU, SPACING_Z, RW, RV_SPACING_ONE, "Voxel spacing along z, float32 bits")              \
-    X(SCU, RT_DELTA, RW, 0, "Ray tracing: surface threshold delta on adjacent values, float32 bits") \
-    X(SCU, RT_BOUNCES, RW, RV_RT_DEFAULT_BOUNCES, "Ray tracing: intersections traced, 0..7")   \
-    X(SCU, RT_SKIP, RW, 1, "Ray tracing: differences a higher-order ray ignores at its origin, 0..8") \
-    X(SCU, RT_WEIGHTING, RW, RV_RT_WEIGHT_FRESNEL, "Ray tracing: 0 Fresnel, 1 fixed coefficients") \
-    X(SCU, RT_REFLECT, RW, 0, "Ray tracing, fixed weighting: reflected share, float32 bits")  \
-    X(SCU, RT_TRANSMIT, RW, 0, "Ray tracing, fixed weighting: refracted share, float32 bits") \
-    X(SCU, CUT_COUNT, RW, 0, "Cut planes in use, 0..6")                                       \
-    X(SCU, CUT0_PX, RW, 0, "Cut plane 0 point x, float32 bits")                               \
-    X(SCU, CUT0_PY, RW, 0, "Cut plane 0 point y, float32 bits")                               \
-    X(SCU, CUT0_PZ, RW, 0, "Cut plane 0 point z, float32 bits")                               \
-    X(SCU, CUT0_NX, RW, 0, "Cut plane 0 normal x, float32 bits")                              \
-    X(SCU, CUT0_NY, RW, 0, "Cut plane 0 normal y, float32 bits")                              \
-    X(SCU, CUT0_NZ, RW, 0, "Cut plane 0 normal z, float32 bits")                              \
-    X(SCU, CUT1_PX, RW, 0, "Cut plane 1 point x, float32 bits")                               \
-    X(SCU, CUT1_PY, RW, 0, "Cut plane 1 point y, float32 bits")                               \
-    X(SCU, CUT1_PZ, RW, 0, "Cut plane 1 point z, float32 bits")                               \
-    X(SCU, CUT1_NX, RW, 0, "Cut plane 1 normal x, float32 bits")                              \
-    X(SCU, CUT1_NY, RW, 0, "Cut plane 1 normal y, float32 bits")                              \
-    X(SCU, CUT1_NZ, RW, 0, "Cut plane 1 normal z, float32 bits")                              \
-    X(SCU, CUT2_PX, RW, 0, "Cut plane 2 point x, float32 bits")                               \
-    X(SCU, CUT2_PY, RW, 0, "Cut plane 2 point y, float32 bits")                               \
-    X(SCU, CUT2_PZ, RW, 0, "Cut plane 2 point z, float32 bits")                               \
-    X(SCU, CUT2_NX, RW, 0, "Cut plane 2 normal x, float32 bits")                              \
-    X(SCU, CUT2_NY, RW, 0, "Cut plane 2 normal y, float32 bits")                              \
-    X(SCU, CUT2_NZ, RW, 0, "Cut plane 2 normal z, float32 bits")                              \
-    X(SCU, CUT3_PX, RW, 0, "Cut plane 3 point x, float32 bits")                               \
-    X(SCU, CUT3_PY, RW, 0, "Cut plane 3 point y, float32 bits")                               \
-    X(SCU, CUT3_PZ, RW, 0, "Cut plane 3 point z, float32 bits")                               \
-    X(SCU, CUT3_NX, RW, 0, "Cut plane 3 normal x, float32 bits")                              \
-    X(SCU, CUT3_NY, RW, 0, "Cut plane 3 normal y, float32 bits")                              \
-    X(SCU, CUT3_NZ, RW, 0, "Cut plane 3 normal z, float32 bits")                              \
-    X(SCU, CUT4_PX, RW, 0, "Cut plane 4 point x, float32 bits")                               \
-    X(SCU, CUT4_PY, RW, 0, "Cut plane 4 point y, float32 bits")                               \
-    X(SCU, CUT4_PZ, RW, 0, "Cut plane 4 point z, float32 bits")                               \
-    X(SCU, CUT4_NX, RW, 0, "Cut plane 4 normal x, float32 bits")                              \
-    X(SCU, CUT4_NY, RW, 0, "Cut plane 4 normal y, float32 bits")                              \
-    X(SCU, CUT4_NZ, RW, 0, "Cut plane 4 normal z, float32 bits")                              \
-    X(SCU, CUT5_PX, RW, 0, "Cut plane 5 point x, float32 bits")                               \
-    X(SCU, CUT5_PY, RW, 0, "Cut plane 5 point y, float32 bits")                               \
-    X(SCU, CUT5_PZ, RW, 0, "Cut plane 5 point z, float32 bits")                               \
-    X(SCU, CUT5_NX, RW, 0, "Cut plane 5 normal x, float32 bits")                              \
-    X(SCU, CUT5_NY, RW, 0, "Cut plane 5 normal y, float32 bits")                              \
-    X(SCU, CUT5_NZ, RW, 0, "Cut plane 5 normal z, float32 bits")                              \
-    X(SCU, SECTION_CTRL, RW, 0, "bit 0 ON, bit 1 OVER_VOLUME: the cross-section")             \
-    X(SCU, SECTION_PX, RW, 0, "Section plane point x, float32 bits")                          \
-    X(SCU, SECTION_PY, RW, 0, "Section plane point y, float32 bits")                          \
-    X(SCU, SECTION_PZ, RW, 0, "Section plane point z, float32 bits")                          \
-    X(SCU, SECTION_NX, RW, 0, "Section plane normal x, float32 bits")                         \
-    X(SCU, SECTION_NY, RW, 0, "Section plane normal y, float32 bits")                         \
-    X(SCU, SECTION_NZ, RW, 0, "Section plane normal z, float32 bits")                         \
-    X(VMU, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                          \
-    X(VMU, INDEX, RO, 0, "This node's number i: it holds slice i of each axis")              \
-    X(VMU, DIM_X, RW, 0, "Volume size along x")                                              \
-    X(VMU, DIM_Y, RW, 0, "Volume size along y")                                              \
-    X(VMU, DIM_Z, RW, 0, "Volume size along z")                                              \
-    X(VMU, FORMAT, RW, 0, "Voxel format, as RV_SCU_VOL_FORMAT")                              \
-    X(VMU, BANK_CTRL, WO, 0, "bit 0 CONFIGURE: allocate the banks this node needs")         \
-    X(VMU, BANK_STATUS, RO, 0, "bit 0/1/2: X/Y/Z bank present")                              \
-    X(VMU, LATENCY, RO, RV_VMU_LATENCY_CYCLES, "Stage latency in machine cycles")             \
-    X(LUT, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                          \
-    X(LUT, ENTRIES, RW, 0, "Entries in the table: 256 or 65536")                             \
-    X(LUT, INDEX_MODE, RW, 0, "Index mode, as RENDER_MODE bits 2-3")                         \
-    X(LUT, LATENCY, RO, RV_LUT_LATENCY_CYCLES, "Stage latency in machine cycles")             \
-    X(LUT, RT_DELTA, RW, 0, "Ray tracing: surface-candidate threshold delta, float32 bits")   \
-    X(RAYGEN, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                       \
-    X(RAYGEN, CTRL, RW, 0, "bit 0 START: generate the frame's rays")                         \
-    X(RAYGEN, STATUS, RO, 0, "bit 0 BUSY")                                                   \
-    X(RAYGEN, MODE, RW, 0, "As RV_SCU_RENDER_MODE")                                          \
-    X(RAYGEN, WIDTH, RW, 0, "Image width")                                                   \
-    X(RAYGEN, HEIGHT, RW, 0, "Image height")                                                 \
-    X(RAYGEN, DIM_X, RW, 0, "Volume size along x")                                           \
-    X(RAYGEN, DIM_Y, RW, 0, "Volume size along y")                                           \
-    X(RAYGEN, DIM_Z, RW, 0, "Volume size along z")                                           \
-    X(RAYGEN, CYCLE_PS, RW, 0, "Machine cycle in picoseconds: one ray enters per cycle")    \
-    X(RAYGEN, EYE_X, RW, 0, "Eye x, float32 bits")                                          \
-    X(RAYGEN, EYE_Y, RW, 0, "Eye y, float32 bits")                                          \
-    X(RAYGEN, EYE_Z, RW, 0, "Eye z, float32 bits")                                          \
-    X(RAYGEN, CENTER_X, RW, 0, "Centre x, float32 bits")                                    \
-    X(RAYGEN, CENTER_Y, RW, 0, "Centre y, float32 bits")                                    \
-    X(RAYGEN, CENTER_Z, RW, 0, "Centre z, float32 bits")                                    \
-    X(RAYGEN, UP_X, RW, 0, "Up x, float32 bits")                                            \
-    X(RAYGEN, UP_Y, RW, 0, "Up y, float32 bits")                                            \
-    X(RAYGEN, UP_Z, RW, 0, "Up z, float32 bits")                                            \
-    X(RAYGEN, FOV_DEG, RW, 0, "Field of view, float32 bits")                                \
-    X(RAYGEN, VIEW_HEIGHT, RW, 0, "Parallel view height, float32 bits")                     \
-    X(RAYGEN, SPACING_X, RW, RV_SPACING_ONE, "Voxel spacing along x, float32 bits")           \
-    X(RAYGEN, SPACING_Y, RW, RV_SPACING_ONE, "Voxel spacing along y, float32 bits")           \
-    X(RAYGEN, SPACING_Z, RW, RV_SPACING_ONE, "Voxel spacing along z, float32 bits")           \
-    X(RAYGEN, RT_DELTA, RW, 0, "Ray tracing: delta, passed with the rays, float32 bits")     \
-    X(RAYGEN, RT_BOUNCES, RW, RV_RT_DEFAULT_BOUNCES, "Ray tracing: intersections traced")      \
-    X(RAYGEN, RT_SKIP, RW, 1, "Ray tracing: differences a higher-order ray ignores")          \
-    X(RAYGEN, CUT_COUNT, RW, 0, "Cut planes in use, 0..6")                                    \
-    X(RAYGEN, CUT0_PX, RW, 0, "Cut plane 0 point x, float32 bits")                            \
-    X(RAYGEN, CUT0_PY, RW, 0, "Cut plane 0 point y, float32 bits")                            \
-    X(RAYGEN, CUT0_PZ, RW, 0, "Cut plane 0 point z, float32 bits")                            \
-    X(RAYGEN, CUT0_NX, RW, 0, "Cut plane 0 normal x, float32 bits")                           \
-    X(RAYGEN, CUT0_NY, RW, 0, "Cut plane 0 normal y, float32 bits")                           \
-    X(RAYGEN, CUT0_NZ, RW, 0, "Cut plane 0 normal z, float32 bits")                           \
-    X(RAYGEN, CUT1_PX, RW, 0, "Cut plane 1 point x, float32 bits")                            \
-    X(RAYGEN, CUT1_PY, RW, 0, "Cut plane 1 point y, float32 bits")                            \
-    X(RAYGEN, CUT1_PZ, RW, 0, "Cut plane 1 point z, float32 bits")                            \
-    X(RAYGEN, CUT1_NX, RW, 0, "Cut plane 1 normal x, float32 bits")                           \
-    X(RAYGEN, CUT1_NY, RW, 0, "Cut plane 1 normal y, float32 bits")                           \
-    X(RAYGEN, CUT1_NZ, RW, 0, "Cut plane 1 normal z, float32 bits")                           \
-    X(RAYGEN, CUT2_PX, RW, 0, "Cut plane 2 point x, float32 bits")                            \
-    X(RAYGEN, CUT2_PY, RW, 0, "Cut plane 2 point y, float32 bits")                            \
-    X(RAYGEN, CUT2_PZ, RW, 0, "Cut plane 2 point z, float32 bits")                            \
-    X(RAYGEN, CUT2_NX, RW, 0, "Cut plane 2 normal x, float32 bits")                           \
-    X(RAYGEN, CUT2_NY, RW, 0, "Cut plane 2 normal y, float32 bits")                           \
-    X(RAYGEN, CUT2_NZ, RW, 0, "Cut plane 2 normal z, float32 bits")                           \
-    X(RAYGEN, CUT3_PX, RW, 0, "Cut plane 3 point x, float32 bits")                            \
-    X(RAYGEN, CUT3_PY, RW, 0, "Cut plane 3 point y, float32 bits")                            \
-    X(RAYGEN, CUT3_PZ, RW, 0, "Cut plane 3 point z, float32 bits")                            \
-    X(RAYGEN, CUT3_NX, RW, 0, "Cut plane 3 normal x, float32 bits")                           \
-    X(RAYGEN, CUT3_NY, RW, 0, "Cut plane 3 normal y, float32 bits")                           \
-    X(RAYGEN, CUT3_NZ, RW, 0, "Cut plane 3 normal z, float32 bits")                           \
-    X(RAYGEN, CUT4_PX, RW, 0, "Cut plane 4 point x, float32 bits")                            \
-    X(RAYGEN, CUT4_PY, RW, 0, "Cut plane 4 point y, float32 bits")                            \
-    X(RAYGEN, CUT4_PZ, RW, 0, "Cut plane 4 point z, float32 bits")                            \
-    X(RAYGEN, CUT4_NX, RW, 0, "Cut plane 4 normal x, float32 bits")                           \
-    X(RAYGEN, CUT4_NY, RW, 0, "Cut plane 4 normal y, float32 bits")                           \
-    X(RAYGEN, CUT4_NZ, RW, 0, "Cut plane 4 normal z, float32 bits")                           \
-    X(RAYGEN, CUT5_PX, RW, 0, "Cut plane 5 point x, float32 bits")                            \
-    X(RAYGEN, CUT5_PY, RW, 0, "Cut plane 5 point y, float32 bits")                            \
-    X(RAYGEN, CUT5_PZ, RW, 0, "Cut plane 5 point z, float32 bits")                            \
-    X(RAYGEN, CUT5_NX, RW, 0, "Cut plane 5 normal x, float32 bits")                           \
-    X(RAYGEN, CUT5_NY, RW, 0, "Cut plane 5 normal y, float32 bits")                           \
-    X(RAYGEN, CUT5_NZ, RW, 0, "Cut plane 5 normal z, float32 bits")                           \
-    X(RAYGEN, SECTION_CTRL, RW, 0, "bit 0 ON, bit 1 OVER_VOLUME: the cross-section")          \
-    X(RAYGEN, SECTION_PX, RW, 0, "Section plane point x, float32 bits")                       \
-    X(RAYGEN, SECTION_PY, RW, 0, "Section plane point y, float32 bits")                       \
-    X(RAYGEN, SECTION_PZ, RW, 0, "Section plane point z, float32 bits")                       \
-    X(RAYGEN, SECTION_NX, RW, 0, "Section plane normal x, float32 bits")                      \
-    X(RAYGEN, SECTION_NY, RW, 0, "Section plane normal y, float32 bits")                      \
-    X(RAYGEN, SECTION_NZ, RW, 0, "Section plane normal z, float32 bits")                      \
-    X(VCP, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                          \
-    X(VCP, LEVELS, RO, 9, "Tree levels, log2 of the node count")                             \
-    X(VCP, CTRL, RW, 0, "bit 0 DEPTH: also composite the opacity-weighted depth")             \
-    X(VCP, LATENCY, RO, 9, "Stage latency in machine cycles: one per tree level")             \
-    X(SHADE, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                        \
-    X(SHADE, CTRL, RW, 0, "bit 0: depth-gradient shading on")                                \
-    X(SHADE, BG_R, RW, 0, "Background red, float32 bits")                                   \
-    X(SHADE, BG_G, RW, 0, "Background green, float32 bits")                                 \
-    X(SHADE, BG_B, RW, 0, "Background blue, float32 bits")                                  \
-    X(SHADE, AMBIENT, RW, 0, "Ambient term of the shading factor, float32 bits")              \
-    X(SHADE, DIFFUSE, RW, 0, "Diffuse term of the shading factor, float32 bits")              \
-    X(SHADE, LATENCY, RO, RV_SHADE_LATENCY_CYCLES, "Stage latency in machine cycles")         \
-    X(SHADE, RT_WEIGHTING, RW, RV_RT_WEIGHT_FRESNEL, "Ray tracing: as RV_SCU_RT_WEIGHTING")   \
-    X(SHADE, RT_REFLECT, RW, 0, "Ray tracing: fixed reflected share, float32 bits")           \
-    X(SHADE, RT_TRANSMIT, RW, 0, "Ray tracing: fixed refracted share, float32 bits")          \
-    X(FB, ID, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                           \
-    X(FB, WIDTH, RW, 0, "Frame width in pixels")                                             \
-    X(FB, HEIGHT, RW, 0, "Frame height in pixels")                                           \
-    X(FB, CTRL, WO, 0, "bit 0 CONFIGURE: allocate WIDTH x HEIGHT RGBA float32 pixels")
 
 #endif /* REVOLVER_REVOLVER_REGS_H */
