@@ -8,6 +8,7 @@ add_library(revolver_driver STATIC
     src/rv_device.c
     src/rv_volume.c
     src/rv_lut.c
+    src/rv_mode.c
     src/rv_render.c
     src/rv_status.c)
 target_link_libraries(revolver_driver PUBLIC revolver_regs PRIVATE revolver_warnings m)

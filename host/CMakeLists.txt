@@ -2,7 +2,7 @@ add_library(revolver_host STATIC revolver/phantom.cpp revolver/image_writer.cpp
     revolver/volume_io.cpp revolver/scene.cpp revolver/image_compare.cpp)
 target_include_directories(revolver_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/revolver)
 target_link_libraries(revolver_host
-    PUBLIC revolver_regs nlohmann_json::nlohmann_json
+    PUBLIC revolver_regs revolver_driver nlohmann_json::nlohmann_json
     PRIVATE revolver_warnings OpenEXR::OpenEXR PNG::PNG ZLIB::ZLIB GIF::GIF)
 
 add_executable(revolver revolver/main.cpp)

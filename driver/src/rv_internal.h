@@ -4,6 +4,7 @@
 #define REVOLVER_DRIVER_RV_INTERNAL_H
 
 #include <stdbool.h>
+#include <string.h>
 
 #include "revolver/revolver.h"
 #include "revolver/revolver_regs.h"
@@ -24,6 +25,7 @@ struct rv_device {
     bool view_valid;
     rv_view view;
     rv_mode mode;
+    rv_section section;  /* as last set: rv_render_start checks it against the mode */
     bool raytrace_valid; /* rv_set_raytrace succeeded */
     bool render_running;
     bool frame_valid;
@@ -42,7 +44,17 @@ rv_status rv_stream(rv_device *dev, const void *data, size_t bytes);
 rv_status rv_wait_done(rv_device *dev, uint32_t timeout_us);
 /* Translate an RV_SCU_ERR_* code into the driver's status. */
 rv_status rv_status_from_device(uint32_t device_error);
+/* The RENDER_MODE word of a mode (its values checked) and a projection. */
+uint32_t rv_render_mode_word(const rv_mode *mode, rv_projection projection);
 /* Write RENDER_MODE from the view's projection and the mode. */
 rv_status rv_write_render_mode(rv_device *dev);
+
+/* A float's bits, as the device's float32 registers take them. */
+static inline uint32_t rv_f32_bits(float value)
+{
+    uint32_t bits;
+    memcpy(&bits, &value, sizeof(bits));
+    return bits;
+}
 
 #endif /* REVOLVER_DRIVER_RV_INTERNAL_H */

@@ -1,16 +1,9 @@
 /* SPDX-License-Identifier: MIT
- * View, mode, render start/wait and frame read-back. */
+ * View, spacing, cut planes, section, timing, ray tracing; render start/wait and frame read-back.
+ * The mode is in rv_mode.c. */
 #include <math.h>
-#include <string.h>
 
 #include "rv_internal.h"
-
-static uint32_t f32_bits(float value)
-{
-    uint32_t bits;
-    memcpy(&bits, &value, sizeof(bits));
-    return bits;
-}
 
 static bool finite3(const float v[3])
 {
@@ -36,21 +29,6 @@ static bool camera_is_degenerate(const rv_view *v)
     }
     /* sin^2 of the angle between f and up below 1e-8: under 0.006 degrees apart */
     return c2 <= 1e-8 * len2 * up2;
-}
-
-rv_status rv_write_render_mode(rv_device *dev)
-{
-    uint32_t mode = ((uint32_t)dev->mode.model << RV_MODE_MODEL_SHIFT) |
-                    ((uint32_t)dev->view.projection << RV_MODE_PROJ_SHIFT) |
-                    ((uint32_t)dev->mode.lut_index << RV_MODE_INDEX_SHIFT) |
-                    ((dev->mode.depth_gradient_shading ? 1u : 0u) << RV_MODE_SHADING_SHIFT) |
-                    ((uint32_t)dev->mode.sampling << RV_MODE_SAMPLING_SHIFT) |
-                    ((uint32_t)dev->mode.memory << RV_MODE_MEMORY_SHIFT) |
-                    ((dev->mode.count_bank_loads ? 1u : 0u) << RV_MODE_ACCOUNT_SHIFT) |
-                    ((dev->mode.opacity_correction ? 1u : 0u) << RV_MODE_OPACITY_CORRECT_SHIFT) |
-                    ((uint32_t)dev->mode.precision << RV_MODE_PRECISION_SHIFT) |
-                    ((dev->mode.raytrace ? 1u : 0u) << RV_MODE_RAYTRACE_SHIFT);
-    return rv_reg_write(dev, RV_SCU_RENDER_MODE, mode);
 }
 
 rv_status rv_set_view(rv_device *dev, const rv_view *view)
@@ -91,16 +69,16 @@ rv_status rv_set_view(rv_device *dev, const rv_view *view)
     rv_status st = RV_OK;
     for (int v = 0; v < 3 && st == RV_OK; ++v) {
         for (int i = 0; i < 3 && st == RV_OK; ++i) {
-            st = rv_reg_write(dev, vec_regs[v][i], f32_bits(vecs[v][i]));
+            st = rv_reg_write(dev, vec_regs[v][i], rv_f32_bits(vecs[v][i]));
         }
     }
     if (st != RV_OK || (st = rv_reg_write(dev, RV_SCU_IMG_WIDTH, view->width)) != RV_OK ||
         (st = rv_reg_write(dev, RV_SCU_IMG_HEIGHT, view->height)) != RV_OK ||
-        (st = rv_reg_write(dev, RV_SCU_FOV_DEG, f32_bits(view->fov_deg))) != RV_OK ||
-        (st = rv_reg_write(dev, RV_SCU_VIEW_HEIGHT, f32_bits(view->view_height))) != RV_OK ||
-        (st = rv_reg_write(dev, RV_SCU_BG_R, f32_bits(view->background[0]))) != RV_OK ||
-        (st = rv_reg_write(dev, RV_SCU_BG_G, f32_bits(view->background[1]))) != RV_OK ||
-        (st = rv_reg_write(dev, RV_SCU_BG_B, f32_bits(view->background[2]))) != RV_OK) {
+        (st = rv_reg_write(dev, RV_SCU_FOV_DEG, rv_f32_bits(view->fov_deg))) != RV_OK ||
+        (st = rv_reg_write(dev, RV_SCU_VIEW_HEIGHT, rv_f32_bits(view->view_height))) != RV_OK ||
+        (st = rv_reg_write(dev, RV_SCU_BG_R, rv_f32_bits(view->background[0]))) != RV_OK ||
+        (st = rv_reg_write(dev, RV_SCU_BG_G, rv_f32_bits(view->background[1]))) != RV_OK ||
+        (st = rv_reg_write(dev, RV_SCU_BG_B, rv_f32_bits(view->background[2]))) != RV_OK) {
         return st;
     }
     dev->view = *view;
@@ -109,56 +87,6 @@ rv_status rv_set_view(rv_device *dev, const rv_view *view)
     }
     dev->view_valid = true;
     return RV_OK;
-}
-
-rv_status rv_set_mode(rv_device *dev, const rv_mode *mode)
-{
-    if (dev == NULL || mode == NULL) {
-        return RV_ERR_NULL;
-    }
-    if (dev->render_running) {
-        return RV_ERR_BUSY;
-    }
-    if ((mode->model != RV_DISCRETE && mode->model != RV_CONTINUOUS) ||
-        (mode->lut_index != RV_INDEX_VALUE && mode->lut_index != RV_INDEX_DIFFERENCE) ||
-        (mode->depth_gradient_shading != 0 && mode->depth_gradient_shading != 1) ||
-        (mode->sampling != RV_SAMPLING_PRINCIPAL && mode->sampling != RV_SAMPLING_EQUAL_STEP) ||
-        (mode->memory != RV_MEMORY_TRIPLE && mode->memory != RV_MEMORY_SKEWED &&
-         mode->memory != RV_MEMORY_SLICES) ||
-        (mode->count_bank_loads != 0 && mode->count_bank_loads != 1) ||
-        (mode->opacity_correction != 0 && mode->opacity_correction != 1) ||
-        (mode->precision != RV_PRECISION_FLOAT && mode->precision != RV_PRECISION_FIXED8 &&
-         mode->precision != RV_PRECISION_FIXED12 && mode->precision != RV_PRECISION_FIXED16) ||
-        (mode->raytrace != 0 && mode->raytrace != 1)) {
-        return RV_ERR_BAD_VALUE;
-    }
-    /* Ray tracing reads the crossed voxel and its 4 neighbours (s.4.2.2) of the machine's own
-     * memory and sampling, in float, with no shading (s.4.1). */
-    if (mode->raytrace &&
-        (mode->model != RV_DISCRETE || mode->depth_gradient_shading ||
-         mode->sampling != RV_SAMPLING_PRINCIPAL || mode->memory != RV_MEMORY_TRIPLE ||
-         mode->count_bank_loads || mode->precision != RV_PRECISION_FLOAT)) {
-        return RV_ERR_UNSUPPORTED;
-    }
-    if (mode->depth_gradient_shading &&
-        (!isfinite(mode->shading_ambient) || !isfinite(mode->shading_diffuse) ||
-         mode->shading_ambient < 0.0f || mode->shading_diffuse < 0.0f)) {
-        return RV_ERR_BAD_VALUE;
-    }
-    rv_mode previous = dev->mode;
-    dev->mode = *mode;
-    rv_status st = RV_OK;
-    if (mode->depth_gradient_shading &&
-        ((st = rv_reg_write(dev, RV_SCU_SHADE_AMBIENT, f32_bits(mode->shading_ambient))) != RV_OK ||
-         (st = rv_reg_write(dev, RV_SCU_SHADE_DIFFUSE, f32_bits(mode->shading_diffuse))) != RV_OK)) {
-        dev->mode = previous;
-        return st;
-    }
-    st = rv_write_render_mode(dev);
-    if (st != RV_OK) {
-        dev->mode = previous;
-    }
-    return st;
 }
 
 rv_status rv_set_spacing(rv_device *dev, const float spacing[3])
@@ -175,9 +103,9 @@ rv_status rv_set_spacing(rv_device *dev, const float spacing[3])
         }
     }
     rv_status st;
-    if ((st = rv_reg_write(dev, RV_SCU_SPACING_X, f32_bits(spacing[0]))) != RV_OK ||
-        (st = rv_reg_write(dev, RV_SCU_SPACING_Y, f32_bits(spacing[1]))) != RV_OK ||
-        (st = rv_reg_write(dev, RV_SCU_SPACING_Z, f32_bits(spacing[2]))) != RV_OK) {
+    if ((st = rv_reg_write(dev, RV_SCU_SPACING_X, rv_f32_bits(spacing[0]))) != RV_OK ||
+        (st = rv_reg_write(dev, RV_SCU_SPACING_Y, rv_f32_bits(spacing[1]))) != RV_OK ||
+        (st = rv_reg_write(dev, RV_SCU_SPACING_Z, rv_f32_bits(spacing[2]))) != RV_OK) {
         return st;
     }
     return RV_OK;
@@ -203,8 +131,9 @@ rv_status rv_set_cut_planes(rv_device *dev, const rv_plane *planes, uint32_t cou
     rv_status st;
     for (uint32_t i = 0; i < count; ++i) {
         const float *words[2] = {planes[i].point, planes[i].normal};
-        for (int w = 0; w < 6; ++w) {
-            st = rv_reg_write(dev, RV_SCU_CUT_BASE + 24u * i + 4u * (uint32_t)w, f32_bits(words[w / 3][w % 3]));
+        for (uint32_t w = 0; w < RV_CUT_PLANE_WORDS; ++w) {
+            st = rv_reg_write(dev, RV_CUT_PLANE_REG(RV_SCU_CUT_BASE, i, w),
+                              rv_f32_bits(words[w / 3][w % 3]));
             if (st != RV_OK) {
                 return st;
             }
@@ -232,14 +161,16 @@ rv_status rv_set_section(rv_device *dev, const rv_section *section)
     }
     const uint32_t words[7] = {
         (section->enabled ? RV_SECTION_ON : 0u) | (section->over_volume ? RV_SECTION_OVER_VOLUME : 0u),
-        f32_bits(p->point[0]), f32_bits(p->point[1]), f32_bits(p->point[2]),
-        f32_bits(p->normal[0]), f32_bits(p->normal[1]), f32_bits(p->normal[2])};
+        rv_f32_bits(p->point[0]), rv_f32_bits(p->point[1]), rv_f32_bits(p->point[2]),
+        rv_f32_bits(p->normal[0]), rv_f32_bits(p->normal[1]), rv_f32_bits(p->normal[2])};
+    /* SECTION_CTRL, PX .. NZ are neighbours (revolver_regs.h checks it). */
     for (uint32_t i = 0; i < 7; ++i) {
         const rv_status st = rv_reg_write(dev, RV_SCU_SECTION_CTRL + 4u * i, words[i]);
         if (st != RV_OK) {
             return st;
         }
     }
+    dev->section = *section;
     return RV_OK;
 }
 
@@ -283,12 +214,12 @@ rv_status rv_set_raytrace(rv_device *dev, const rv_raytrace *rt)
     }
     dev->raytrace_valid = false;
     rv_status st;
-    if ((st = rv_reg_write(dev, RV_SCU_RT_DELTA, f32_bits(rt->delta))) != RV_OK ||
+    if ((st = rv_reg_write(dev, RV_SCU_RT_DELTA, rv_f32_bits(rt->delta))) != RV_OK ||
         (st = rv_reg_write(dev, RV_SCU_RT_BOUNCES, rt->max_bounces)) != RV_OK ||
         (st = rv_reg_write(dev, RV_SCU_RT_SKIP, rt->skip)) != RV_OK ||
         (st = rv_reg_write(dev, RV_SCU_RT_WEIGHTING, (uint32_t)rt->weighting)) != RV_OK ||
-        (st = rv_reg_write(dev, RV_SCU_RT_REFLECT, f32_bits(rt->reflect))) != RV_OK ||
-        (st = rv_reg_write(dev, RV_SCU_RT_TRANSMIT, f32_bits(rt->transmit))) != RV_OK) {
+        (st = rv_reg_write(dev, RV_SCU_RT_REFLECT, rv_f32_bits(rt->reflect))) != RV_OK ||
+        (st = rv_reg_write(dev, RV_SCU_RT_TRANSMIT, rv_f32_bits(rt->transmit))) != RV_OK) {
         return st;
     }
     dev->raytrace_valid = true;
@@ -319,7 +250,12 @@ rv_status rv_render_start(rv_device *dev)
     if (dev->mode.raytrace && !dev->raytrace_valid) {
         return RV_ERR_NO_RAYTRACE;
     }
-    rv_status st = rv_command(dev, RV_SCU_CMD_RENDER);
+    /* The mode was checked when it was set; the section may have come later. */
+    rv_status st = rv_check_mode(&dev->mode, &dev->section, NULL, NULL);
+    if (st != RV_OK) {
+        return st;
+    }
+    st = rv_command(dev, RV_SCU_CMD_RENDER);
     if (st != RV_OK) {
         return st;
     }

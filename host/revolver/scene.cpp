@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include "phantom.h"
@@ -282,8 +283,7 @@ void set_projection(scene& s, const std::string& projection)
     s.view.projection = projection == "perspective" ? RV_PERSPECTIVE : RV_PARALLEL;
 }
 
-// "raytrace": the parameters of s.5, and what ray tracing cannot be combined with (the device
-// would refuse it; the scene says why).
+// "raytrace": the parameters of s.5 (what ray tracing cannot be combined with: check_mode).
 static void read_raytrace(const reader& top, scene& s)
 {
     s.mode.raytrace = 1;
@@ -309,17 +309,37 @@ static void read_raytrace(const reader& top, scene& s)
         s.raytrace.reflect = static_cast<float>(r);
         s.raytrace.transmit = static_cast<float>(t);
     }
-    if (s.mode.model != RV_DISCRETE) {
-        top.fail("ray tracing reads the crossed voxel and its 4 neighbours (s.4.2.2): only the "
-                 "discrete model", "model");
+}
+
+// The scene key of what rv_check_mode names: an rv_mode member, or "section".
+static std::string scene_key(const std::string& field)
+{
+    static const std::map<std::string, std::string> keys = {
+        {"model", "model"},
+        {"lut_index", "lut.index"},
+        {"depth_gradient_shading", "shading.depth_gradient"},
+        {"shading_ambient", "shading.ambient"},
+        {"shading_diffuse", "shading.diffuse"},
+        {"sampling", "vmu.sampling"},
+        {"memory", "vmu.memory"},
+        {"count_bank_loads", "vmu.count_bank_loads"},
+        {"opacity_correction", "datapath.opacity_correction"},
+        {"precision", "datapath.precision"},
+        {"raytrace", "mode"},
+        {"section", "cross_section"}};
+    const auto it = keys.find(field);
+    return it == keys.end() ? field : it->second;
+}
+
+// What the driver would refuse (what ray tracing cannot be combined with), refused here with the
+// driver's reason under the scene's key.
+static void check_mode(const reader& top, const scene& s)
+{
+    const char* field = nullptr;
+    const char* reason = nullptr;
+    if (rv_check_mode(&s.mode, &s.section, &field, &reason) != RV_OK) {
+        top.fail(reason, scene_key(field));
     }
-    if (s.mode.depth_gradient_shading) top.fail("ray tracing does no shading (s.4.1)", "shading.depth_gradient");
-    if (s.mode.sampling != RV_SAMPLING_PRINCIPAL || s.mode.memory != RV_MEMORY_TRIPLE ||
-        s.mode.count_bank_loads) {
-        top.fail("ray tracing runs on the machine's own memory and sampling", "vmu");
-    }
-    if (s.mode.precision != RV_PRECISION_FLOAT) top.fail("ray tracing composites in float", "datapath.precision");
-    if (s.section.enabled) top.fail("ray tracing has no cross-section", "cross_section");
 }
 
 scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const std::string& origin)
@@ -408,9 +428,9 @@ scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const 
         dp.allow({"precision", "opacity_correction"});
         if (dp.has("precision")) {
             const std::string p = dp.text("precision", {"float", "fixed8", "fixed12", "fixed16"});
-            s.mode.precision = p == "fixed8"    ? RV_PRECISION_FIXED8
-                               : p == "fixed12" ? RV_PRECISION_FIXED12
-                               : p == "fixed16" ? RV_PRECISION_FIXED16 : RV_PRECISION_FLOAT;
+            // "fixed<n>": n fraction bits, as RENDER_MODE encodes them (revolver_regs.h).
+            const uint32_t bits = p == "float" ? 0 : static_cast<uint32_t>(std::stoul(p.substr(5)));
+            s.mode.precision = static_cast<rv_precision>(rv_precision_code(bits));
         }
         s.mode.opacity_correction = dp.boolean("opacity_correction", false) ? 1 : 0;
     }
@@ -429,6 +449,7 @@ scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const 
         s.mode.count_bank_loads = v.boolean("count_bank_loads", false) ? 1 : 0;
     }
     if (mode == "raytrace") read_raytrace(top, s);
+    check_mode(top, s);
     if (top.has("background")) {
         const auto bg = top.vec3("background");
         for (int i = 0; i < 3; ++i) {

@@ -299,9 +299,7 @@ void scu::start_render()
     const bool raytrace = (mode & RV_MODE_RAYTRACE_MASK) != 0;
     // Ray tracing reads the crossed voxel and its 4 neighbours (s.4.2.2 (3)) of the machine's
     // own memory and sampling, composites in float and does no shading (s.4.1).
-    if (raytrace && ((mode & (RV_MODE_MODEL_MASK | RV_MODE_SHADING_MASK | RV_MODE_SAMPLING_MASK |
-                              RV_MODE_MEMORY_MASK | RV_MODE_ACCOUNT_MASK |
-                              RV_MODE_PRECISION_MASK)) != 0 ||
+    if (raytrace && ((mode & RV_MODE_RAYTRACE_EXCLUDES) != 0 ||
                      (m_regs.get(RV_SCU_SECTION_CTRL) & RV_SECTION_ON) != 0)) {
         fail(RV_SCU_ERR_UNSUPPORTED);
         return;

@@ -302,6 +302,46 @@ TEST(Scene, OtherProblemsAreNamed)
     expect_error(d, {"vmu.memory", "interleaved"});
 }
 
+// What ray tracing cannot be combined with: the driver's rv_check_mode decides and gives the
+// reason, the scene names its own key for the field.
+TEST(Scene, RayTracingExclusionsNameTheSceneKeyWithTheDriversReason)
+{
+    json d = minimal();
+    d["mode"] = "raytrace";
+    d["raytrace"] = {{"delta", 50}};
+    const std::pair<const char*, json> cases[] = {
+        {"vmu.sampling", {{"vmu", {{"sampling", "equal-step"}}}}},
+        {"vmu.memory", {{"vmu", {{"memory", "skewed"}}}}},
+        {"vmu.count_bank_loads", {{"vmu", {{"count_bank_loads", true}}}}},
+        {"datapath.precision", {{"datapath", {{"precision", "fixed16"}}}}},
+        {"cross_section", {{"cross_section", {{"point", {1, 1, 1}}, {"normal", {0, 0, 1}}}}}}};
+    for (const auto& [key, extra] : cases) {
+        json e = d;
+        e.update(extra);
+        rv_mode mode{};
+        rv_section section{};
+        const char* field = nullptr;
+        const char* reason = nullptr;
+        mode.raytrace = 1;
+        if (extra.contains("vmu")) {
+            const json& v = extra["vmu"];
+            if (v.contains("sampling")) mode.sampling = RV_SAMPLING_EQUAL_STEP;
+            if (v.contains("memory")) mode.memory = RV_MEMORY_SKEWED;
+            if (v.contains("count_bank_loads")) mode.count_bank_loads = 1;
+        }
+        if (extra.contains("datapath")) mode.precision = RV_PRECISION_FIXED16;
+        section.enabled = extra.contains("cross_section") ? 1 : 0;
+        ASSERT_EQ(rv_check_mode(&mode, &section, &field, &reason), RV_ERR_UNSUPPORTED) << key;
+        expect_error(e, {(std::string("s.json: ") + key + ": ").c_str(), reason});
+    }
+    // Without ray tracing each of them is a valid scene.
+    for (const auto& [key, extra] : cases) {
+        json e = minimal();
+        e.update(extra);
+        EXPECT_NO_THROW(parse_scene(e, "/data", "s.json")) << key;
+    }
+}
+
 TEST(Scene, LutPointsAreSampledAtEveryIntegerValue)
 {
     json d = minimal();

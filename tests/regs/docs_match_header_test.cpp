@@ -64,14 +64,18 @@ TEST(Docs, DriverApiNamesEveryFunctionAndStatus)
     for (const std::string& n : names) {
         EXPECT_NE(doc.find("`" + n), std::string::npos) << n << " is not in docs/driver-api.md";
     }
-    // And the doc names nothing the header lacks.
+    // And the doc names nothing the headers lack (revolver_regs.h has the shared functions).
+    const std::string regs = read_file(k_src + "/driver/include/revolver/revolver_regs.h");
+    ASSERT_FALSE(regs.empty());
     const std::regex doc_name(R"(`(rv_[a-z_]+|RV_(OK|ERR_[A-Z_]+))\b)");
     for (auto it = std::sregex_iterator(doc.begin(), doc.end(), doc_name);
          it != std::sregex_iterator(); ++it) {
         const std::string n = (*it)[1];
         if (n.rfind("rv_vp", 0) == 0 || n.rfind("rv_hal", 0) == 0) continue; // other headers
-        EXPECT_TRUE(names.count(n) || header.find(n) != std::string::npos)
-            << n << " is in the doc but not in revolver.h";
+        EXPECT_TRUE(names.count(n) || header.find(n) != std::string::npos ||
+                    regs.find("static inline uint32_t " + n + "(") != std::string::npos ||
+                    regs.find("static inline uint64_t " + n + "(") != std::string::npos)
+            << n << " is in the doc but not in revolver.h or revolver_regs.h";
     }
 }
 

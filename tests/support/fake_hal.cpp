@@ -41,9 +41,11 @@ fake_hal::fake_hal()
         f.log.push_back("W " + hex(addr) + " = " + hex(value));
         return fails(f) ? RV_HAL_BUS_ERROR : RV_HAL_OK;
     };
-    hal.write_block = [](void* ctx, uint32_t addr, const void*, size_t len) {
+    hal.write_block = [](void* ctx, uint32_t addr, const void* data, size_t len) {
         fake_hal& f = self(ctx);
         f.log.push_back("B " + hex(addr) + " " + std::to_string(len));
+        const auto* bytes = static_cast<const unsigned char*>(data);
+        f.written.insert(f.written.end(), bytes, bytes + len);
         return fails(f) ? RV_HAL_BUS_ERROR : RV_HAL_OK;
     };
     hal.read_block = [](void* ctx, uint32_t addr, void*, size_t len) {

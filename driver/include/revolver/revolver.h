@@ -115,7 +115,7 @@ typedef struct rv_mode {
     rv_precision precision;     /**< the LUT outputs' and the VCP tree's arithmetic */
     int raytrace;               /**< 1: volume ray tracing (s.5; parameters from rv_set_raytrace);
                                      needs the discrete model, no shading, the machine's sampling,
-                                     memory and float precision */
+                                     memory and float precision, no cross-section (rv_check_mode) */
 } rv_mode;
 
 /** How the reflected and refracted rays weigh into the pixel (docs/design.md, "Ray tracing"). */
@@ -192,6 +192,15 @@ typedef struct rv_section {
 
 /** Set or clear the cross-section. */
 rv_status rv_set_section(rv_device *dev, const rv_section *section);
+/** Check a mode without a device: every value in range, and the combinations the machine can do.
+ *  Ray tracing excludes the continuous model, shading, the what-if sampling and memory, bank-load
+ *  counting, the fixed-point datapaths and (when section is not NULL) an enabled cross-section.
+ *  rv_set_mode (with no section) and rv_render_start (with the section set) use this check.
+ *  On an error *field names the rv_mode member ("section" for the section) and *reason says why,
+ *  for a user to read; both are static strings, NULL on RV_OK, and either pointer may be NULL.
+ *  Returns RV_OK, RV_ERR_NULL (mode is NULL), RV_ERR_BAD_VALUE or RV_ERR_UNSUPPORTED. */
+rv_status rv_check_mode(const rv_mode *mode, const rv_section *section, const char **field,
+                        const char **reason);
 /** Set the DRAM timing (the defaults after open are the paper's 160 / 80 ns, page pairs). */
 rv_status rv_set_timing(rv_device *dev, const rv_timing *timing);
 /** Ray-tracing parameters; used when rv_mode.raytrace is 1. */
