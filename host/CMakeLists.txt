@@ -1,5 +1,8 @@
+# The host library: scenes, volume files (one source per format), phantoms, images.
 add_library(revolver_host STATIC revolver/phantom.cpp revolver/image_writer.cpp
-    revolver/volume_io.cpp revolver/scene.cpp revolver/image_compare.cpp)
+    revolver/volume_io.cpp revolver/volume_file_support.cpp revolver/volume_raw.cpp
+    revolver/volume_nrrd.cpp revolver/volume_nifti.cpp revolver/volume_metaimage.cpp
+    revolver/volume_transforms.cpp revolver/scene.cpp revolver/image_compare.cpp)
 target_include_directories(revolver_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/revolver)
 target_link_libraries(revolver_host
     PUBLIC revolver_regs nlohmann_json::nlohmann_json

@@ -889,10 +889,11 @@ struct resample_options {
 // Halves a volume (repeatedly, until every side fits the machine's 512 nodes) into a NRRD file.
 int run_resample(const resample_options& opt)
 {
-    const rv::host::resample_scope large(8192);
-    volume v = opt.dims.empty() ? rv::host::load_volume_file(opt.path)
+    rv::host::volume_load_options large;
+    large.max_side = 8192;
+    volume v = opt.dims.empty() ? rv::host::load_volume_file(opt.path, large)
                                 : rv::host::load_raw(opt.path, {opt.dims.at(0), opt.dims.at(1), opt.dims.at(2)},
-                                                     rv::host::parse_voxel_type(opt.type));
+                                                     rv::host::parse_voxel_type(opt.type), large);
     const auto before = v.dims;
     do {
         v = rv::host::halve(v);
@@ -1103,8 +1104,9 @@ int main(int argc, char** argv)
     info_options io;
     CLI::App* info = app.add_subcommand(
         "info", "Print what a volume file holds: dims, type, spacing, value range, histogram");
-    info->add_option("volume", io.path, "Volume file (.nrrd, .nhdr, .nii, .nii.gz, .hdr, .mha, "
-                                        ".mhd, or raw with --dims and --type)")
+    info->add_option("volume", io.path,
+                     "Volume file (" + rv::host::volume_extension_list() +
+                         ", or raw with --dims and --type)")
         ->required()
         ->check(CLI::ExistingFile);
     info->add_option("--dims", io.dims, "Raw files: NX NY NZ")->expected(3);

@@ -167,12 +167,7 @@ void read_volume(const reader& r, const std::string& base_dir, scene& s)
     s.volume_path = p.lexically_normal().string();
     std::string name = p.filename().string();
     std::transform(name.begin(), name.end(), name.begin(), ::tolower);
-    auto ends = [&](const char* suffix) {
-        const std::string x(suffix);
-        return name.size() >= x.size() && name.compare(name.size() - x.size(), x.size(), x) == 0;
-    };
-    if (ends(".nrrd") || ends(".nhdr") || ends(".nii") || ends(".nii.gz") || ends(".hdr") ||
-        ends(".mha") || ends(".mhd")) {
+    if (loader_for(name) != nullptr) {
         s.volume_source = scene::source::nrrd; // a file whose header gives dims and type
         if (r.has("dims") || r.has("type")) r.fail("this file's header gives dims and type; remove them here");
         return;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
-// Volume files: raw (no header; dims and type from the scene) and NRRD (raw or gzip encoding).
-// Every failure is a volume_error whose message names the file and what is wrong.
+// Volume files: the volume as the machine takes it, its loaders (raw: no header, dims and type
+// given; NRRD, NIfTI-1 and MetaImage: one file each, volume_<format>.cpp, behind one loader table
+// keyed by extension), and what the CLI does to volumes (halve, window, write NRRD). Every failure
+// is a volume_error whose message names the file and what is wrong.
 #ifndef RV_HOST_VOLUME_IO_H
 #define RV_HOST_VOLUME_IO_H
 
@@ -43,16 +45,10 @@ struct volume {
 
 constexpr uint32_t k_max_side = 512; // the VMU has 512 nodes (s.4.2.2)
 
-// While one lives, the loaders accept sides up to `max_side` (for resampling large volumes).
-class resample_scope {
-public:
-    explicit resample_scope(uint32_t max_side);
-    ~resample_scope();
-    resample_scope(const resample_scope&) = delete;
-    resample_scope& operator=(const resample_scope&) = delete;
-
-private:
-    uint32_t m_previous;
+// What a loader accepts.
+struct volume_load_options {
+    // The largest side; above the node count only to read a volume for halving (resample).
+    uint32_t max_side = k_max_side;
 };
 
 // Half the size along each axis (odd sides round up), each voxel the rounded mean of its
@@ -68,21 +64,39 @@ void value_range(const volume& v, double& low, double& high);
 // A NRRD file (raw encoding) of the volume, in its file type and spacing.
 void write_nrrd(const std::string& path, const volume& v);
 
-volume load_raw(const std::string& path, std::array<uint32_t, 3> dims, voxel_type type);
-volume load_nrrd(const std::string& path);
-// NIfTI-1 (.nii, .nii.gz, or a .hdr with its .img): uint8, int16, uint16 data, either byte order.
-volume load_nifti(const std::string& path);
+// Raw voxels in file order, little-endian (volume_raw.cpp).
+volume load_raw(const std::string& path, std::array<uint32_t, 3> dims, voxel_type type,
+                const volume_load_options& options = {});
+// NRRD, raw or gzip encoding, data attached or detached (volume_nrrd.cpp).
+volume load_nrrd(const std::string& path, const volume_load_options& options = {});
+// NIfTI-1 (.nii, .nii.gz, or a .hdr with its .img): uint8, int16, uint16 data, either byte order;
+// wider types mapped onto uint16 over their range (volume_nifti.cpp).
+volume load_nifti(const std::string& path, const volume_load_options& options = {});
 // MetaImage (.mha with the data inside, .mhd with a data file): MET_UCHAR, MET_SHORT, MET_USHORT,
-// raw or zlib-compressed.
-volume load_metaimage(const std::string& path);
-// By the file name's extension: .nrrd/.nhdr, .nii/.nii.gz/.hdr, .mha/.mhd; anything else is an
-// error (raw files need dims and type: load_raw).
-volume load_volume_file(const std::string& path);
+// raw or zlib-compressed (volume_metaimage.cpp).
+volume load_metaimage(const std::string& path, const volume_load_options& options = {});
 
-// Checks dims (1..512 each) and converts file-order voxels of `type` (little-endian unless
-// big_endian) into the machine's layout. `what` names the source in errors.
+// A format whose header gives dims and type, and the file name endings that select it.
+struct volume_loader {
+    const char* format;                  // as volume::format says it
+    std::vector<const char*> extensions; // lower case, as a file name must end
+    volume (*load)(const std::string& path, const volume_load_options& options);
+};
+// NRRD (.nrrd, .nhdr), NIfTI-1 (.nii, .nii.gz, .hdr), MetaImage (.mha, .mhd), in this order.
+const std::vector<volume_loader>& volume_loaders();
+// The loader for the file name's extension; nullptr if none (a raw file, or no volume).
+const volume_loader* loader_for(const std::string& path);
+// Every loader's extensions: ".nrrd, .nhdr, .nii, .nii.gz, .hdr, .mha, .mhd".
+std::string volume_extension_list();
+// By the file name's extension (loader_for); anything else is an error (raw files need dims and
+// type: load_raw).
+volume load_volume_file(const std::string& path, const volume_load_options& options = {});
+
+// Checks dims (1..options.max_side each) and converts file-order voxels of `type` (little-endian
+// unless big_endian) into the machine's layout. `what` names the source in errors.
 volume from_file_bytes(const std::string& what, std::array<uint32_t, 3> dims, voxel_type type,
-                       bool big_endian, const std::vector<uint8_t>& bytes);
+                       bool big_endian, const std::vector<uint8_t>& bytes,
+                       const volume_load_options& options = {});
 
 } // namespace rv::host
 

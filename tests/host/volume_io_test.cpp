@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Volume files: raw and NRRD (raw and gzip), and every way they can be wrong.
+// Volume files: raw, NRRD (raw and gzip), NIfTI-1 and MetaImage, every way they can be wrong,
+// the loaders' options and the loader table.
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <zlib.h>
@@ -316,6 +318,46 @@ TEST_F(VolumeFiles, MetaImageProblemsAreNamed)
     expect_error([&] { load_metaimage(write("e.mhd", "NDims = 3\nDimSize = 3 2 2\nElementType = MET_UCHAR\nElementDataFile = nope.raw\n")); },
                  "cannot open");
     expect_error([&] { load_volume_file(write("x.vol", "")); }, "unknown volume format");
+}
+
+// The side limit is the loader's option: the machine's 512 nodes by default (and the message says
+// how to halve a larger volume), larger only when asked for (resample), for every format.
+TEST_F(VolumeFiles, TheSideLimitIsALoaderOption)
+{
+    const std::string raw = write("long.raw", std::string(600, 'x'));
+    expect_error([&] { load_raw(raw, {600, 1, 1}, voxel_type::u8); }, "revolver resample");
+    volume_load_options wide;
+    wide.max_side = 1024;
+    EXPECT_EQ(load_raw(raw, {600, 1, 1}, voxel_type::u8, wide).dims[0], 600u);
+    const std::string nrrd = write("long.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 600 1 1\n"
+                                                "encoding: raw\n\n" + std::string(600, 'x'));
+    expect_error([&] { load_volume_file(nrrd); }, "outside 1..512 (the machine has 512 nodes");
+    EXPECT_EQ(load_volume_file(nrrd, wide).dims[0], 600u);
+    wide.max_side = 599;
+    try {
+        load_nrrd(nrrd, wide);
+        ADD_FAILURE() << "600 > 599 accepted";
+    } catch (const volume_error& e) {
+        EXPECT_EQ(std::string(e.what()), nrrd + ": size 600 along x is outside 1..599") << "no hint";
+    }
+    // The default applies again: nothing is left over from the call before.
+    expect_error([&] { load_nrrd(nrrd); }, "outside 1..512");
+}
+
+TEST_F(VolumeFiles, TheLoaderTableGoesByExtension)
+{
+    EXPECT_EQ(volume_extension_list(), ".nrrd, .nhdr, .nii, .nii.gz, .hdr, .mha, .mhd");
+    for (const auto& [name, format] : {std::pair<const char*, const char*>{"a.nrrd", "nrrd"},
+                                       {"a.nhdr", "nrrd"}, {"dir.x/a.nii", "nifti"},
+                                       {"a.nii.gz", "nifti"}, {"a.hdr", "nifti"},
+                                       {"a.mha", "metaimage"}, {"a.mhd", "metaimage"}}) {
+        const volume_loader* loader = loader_for(name);
+        ASSERT_NE(loader, nullptr) << name;
+        EXPECT_STREQ(loader->format, format) << name;
+    }
+    for (const char* name : {"a.raw", "a.gz", "a.nrrd.bak", "nrrd"}) {
+        EXPECT_EQ(loader_for(name), nullptr) << name;
+    }
 }
 
 } // namespace
