@@ -22,6 +22,7 @@
 
 #include "image_writer.h"
 #include "image_compare.h"
+#include "mode_names.h"
 #include "phantom.h"
 #include "common/timing.h"
 #include "plain/plain_renderer.h"
@@ -33,6 +34,7 @@
 
 namespace {
 
+using rv::host::name_of;
 using rv::host::scene;
 using rv::host::volume;
 using clock_type = std::chrono::steady_clock;
@@ -384,13 +386,11 @@ int run_render(const render_options& opt)
         {"machine_cycle_ns", info.machine_cycle_ps / 1e3},
         {"timing", {{"dram_access_ns", l.s.timing.dram_access_ps / 1e3},
                     {"dram_page_ns", l.s.timing.dram_page_ps / 1e3},
-                    {"layout", rv::host::layout_name(l.s.timing.layout)}}},
+                    {"layout", name_of(rv::host::k_layout_names, l.s.timing.layout)}}},
         {"rays", info.rays},
         {"samples", info.samples},
-        {"vmu", {{"memory", l.s.mode.memory == RV_MEMORY_SKEWED   ? "skewed"
-                            : l.s.mode.memory == RV_MEMORY_SLICES ? "slices" : "triple"},
-                 {"sampling", l.s.mode.sampling == RV_SAMPLING_EQUAL_STEP ? "equal-step"
-                                                                          : "principal-axis"},
+        {"vmu", {{"memory", name_of(rv::host::k_memory_names, l.s.mode.memory)},
+                 {"sampling", name_of(rv::host::k_sampling_names, l.s.mode.sampling)},
                  {"bank_conflicts", info.bank_conflicts},
                  {"conflicts_per_ray", info.rays ? static_cast<double>(info.bank_conflicts) / info.rays : 0.0},
                  {"stall_cycles", info.stall_cycles}}},
@@ -405,7 +405,7 @@ int run_render(const render_options& opt)
             {"delta", l.s.raytrace.delta},
             {"max_bounces", l.s.raytrace.max_bounces},
             {"skip", l.s.raytrace.skip},
-            {"weighting", l.s.raytrace.weighting == RV_WEIGHT_FIXED ? "fixed" : "fresnel"},
+            {"weighting", name_of(rv::host::k_weighting_names, l.s.raytrace.weighting)},
             {"reflect", l.s.raytrace.reflect},
             {"transmit", l.s.raytrace.transmit},
             {"rays_per_pixel", info.rays / pixels},
@@ -505,13 +505,12 @@ int run_paper_table()
     double upload_ns = 0, lut_ns = 0;
     prepare(m, l, upload_ns, lut_ns);
     struct row {
-        const char* mode;
         rv_model model;
         double paper_ms;    // as printed in the paper
         double formula_ms;  // the paper's own formula
     };
-    const row rows[] = {{"discrete", RV_DISCRETE, 42, 512.0 * 512 * 160e-6},
-                        {"continuous", RV_CONTINUOUS, 125, 512.0 * 512 * 480e-6}};
+    const row rows[] = {{RV_DISCRETE, 42, 512.0 * 512 * 160e-6},
+                        {RV_CONTINUOUS, 125, 512.0 * 512 * 480e-6}};
     std::printf("\nReVolver performance, s.4.4 / s.5.3: 512^3 volume, 512 x 512 screen, DRAM 160 ns "
                 "random / 80 ns page mode\n\n");
     std::printf("| mode | machine cycle | model frame (simulated) | paper | paper's formula | model / formula | wall |\n");
@@ -525,8 +524,8 @@ int run_paper_table()
         const double wall = seconds_since(t);
         const double ms = static_cast<double>(info.simulated_ns) / 1e6;
         std::printf("| %s | %.0f ns | %.3f ms (%u rays, %.1f M samples) | %.0f ms | %.2f ms | %.5f | %.1f s |\n",
-                    r.mode, info.machine_cycle_ps / 1e3, ms, info.rays, info.samples / 1e6,
-                    r.paper_ms, r.formula_ms, ms / r.formula_ms, wall);
+                    name_of(rv::host::k_model_names, r.model), info.machine_cycle_ps / 1e3, ms,
+                    info.rays, info.samples / 1e6, r.paper_ms, r.formula_ms, ms / r.formula_ms, wall);
     }
     // Ray tracing (s.5.3): the paper's worst case, 3 intersections for every pixel. Nested
     // shells seen from their centre give it: every ray of the first 3 generations meets a shell,
@@ -584,17 +583,13 @@ struct conflict_options {
 int run_conflicts(const conflict_options& opt)
 {
     struct arch {
-        const char* memory_name;
         rv_memory memory;
-        const char* sampling_name;
         rv_sampling sampling;
     };
-    const arch archs[] = {{"triple", RV_MEMORY_TRIPLE, "principal-axis", RV_SAMPLING_PRINCIPAL},
-                          {"triple", RV_MEMORY_TRIPLE, "equal-step", RV_SAMPLING_EQUAL_STEP},
-                          {"skewed", RV_MEMORY_SKEWED, "principal-axis", RV_SAMPLING_PRINCIPAL},
-                          {"skewed", RV_MEMORY_SKEWED, "equal-step", RV_SAMPLING_EQUAL_STEP},
-                          {"slices", RV_MEMORY_SLICES, "principal-axis", RV_SAMPLING_PRINCIPAL},
-                          {"slices", RV_MEMORY_SLICES, "equal-step", RV_SAMPLING_EQUAL_STEP}};
+    const arch archs[] = {
+        {RV_MEMORY_TRIPLE, RV_SAMPLING_PRINCIPAL}, {RV_MEMORY_TRIPLE, RV_SAMPLING_EQUAL_STEP},
+        {RV_MEMORY_SKEWED, RV_SAMPLING_PRINCIPAL}, {RV_MEMORY_SKEWED, RV_SAMPLING_EQUAL_STEP},
+        {RV_MEMORY_SLICES, RV_SAMPLING_PRINCIPAL}, {RV_MEMORY_SLICES, RV_SAMPLING_EQUAL_STEP}};
     output_set out;
     csv_output csv(out, opt.csv_path, false);
     csv.header("size,sweep,angle_deg,memory,sampling,model,rays,samples,conflicts,conflicts_per_ray,"
@@ -641,10 +636,11 @@ int run_conflicts(const conflict_options& opt)
                     rv_frame_info info{};
                     render_frame(m, l, info);
                     char line[256];
-                    std::snprintf(line, sizeof line, "%u,%s,%.1f,%s,%s,%s,%u,%llu,%llu,%.4f,%llu,%.4f\n",
-                                  n, sweep, angle, a.memory_name, a.sampling_name,
-                                  l.s.model_name.c_str(), info.rays,
-                                  static_cast<unsigned long long>(info.samples),
+                    std::snprintf(line, sizeof line,
+                                  "%u,%s,%.1f,%s,%s,%s,%u,%llu,%llu,%.4f,%llu,%.4f\n", n, sweep,
+                                  angle, name_of(rv::host::k_memory_names, a.memory),
+                                  name_of(rv::host::k_sampling_names, a.sampling), l.s.model_name.c_str(),
+                                  info.rays, static_cast<unsigned long long>(info.samples),
                                   static_cast<unsigned long long>(info.bank_conflicts),
                                   static_cast<double>(info.bank_conflicts) / info.rays,
                                   static_cast<unsigned long long>(info.stall_cycles),
@@ -746,19 +742,16 @@ struct speed_error_options {
 int run_speed_vs_error(const speed_error_options& opt)
 {
     struct config {
-        const char* model;
+        rv_model model;
         int correction;
         rv_precision precision;
-        const char* precision_name;
     };
     std::vector<config> configs;
-    for (const char* model : {"discrete", "continuous"})
+    for (rv_model model : {RV_DISCRETE, RV_CONTINUOUS})
         for (int correction : {0, 1})
-            for (const auto& [p, name] : {std::pair<rv_precision, const char*>{RV_PRECISION_FLOAT, "float"},
-                                          {RV_PRECISION_FIXED16, "fixed16"},
-                                          {RV_PRECISION_FIXED12, "fixed12"},
-                                          {RV_PRECISION_FIXED8, "fixed8"}})
-                configs.push_back(config{model, correction, p, name});
+            for (rv_precision p : {RV_PRECISION_FLOAT, RV_PRECISION_FIXED16, RV_PRECISION_FIXED12,
+                                   RV_PRECISION_FIXED8})
+                configs.push_back(config{model, correction, p});
     output_set out;
     csv_output csv(out, opt.csv_path, opt.append);
     if (!opt.append) {
@@ -800,7 +793,7 @@ int run_speed_vs_error(const speed_error_options& opt)
         prepare(m, l, upload_ns, lut_ns);
         for (const config& cfg : configs) {
             rv_mode mode = l.s.mode;
-            mode.model = std::strcmp(cfg.model, "continuous") == 0 ? RV_CONTINUOUS : RV_DISCRETE;
+            mode.model = cfg.model;
             mode.opacity_correction = cfg.correction;
             mode.precision = cfg.precision;
             check(rv_set_mode(m.dev(), &mode), "mode");
@@ -812,8 +805,9 @@ int run_speed_vs_error(const speed_error_options& opt)
                 truth_image, rv::host::image{l.s.view.width, l.s.view.height, frame})["overall"];
             char line[320];
             std::snprintf(line, sizeof line, "%s,%u,%u,%s,%d,%s,%.4f,%.4f,%.6g,%.3f,%.6g,%.3f\n",
-                          name, opt.side, opt.image, cfg.model, cfg.correction, cfg.precision_name, info.simulated_ns / 1e6,
-                          wall, e["rmse"].get<double>(),
+                          name, opt.side, opt.image, name_of(rv::host::k_model_names, cfg.model),
+                          cfg.correction, name_of(rv::host::k_precision_names, cfg.precision),
+                          info.simulated_ns / 1e6, wall, e["rmse"].get<double>(),
                           e["psnr_db"].is_null() ? 999.0 : e["psnr_db"].get<double>(),
                           e["max_abs"].get<double>(), ref_wall);
             csv.line(line);

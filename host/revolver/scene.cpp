@@ -7,6 +7,7 @@
 #include <fstream>
 #include <set>
 
+#include "mode_names.h"
 #include "phantom.h"
 #include "revolver/revolver_regs.h"
 
@@ -87,6 +88,20 @@ public:
             list += (list.empty() ? "" : ", ") + std::string(c);
         }
         fail("\"" + s + "\" is not one of " + list, key);
+    }
+    // One of the table's names (as text(key, choices) checks one of the choices): the name
+    // itself (name) or the value it stands for (choice).
+    template <typename E, std::size_t N>
+    std::string name(const char* key, const mode_name_table<E, N>& table) const
+    {
+        const std::string s = text(key);
+        if (!value_of(table, s)) fail("\"" + s + "\" is not one of " + name_list(table), key);
+        return s;
+    }
+    template <typename E, std::size_t N>
+    E choice(const char* key, const mode_name_table<E, N>& table) const
+    {
+        return *value_of(table, name(key, table));
     }
     std::string text(const char* key) const
     {
@@ -184,7 +199,7 @@ void read_volume(const reader& r, const std::string& base_dir, scene& s)
 void read_lut(const reader& r, scene& s)
 {
     r.allow({"index", "points"});
-    s.index_name = r.has("index") ? r.text("index", {"value", "difference", "interpolated"}) : "value";
+    s.index_name = r.has("index") ? r.name("index", k_lut_index_names) : "value";
     const json& points = r.at("points");
     if (!points.is_array() || points.empty()) r.fail("must be a non-empty array of points", "points");
     for (size_t i = 0; i < points.size(); ++i) {
@@ -209,7 +224,7 @@ void read_lut(const reader& r, scene& s)
 void read_camera(const reader& r, scene& s)
 {
     r.allow({"projection", "eye", "center", "up", "fov_deg", "view_height", "width", "height"});
-    s.projection = r.has("projection") ? r.text("projection", {"perspective", "parallel"}) : "perspective";
+    s.projection = r.has("projection") ? r.name("projection", k_projection_names) : "perspective";
     rv_view& v = s.view;
     const auto eye = r.vec3("eye"), center = r.vec3("center"), up = r.vec3("up");
     for (int i = 0; i < 3; ++i) {
@@ -245,36 +260,27 @@ void read_camera(const reader& r, scene& s)
 
 } // namespace
 
-const char* layout_name(rv_dram_layout layout)
-{
-    switch (layout) {
-    case RV_LAYOUT_RANDOM: return "random";
-    case RV_LAYOUT_PAGE_ROW: return "page-row";
-    case RV_LAYOUT_PAGE_PAIRS: break;
-    }
-    return "page-pairs";
-}
-
 void set_model(scene& s, const std::string& model)
 {
-    if (model != "discrete" && model != "continuous") {
-        throw scene_error("model \"" + model + "\" is not one of discrete, continuous");
-    }
+    const std::optional<rv_model> value = value_of(k_model_names, model);
+    if (!value) throw scene_error("model \"" + model + "\" is not one of " + name_list(k_model_names));
     if (model == "discrete" && s.index_name == "interpolated") {
         throw scene_error("lut.index \"interpolated\" needs the continuous model (the discrete "
                           "model has no interpolated value)");
     }
     s.model_name = model;
-    s.mode.model = model == "continuous" ? RV_CONTINUOUS : RV_DISCRETE;
+    s.mode.model = *value;
 }
 
 void set_projection(scene& s, const std::string& projection)
 {
-    if (projection != "perspective" && projection != "parallel") {
-        throw scene_error("projection \"" + projection + "\" is not one of perspective, parallel");
+    const std::optional<rv_projection> value = value_of(k_projection_names, projection);
+    if (!value) {
+        throw scene_error("projection \"" + projection + "\" is not one of " +
+                          name_list(k_projection_names));
     }
     s.projection = projection;
-    s.view.projection = projection == "perspective" ? RV_PERSPECTIVE : RV_PARALLEL;
+    s.view.projection = *value;
 }
 
 // "raytrace": the parameters of s.5, and what ray tracing cannot be combined with (the device
@@ -291,8 +297,8 @@ static void read_raytrace(const reader& top, scene& s)
     s.raytrace.max_bounces = rt.has("max_bounces") ? rt.integer("max_bounces", 0, RV_RT_MAX_BOUNCES)
                                                    : RV_RT_DEFAULT_BOUNCES;
     s.raytrace.skip = rt.has("skip") ? rt.integer("skip", 0, RV_RT_MAX_SKIP) : 1;
-    const std::string w = rt.has("weighting") ? rt.text("weighting", {"fresnel", "fixed"}) : "fresnel";
-    s.raytrace.weighting = w == "fixed" ? RV_WEIGHT_FIXED : RV_WEIGHT_FRESNEL;
+    const std::string w = rt.has("weighting") ? rt.name("weighting", k_weighting_names) : "fresnel";
+    s.raytrace.weighting = *value_of(k_weighting_names, w);
     if (w != "fixed" && (rt.has("reflect") || rt.has("transmit"))) {
         rt.fail("only with \"weighting\": \"fixed\"", rt.has("reflect") ? "reflect" : "transmit");
     }
@@ -325,7 +331,7 @@ scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const 
     scene s;
     s.name = top.has("name") ? top.text("name") : origin;
     read_volume(top.child("volume"), base_dir, s);
-    const std::string model = top.has("model") ? top.text("model", {"discrete", "continuous"}) : "discrete";
+    const std::string model = top.has("model") ? top.name("model", k_model_names) : "discrete";
     const std::string mode = top.has("mode") ? top.text("mode", {"volume", "raytrace"}) : "volume";
     if (top.has("raytrace") && mode != "raytrace") top.fail("needs \"mode\": \"raytrace\"", "raytrace");
     read_lut(top.child("lut"), s);
@@ -336,7 +342,7 @@ scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const 
     }
     set_model(s, model);
     set_projection(s, s.projection);
-    s.mode.lut_index = s.index_name == "difference" ? RV_INDEX_DIFFERENCE : RV_INDEX_VALUE;
+    s.mode.lut_index = *value_of(k_lut_index_names, s.index_name);
     if (top.has("shading")) {
         const reader sh = top.child("shading");
         sh.allow({"depth_gradient", "ambient", "diffuse"});
@@ -362,11 +368,7 @@ scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const 
         };
         s.timing.dram_access_ps = ps("dram_access_ns", RV_DRAM_ACCESS_PS);
         s.timing.dram_page_ps = ps("dram_page_ns", RV_DRAM_PAGE_PS);
-        if (t.has("layout")) {
-            const std::string l = t.text("layout", {"page-pairs", "random", "page-row"});
-            s.timing.layout = l == "random" ? RV_LAYOUT_RANDOM
-                              : l == "page-row" ? RV_LAYOUT_PAGE_ROW : RV_LAYOUT_PAGE_PAIRS;
-        }
+        if (t.has("layout")) s.timing.layout = t.choice("layout", k_layout_names);
     }
     if (top.has("cut_planes")) {
         const nlohmann::json& planes = top.at("cut_planes");
@@ -401,26 +403,14 @@ scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const 
     if (top.has("datapath")) {
         const reader dp = top.child("datapath");
         dp.allow({"precision", "opacity_correction"});
-        if (dp.has("precision")) {
-            const std::string p = dp.text("precision", {"float", "fixed8", "fixed12", "fixed16"});
-            s.mode.precision = p == "fixed8"    ? RV_PRECISION_FIXED8
-                               : p == "fixed12" ? RV_PRECISION_FIXED12
-                               : p == "fixed16" ? RV_PRECISION_FIXED16 : RV_PRECISION_FLOAT;
-        }
+        if (dp.has("precision")) s.mode.precision = dp.choice("precision", k_precision_names);
         s.mode.opacity_correction = dp.boolean("opacity_correction", false) ? 1 : 0;
     }
     if (top.has("vmu")) {
         const reader v = top.child("vmu");
         v.allow({"memory", "sampling", "count_bank_loads"});
-        if (v.has("memory")) {
-            const std::string m = v.text("memory", {"triple", "skewed", "slices"});
-            s.mode.memory = m == "skewed" ? RV_MEMORY_SKEWED
-                            : m == "slices" ? RV_MEMORY_SLICES : RV_MEMORY_TRIPLE;
-        }
-        if (v.has("sampling")) {
-            s.mode.sampling = v.text("sampling", {"principal-axis", "equal-step"}) == "equal-step"
-                                  ? RV_SAMPLING_EQUAL_STEP : RV_SAMPLING_PRINCIPAL;
-        }
+        if (v.has("memory")) s.mode.memory = v.choice("memory", k_memory_names);
+        if (v.has("sampling")) s.mode.sampling = v.choice("sampling", k_sampling_names);
         s.mode.count_bank_loads = v.boolean("count_bank_loads", false) ? 1 : 0;
     }
     if (mode == "raytrace") read_raytrace(top, s);

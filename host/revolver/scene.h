@@ -55,9 +55,6 @@ struct scene {
     double window_low = 0, window_high = 0;
 };
 
-// "page-pairs", "random", "page-row".
-const char* layout_name(rv_dram_layout layout);
-
 // Parses and checks a scene; `base_dir` resolves relative paths, `origin` prefixes messages.
 scene parse_scene(const nlohmann::json& doc, const std::string& base_dir,
                   const std::string& origin);

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mode_names.h"
 #include "scene.h"
 
 namespace {
@@ -363,6 +364,42 @@ TEST(Scene, TheDefaultSceneIsValid)
     EXPECT_EQ(s.view.projection, RV_PERSPECTIVE);
     EXPECT_EQ(s.view.width, 512u);
     EXPECT_EQ(s.dims, (std::array<uint32_t, 3>{256, 256, 256}));
+}
+
+// Each mode's names: one table, read both ways; every name parses to its value and every value
+// is reported under its first name.
+TEST(Scene, ModeNamesReadBothWays)
+{
+    auto round_trip = [](const auto& table) {
+        for (const auto& entry : table) {
+            ASSERT_TRUE(value_of(table, entry.name).has_value()) << entry.name;
+            EXPECT_EQ(*value_of(table, entry.name), entry.value) << entry.name;
+            EXPECT_EQ(value_of(table, name_of(table, entry.value)), entry.value) << entry.name;
+        }
+        EXPECT_FALSE(value_of(table, "no-such-name").has_value());
+    };
+    round_trip(k_model_names);
+    round_trip(k_projection_names);
+    round_trip(k_lut_index_names);
+    round_trip(k_precision_names);
+    round_trip(k_memory_names);
+    round_trip(k_sampling_names);
+    round_trip(k_layout_names);
+    round_trip(k_weighting_names);
+    EXPECT_STREQ(name_of(k_lut_index_names, RV_INDEX_VALUE), "value") << "not \"interpolated\"";
+    EXPECT_STREQ(name_of(k_layout_names, RV_LAYOUT_PAGE_ROW), "page-row");
+    EXPECT_EQ(name_list(k_precision_names), "float, fixed8, fixed12, fixed16");
+    json d = minimal();
+    d["datapath"] = {{"precision", "fixed12"}};
+    d["vmu"] = {{"memory", "slices"}, {"sampling", "equal-step"}};
+    d["timing"] = {{"layout", "random"}};
+    const scene s = parse_scene(d, "/data", "s.json");
+    EXPECT_EQ(s.mode.precision, RV_PRECISION_FIXED12);
+    EXPECT_EQ(s.mode.memory, RV_MEMORY_SLICES);
+    EXPECT_EQ(s.mode.sampling, RV_SAMPLING_EQUAL_STEP);
+    EXPECT_EQ(s.timing.layout, RV_LAYOUT_RANDOM);
+    d["vmu"]["memory"] = "quad";
+    expect_error(d, {"vmu.memory", "\"quad\" is not one of triple, skewed, slices"});
 }
 
 } // namespace
