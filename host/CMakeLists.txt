@@ -8,7 +8,12 @@ target_link_libraries(revolver_host
     PUBLIC revolver_regs nlohmann_json::nlohmann_json
     PRIVATE revolver_warnings OpenEXR::OpenEXR PNG::PNG ZLIB::ZLIB GIF::GIF)
 
-add_executable(revolver revolver/main.cpp)
+# The revolver program: main.cpp wires the command line; one source per subcommand group, and
+# the session, atomic outputs, reports and scene frames they share.
+add_executable(revolver revolver/main.cpp revolver/session.cpp revolver/atomic_outputs.cpp
+    revolver/report.cpp revolver/scene_frames.cpp revolver/render_commands.cpp
+    revolver/bench_commands.cpp revolver/paper_table_command.cpp revolver/reference_commands.cpp
+    revolver/data_commands.cpp)
 target_link_libraries(revolver PRIVATE revolver_host revolver_driver revolver_vp
     revolver_plain revolver_reference revolver_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
 

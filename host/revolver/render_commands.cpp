@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: MIT
+// `render` (one frame through the virtual platform: EXR, PNG, trace, report) and `orbit` (the
+// eye turned about the scene's centre: numbered PNGs, an animated GIF, a report per frame).
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "atomic_outputs.h"
+#include "commands.h"
+#include "image_writer.h"
+#include "report.h"
+#include "scene_frames.h"
+#include "session.h"
+
+namespace rv::cli {
+
+int run_render(const render_options& opt)
+{
+    render_figures figures;
+    figures.wall_start = clock_type::now();
+    const loaded_scene l = load(opt.scene);
+    session m;
+    if (!opt.trace_path.empty()) rv_vp_trace_start(m.vp());
+    prepare(m, l, figures.upload_ns, figures.lut_ns);
+    figures.counts_before = unit_counts(m.vp());
+    const auto render_start = clock_type::now();
+    rv_frame_info info{};
+    const std::vector<float> frame = render_frame(m, l, info);
+    figures.render_wall_seconds = seconds_since(render_start);
+    figures.counts_after = unit_counts(m.vp());
+
+    output_set out;
+    const uint32_t w = l.s.view.width, h = l.s.view.height;
+    rv::host::write_exr(out.temp_for(opt.exr_path), frame, w, h,
+                        {{"revolver:scene", l.s.name},
+                         {"revolver:mode", l.s.mode.raytrace ? "raytrace" : "volume"},
+                         {"revolver:model", l.s.model_name},
+                         {"revolver:simulated_ns", std::to_string(info.simulated_ns)}});
+    if (!opt.png_path.empty()) rv::host::write_png(out.temp_for(opt.png_path), frame, w, h);
+    if (!opt.trace_path.empty() && rv_vp_trace_write(m.vp(), out.temp_for(opt.trace_path).c_str()) != 0) {
+        throw run_error("cannot write the trace " + opt.trace_path);
+    }
+    write_report(out, render_report(l, info, figures), opt.report_path);
+    return 0;
+}
+
+// The eye turned about the camera's up axis through the centre, `frames` steps of 360 / frames
+// degrees: numbered PNGs, an animated GIF and a report per frame.
+int run_orbit(const orbit_options& opt)
+{
+    const loaded_scene l = load(opt.scene);
+    session m;
+    double upload_ns = 0, lut_ns = 0;
+    prepare(m, l, upload_ns, lut_ns);
+    std::filesystem::create_directories(opt.dir);
+    const rv_view& v0 = l.s.view;
+    double axis[3] = {v0.up[0], v0.up[1], v0.up[2]};
+    const double len = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+    for (double& a : axis) a /= len;
+    const double e[3] = {v0.eye[0] - v0.center[0], v0.eye[1] - v0.center[1], v0.eye[2] - v0.center[2]};
+    std::vector<std::vector<float>> frames;
+    nlohmann::json report = {{"scene", l.s.name}, {"frames", nlohmann::json::array()}};
+    progress bar("orbit");
+    for (unsigned k = 0; k < opt.frames; ++k) {
+        // Rodrigues: e cos a + (axis x e) sin a + axis (axis . e)(1 - cos a).
+        const double a = 2 * M_PI * k / opt.frames, c = std::cos(a), s = std::sin(a);
+        const double dot = axis[0] * e[0] + axis[1] * e[1] + axis[2] * e[2];
+        const double cr[3] = {axis[1] * e[2] - axis[2] * e[1], axis[2] * e[0] - axis[0] * e[2],
+                              axis[0] * e[1] - axis[1] * e[0]};
+        rv_view view = v0;
+        for (int i = 0; i < 3; ++i) {
+            view.eye[i] = static_cast<float>(v0.center[i] + e[i] * c + cr[i] * s + axis[i] * dot * (1 - c));
+        }
+        check(rv_set_view(m.dev(), &view), "view");
+        rv_frame_info info{};
+        const auto t = clock_type::now();
+        frames.push_back(render_frame(m, l, info));
+        char name[64];
+        std::snprintf(name, sizeof name, "frame_%04u.png", k);
+        output_set out;
+        rv::host::write_png(out.temp_for((std::filesystem::path(opt.dir) / name).string()),
+                            frames.back(), view.width, view.height);
+        out.commit();
+        report["frames"].push_back({{"file", name}, {"angle_deg", 360.0 * k / opt.frames},
+                                    {"simulated_ns", info.simulated_ns}, {"samples", info.samples},
+                                    {"wall_seconds", seconds_since(t)}});
+        bar.show(static_cast<double>(k + 1) / opt.frames,
+                 "frame " + std::to_string(k + 1) + "/" + std::to_string(opt.frames));
+        check_interrupt();
+    }
+    output_set out;
+    rv::host::write_gif(out.temp_for((std::filesystem::path(opt.dir) / "orbit.gif").string()), frames,
+                        v0.width, v0.height, opt.delay_ms);
+    write_report(out, report, (std::filesystem::path(opt.dir) / "orbit.json").string());
+    return 0;
+}
+
+} // namespace rv::cli

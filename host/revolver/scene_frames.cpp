@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: MIT
+// A scene chosen, loaded, put into the machine and rendered (scene_frames.h).
+#include "scene_frames.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "common/timing.h"
+
+namespace rv::cli {
+
+rv::host::scene scene_of(const scene_options& o)
+{
+    rv::host::scene s = o.path.empty()
+                            ? rv::host::parse_scene(rv::host::default_scene_json(), ".", "default scene")
+                            : rv::host::load_scene(o.path);
+    if (!o.model.empty()) rv::host::set_model(s, o.model);
+    if (!o.projection.empty()) rv::host::set_projection(s, o.projection);
+    if (o.size != 0) s.view.width = s.view.height = o.size;
+    return s;
+}
+
+loaded_scene load(const scene_options& o)
+{
+    loaded_scene l;
+    l.s = scene_of(o);
+    l.v = rv::host::load_volume(l.s);
+    l.lut = rv::host::build_lut(l.s, l.v);
+    if (!l.s.spacing_given) {
+        for (int i = 0; i < 3; ++i) l.s.spacing[i] = static_cast<float>(l.v.spacing[i]);
+    }
+    return l;
+}
+
+void prepare(session& m, const loaded_scene& l, double& upload_ns, double& lut_ns)
+{
+    const rv_volume_desc desc{l.v.dims[0], l.v.dims[1], l.v.dims[2],
+                              l.v.voxel_bytes == 2 ? RV_VOXEL_U16 : RV_VOXEL_U8};
+    double t0 = m.now_ns();
+    check(rv_upload_volume(m.dev(), &desc, l.v.voxels.data(), l.v.voxels.size()), "upload");
+    upload_ns = m.now_ns() - t0;
+    t0 = m.now_ns();
+    check(rv_load_lut(m.dev(), l.lut.data(), l.lut.size()), "LUT load");
+    lut_ns = m.now_ns() - t0;
+    check(rv_set_view(m.dev(), &l.s.view), "view");
+    check(rv_set_mode(m.dev(), &l.s.mode), "mode");
+    check(rv_set_timing(m.dev(), &l.s.timing), "timing");
+    check(rv_set_spacing(m.dev(), l.s.spacing), "spacing");
+    check(rv_set_cut_planes(m.dev(), l.s.cut_planes.data(), static_cast<uint32_t>(l.s.cut_planes.size())),
+          "cut planes");
+    check(rv_set_section(m.dev(), &l.s.section), "cross-section");
+    if (l.s.mode.raytrace) check(rv_set_raytrace(m.dev(), &l.s.raytrace), "ray tracing");
+}
+
+namespace {
+
+// The frame time the progress display expects: (rays + the 12-cycle drain) x the machine cycle
+// (docs/design.md, "Timing"), at most with ray tracing; for display only, the report's figures
+// are the device's.
+double expected_frame_ns(const loaded_scene& l)
+{
+    const rv_timing& t = l.s.timing;
+    const double cycle_ns = rv::machine_cycle_ps(l.s.mode.model == RV_CONTINUOUS, t.dram_access_ps,
+                                                 t.dram_page_ps, static_cast<uint32_t>(t.layout),
+                                                 l.s.mode.raytrace != 0) / 1e3;
+    // Ray tracing: the worst case, 2^(b+1) - 1 rays a pixel (the display shows the share of it).
+    const double rays_per_pixel = l.s.mode.raytrace ? (2u << l.s.raytrace.max_bounces) - 1 : 1;
+    return (static_cast<double>(l.s.view.width) * l.s.view.height * rays_per_pixel + 12) * cycle_ns;
+}
+
+} // namespace
+
+std::vector<float> render_frame(session& m, const loaded_scene& l, rv_frame_info& info)
+{
+    check(rv_render_start(m.dev()), "render");
+    // Wait in slices of device time, for the progress display and Ctrl-C.
+    const double expected = expected_frame_ns(l);
+    const uint32_t slice_us = static_cast<uint32_t>(std::clamp(expected / 1e3 / 40, 100.0, 1e6));
+    const double start = m.now_ns();
+    progress bar("render");
+    for (;;) {
+        const rv_status st = rv_wait(m.dev(), slice_us);
+        if (st == RV_OK) break;
+        if (st != RV_ERR_TIMEOUT) check(st, "render");
+        check_interrupt();
+        const double done = m.now_ns() - start;
+        char detail[64];
+        std::snprintf(detail, sizeof detail, "device %.1f / %.1f ms", done / 1e6, expected / 1e6);
+        bar.show(done / expected, detail);
+    }
+    std::vector<float> frame(4 * static_cast<size_t>(l.s.view.width) * l.s.view.height);
+    check(rv_read_frame(m.dev(), frame.data(), frame.size()), "frame read");
+    check(rv_frame_info_get(m.dev(), &info), "frame info");
+    return frame;
+}
+
+} // namespace rv::cli

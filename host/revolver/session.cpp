@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: MIT
+// The CLI's session with the machine (session.h): the platform and driver handle, Ctrl-C, the
+// progress bar.
+#include "session.h"
+
+#include <algorithm>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+
+#include <unistd.h>
+
+#include "atomic_outputs.h"
+
+namespace rv::cli {
+
+double seconds_since(clock_type::time_point t)
+{
+    return std::chrono::duration<double>(clock_type::now() - t).count();
+}
+
+void check(rv_status st, const std::string& what)
+{
+    if (st != RV_OK) throw run_error(what + ": " + rv_status_str(st));
+}
+
+// The program exits directly rather than unwinding: an exception thrown after the SystemC
+// kernel has switched stacks upsets AddressSanitizer, and there is nothing else to undo.
+namespace {
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void on_interrupt(int) { g_interrupted = 1; }
+} // namespace
+
+void catch_interrupts() { std::signal(SIGINT, on_interrupt); }
+
+void check_interrupt()
+{
+    if (!g_interrupted) return;
+    remove_partial_outputs();
+    std::fprintf(stderr, "\nrevolver: interrupted\n");
+    std::fflush(nullptr);
+    std::_Exit(130);
+}
+
+progress::progress(std::string label) : m_label(std::move(label)), m_tty(isatty(2) != 0) {}
+
+void progress::show(double fraction, const std::string& detail)
+{
+    if (!m_tty) return;
+    const int width = 30, done = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * width);
+    std::fprintf(stderr, "\r%s [%s%s] %3.0f%% %s   ", m_label.c_str(), std::string(done, '#').c_str(),
+                 std::string(width - done, '.').c_str(), 100 * std::clamp(fraction, 0.0, 1.0),
+                 detail.c_str());
+    std::fflush(stderr);
+    m_shown = true;
+}
+
+progress::~progress()
+{
+    if (m_shown) std::fprintf(stderr, "\r%*s\r", 80, "");
+}
+
+session::session()
+{
+    char error[256] = "";
+    m_vp = rv_vp_create(nullptr, error, sizeof error);
+    if (m_vp == nullptr) throw run_error(std::string("cannot build the virtual platform: ") + error);
+    const rv_status st = rv_open(&m_dev, rv_vp_hal(m_vp));
+    if (st != RV_OK) {
+        rv_vp_destroy(m_vp);
+        throw run_error(std::string("open: ") + rv_status_str(st));
+    }
+}
+
+session::~session()
+{
+    rv_close(m_dev);
+    rv_vp_destroy(m_vp);
+}
+
+} // namespace rv::cli

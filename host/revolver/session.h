@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: MIT
+// The CLI's session with the machine: a virtual platform with an opened driver handle, Ctrl-C
+// handling (a flag the long loops check), the progress bar on a terminal, the wall clock, and
+// run_error, the failure main() prints.
+#ifndef RV_CLI_SESSION_H
+#define RV_CLI_SESSION_H
+
+#include <chrono>
+#include <stdexcept>
+#include <string>
+
+#include "revolver/revolver.h"
+#include "revolver/revolver_vp.h"
+
+namespace rv::cli {
+
+using clock_type = std::chrono::steady_clock;
+
+double seconds_since(clock_type::time_point t);
+
+// A failure with a message for the user; main() prints it and exits with 1.
+struct run_error : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// Throws run_error("what: <status>") unless st is RV_OK.
+void check(rv_status st, const std::string& what);
+
+// Ctrl-C: the handler only sets a flag; long loops call check_interrupt(), which stops cleanly:
+// the outputs still under their .partial names are removed and the program exits with 130.
+void catch_interrupts();
+void check_interrupt();
+
+// Progress on a terminal (stderr), nothing otherwise.
+class progress {
+public:
+    explicit progress(std::string label);
+    void show(double fraction, const std::string& detail);
+    ~progress();
+
+private:
+    std::string m_label;
+    bool m_tty, m_shown = false;
+};
+
+// A platform with an opened driver handle; closes both on scope exit.
+class session {
+public:
+    session();
+    ~session();
+    session(const session&) = delete;
+    session& operator=(const session&) = delete;
+    rv_device* dev() { return m_dev; }
+    rv_vp* vp() { return m_vp; }
+    double now_ns() const { return static_cast<double>(rv_vp_time_ps(m_vp)) / 1e3; }
+
+private:
+    rv_vp* m_vp = nullptr;
+    rv_device* m_dev = nullptr;
+};
+
+} // namespace rv::cli
+
+#endif
