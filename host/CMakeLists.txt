@@ -15,7 +15,8 @@ add_executable(revolver revolver/main.cpp revolver/session.cpp revolver/atomic_o
     revolver/bench_commands.cpp revolver/paper_table_command.cpp revolver/reference_commands.cpp
     revolver/data_commands.cpp)
 target_link_libraries(revolver PRIVATE revolver_host revolver_driver revolver_vp
-    revolver_plain revolver_reference revolver_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+    revolver_plain revolver_reference revolver_warnings CLI11::CLI11 nlohmann_json::nlohmann_json
+    glm::glm)
 
 # The smallest host program: C, driver API only.
 add_executable(render_minimal examples/render_minimal.c)

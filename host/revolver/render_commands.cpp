@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/glm.hpp>
+#include <glm/gtc/type_ptr.hpp>
 #include <nlohmann/json.hpp>
 
 #include "atomic_outputs.h"
@@ -58,23 +60,23 @@ int run_orbit(const orbit_options& opt)
     prepare(m, l, upload_ns, lut_ns);
     std::filesystem::create_directories(opt.dir);
     const rv_view& v0 = l.s.view;
-    double axis[3] = {v0.up[0], v0.up[1], v0.up[2]};
-    const double len = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
-    for (double& a : axis) a /= len;
-    const double e[3] = {v0.eye[0] - v0.center[0], v0.eye[1] - v0.center[1], v0.eye[2] - v0.center[2]};
+    // Not glm::normalize (x times the inverse square root): x / |x|, as the frames always had.
+    const glm::dvec3 up(glm::make_vec3(v0.up));
+    const glm::dvec3 axis = up / glm::length(up);
+    const glm::dvec3 center(glm::make_vec3(v0.center));
+    const glm::dvec3 e(glm::make_vec3(v0.eye) - glm::make_vec3(v0.center)); // in float, as the view
     std::vector<std::vector<float>> frames;
     nlohmann::json report = {{"scene", l.s.name}, {"frames", nlohmann::json::array()}};
     progress bar("orbit");
     for (unsigned k = 0; k < opt.frames; ++k) {
-        // Rodrigues: e cos a + (axis x e) sin a + axis (axis . e)(1 - cos a).
+        // Rodrigues: e cos a + (axis x e) sin a + axis (axis . e)(1 - cos a), written out in this
+        // order so that the frames stay bit-identical by construction (glm::rotate and
+        // glm::angleAxis round differently in double precision).
         const double a = 2 * M_PI * k / opt.frames, c = std::cos(a), s = std::sin(a);
-        const double dot = axis[0] * e[0] + axis[1] * e[1] + axis[2] * e[2];
-        const double cr[3] = {axis[1] * e[2] - axis[2] * e[1], axis[2] * e[0] - axis[0] * e[2],
-                              axis[0] * e[1] - axis[1] * e[0]};
+        const glm::dvec3 eye =
+            center + e * c + glm::cross(axis, e) * s + axis * glm::dot(axis, e) * (1 - c);
         rv_view view = v0;
-        for (int i = 0; i < 3; ++i) {
-            view.eye[i] = static_cast<float>(v0.center[i] + e[i] * c + cr[i] * s + axis[i] * dot * (1 - c));
-        }
+        for (int i = 0; i < 3; ++i) view.eye[i] = static_cast<float>(eye[i]);
         check(rv_set_view(m.dev(), &view), "view");
         rv_frame_info info{};
         const auto t = clock_type::now();
