@@ -1,13 +1,22 @@
+# The host library: scenes, volume files (one source per format), phantoms, images.
 add_library(revolver_host STATIC revolver/phantom.cpp revolver/image_writer.cpp
-    revolver/volume_io.cpp revolver/scene.cpp revolver/image_compare.cpp)
+    revolver/volume_io.cpp revolver/volume_file_support.cpp revolver/volume_raw.cpp
+    revolver/volume_nrrd.cpp revolver/volume_nifti.cpp revolver/volume_metaimage.cpp
+    revolver/volume_transforms.cpp revolver/scene.cpp revolver/image_compare.cpp)
 target_include_directories(revolver_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/revolver)
 target_link_libraries(revolver_host
     PUBLIC revolver_regs revolver_driver nlohmann_json::nlohmann_json
     PRIVATE revolver_warnings OpenEXR::OpenEXR PNG::PNG ZLIB::ZLIB GIF::GIF)
 
-add_executable(revolver revolver/main.cpp)
+# The revolver program: main.cpp wires the command line; one source per subcommand group, and
+# the session, atomic outputs, reports and scene frames they share.
+add_executable(revolver revolver/main.cpp revolver/session.cpp revolver/atomic_outputs.cpp
+    revolver/report.cpp revolver/scene_frames.cpp revolver/render_commands.cpp
+    revolver/bench_commands.cpp revolver/paper_table_command.cpp revolver/reference_commands.cpp
+    revolver/data_commands.cpp)
 target_link_libraries(revolver PRIVATE revolver_host revolver_driver revolver_vp
-    revolver_plain revolver_reference revolver_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+    revolver_plain revolver_reference revolver_warnings CLI11::CLI11 nlohmann_json::nlohmann_json
+    glm::glm)
 
 # The smallest host program: C, driver API only.
 add_executable(render_minimal examples/render_minimal.c)

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstring>
 
-#include "common/timing.h"
 #include "revolver/revolver_regs.h"
 
 namespace rv {
@@ -334,7 +333,7 @@ void scu::start_render()
     const bool continuous = ((mode & RV_MODE_MODEL_MASK) >> RV_MODE_MODEL_SHIFT) ==
                             RV_MODE_MODEL_CONTINUOUS;
     // Machine cycle = voxel read time (s.4.4).
-    const uint64_t cycle64 = machine_cycle_ps(continuous, access_ps, page_ps, layout, raytrace);
+    const uint64_t cycle64 = rv_machine_cycle_ps(continuous, access_ps, page_ps, layout, raytrace);
     if (cycle64 > 0xFFFFFFFFull) {
         fail(RV_SCU_ERR_BAD_TIMING);
         return;
@@ -552,13 +551,13 @@ bool scu::internal(tlm::tlm_command cmd, uint64_t address, unsigned char* data, 
 // The cut planes go to the ray generator as one burst: the count, then 6 words a plane.
 bool scu::forward_cut_planes()
 {
-    unsigned char buf[4 + 24 * RV_MAX_CUT_PLANES];
+    unsigned char buf[4 + RV_CUT_PLANE_STRIDE * RV_MAX_CUT_PLANES];
     const uint32_t count = m_regs.get(RV_SCU_CUT_COUNT);
     store_le32(buf, count);
-    for (unsigned w = 0; w < 6 * RV_MAX_CUT_PLANES; ++w) {
+    for (unsigned w = 0; w < RV_CUT_PLANE_WORDS * RV_MAX_CUT_PLANES; ++w) {
         store_le32(buf + 4 + 4 * w, m_regs.get(RV_SCU_CUT_BASE + 4 * w));
     }
-    const unsigned len = 4 + 24 * std::min<uint32_t>(count, RV_MAX_CUT_PLANES);
+    const unsigned len = 4 + RV_CUT_PLANE_STRIDE * std::min<uint32_t>(count, RV_MAX_CUT_PLANES);
     return internal(tlm::TLM_WRITE_COMMAND, RV_RAYGEN_BASE + RV_RAYGEN_CUT_COUNT, buf, len);
 }
 

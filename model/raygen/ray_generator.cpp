@@ -53,8 +53,8 @@ kernel::raygen_config ray_generator::config() const
     c.skip = m_skip;
     c.cut_count = std::min<uint32_t>(m_cut_count, RV_MAX_CUT_PLANES);
     for (unsigned i = 0; i < c.cut_count; ++i) {
-        const uint32_t base = RV_RAYGEN_CUT_BASE + 24 * i;
-        c.cuts[i] = eq::plane{vec(base), vec(base + 12)};
+        const uint32_t base = RV_RAYGEN_CUT_PX(i);
+        c.cuts[i] = eq::plane{vec(base), vec(RV_RAYGEN_CUT_NX(i))};
     }
     c.section_on = (m_section_ctrl & RV_SECTION_ON) != 0;
     c.section_over = (m_section_ctrl & RV_SECTION_OVER_VOLUME) != 0;
