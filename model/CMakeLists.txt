@@ -15,6 +15,8 @@ add_library(revolver_model STATIC
     common/perfetto_writer.cpp
     bus/system_bus.cpp
     control/scu.cpp
+    control/scu_render.cpp
+    control/scu_stream.cpp
     raygen/ray_generator.cpp
     voxel/vmu_node.cpp
     voxel/vmu_array.cpp

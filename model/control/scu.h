@@ -48,6 +48,9 @@ private:
     void start_upload();
     void start_lut_load();
     void start_render();
+    uint32_t render_error() const;
+    uint32_t frame_cycle_ps() const;
+    bool pass_parameters(uint32_t cycle_ps);
     void fail(uint32_t error);
     void complete_at(const sc_core::sc_time& when);
     void on_complete();
