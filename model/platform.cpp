@@ -41,6 +41,8 @@ platform::platform(sc_core::sc_module_name name, const platform_config& config)
       link_leaves("link_leaves", "lut", "vcp", link_monitor::payload::rays),
       link_pixels("link_pixels", "vcp", "shading", link_monitor::payload::rays),
       link_frame("link_frame", "shading", "frame", link_monitor::payload::bytes),
+      irq_line("irq_line"),
+      frame_done_line("frame_done_line"),
       debug_port("debug_port"),
       m_config(config)
 {
@@ -49,7 +51,8 @@ platform::platform(sc_core::sc_module_name name, const platform_config& config)
     host_bus.name_initiator(0, "host");
     host_bus.out.bind(control.host_in);
     host_bus.map(0, RV_HOST_SCU_REGS_BASE, RV_HOST_FRAME_BASE + RV_HOST_FRAME_SIZE, "scu");
-    control.set_irq_handler([this](bool level) { host.irq(level); });
+    control.irq.bind(irq_line); // the host interrupt
+    host.irq.bind(irq_line);
 
     // Internal bus, in the order of Fig. 2: ray generation, VMU, LUT, VCP tree, shading, frame.
     control.bus_out.bind(internal_bus.in);
@@ -85,10 +88,8 @@ platform::platform(sc_core::sc_module_name name, const platform_config& config)
     link_pixels.out.bind(shading.pixels_in);
     shading.frame_out.bind(link_frame.in); // shaded rows -> frame memory
     link_frame.out.bind(frame.pixels_in);
-    shading.set_frame_done([this](const sc_core::sc_time& when,
-                                  const shading_unit::frame_figures& f) {
-        control.frame_done(when, f.rays, f.samples, f.conflicts, f.stall_cycles);
-    });
+    shading.frame_done.bind(frame_done_line); // the frame-done wire to the SCU
+    control.frame_done_in.bind(frame_done_line);
 }
 
 unsigned platform::debug_access(tlm::tlm_command command, uint64_t address, void* data,

@@ -48,6 +48,10 @@ public:
     // The pipeline's point-to-point links, in the order of Fig. 2.
     link_monitor link_rays, link_values, link_leaves, link_pixels, link_frame;
 
+    // The wires (signals, not transactions): the host interrupt and the frame-done report.
+    sc_core::sc_signal<bool, sc_core::SC_MANY_WRITERS> irq_line;
+    sc_core::sc_signal<frame_report> frame_done_line;
+
     // Debug port on the internal bus (transport_dbg only: no time, no side effects).
     tlm_utils::simple_initiator_socket<platform> debug_port;
 

@@ -16,6 +16,8 @@ scu::scu(sc_core::sc_module_name name, unsigned nodes, const bus_config& host_bu
     : sc_module(name),
       host_in("host_in"),
       bus_out("bus_out"),
+      irq("irq"),
+      frame_done_in("frame_done_in"),
       m_nodes(nodes),
       m_host_bus(host_bus),
       m_regs("SCU")
@@ -42,6 +44,9 @@ scu::scu(sc_core::sc_module_name name, unsigned nodes, const bus_config& host_bu
     SC_METHOD(on_complete);
     sensitive << m_complete_event;
     dont_initialize();
+    SC_METHOD(frame_done);
+    sensitive << frame_done_in;
+    dont_initialize();
 }
 
 uint32_t scu::status() const
@@ -64,9 +69,7 @@ void scu::update_irq()
                  (m_regs.get(RV_SCU_IRQ_STATUS) & (RV_SCU_IRQ_DONE | RV_SCU_IRQ_ERROR));
     if (level != m_irq) {
         m_irq = level;
-        if (m_irq_handler) {
-            m_irq_handler(level);
-        }
+        irq.write(level);
     }
 }
 

@@ -16,6 +16,7 @@
 #include <tlm_utils/simple_target_socket.h>
 
 #include "common/bus_config.h"
+#include "common/frame_report.h"
 #include "common/reg.h"
 
 namespace rv {
@@ -28,13 +29,14 @@ public:
     SC_HAS_PROCESS(scu);
     scu(sc_core::sc_module_name name, unsigned nodes, const bus_config& host_bus);
 
-    // Level of the host interrupt line; the handler sees every change.
-    bool irq() const { return m_irq; }
-    void set_irq_handler(std::function<void(bool)> handler) { m_irq_handler = std::move(handler); }
+    // The host interrupt line (DONE or ERROR pending and IRQ_EN set), and the frame-done wire
+    // from the shading unit: signals, not transactions.
+    sc_core::sc_out<bool> irq;
+    sc_core::sc_in<frame_report> frame_done_in;
+
+    // Level the SCU drives on the interrupt line.
+    bool irq_level() const { return m_irq; }
     reg_bank& regs() { return m_regs; }
-    // The frame-done wire from the shading unit.
-    void frame_done(const sc_core::sc_time& when, uint64_t rays, uint64_t samples,
-                    uint64_t conflicts, uint64_t stall_cycles);
 
 private:
     enum class activity { idle, volume_stream, lut_stream, draining };
@@ -56,6 +58,7 @@ private:
     void on_complete();
     void reset();
     void update_irq();
+    void frame_done();
     uint32_t status() const;
 
     // Stream window.
@@ -102,7 +105,6 @@ private:
     uint32_t m_frame_cycle_ps = 0;
     sc_core::sc_time m_frame_start;
     bool m_irq = false;
-    std::function<void(bool)> m_irq_handler;
 };
 
 } // namespace rv

@@ -152,9 +152,13 @@ void scu::start_render()
     m_activity = activity::draining;
 }
 
-void scu::frame_done(const sc_time& when, uint64_t rays, uint64_t samples, uint64_t conflicts,
-                     uint64_t stall_cycles)
+// The frame-done wire changed: the shading unit wrote the frame's last pixel at r.done_at.
+void scu::frame_done()
 {
+    const frame_report& r = frame_done_in.read();
+    const sc_time& when = r.done_at;
+    const uint64_t rays = r.rays, samples = r.samples, conflicts = r.conflicts,
+                   stall_cycles = r.stall_cycles;
     if (!m_rendering) {
         return;
     }

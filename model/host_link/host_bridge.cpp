@@ -6,8 +6,11 @@
 namespace rv {
 
 host_bridge::host_bridge(sc_core::sc_module_name name, const bus_config& bus)
-    : sc_module(name), out("out"), m_max_burst(bus.max_burst_bytes)
+    : sc_module(name), out("out"), irq("irq"), m_max_burst(bus.max_burst_bytes)
 {
+    SC_METHOD(irq_changed);
+    sensitive << irq;
+    dont_initialize();
 }
 
 void host_bridge::sync()
@@ -16,9 +19,10 @@ void host_bridge::sync()
         sc_core::sc_start(m_local);
         m_local = sc_core::SC_ZERO_TIME;
     }
-    // sc_start(t) leaves events due exactly at the new time pending: run them now, so that
-    // what the host reads next reflects everything up to its own time.
-    if (sc_core::sc_pending_activity_at_current_time()) {
+    // sc_start(t) leaves events due exactly at the new time pending, and a host access can
+    // change a signal (the interrupt line): run the delta cycles now, so that what the host
+    // reads next reflects everything up to its own time.
+    while (sc_core::sc_pending_activity_at_current_time()) {
         sc_core::sc_start(sc_core::SC_ZERO_TIME);
     }
 }
@@ -94,8 +98,9 @@ bool host_bridge::read_block(uint32_t address, void* data, size_t len)
     return true;
 }
 
-void host_bridge::irq(bool level)
+void host_bridge::irq_changed()
 {
+    const bool level = irq.read();
     m_irq = level;
     if (level && sc_core::sc_get_status() == sc_core::SC_RUNNING) {
         sc_core::sc_pause(); // hand control back to the host thread waiting in wait_irq

@@ -19,6 +19,7 @@ class host_bridge : public sc_core::sc_module {
 public:
     tlm_utils::simple_initiator_socket<host_bridge> out;
 
+    SC_HAS_PROCESS(host_bridge);
     host_bridge(sc_core::sc_module_name name, const bus_config& bus);
 
     bool read32(uint32_t address, uint32_t& value);
@@ -29,7 +30,7 @@ public:
     // Runs the simulation until the interrupt line is high or `timeout` passes.
     bool wait_irq(const sc_core::sc_time& timeout);
     // The interrupt line from the SCU.
-    void irq(bool level);
+    sc_core::sc_in<bool> irq;
     // Simulated time as the host sees it (kernel time plus the local offset).
     sc_core::sc_time now() const { return sc_core::sc_time_stamp() + m_local; }
     // Brings the kernel up to the host's local time.
@@ -37,6 +38,7 @@ public:
 
 private:
     bool transport(tlm::tlm_command cmd, uint32_t address, unsigned char* data, unsigned len);
+    void irq_changed();
 
     const unsigned m_max_burst;
     sc_core::sc_time m_local = sc_core::SC_ZERO_TIME;

@@ -8,7 +8,7 @@ namespace rv {
 
 shading_unit::shading_unit(sc_core::sc_module_name name)
     : mmio_unit(name, "SHADE", RV_SHADE_SIZE), pixels_in("pixels_in"), frame_out("frame_out"),
-      m_ctrl(m_regs, RV_SHADE_CTRL),
+      frame_done("frame_done"), m_ctrl(m_regs, RV_SHADE_CTRL),
       m_weighting(m_regs, RV_SHADE_RT_WEIGHTING), m_cycle_ps(m_regs, RV_SHADE_CYCLE_PS),
       m_latency(m_regs, RV_SHADE_LATENCY),
       m_raytrace(RV_REG_FIELD(bool, m_regs, RV_SHADE_CTRL, MODE_RAYTRACE))
@@ -75,8 +75,10 @@ void shading_unit::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time
 
 void shading_unit::end_frame(const sc_core::sc_time& when)
 {
-    if (m_frame_done) m_frame_done(when, m_figures);
-    m_figures = frame_figures{};
+    m_figures.frame = ++m_frames;
+    m_figures.done_at = when;
+    frame_done.write(m_figures);
+    m_figures = frame_report{};
 }
 
 bool shading_unit::emit_row(const kernel::shading_config& c, const kernel::shaded_row* up,

@@ -7,12 +7,12 @@
 #ifndef RV_MODEL_SHADING_SHADING_UNIT_H
 #define RV_MODEL_SHADING_SHADING_UNIT_H
 
-#include <functional>
 #include <vector>
 
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/simple_target_socket.h>
 
+#include "common/frame_report.h"
 #include "common/mmio_unit.h"
 #include "common/reg_field.h"
 #include "kernels/shading_kernel.h"
@@ -26,15 +26,8 @@ public:
 
     explicit shading_unit(sc_core::sc_module_name name);
 
-    // What the frame-done wire reports to the SCU.
-    struct frame_figures {
-        uint64_t rays = 0, samples = 0, conflicts = 0, stall_cycles = 0;
-    };
-    // The frame-done wire to the SCU: called at the time the last pixel is written.
-    void set_frame_done(std::function<void(const sc_core::sc_time&, const frame_figures&)> done)
-    {
-        m_frame_done = std::move(done);
-    }
+    // The frame-done wire to the SCU: a new report when a frame's last pixel is written.
+    sc_core::sc_out<frame_report> frame_done;
     // The modes as the registers hold them.
     kernel::shading_config config() const;
 
@@ -48,10 +41,10 @@ private:
 
     const reg_value<uint32_t> m_ctrl, m_weighting, m_cycle_ps, m_latency;
     const reg_field<bool> m_raytrace;
-    std::function<void(const sc_core::sc_time&, const frame_figures&)> m_frame_done;
     kernel::line_buffer m_lines;
     std::vector<float> m_out;
-    frame_figures m_figures;
+    frame_report m_figures; // the frame in flight
+    uint64_t m_frames = 0;
     kernel::trace_sums m_trace; // ray tracing: the row whose generations are in flight
 };
 
