@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: MIT
+// A scene's camera and rendering mode: the "camera" section read (its vector checks in GLM),
+// the model and projection set by name (also the CLI's overrides), the "raytrace" parameters,
+// and the driver's mode check reported under the scene's keys (scene.h).
+#include <map>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "mode_names.h"
+#include "revolver/revolver_regs.h"
+#include "scene.h"
+#include "scene_reader.h"
+
+namespace rv::host {
+
+namespace scene_detail {
+
+void read_camera(const reader& r, scene& s)
+{
+    r.allow({"projection", "eye", "center", "up", "fov_deg", "view_height", "width", "height"});
+    s.projection = r.has("projection") ? r.name("projection", k_projection_names) : "perspective";
+    rv_view& v = s.view;
+    const auto eye = r.vec3("eye"), center = r.vec3("center"), up = r.vec3("up");
+    for (int i = 0; i < 3; ++i) {
+        v.eye[i] = static_cast<float>(eye[i]);
+        v.center[i] = static_cast<float>(center[i]);
+        v.up[i] = static_cast<float>(up[i]);
+    }
+    // In double, as read. glm::dot sums x, y, z in that order and glm::cross's products are the
+    // hand-written ones (operands swapped, which is exact), so the checks are bit-identical.
+    const glm::dvec3 u(glm::make_vec3(up.data()));
+    const glm::dvec3 f = glm::make_vec3(center.data()) - glm::make_vec3(eye.data());
+    const double f2 = glm::dot(f, f);
+    const double u2 = glm::dot(u, u);
+    if (f2 == 0.0) r.fail("eye and center are the same point", "center");
+    if (u2 == 0.0) r.fail("must not be the zero vector", "up");
+    const glm::dvec3 c = glm::cross(f, u);
+    if (glm::dot(c, c) <= 1e-8 * f2 * u2) {
+        r.fail("is (nearly) parallel to the view direction center - eye", "up");
+    }
+    if (s.projection == "perspective") {
+        const double fov = r.number("fov_deg");
+        if (!(fov > 0.0 && fov < 180.0)) r.fail("must be in (0, 180) degrees, got " + json(fov).dump(), "fov_deg");
+        v.fov_deg = static_cast<float>(fov);
+        v.view_height = r.has("view_height") ? static_cast<float>(r.number("view_height")) : 1.0f;
+    } else {
+        const double h = r.number("view_height");
+        if (!(h > 0.0)) r.fail("must be > 0", "view_height");
+        v.view_height = static_cast<float>(h);
+        v.fov_deg = r.has("fov_deg") ? static_cast<float>(r.number("fov_deg")) : 30.0f;
+        if (!(v.fov_deg > 0.0f && v.fov_deg < 180.0f)) r.fail("must be in (0, 180) degrees", "fov_deg");
+    }
+    v.width = r.integer("width", 1, RV_MAX_IMAGE_SIDE);
+    v.height = r.integer("height", 1, RV_MAX_IMAGE_SIDE);
+}
+
+void read_raytrace(const reader& top, scene& s)
+{
+    s.mode.raytrace = 1;
+    if (!top.has("raytrace")) top.fail("is missing: ray tracing needs at least \"delta\"", "raytrace");
+    const reader rt = top.child("raytrace");
+    rt.allow({"delta", "max_bounces", "skip", "weighting", "reflect", "transmit"});
+    const double delta = rt.number("delta");
+    if (!(delta > 0)) rt.fail("must be > 0 (in the volume's value units)", "delta");
+    s.raytrace.delta = static_cast<float>(delta);
+    s.raytrace.max_bounces = rt.has("max_bounces") ? rt.integer("max_bounces", 0, RV_RT_MAX_BOUNCES)
+                                                   : RV_RT_DEFAULT_BOUNCES;
+    s.raytrace.skip = rt.has("skip") ? rt.integer("skip", 0, RV_RT_MAX_SKIP) : 1;
+    const std::string w = rt.has("weighting") ? rt.name("weighting", k_weighting_names) : "fresnel";
+    s.raytrace.weighting = *value_of(k_weighting_names, w);
+    if (w != "fixed" && (rt.has("reflect") || rt.has("transmit"))) {
+        rt.fail("only with \"weighting\": \"fixed\"", rt.has("reflect") ? "reflect" : "transmit");
+    }
+    if (w == "fixed") {
+        const double r = rt.number("reflect"), t = rt.number("transmit");
+        if (r < 0 || r > 1) rt.fail("must be in [0, 1]", "reflect");
+        if (t < 0 || t > 1) rt.fail("must be in [0, 1]", "transmit");
+        if (r + t > 1) rt.fail("reflect + transmit must be <= 1", "transmit");
+        s.raytrace.reflect = static_cast<float>(r);
+        s.raytrace.transmit = static_cast<float>(t);
+    }
+}
+
+// The scene key of what rv_check_mode names: an rv_mode member, or "section".
+static std::string scene_key(const std::string& field)
+{
+    static const std::map<std::string, std::string> keys = {
+        {"model", "model"},
+        {"lut_index", "lut.index"},
+        {"depth_gradient_shading", "shading.depth_gradient"},
+        {"shading_ambient", "shading.ambient"},
+        {"shading_diffuse", "shading.diffuse"},
+        {"sampling", "vmu.sampling"},
+        {"memory", "vmu.memory"},
+        {"count_bank_loads", "vmu.count_bank_loads"},
+        {"opacity_correction", "datapath.opacity_correction"},
+        {"precision", "datapath.precision"},
+        {"raytrace", "mode"},
+        {"section", "cross_section"}};
+    const auto it = keys.find(field);
+    return it == keys.end() ? field : it->second;
+}
+
+void check_mode(const reader& top, const scene& s)
+{
+    const char* field = nullptr;
+    const char* reason = nullptr;
+    if (rv_check_mode(&s.mode, &s.section, &field, &reason) != RV_OK) {
+        top.fail(reason, scene_key(field));
+    }
+}
+
+} // namespace scene_detail
+
+void set_model(scene& s, const std::string& model)
+{
+    const std::optional<rv_model> value = value_of(k_model_names, model);
+    if (!value) throw scene_error("model \"" + model + "\" is not one of " + name_list(k_model_names));
+    if (model == "discrete" && s.index_name == "interpolated") {
+        throw scene_error("lut.index \"interpolated\" needs the continuous model (the discrete "
+                          "model has no interpolated value)");
+    }
+    s.model_name = model;
+    s.mode.model = *value;
+}
+
+void set_projection(scene& s, const std::string& projection)
+{
+    const std::optional<rv_projection> value = value_of(k_projection_names, projection);
+    if (!value) {
+        throw scene_error("projection \"" + projection + "\" is not one of " +
+                          name_list(k_projection_names));
+    }
+    s.projection = projection;
+    s.view.projection = *value;
+}
+
+} // namespace rv::host

@@ -1,0 +1,143 @@
+// SPDX-License-Identifier: MIT
+// A scene's volume and transfer function: the "volume" and "lut" sections read, the volume
+// loaded or generated (and windowed), the LUT sampled from the points (scene.h).
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+#include "phantom.h"
+#include "scene.h"
+#include "scene_reader.h"
+
+namespace rv::host {
+
+namespace scene_detail {
+
+void read_volume(const reader& r, const std::string& base_dir, scene& s)
+{
+    r.allow({"file", "dims", "type", "phantom", "spacing", "window"});
+    if (r.has("window")) {
+        const nlohmann::json& w = r.at("window");
+        if (w.is_string() && w.get<std::string>() == "auto") {
+            s.window = scene::window_mode::automatic;
+        } else {
+            if (!w.is_array() || w.size() != 2) r.fail("must be [low, high] or \"auto\"", "window");
+            s.window_low = r.number_of(w[0], "window[0]");
+            s.window_high = r.number_of(w[1], "window[1]");
+            if (!(s.window_high > s.window_low)) r.fail("high must be above low", "window");
+            s.window = scene::window_mode::given;
+        }
+    }
+    if (r.has("spacing")) {
+        const auto sp = r.vec3("spacing");
+        for (int i = 0; i < 3; ++i) {
+            if (!(sp[i] > 0)) r.fail("components must be > 0", "spacing");
+            s.spacing[i] = static_cast<float>(sp[i]);
+        }
+        s.spacing_given = true;
+    }
+    if (r.has("phantom") == r.has("file")) r.fail("give either \"file\" or \"phantom\"");
+    if (r.has("phantom")) {
+        s.volume_source = scene::source::phantom;
+        s.phantom = r.text("phantom", {"shepp-logan", "radial-ball", "nested-shells", "glass-ball"});
+        s.dims = r.dims("dims");
+        if (r.has("type") && r.text("type") != "uint8") r.fail("a phantom is uint8", "type");
+        return;
+    }
+    std::filesystem::path p(r.text("file"));
+    if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
+    s.volume_path = p.lexically_normal().string();
+    std::string name = p.filename().string();
+    std::transform(name.begin(), name.end(), name.begin(), ::tolower);
+    if (loader_for(name) != nullptr) {
+        s.volume_source = scene::source::nrrd; // a file whose header gives dims and type
+        if (r.has("dims") || r.has("type")) r.fail("this file's header gives dims and type; remove them here");
+        return;
+    }
+    s.volume_source = scene::source::raw;
+    s.dims = r.dims("dims");
+    try {
+        s.type = parse_voxel_type(r.text("type", {"uint8", "uint16", "int16"}));
+    } catch (const volume_error& e) {
+        r.fail(e.what(), "type");
+    }
+}
+
+void read_lut(const reader& r, scene& s)
+{
+    r.allow({"index", "points"});
+    s.index_name = r.has("index") ? r.name("index", k_lut_index_names) : "value";
+    const json& points = r.at("points");
+    if (!points.is_array() || points.empty()) r.fail("must be a non-empty array of points", "points");
+    for (size_t i = 0; i < points.size(); ++i) {
+        const std::string key = "points[" + std::to_string(i) + "]";
+        const json& p = points[i];
+        if (!p.is_array() || (p.size() != 5 && p.size() != 6)) {
+            r.fail("must be [value, r, g, b, opacity] or [value, r, g, b, opacity, refractive_index]", key);
+        }
+        double v[6] = {0, 0, 0, 0, 0, 1.0};
+        for (size_t j = 0; j < p.size(); ++j) v[j] = r.number_of(p[j], key + "[" + std::to_string(j) + "]");
+        const lut_point pt{v[0], v[1], v[2], v[3], v[4], v[5]};
+        if (pt.r < 0 || pt.g < 0 || pt.b < 0) r.fail("colours must be >= 0", key);
+        if (pt.opacity < 0 || pt.opacity > 1) r.fail("opacity must be in [0, 1]", key);
+        if (!(pt.refractive_index > 0)) r.fail("refractive index must be > 0", key);
+        if (!s.lut_points.empty() && pt.value <= s.lut_points.back().value) {
+            r.fail("values must increase from point to point", key);
+        }
+        s.lut_points.push_back(pt);
+    }
+}
+
+} // namespace scene_detail
+
+static volume load_unwindowed(const scene& s)
+{
+    switch (s.volume_source) {
+    case scene::source::raw: return load_raw(s.volume_path, s.dims, s.type);
+    case scene::source::nrrd: return load_volume_file(s.volume_path);
+    case scene::source::phantom: break;
+    }
+    volume v;
+    v.dims = s.dims;
+    v.voxels = s.phantom == "radial-ball"     ? radial_ball(s.dims[0], s.dims[1], s.dims[2])
+               : s.phantom == "nested-shells" ? nested_shells(s.dims[0], s.dims[1], s.dims[2])
+               : s.phantom == "glass-ball"    ? glass_ball(s.dims[0], s.dims[1], s.dims[2])
+                                              : shepp_logan(s.dims[0], s.dims[1], s.dims[2]);
+    v.format = "phantom";
+    return v;
+}
+
+volume load_volume(const scene& s)
+{
+    volume v = load_unwindowed(s);
+    if (s.window == scene::window_mode::none) return v;
+    double low = s.window_low, high = s.window_high;
+    if (s.window == scene::window_mode::automatic) {
+        value_range(v, low, high);
+        if (!(high > low)) high = low + 1; // a constant volume
+    }
+    return apply_window(v, low, high);
+}
+
+std::vector<rv_lut_entry> build_lut(const scene& s, const volume& v)
+{
+    const size_t entries = v.voxel_bytes == 2 ? RV_LUT_ENTRIES_16BIT : RV_LUT_ENTRIES_8BIT;
+    std::vector<rv_lut_entry> lut(entries);
+    const std::vector<lut_point>& pts = s.lut_points;
+    for (size_t i = 0; i < entries; ++i) {
+        // The table index in the data's own units (file value, then NIfTI's scaling).
+        const double value = v.slope * (static_cast<double>(i) - v.value_offset) + v.intercept;
+        // The first point above the value; clamped to the first and last point.
+        const auto above = std::upper_bound(pts.begin(), pts.end(), value,
+                                            [](double x, const lut_point& p) { return x < p.value; });
+        const lut_point& a = above == pts.begin() ? pts.front() : *(above - 1);
+        const lut_point& b = above == pts.end() ? pts.back() : *above;
+        const double f = b.value > a.value ? std::clamp((value - a.value) / (b.value - a.value), 0.0, 1.0) : 0.0;
+        auto mix = [f](double p, double q) { return static_cast<float>(p + f * (q - p)); };
+        lut[i] = rv_lut_entry{mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b), mix(a.opacity, b.opacity),
+                              mix(a.refractive_index, b.refractive_index)};
+    }
+    return lut;
+}
+
+} // namespace rv::host
