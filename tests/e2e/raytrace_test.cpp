@@ -618,9 +618,15 @@ TEST(RaytraceDriver, BadParametersAndCombinations)
     m.shading_ambient = 0.3f;
     EXPECT_EQ(rv_set_mode(d.dev(), &m), RV_ERR_UNSUPPORTED);
     // Ray tracing on but never parameterised: refused before the device is asked.
+    // (Statuses, not render_vp's exception: a C++ throw after the SystemC kernel has switched
+    // coroutines leaves ASan's stack bookkeeping stale, and it then reports false positives.)
     scene s = slab_scene(0, 1.5f);
-    EXPECT_THROW(rv::test::render_vp(d, s), std::runtime_error);
+    ASSERT_EQ(rv_upload_volume(d.dev(), &s.desc, s.voxels.data(), s.voxels.size()), RV_OK);
+    ASSERT_EQ(rv_load_lut(d.dev(), s.lut.data(), s.lut.size()), RV_OK);
+    ASSERT_EQ(rv_set_view(d.dev(), &s.view), RV_OK);
+    ASSERT_EQ(rv_set_mode(d.dev(), &s.mode), RV_OK);
     EXPECT_EQ(rv_render_start(d.dev()), RV_ERR_NO_RAYTRACE);
+    EXPECT_EQ(rv_render_start(d.dev()), RV_ERR_NO_RAYTRACE) << "and again: nothing changed";
     // With a cross-section the device refuses the mode.
     ASSERT_EQ(rv_set_raytrace(d.dev(), &good), RV_OK);
     rv_section section{1, 0, {{32, 32, 32}, {1, 0, 0}}};
