@@ -82,10 +82,7 @@ struct volume_banks {
         at[a] = k;
         at[a == 0 ? 1 : 0] = u;
         at[a == 2 ? 1 : 2] = v;
-        const size_t index = at[0] + static_cast<size_t>(volume.dims[0]) *
-                                         (at[1] + static_cast<size_t>(volume.dims[1]) * at[2]);
-        const uint8_t* p = volume.data + index * volume.voxel_bytes;
-        return volume.voxel_bytes == 2 ? static_cast<uint32_t>(p[0] | (p[1] << 8)) : p[0];
+        return voxel_at(volume, at[0], at[1], at[2]);
     }
     uint32_t dim(unsigned a) const { return volume.dims[a]; }
 };

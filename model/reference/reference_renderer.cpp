@@ -62,10 +62,8 @@ frame render(const volume_view& volume, const std::vector<rv_lut_entry>& lut,
     const int n[3] = {static_cast<int>(dims[0]), static_cast<int>(dims[1]),
                       static_cast<int>(dims[2])};
     auto voxel = [&](int x, int y, int z) -> double {
-        const size_t i = static_cast<size_t>(x) +
-                         static_cast<size_t>(dims[0]) * (y + static_cast<size_t>(dims[1]) * z);
-        const uint8_t* p = volume.data + i * volume.voxel_bytes;
-        return volume.voxel_bytes == 2 ? static_cast<double>(p[0] | (p[1] << 8)) : p[0];
+        return voxel_at(volume, static_cast<uint32_t>(x), static_cast<uint32_t>(y),
+                        static_cast<uint32_t>(z));
     };
     // The continuous model's value at p: trilinear between grid values at voxel centres, edge
     // values repeated outside them; the discrete model's: the voxel whose cell holds p.

@@ -3,6 +3,7 @@
 
 #include <cstring>
 
+#include "common/volume_view.h"
 #include "revolver/revolver_regs.h"
 
 namespace rv {
@@ -42,8 +43,7 @@ uint32_t vmu_node::voxel(axis a, uint32_t u, uint32_t v) const
 {
     const unsigned lo = a == axis_x ? axis_y : axis_x;
     const size_t offset = (u + static_cast<size_t>(m_dims[lo]) * v) * m_voxel_bytes;
-    const uint8_t* p = m_banks[a].data() + offset;
-    return m_voxel_bytes == 2 ? static_cast<uint32_t>(p[0] | (p[1] << 8)) : p[0];
+    return decode_voxel(m_banks[a].data() + offset, m_voxel_bytes);
 }
 
 tlm::tlm_response_status vmu_node::serve_memory(bool is_write, uint64_t addr,
