@@ -81,3 +81,13 @@ set_tests_properties(Install.OutOfTreeExample PROPERTIES LABELS host TIMEOUT 300
     ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
 rv_add_test(e2e_raytrace_test LABEL e2e SOURCES e2e/raytrace_test.cpp)
 target_link_libraries(e2e_raytrace_test PRIVATE revolver_host)
+# Unit test benches: each builds its unit alone with the test initiators and recording targets
+# of support/unit_bench.h.
+rv_add_test(model_reg_test LABEL model SOURCES model/reg_test.cpp)
+rv_add_test(model_link_monitor_test LABEL model SOURCES model/link_monitor_test.cpp)
+rv_add_test(model_frame_buffer_test LABEL model SOURCES model/frame_buffer_test.cpp)
+rv_add_test(model_ray_generator_test LABEL model SOURCES model/ray_generator_test.cpp)
+rv_add_test(model_vmu_array_test LABEL model SOURCES model/vmu_array_test.cpp)
+rv_add_test(model_c_alpha_lut_test LABEL model SOURCES model/c_alpha_lut_test.cpp)
+rv_add_test(model_vcp_tree_unit_test LABEL model SOURCES model/vcp_tree_unit_test.cpp)
+rv_add_test(e2e_platform_test LABEL e2e SOURCES e2e/platform_test.cpp)
