@@ -69,7 +69,15 @@ void shading_unit::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time
         });
     }
     gp.set_response_status(ok ? tlm::TLM_OK_RESPONSE : tlm::TLM_GENERIC_ERROR_RESPONSE);
-    if (batch.last) end_frame(sc_core::sc_time_stamp() + delay);
+    if (batch.last) {
+        // A frame whose last rows were refused is not done: the ray generator ends it on the
+        // error answer, and the SCU must see no frame-done (it times out).
+        if (ok) {
+            end_frame(sc_core::sc_time_stamp() + delay);
+        } else {
+            m_figures = frame_figures{};
+        }
+    }
 }
 
 void shading_unit::end_frame(const sc_core::sc_time& when)
