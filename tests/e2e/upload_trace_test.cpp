@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: MIT
 // The bus transactions of a 4 x 4 x 4 upload, against the sequence documented in docs/tracing.md.
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -8,33 +7,13 @@
 #include <gtest/gtest.h>
 
 #include "common/perfetto_writer.h"
+#include "support/golden_block.h"
 #include "support/vp_device.h"
 
 namespace {
 
+using rv::test::golden_block;
 using rv::test::vp_device;
-
-// The fenced block after the line "<!-- golden: NAME -->" in a markdown file.
-std::vector<std::string> golden_block(const std::string& path, const std::string& name)
-{
-    std::ifstream in(path);
-    std::vector<std::string> lines;
-    std::string line;
-    bool found = false, inside = false;
-    while (std::getline(in, line)) {
-        if (!found) {
-            found = line == "<!-- golden: " + name + " -->";
-            continue;
-        }
-        if (line.rfind("```", 0) == 0) {
-            if (inside) break;
-            inside = true;
-            continue;
-        }
-        if (inside) lines.push_back(line);
-    }
-    return lines;
-}
 
 std::vector<std::string> record_upload_4x4x4(vp_device& d)
 {
@@ -43,9 +22,7 @@ std::vector<std::string> record_upload_4x4x4(vp_device& d)
     rv_vp_trace_start(d.vp());
     const rv_volume_desc desc{4, 4, 4, RV_VOXEL_U16};
     EXPECT_EQ(rv_upload_volume(d.dev(), &desc, volume.data(), volume.size()), RV_OK);
-    std::vector<std::string> lines;
-    for (const rv::trace_event& e : d.recorder().events()) lines.push_back(rv::format_event(e));
-    return lines;
+    return rv::test::trace_lines(d.recorder().events());
 }
 
 TEST(UploadTrace, MatchesTheSequenceInTheDocs)
