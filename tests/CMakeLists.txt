@@ -93,3 +93,4 @@ rv_add_test(model_vcp_tree_unit_test LABEL model SOURCES model/vcp_tree_unit_tes
 rv_add_test(model_shading_unit_test LABEL model SOURCES model/shading_unit_test.cpp)
 rv_add_test(e2e_platform_test LABEL e2e SOURCES e2e/platform_test.cpp)
 rv_add_test(e2e_render_trace_test LABEL e2e SOURCES e2e/render_trace_test.cpp)
+rv_add_test(model_kernels_test LABEL model SOURCES model/kernels_test.cpp)
