@@ -31,8 +31,9 @@ TEST(PlatformBus, HolesAnswerAddressErrorAndAreTraced)
 TEST(PlatformBus, EveryUnitAnswersAtItsBaseWithItsId)
 {
     vp_device d;
-    const uint64_t bases[] = {RV_RAYGEN_BASE, RV_LUT_BASE, RV_VCP_BASE, RV_SHADE_BASE,
-                              RV_FB_BASE, RV_VMU_NODE_BASE(0), RV_VMU_NODE_BASE(511)};
+    const uint64_t bases[] = {RV_RAYGEN_BASE,       RV_LUT_BASE, RV_VCP_BASE,
+                              RV_SHADE_BASE,        RV_FB_BASE,  RV_VMU_NODE_BASE(0),
+                              RV_VMU_NODE_BASE(511)};
     for (uint64_t base : bases) {
         uint32_t v = 0;
         EXPECT_EQ(d.machine().debug_access(tlm::TLM_READ_COMMAND, base, &v, 4), 4u) << base;

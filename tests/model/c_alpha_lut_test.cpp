@@ -73,8 +73,9 @@ protected:
     void entry(uint32_t i, float r, float g, float b, float alpha, float n)
     {
         auto f = [](float x) { return rv::float_to_bits(x); };
-        ASSERT_EQ(bus->write32s(k_table + RV_LUT_ENTRY_BYTES * i, {f(r), f(g), f(b), f(alpha), f(n)}),
-                  tlm::TLM_OK_RESPONSE);
+        ASSERT_EQ(
+            bus->write32s(k_table + RV_LUT_ENTRY_BYTES * i, {f(r), f(g), f(b), f(alpha), f(n)}),
+            tlm::TLM_OK_RESPONSE);
     }
     void set_mode(uint32_t mode)
     {
@@ -127,7 +128,8 @@ TEST_F(CAlphaLut, TheTableMemoryIsWordsOfEntries)
     EXPECT_EQ(bus->access(tlm::TLM_READ_COMMAND, k_table + 2, w, 4), tlm::TLM_BURST_ERROR_RESPONSE);
     EXPECT_EQ(bus->access(tlm::TLM_READ_COMMAND, k_table, w, 6), tlm::TLM_BURST_ERROR_RESPONSE);
     EXPECT_EQ(bus->access(tlm::TLM_READ_COMMAND, k_table + RV_LUT_ENTRY_BYTES * 255 + 16, w, 8),
-              tlm::TLM_ADDRESS_ERROR_RESPONSE) << "runs past entry 255";
+              tlm::TLM_ADDRESS_ERROR_RESPONSE)
+        << "runs past entry 255";
     EXPECT_EQ(bus->access(tlm::TLM_READ_COMMAND, 0x1000, w, 4), tlm::TLM_ADDRESS_ERROR_RESPONSE)
         << "between the registers and the table";
     // ENTRIES reallocates (cleared); a size above 65536 leaves no table.
@@ -183,7 +185,8 @@ TEST_F(CAlphaLut, TheSectionsLeafIsOpaqueAloneAndTheTablesOverTheVolume)
     rv::ray_batch b = samples({11.0f});
     b.rays[0].section = true;
     b.section_values[0] = 10.0f;
-    expect_leaf(classify(b).section_leaves.at(0), {1.0f, 0.5f, 0.0f, 0.0f}, "alone: colour, opaque");
+    expect_leaf(classify(b).section_leaves.at(0), {1.0f, 0.5f, 0.0f, 0.0f},
+                "alone: colour, opaque");
     set_mode(RV_LUT_MODE_SECTION_OVER);
     expect_leaf(classify(b).section_leaves.at(0), {0.75f, 0.375f, 0.0f, 0.25f}, "over: the leaf");
 }

@@ -65,7 +65,8 @@ TEST_F(FrameBuffer, ConfigureAllocatesClearedPixels)
 {
     float px[4] = {1, 1, 1, 1};
     EXPECT_EQ(shading->access(tlm::TLM_WRITE_COMMAND, 0, px, sizeof px),
-              tlm::TLM_ADDRESS_ERROR_RESPONSE) << "no pixels before CONFIGURE";
+              tlm::TLM_ADDRESS_ERROR_RESPONSE)
+        << "no pixels before CONFIGURE";
     configure(3, 2);
     EXPECT_EQ(fb->width(), 3u);
     EXPECT_EQ(fb->height(), 2u);
@@ -80,7 +81,8 @@ TEST_F(FrameBuffer, ARowWrittenOnThePixelLinkIsReadBackOnTheBus)
 {
     configure(3, 2);
     // Row 1, pixels 3..5: the link addresses the pixel memory from 0.
-    std::vector<float> row = {0.1f, 0.2f, 0.3f, 1.0f, 0.4f, 0.5f, 0.6f, 0.5f, 0.7f, 0.8f, 0.9f, 0.25f};
+    std::vector<float> row = {0.1f, 0.2f, 0.3f, 1.0f, 0.4f, 0.5f,
+                              0.6f, 0.5f, 0.7f, 0.8f, 0.9f, 0.25f};
     sc_time delay = ns(12);
     EXPECT_EQ(shading->access(tlm::TLM_WRITE_COMMAND, 3 * RV_FB_PIXEL_BYTES, row.data(),
                               static_cast<unsigned>(row.size() * sizeof(float)), delay),
@@ -99,9 +101,11 @@ TEST_F(FrameBuffer, AccessesBeyondTheFrameAreAddressErrors)
     configure(2, 2); // 4 pixels, 64 bytes
     float two[8] = {};
     EXPECT_EQ(shading->access(tlm::TLM_WRITE_COMMAND, 2 * RV_FB_PIXEL_BYTES, two, sizeof two),
-              tlm::TLM_OK_RESPONSE) << "the last two pixels";
+              tlm::TLM_OK_RESPONSE)
+        << "the last two pixels";
     EXPECT_EQ(shading->access(tlm::TLM_WRITE_COMMAND, 3 * RV_FB_PIXEL_BYTES, two, sizeof two),
-              tlm::TLM_ADDRESS_ERROR_RESPONSE) << "one pixel past the end";
+              tlm::TLM_ADDRESS_ERROR_RESPONSE)
+        << "one pixel past the end";
     EXPECT_EQ(bus->access(tlm::TLM_READ_COMMAND, k_mem + 64, two, 4),
               tlm::TLM_ADDRESS_ERROR_RESPONSE);
     EXPECT_EQ(bus->debug(tlm::TLM_READ_COMMAND, k_mem + 60, two, 8), 0u);

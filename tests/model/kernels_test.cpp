@@ -15,14 +15,17 @@
 
 namespace {
 
-using rv::eq::ka;
 using rv::ray_batch;
 using rv::ray_record;
+using rv::eq::ka;
 
 // Banks whose voxel is 100 k + u + 1000 v on slice k of every axis, for a dims[0..2] volume.
 struct fake_banks {
     uint32_t dims[3];
-    uint32_t voxel(unsigned, unsigned k, uint32_t u, uint32_t v) const { return 100 * k + u + 1000 * v; }
+    uint32_t voxel(unsigned, unsigned k, uint32_t u, uint32_t v) const
+    {
+        return 100 * k + u + 1000 * v;
+    }
     uint32_t dim(unsigned a) const { return dims[a]; }
 };
 
@@ -240,14 +243,18 @@ TEST(ShadingKernel, TheLineBufferEmitsEachRowWithItsNeighbours)
     struct emitted {
         int up, cur, down;
     };
-    auto pixel = [](const rv::kernel::shaded_row* r) { return r ? static_cast<int>(r->first_pixel) : -1; };
+    auto pixel = [](const rv::kernel::shaded_row* r) {
+        return r ? static_cast<int>(r->first_pixel) : -1;
+    };
     for (bool gradient : {false, true}) {
         rv::kernel::shading_config c;
         c.depth_gradient = gradient;
         rv::kernel::line_buffer lines;
         std::vector<emitted> out;
         auto emit = [&](const rv::kernel::shaded_row* u, const rv::kernel::shaded_row& cur,
-                        const rv::kernel::shaded_row* d) { out.push_back({pixel(u), pixel(&cur), pixel(d)}); };
+                        const rv::kernel::shaded_row* d) {
+            out.push_back({pixel(u), pixel(&cur), pixel(d)});
+        };
         lines.push(c, row_batch(0, false), emit);
         lines.push(c, row_batch(1, false), emit);
         lines.push(c, row_batch(2, true), emit);
@@ -256,7 +263,8 @@ TEST(ShadingKernel, TheLineBufferEmitsEachRowWithItsNeighbours)
             gradient ? std::vector<std::vector<int>>{{-1, 0, 1}, {0, 1, 2}, {1, 2, -1}}
                      : std::vector<std::vector<int>>{{-1, 0, -1}, {-1, 1, -1}, {-1, 2, -1}};
         for (size_t i = 0; i < 3; ++i) {
-            EXPECT_EQ((std::vector<int>{out[i].up, out[i].cur, out[i].down}), want[i]) << gradient << i;
+            EXPECT_EQ((std::vector<int>{out[i].up, out[i].cur, out[i].down}), want[i])
+                << gradient << i;
         }
         // The buffer is empty after the frame: the next frame's first row has no upper row.
         out.clear();

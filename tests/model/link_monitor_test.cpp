@@ -44,7 +44,9 @@ TEST_F(LinkMonitor, PassesTheBatchAndTheDelayOnUnchanged)
     bench b = build(link_monitor::payload::rays);
     rv::ray_batch batch = rays(3);
     const rv::ray_batch* seen_there = nullptr;
-    b.to.on_transport = [&](tlm::tlm_generic_payload& gp, sc_time&) { seen_there = rv::batch_of(gp); };
+    b.to.on_transport = [&](tlm::tlm_generic_payload& gp, sc_time&) {
+        seen_there = rv::batch_of(gp);
+    };
     sc_time delay = ns(7);
     EXPECT_EQ(b.from.send(batch, delay), tlm::TLM_OK_RESPONSE);
     EXPECT_EQ(seen_there, &batch) << "the same batch object, not a copy";

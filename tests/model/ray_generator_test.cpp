@@ -54,7 +54,8 @@ protected:
     {
         sc_time d = delay;
         uint32_t go = RV_RAYGEN_CTRL_START;
-        ASSERT_EQ(bus->access(tlm::TLM_WRITE_COMMAND, RV_RAYGEN_CTRL, &go, 4, d), tlm::TLM_OK_RESPONSE);
+        ASSERT_EQ(bus->access(tlm::TLM_WRITE_COMMAND, RV_RAYGEN_CTRL, &go, 4, d),
+                  tlm::TLM_OK_RESPONSE);
     }
     static sc_time cycles(double n) { return ps(n * k_cycle_ps); }
 
@@ -71,8 +72,8 @@ TEST_F(RayGenerator, RegisterAccessRulesAndTheirDecoding)
     uint32_t v = 0;
     EXPECT_EQ(bus->read32(0x028, v), tlm::TLM_ADDRESS_ERROR_RESPONSE) << "after CYCLE_PS: a hole";
     program(RV_MODE_SAMPLING_MASK | RV_MODE_RAYTRACE_MASK);
-    ASSERT_EQ(bus->write32s(RV_RAYGEN_SPACING_X, {float_to_bits(0.5f), float_to_bits(1.0f),
-                                                  float_to_bits(2.0f)}),
+    ASSERT_EQ(bus->write32s(RV_RAYGEN_SPACING_X,
+                            {float_to_bits(0.5f), float_to_bits(1.0f), float_to_bits(2.0f)}),
               tlm::TLM_OK_RESPONSE);
     ASSERT_EQ(bus->write32s(RV_RAYGEN_RT_BOUNCES, {5, 2}), tlm::TLM_OK_RESPONSE);
     ASSERT_EQ(bus->write32(RV_RAYGEN_CUT_COUNT, 9), tlm::TLM_OK_RESPONSE);
@@ -188,8 +189,9 @@ TEST_F(RayGenerator, TheSectionAloneAndOverTheVolume)
     program(0);
     auto f = [](float v) { return float_to_bits(v); };
     // The plane z = 1: each ray meets it at t = 5, inside the volume.
-    ASSERT_EQ(bus->write32s(RV_RAYGEN_SECTION_CTRL, {RV_SECTION_ON, f(0), f(0), f(1), f(0), f(0), f(1)}),
-              tlm::TLM_OK_RESPONSE);
+    ASSERT_EQ(
+        bus->write32s(RV_RAYGEN_SECTION_CTRL, {RV_SECTION_ON, f(0), f(0), f(1), f(0), f(0), f(1)}),
+        tlm::TLM_OK_RESPONSE);
     start(SC_ZERO_TIME);
     run(ns(10000));
     ASSERT_EQ(vmu->batches().size(), 2u);
@@ -292,7 +294,8 @@ TEST_F(RayGenerator, SpacingScalesTheRayIntoVoxelIndexSpace)
     EXPECT_DOUBLE_EQ(r.geom.origin.z, -2.0);
     EXPECT_DOUBLE_EQ(r.geom.direction.z, 0.5);
     EXPECT_EQ(r.slices.count, 2);
-    EXPECT_DOUBLE_EQ(rv::eq::slice_t(r.geom, 2, 0), 5.0) << "world z = -4 + 5 = 1: slice 0's centre";
+    EXPECT_DOUBLE_EQ(rv::eq::slice_t(r.geom, 2, 0), 5.0)
+        << "world z = -4 + 5 = 1: slice 0's centre";
 }
 
 } // namespace

@@ -200,8 +200,8 @@ TEST(RegisterList, EveryUnitHasABankOfAlignedDistinctOffsets)
         EXPECT_EQ(d.offset % 4, 0u) << d.unit << "." << d.name;
         EXPECT_TRUE(seen.insert({d.unit, d.offset}).second) << d.unit << "." << d.name << " twice";
     }
-    EXPECT_EQ(units, (std::set<std::string>{"SCU", "VMU", "BEAM", "LUT", "RAYGEN", "VCP", "SHADE",
-                                            "FB"}));
+    EXPECT_EQ(units,
+              (std::set<std::string>{"SCU", "VMU", "BEAM", "LUT", "RAYGEN", "VCP", "SHADE", "FB"}));
     for (const std::string& u : units) EXPECT_NO_THROW(reg_bank{u}) << u;
     EXPECT_STREQ(rv::reg_access_name(rv::reg_access::w1c), "W1C");
     EXPECT_STREQ(rv::reg_access_name(rv::reg_access::wo), "WO");

@@ -45,9 +45,15 @@ protected:
     {
         ASSERT_EQ(host->write32(offset, value), tlm::TLM_OK_RESPONSE) << std::hex << offset;
     }
+    // VOL_DIM_X .. VOL_FORMAT, one burst.
+    void volume(uint32_t nx, uint32_t ny, uint32_t nz, uint32_t format = RV_VOL_FORMAT_U8)
+    {
+        ASSERT_EQ(host->write32s(RV_SCU_VOL_DIM_X, {nx, ny, nz, format}), tlm::TLM_OK_RESPONSE);
+    }
     tlm::tlm_response_status stream(const void* data, unsigned len)
     {
-        return host->access(tlm::TLM_WRITE_COMMAND, RV_HOST_STREAM_BASE, const_cast<void*>(data), len);
+        return host->access(tlm::TLM_WRITE_COMMAND, RV_HOST_STREAM_BASE, const_cast<void*>(data),
+                            len);
     }
     // A finished command: DONE, then cleared.
     void expect_done()
@@ -59,10 +65,7 @@ protected:
     // 2 x 2 x 2 voxels of 8 bits, bytes 1..8 (x fastest).
     void upload()
     {
-        set(RV_SCU_VOL_DIM_X, 2);
-        set(RV_SCU_VOL_DIM_Y, 2);
-        set(RV_SCU_VOL_DIM_Z, 2);
-        set(RV_SCU_VOL_FORMAT, RV_VOL_FORMAT_U8);
+        volume(2, 2, 2);
         set(RV_SCU_CMD, RV_SCU_CMD_UPLOAD_VOLUME);
         const uint8_t voxels[8] = {1, 2, 3, 4, 5, 6, 7, 8};
         ASSERT_EQ(stream(voxels, 8), tlm::TLM_OK_RESPONSE);
@@ -133,12 +136,9 @@ TEST_F(Scu, StreamDataWithoutACommandIsRefusedAndReported)
 
 TEST_F(Scu, BadParametersAndUnknownCommandsFail)
 {
-    set(RV_SCU_VOL_DIM_X, k_nodes + 1);
-    set(RV_SCU_VOL_DIM_Y, 1);
-    set(RV_SCU_VOL_DIM_Z, 1);
+    volume(k_nodes + 1, 1, 1);
     EXPECT_EQ(error_after(RV_SCU_CMD_UPLOAD_VOLUME), RV_SCU_ERR_BAD_DIMS) << "wider than the nodes";
-    set(RV_SCU_VOL_DIM_X, 1);
-    set(RV_SCU_VOL_FORMAT, 2);
+    volume(1, 1, 1, 2);
     EXPECT_EQ(error_after(RV_SCU_CMD_UPLOAD_VOLUME), RV_SCU_ERR_BAD_FORMAT);
     EXPECT_EQ(error_after(0x77), RV_SCU_ERR_BAD_COMMAND);
     set(RV_SCU_LUT_ENTRIES, 300);
@@ -149,14 +149,12 @@ TEST_F(Scu, BadParametersAndUnknownCommandsFail)
 
 TEST_F(Scu, CommandsQueueBehindAStreamAndRunInOrder)
 {
-    set(RV_SCU_VOL_DIM_X, 2);
-    set(RV_SCU_VOL_DIM_Y, 2);
-    set(RV_SCU_VOL_DIM_Z, 2);
-    set(RV_SCU_VOL_FORMAT, RV_VOL_FORMAT_U8);
+    volume(2, 2, 2);
     set(RV_SCU_LUT_ENTRIES, 256);
     set(RV_SCU_CMD, RV_SCU_CMD_UPLOAD_VOLUME);
     set(RV_SCU_CMD, RV_SCU_CMD_LOAD_LUT);
-    EXPECT_EQ(reg(RV_SCU_CMD_FREE), RV_SCU_CMD_FIFO_DEPTH - 1) << "LOAD_LUT waits behind the upload";
+    EXPECT_EQ(reg(RV_SCU_CMD_FREE), RV_SCU_CMD_FIFO_DEPTH - 1)
+        << "LOAD_LUT waits behind the upload";
     EXPECT_EQ(reg(RV_SCU_STREAM_LEFT), 8u);
     const uint8_t voxels[8] = {1, 2, 3, 4, 5, 6, 7, 8};
     ASSERT_EQ(stream(voxels, 8), tlm::TLM_OK_RESPONSE);
@@ -194,7 +192,8 @@ TEST_F(Scu, UploadConfiguresEveryNodeThenFansEachPlaneOutToThreeBanks)
         return expected{RV_VMU_NODE_BASE(node) + RV_VMU_DIM_X, d};
     };
     const std::vector<expected> want = {
-        geometry(0), geometry(1),
+        geometry(0),
+        geometry(1),
         {RV_VMU_NODE_BASE(0) + RV_VMU_BANK_X_OFFSET + 0, {1, 3}},
         {RV_VMU_NODE_BASE(1) + RV_VMU_BANK_X_OFFSET + 0, {2, 4}},
         {RV_VMU_NODE_BASE(0) + RV_VMU_BANK_Y_OFFSET + 0, {1, 2}},
@@ -220,17 +219,18 @@ TEST_F(Scu, UploadConfiguresEveryNodeThenFansEachPlaneOutToThreeBanks)
 
 TEST_F(Scu, ASmallerVolumeReconfiguresTheNodesTheLargerOneUsed)
 {
-    set(RV_SCU_VOL_DIM_X, 4);
-    set(RV_SCU_VOL_DIM_Y, 1);
-    set(RV_SCU_VOL_DIM_Z, 1);
+    volume(4, 1, 1);
     set(RV_SCU_CMD, RV_SCU_CMD_UPLOAD_VOLUME);
     const uint8_t four[4] = {};
     ASSERT_EQ(stream(four, 4), tlm::TLM_OK_RESPONSE);
     expect_done();
     units->seen.clear();
     upload(); // 2 x 2 x 2: nodes 2 and 3 are told too, so they free their banks
-    for (uint32_t n = 0; n < 4; ++n) EXPECT_EQ(units->seen[n].address, RV_VMU_NODE_BASE(n) + RV_VMU_DIM_X);
-    EXPECT_EQ(units->seen[4].address, RV_VMU_NODE_BASE(0) + RV_VMU_BANK_X_OFFSET) << "then the data";
+    for (uint32_t n = 0; n < 4; ++n) {
+        EXPECT_EQ(units->seen[n].address, RV_VMU_NODE_BASE(n) + RV_VMU_DIM_X);
+    }
+    EXPECT_EQ(units->seen[4].address, RV_VMU_NODE_BASE(0) + RV_VMU_BANK_X_OFFSET)
+        << "then the data";
 }
 
 TEST_F(Scu, LutLoadForwardsWholeEntriesAndCarriesAPartialOne)
@@ -247,7 +247,8 @@ TEST_F(Scu, LutLoadForwardsWholeEntriesAndCarriesAPartialOne)
     EXPECT_EQ(units->seen[1].address, RV_LUT_TABLE_BASE);
     EXPECT_EQ(units->seen[1].data, std::vector<unsigned char>(table.begin(), table.begin() + 20));
     EXPECT_EQ(reg(RV_SCU_STREAM_LEFT), table.size() - 30);
-    ASSERT_EQ(stream(table.data() + 30, static_cast<unsigned>(table.size() - 30)), tlm::TLM_OK_RESPONSE);
+    ASSERT_EQ(stream(table.data() + 30, static_cast<unsigned>(table.size() - 30)),
+              tlm::TLM_OK_RESPONSE);
     ASSERT_EQ(units->seen.size(), 3u);
     EXPECT_EQ(units->seen[2].address, RV_LUT_TABLE_BASE + 20) << "the carried half starts it";
     EXPECT_EQ(units->seen[2].data, std::vector<unsigned char>(table.begin() + 20, table.end()));
@@ -280,13 +281,13 @@ TEST_F(Scu, RenderWritesEachUnitsRegistersInBurstsThenStartsTheRayGenerator)
     set(RV_SCU_CMD, RV_SCU_CMD_RENDER);
     EXPECT_EQ(reg(RV_SCU_ERROR), RV_SCU_ERR_NONE);
     const std::vector<std::pair<uint64_t, size_t>> bursts = {
-        {RV_FB_BASE + RV_FB_WIDTH, 3},          // WIDTH, HEIGHT, CTRL
-        {RV_BEAM_BASE + RV_BEAM_MODE, 3},       // MODE, RT_DELTA, CYCLE_PS
-        {RV_LUT_BASE + RV_LUT_MODE, 2},         // MODE, CYCLE_PS
-        {RV_VCP_BASE + RV_VCP_CTRL, 2},         // CTRL, CYCLE_PS
-        {RV_SHADE_BASE + RV_SHADE_CTRL, 10},    // CTRL .. SPACING_Z
-        {RV_RAYGEN_BASE + RV_RAYGEN_MODE, 7},   // MODE .. CYCLE_PS
-        {RV_RAYGEN_BASE + RV_RAYGEN_EYE_X, 14}, // EYE_X .. SPACING_Z
+        {RV_FB_BASE + RV_FB_WIDTH, 3},             // WIDTH, HEIGHT, CTRL
+        {RV_BEAM_BASE + RV_BEAM_MODE, 3},          // MODE, RT_DELTA, CYCLE_PS
+        {RV_LUT_BASE + RV_LUT_MODE, 2},            // MODE, CYCLE_PS
+        {RV_VCP_BASE + RV_VCP_CTRL, 2},            // CTRL, CYCLE_PS
+        {RV_SHADE_BASE + RV_SHADE_CTRL, 10},       // CTRL .. SPACING_Z
+        {RV_RAYGEN_BASE + RV_RAYGEN_MODE, 7},      // MODE .. CYCLE_PS
+        {RV_RAYGEN_BASE + RV_RAYGEN_EYE_X, 14},    // EYE_X .. SPACING_Z
         {RV_RAYGEN_BASE + RV_RAYGEN_CUT_COUNT, 7}, // the count and one plane
         {RV_RAYGEN_BASE + RV_RAYGEN_SECTION_CTRL, 7},
         {RV_RAYGEN_BASE + RV_RAYGEN_CTRL, 1},
@@ -323,7 +324,8 @@ TEST_F(Scu, RenderWritesEachUnitsRegistersInBurstsThenStartsTheRayGenerator)
     EXPECT_EQ(written[RV_SHADE_BASE + RV_SHADE_DIFFUSE], f(0.5f));
     EXPECT_EQ(written[RV_RAYGEN_BASE + RV_RAYGEN_CUT_COUNT], 1u);
     EXPECT_EQ(written[RV_RAYGEN_BASE + RV_RAYGEN_CUT0_NZ], f(1.0f));
-    EXPECT_EQ(written[RV_RAYGEN_BASE + RV_RAYGEN_SECTION_CTRL], RV_SECTION_ON | RV_SECTION_OVER_VOLUME);
+    EXPECT_EQ(written[RV_RAYGEN_BASE + RV_RAYGEN_SECTION_CTRL],
+              RV_SECTION_ON | RV_SECTION_OVER_VOLUME);
     EXPECT_EQ(written[RV_RAYGEN_BASE + RV_RAYGEN_SECTION_PZ], f(1.0f));
     EXPECT_EQ(written[RV_RAYGEN_BASE + RV_RAYGEN_CTRL], RV_RAYGEN_CTRL_START);
     // The parameter load is the 10 bursts, one after the other.
@@ -368,7 +370,8 @@ TEST_F(Scu, RenderChecksItsParametersBeforeWritingAnything)
     set(RV_SCU_RENDER_MODE, 1u << 13);
     EXPECT_EQ(error_after(RV_SCU_CMD_RENDER), RV_SCU_ERR_UNSUPPORTED) << "an unknown mode bit";
     set(RV_SCU_RENDER_MODE, RV_MODE_RAYTRACE_MASK | RV_MODE_SHADING_MASK);
-    EXPECT_EQ(error_after(RV_SCU_CMD_RENDER), RV_SCU_ERR_UNSUPPORTED) << "ray tracing does not shade";
+    EXPECT_EQ(error_after(RV_SCU_CMD_RENDER), RV_SCU_ERR_UNSUPPORTED)
+        << "ray tracing does not shade";
     set(RV_SCU_RENDER_MODE, RV_MODE_RAYTRACE_MASK);
     EXPECT_EQ(error_after(RV_SCU_CMD_RENDER), RV_SCU_ERR_BAD_RAYTRACE) << "RT_DELTA 0";
     set(RV_SCU_RENDER_MODE, 0);
@@ -383,9 +386,7 @@ TEST_F(Scu, RenderChecksItsParametersBeforeWritingAnything)
 TEST_F(Scu, AnInternalBusErrorFailsTheCommand)
 {
     units->answer = tlm::TLM_ADDRESS_ERROR_RESPONSE;
-    set(RV_SCU_VOL_DIM_X, 1);
-    set(RV_SCU_VOL_DIM_Y, 1);
-    set(RV_SCU_VOL_DIM_Z, 1);
+    volume(1, 1, 1);
     EXPECT_EQ(error_after(RV_SCU_CMD_UPLOAD_VOLUME), RV_SCU_ERR_INTERNAL_BUS);
     EXPECT_EQ(units->seen.size(), 1u) << "it stops at the first refusal";
     EXPECT_FALSE(reg(RV_SCU_STATUS) & RV_SCU_STATUS_STREAM);
@@ -427,7 +428,8 @@ TEST_F(Scu, TheFrameWindowReadsTheFrameBufferOverTheInternalBus)
 {
     units->read_fill = 0x3C;
     float px[4] = {};
-    EXPECT_EQ(host->access(tlm::TLM_READ_COMMAND, RV_HOST_FRAME_BASE + 32, px, 16), tlm::TLM_OK_RESPONSE);
+    EXPECT_EQ(host->access(tlm::TLM_READ_COMMAND, RV_HOST_FRAME_BASE + 32, px, 16),
+              tlm::TLM_OK_RESPONSE);
     ASSERT_EQ(units->seen.size(), 1u);
     EXPECT_EQ(units->seen[0].command, tlm::TLM_READ_COMMAND);
     EXPECT_EQ(units->seen[0].address, RV_FB_MEM_BASE + 32u);

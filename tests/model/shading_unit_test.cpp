@@ -58,7 +58,9 @@ void expect_pixels(const seen_transaction& write, const std::vector<std::vector<
     const std::vector<float> got = floats_of(write);
     ASSERT_EQ(got.size(), 4 * want.size());
     for (size_t p = 0; p < want.size(); ++p) {
-        for (size_t i = 0; i < 4; ++i) EXPECT_FLOAT_EQ(got[4 * p + i], want[p][i]) << "pixel " << p << "." << i;
+        for (size_t i = 0; i < 4; ++i) {
+            EXPECT_FLOAT_EQ(got[4 * p + i], want[p][i]) << "pixel " << p << "." << i;
+        }
     }
 }
 
@@ -76,19 +78,21 @@ protected:
         vcp->socket.bind(shading->pixels_in);
         shading->frame_out.bind(frame->socket);
         shading->children_out.bind(raygen->socket);
-        shading->set_frame_done([this](const sc_time& when, const rv::shading_unit::frame_figures& f) {
-            done_at.push_back(when);
-            figures.push_back(f);
-        });
+        shading->set_frame_done(
+            [this](const sc_time& when, const rv::shading_unit::frame_figures& f) {
+                done_at.push_back(when);
+                figures.push_back(f);
+            });
         elaborate();
     }
     // CTRL .. SPACING_Z, one burst as the SCU writes it.
     void program(uint32_t ctrl)
     {
         auto f = [](float v) { return rv::float_to_bits(v); };
-        ASSERT_EQ(bus->write32s(RV_SHADE_CTRL, {ctrl, f(k_bg[0]), f(k_bg[1]), f(k_bg[2]), f(k_ambient),
-                                                f(k_diffuse), k_cycle_ps, f(1), f(1), f(1)}),
-                  tlm::TLM_OK_RESPONSE);
+        ASSERT_EQ(
+            bus->write32s(RV_SHADE_CTRL, {ctrl, f(k_bg[0]), f(k_bg[1]), f(k_bg[2]), f(k_ambient),
+                                          f(k_diffuse), k_cycle_ps, f(1), f(1), f(1)}),
+            tlm::TLM_OK_RESPONSE);
     }
 
     rv::shading_unit* shading = nullptr;
@@ -107,8 +111,9 @@ TEST_F(ShadingUnit, RegistersAndTheirDecoding)
     EXPECT_EQ(bus->write32(RV_SHADE_LATENCY, 2), tlm::TLM_COMMAND_ERROR_RESPONSE);
     program(RV_SHADE_CTRL_DEPTH_GRADIENT);
     auto f = [](float v) { return rv::float_to_bits(v); };
-    ASSERT_EQ(bus->write32s(RV_SHADE_RT_WEIGHTING, {RV_RT_WEIGHT_FIXED, f(0.25f), f(0.5f), 3, 4, 5}),
-              tlm::TLM_OK_RESPONSE);
+    ASSERT_EQ(
+        bus->write32s(RV_SHADE_RT_WEIGHTING, {RV_RT_WEIGHT_FIXED, f(0.25f), f(0.5f), 3, 4, 5}),
+        tlm::TLM_OK_RESPONSE);
     const rv::kernel::shading_config c = shading->config();
     EXPECT_TRUE(c.depth_gradient);
     EXPECT_FALSE(c.raytrace);
@@ -198,7 +203,8 @@ TEST_F(ShadingUnit, AnIsolatedRowFacesTheViewer)
     rv::ray_batch b = row(0, 2, {k, rv::eq::clear_leaf}, {1.0f, 0.0f}, true);
     ASSERT_EQ(vcp->send(b), tlm::TLM_OK_RESPONSE);
     ASSERT_EQ(frame->seen.size(), 1u);
-    expect_pixels(frame->seen[0], {pixel(k, k_ambient + k_diffuse), pixel(rv::eq::clear_leaf, 1.0f)});
+    expect_pixels(frame->seen[0],
+                  {pixel(k, k_ambient + k_diffuse), pixel(rv::eq::clear_leaf, 1.0f)});
 }
 
 TEST_F(ShadingUnit, AFailedRowWriteIsAnErrorAndAPayloadWithoutABatchIsRefused)
@@ -272,7 +278,8 @@ TEST_F(ShadingUnit, RayTracingReturnsChildrenThenWritesTheWeightedSum)
     ASSERT_EQ(vcp->send(gen1), tlm::TLM_OK_RESPONSE);
     ASSERT_EQ(frame->seen.size(), 1u);
     EXPECT_EQ(frame->seen[0].address, 0u);
-    expect_pixels(frame->seen[0], {pixel(ka{0.5f, 0.2f, 0.1f, 0.15f}, 1.0f), pixel(rv::eq::clear_leaf, 1.0f)});
+    expect_pixels(frame->seen[0],
+                  {pixel(ka{0.5f, 0.2f, 0.1f, 0.15f}, 1.0f), pixel(rv::eq::clear_leaf, 1.0f)});
     EXPECT_EQ(done_at.size(), 1u);
     // An error on the feedback link comes back.
     raygen->answer = tlm::TLM_GENERIC_ERROR_RESPONSE;

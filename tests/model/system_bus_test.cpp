@@ -95,13 +95,15 @@ TEST_F(SystemBusBench, HolesAndBurstsOffARangeAreAddressErrors)
 {
     uint32_t w[4] = {};
     sc_time delay = SC_ZERO_TIME;
-    EXPECT_EQ(scu->access(tlm::TLM_READ_COMMAND, 0x1800, w, 4, delay), tlm::TLM_ADDRESS_ERROR_RESPONSE);
+    EXPECT_EQ(scu->access(tlm::TLM_READ_COMMAND, 0x1800, w, 4, delay),
+              tlm::TLM_ADDRESS_ERROR_RESPONSE);
     EXPECT_EQ(delay, ns(100)) << "the address phase still happens";
     EXPECT_EQ(scu->access(tlm::TLM_READ_COMMAND, 0x10F8, w, 16), tlm::TLM_ADDRESS_ERROR_RESPONSE)
         << "runs off the end of a";
     EXPECT_EQ(scu->access(tlm::TLM_READ_COMMAND, 0x0, w, 4), tlm::TLM_ADDRESS_ERROR_RESPONSE)
         << "below every range";
-    EXPECT_EQ(scu->access(tlm::TLM_READ_COMMAND, 0x10FC, w, 4), tlm::TLM_OK_RESPONSE) << "last word";
+    EXPECT_EQ(scu->access(tlm::TLM_READ_COMMAND, 0x10FC, w, 4), tlm::TLM_OK_RESPONSE)
+        << "last word";
     EXPECT_EQ(a->seen.size(), 1u) << "no target saw the refused ones";
     std::map<std::string, uint64_t> counts;
     bus->add_counts(counts);
@@ -144,7 +146,8 @@ TEST_F(SystemBusBench, TracesEveryTransactionWithItsInitiatorTargetAndTimes)
     EXPECT_EQ(rv::format_event(rec.events()[0]), "1010.000 1350.000 scu -> b W 0x00002000 8");
     EXPECT_EQ(rv::format_event(rec.events()[1]), "1000.000 1200.000 debug -> a_mem R 0x00008000 4")
         << "a range's own name";
-    EXPECT_EQ(rv::format_event(rec.events()[2]), "1000.000 1100.000 scu -> unmapped R 0x00009000 4 ERROR");
+    EXPECT_EQ(rv::format_event(rec.events()[2]),
+              "1000.000 1100.000 scu -> unmapped R 0x00009000 4 ERROR");
     std::map<std::string, uint64_t> counts;
     bus->add_counts(counts);
     EXPECT_EQ(counts, (std::map<std::string, uint64_t>{{"a", 2}, {"b", 1}, {"unmapped", 1}}))

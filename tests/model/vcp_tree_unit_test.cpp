@@ -111,7 +111,8 @@ TEST_F(VcpTreeUnit, LeavesSitAtTheirSlicesAndTheRestAreClear)
     // Ray 0 samples slices 1, 2 (+z): leaves [clear, L0, L1, clear]. Ray 1 runs along -z over
     // slices 2, 1: its first sample is leaf 4 - 1 - 2 = 1 in depth order, the same tree. Ray 2
     // misses the volume: the clear leaf.
-    rv::ray_batch b = leaves({ray(1, 1, 2, 0), ray(2, -1, 2, 2), ray(0, 1, 0, 4)}, {k_l0, k_l1, k_l0, k_l1});
+    rv::ray_batch b =
+        leaves({ray(1, 1, 2, 0), ray(2, -1, 2, 2), ray(0, 1, 0, 4)}, {k_l0, k_l1, k_l0, k_l1});
     const rv::ray_batch& out = composite(b);
     ASSERT_EQ(out.composited.size(), 3u);
     expect_ka(out.composited[0], {0.5f, 0.4f, 0.0f, 0.1f}, "eq. (4): L0 in front of L1");

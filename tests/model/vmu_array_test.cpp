@@ -20,8 +20,14 @@ using namespace rv::test;
 
 constexpr uint32_t k_cycle_ps = 160000;
 
-uint8_t v(uint32_t x, uint32_t y, uint32_t z) { return static_cast<uint8_t>(10 + x + 2 * y + 4 * z); }
-float fv(uint32_t x, uint32_t y, uint32_t z) { return v(x, y, z); } // as the VMU hands it on
+uint8_t v(uint32_t x, uint32_t y, uint32_t z)
+{
+    return static_cast<uint8_t>(10 + x + 2 * y + 4 * z);
+}
+float fv(uint32_t x, uint32_t y, uint32_t z)
+{
+    return v(x, y, z);
+} // as the VMU hands it on
 
 // A ray with its slices as the ray generator would give them (sampling.h), written out by hand.
 rv::ray_record ray(rv::eq::vec3 origin, rv::eq::vec3 dir, unsigned axis, int first, int step,
@@ -68,8 +74,9 @@ protected:
     void SetUp() override
     {
         unit_bench::SetUp();
-        nodes = &make<sc_core::sc_vector<rv::vmu_node>>(
-            "vmu", 2, [](const char* n, size_t i) { return new rv::vmu_node(n, static_cast<unsigned>(i)); });
+        nodes = &make<sc_core::sc_vector<rv::vmu_node>>("vmu", 2, [](const char* n, size_t i) {
+            return new rv::vmu_node(n, static_cast<unsigned>(i));
+        });
         node_bus = &make<sc_core::sc_vector<test_initiator>>("node_bus", 2);
         beam = &make<rv::vmu_array>("vmu_beam", *nodes);
         bus = &make<test_initiator>("scu");
@@ -86,14 +93,18 @@ protected:
     void upload()
     {
         for (uint32_t i = 0; i < 2; ++i) {
-            ASSERT_EQ(node(i).write32s(RV_VMU_DIM_X, {2, 2, 2, RV_VOL_FORMAT_U8, RV_VMU_BANK_CTRL_CONFIGURE}),
+            ASSERT_EQ(node(i).write32s(RV_VMU_DIM_X,
+                                       {2, 2, 2, RV_VOL_FORMAT_U8, RV_VMU_BANK_CTRL_CONFIGURE}),
                       tlm::TLM_OK_RESPONSE);
             uint8_t xb[4] = {v(i, 0, 0), v(i, 1, 0), v(i, 0, 1), v(i, 1, 1)};
             uint8_t yb[4] = {v(0, i, 0), v(1, i, 0), v(0, i, 1), v(1, i, 1)};
             uint8_t zb[4] = {v(0, 0, i), v(1, 0, i), v(0, 1, i), v(1, 1, i)};
-            ASSERT_EQ(node(i).access(tlm::TLM_WRITE_COMMAND, RV_VMU_BANK_X_OFFSET, xb, 4), tlm::TLM_OK_RESPONSE);
-            ASSERT_EQ(node(i).access(tlm::TLM_WRITE_COMMAND, RV_VMU_BANK_Y_OFFSET, yb, 4), tlm::TLM_OK_RESPONSE);
-            ASSERT_EQ(node(i).access(tlm::TLM_WRITE_COMMAND, RV_VMU_BANK_Z_OFFSET, zb, 4), tlm::TLM_OK_RESPONSE);
+            ASSERT_EQ(node(i).access(tlm::TLM_WRITE_COMMAND, RV_VMU_BANK_X_OFFSET, xb, 4),
+                      tlm::TLM_OK_RESPONSE);
+            ASSERT_EQ(node(i).access(tlm::TLM_WRITE_COMMAND, RV_VMU_BANK_Y_OFFSET, yb, 4),
+                      tlm::TLM_OK_RESPONSE);
+            ASSERT_EQ(node(i).access(tlm::TLM_WRITE_COMMAND, RV_VMU_BANK_Z_OFFSET, zb, 4),
+                      tlm::TLM_OK_RESPONSE);
         }
     }
     void set_mode(uint32_t mode)
@@ -129,23 +140,28 @@ TEST_F(VmuArray, ANodesRegistersAndBanks)
     EXPECT_EQ(n1.voxel(rv::axis_x, 1, 1), v(1, 1, 1)) << "X bank: (y, z) = (1, 1)";
     EXPECT_EQ(n1.voxel(rv::axis_y, 1, 0), v(1, 1, 0)) << "Y bank: (x, z) = (1, 0)";
     EXPECT_EQ(n1.voxel(rv::axis_z, 0, 1), v(0, 1, 1)) << "Z bank: (x, y) = (0, 1)";
-    EXPECT_EQ(node(1).access(tlm::TLM_READ_COMMAND, RV_VMU_BANK_Z_OFFSET + 2, b, 2), tlm::TLM_OK_RESPONSE);
+    EXPECT_EQ(node(1).access(tlm::TLM_READ_COMMAND, RV_VMU_BANK_Z_OFFSET + 2, b, 2),
+              tlm::TLM_OK_RESPONSE);
     EXPECT_EQ(b[0], v(0, 1, 1));
     EXPECT_EQ(node(1).access(tlm::TLM_READ_COMMAND, RV_VMU_BANK_Z_OFFSET + 2, b, 3),
-              tlm::TLM_ADDRESS_ERROR_RESPONSE) << "past the 4 voxels this volume allocated";
-    EXPECT_EQ(node(1).access(tlm::TLM_READ_COMMAND, 0x00080000, b, 1), tlm::TLM_ADDRESS_ERROR_RESPONSE)
+              tlm::TLM_ADDRESS_ERROR_RESPONSE)
+        << "past the 4 voxels this volume allocated";
+    EXPECT_EQ(node(1).access(tlm::TLM_READ_COMMAND, 0x00080000, b, 1),
+              tlm::TLM_ADDRESS_ERROR_RESPONSE)
         << "between the registers and the X bank";
 }
 
 TEST_F(VmuArray, ANodeHoldsOnlyTheSlicesTheVolumeHasAndReadsSixteenBitsLittleEndian)
 {
     // 1 x 2 x 2, 16 bits: node 1 holds no x slice; its Z bank holds the plane z = 1.
-    ASSERT_EQ(node(1).write32s(RV_VMU_DIM_X, {1, 2, 2, RV_VOL_FORMAT_U16, RV_VMU_BANK_CTRL_CONFIGURE}),
-              tlm::TLM_OK_RESPONSE);
+    ASSERT_EQ(
+        node(1).write32s(RV_VMU_DIM_X, {1, 2, 2, RV_VOL_FORMAT_U16, RV_VMU_BANK_CTRL_CONFIGURE}),
+        tlm::TLM_OK_RESPONSE);
     EXPECT_EQ(node(1).read32(RV_VMU_BANK_STATUS), RV_VMU_BANK_Y_PRESENT | RV_VMU_BANK_Z_PRESENT);
     EXPECT_EQ((*nodes)[1].bank_bytes(rv::axis_z), 4u) << "1 x 2 voxels of 2 bytes";
     uint8_t z1[4] = {0x34, 0x12, 0xCD, 0xAB};
-    ASSERT_EQ(node(1).access(tlm::TLM_WRITE_COMMAND, RV_VMU_BANK_Z_OFFSET, z1, 4), tlm::TLM_OK_RESPONSE);
+    ASSERT_EQ(node(1).access(tlm::TLM_WRITE_COMMAND, RV_VMU_BANK_Z_OFFSET, z1, 4),
+              tlm::TLM_OK_RESPONSE);
     EXPECT_EQ((*nodes)[1].voxel(rv::axis_z, 0, 1), 0xABCDu);
     EXPECT_EQ((*nodes)[1].voxel_bytes(), 2u);
 }

@@ -25,13 +25,19 @@
 
 namespace rv::test {
 
-using sc_core::sc_time;
 using sc_core::SC_NS;
 using sc_core::SC_PS;
+using sc_core::sc_time;
 using sc_core::SC_ZERO_TIME;
 
-inline sc_time ns(double v) { return sc_time(v, SC_NS); }
-inline sc_time ps(double v) { return sc_time(v, SC_PS); }
+inline sc_time ns(double v)
+{
+    return sc_time(v, SC_NS);
+}
+inline sc_time ps(double v)
+{
+    return sc_time(v, SC_PS);
+}
 
 // A new simulation context (TOOLCHAIN.md): the previous one is left allocated on purpose,
 // deleting it crashes SystemC 2.3 at exit.
@@ -74,7 +80,7 @@ struct seen_transaction {
     sc_time delay;                   // the annotated delay as it arrived
     bool debug = false;
     bool had_batch = false;
-    ray_batch batch;                 // a copy of the batch, when the payload carried one
+    ray_batch batch; // a copy of the batch, when the payload carried one
 
     sc_time at() const { return now + delay; } // the transaction's simulated time
     // Word i of the data (little-endian).
@@ -183,7 +189,8 @@ public:
         std::vector<unsigned char> buf(4 * words.size());
         size_t i = 0;
         for (uint32_t w : words) store_le32(buf.data() + 4 * i++, w);
-        return access(tlm::TLM_WRITE_COMMAND, address, buf.data(), static_cast<unsigned>(buf.size()));
+        return access(tlm::TLM_WRITE_COMMAND, address, buf.data(),
+                      static_cast<unsigned>(buf.size()));
     }
     tlm::tlm_response_status read32(uint64_t address, uint32_t& value)
     {
