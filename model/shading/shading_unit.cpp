@@ -76,7 +76,7 @@ void shading_unit::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time
         if (ok) {
             end_frame(sc_core::sc_time_stamp() + delay);
         } else {
-            m_figures = frame_figures{};
+            m_figures = frame_report{};
         }
     }
 }

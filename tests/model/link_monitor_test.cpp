@@ -104,17 +104,6 @@ TEST_F(LinkMonitor, TracesBeginEndLengthInRaysAndTheResponse)
     EXPECT_EQ(b.link.transactions(), 4u) << "counted whether traced or not";
 }
 
-TEST_F(LinkMonitor, TheFeedbackLinkCountsChildren)
-{
-    bench b = build(link_monitor::payload::children);
-    rv::trace_recorder rec;
-    b.link.set_trace(&rec);
-    rv::ray_batch batch = rays(4, 9);
-    b.from.send(batch);
-    ASSERT_EQ(rec.events().size(), 1u);
-    EXPECT_EQ(rec.events()[0].length, 9u);
-}
-
 TEST_F(LinkMonitor, TheFrameLinkCountsBytes)
 {
     bench b = build(link_monitor::payload::bytes);

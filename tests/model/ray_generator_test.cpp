@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The ray generator alone: its registers written through its internal-bus socket, START, and the
-// batches it sends on its link to a recording target standing for the VMU beam; ray tracing's
-// children handed back on its feedback socket by a test initiator standing for the shading unit.
+// batches it sends on its link to a recording target standing for the VMU beam, which also hands
+// ray tracing's children back in the batch as the shading unit does.
 //
 // The view used throughout, worked by hand from eq::camera_ray (gluLookAt conventions): a 2 x 2
 // parallel view of a 2 x 2 x 2 volume, eye (1, 1, -4) looking at (1, 1, 1), up +y, view height 2.
@@ -33,10 +33,8 @@ protected:
         raygen = &make<rv::ray_generator>("raygen");
         bus = &make<test_initiator>("scu");
         vmu = &make<recording_target>("vmu_beam");
-        shading = &make<test_initiator>("shading");
         bus->socket.bind(raygen->in);
         raygen->out.bind(vmu->socket);
-        shading->socket.bind(raygen->children_in);
         elaborate();
     }
     // The view above, as the SCU's bursts write it (MODE..CYCLE_PS, EYE_X..VIEW_HEIGHT).
@@ -62,7 +60,6 @@ protected:
     rv::ray_generator* raygen = nullptr;
     test_initiator* bus = nullptr;
     recording_target* vmu = nullptr;
-    test_initiator* shading = nullptr;
 };
 
 TEST_F(RayGenerator, RegisterAccessRulesAndTheirDecoding)
@@ -223,11 +220,10 @@ TEST_F(RayGenerator, RayTracingChildrenComeBackAsTheRowsNextGeneration)
     int row0_calls = 0;
     vmu->on_transport = [&](tlm::tlm_generic_payload& gp, sc_time&) {
         rv::ray_batch* b = rv::batch_of(gp);
-        // The shading stage returns one reflected ray for row 0's primary rays, during the
-        // transaction, on the feedback link.
+        // The shading stage returns one reflected ray for row 0's primary rays, in the batch
+        // the transaction answers with.
         if (b->rays[0].generation == 0 && b->rays[0].pixel == 0 && row0_calls++ == 0) {
             b->children.assign(1, child);
-            EXPECT_EQ(shading->send(*b), tlm::TLM_OK_RESPONSE);
         }
     };
     start(SC_ZERO_TIME);
@@ -255,7 +251,6 @@ TEST_F(RayGenerator, RayTracingChildrenComeBackAsTheRowsNextGeneration)
     EXPECT_EQ(sent[1]->at(), cycles(3));
     EXPECT_EQ(sent[2]->at(), cycles(5));
     EXPECT_TRUE(sent[2]->batch.last);
-    EXPECT_EQ(shading->send_without_batch(), tlm::TLM_COMMAND_ERROR_RESPONSE);
 }
 
 TEST_F(RayGenerator, PerspectiveRaysFanOutFromTheEye)

@@ -37,7 +37,13 @@ protected:
                 written[gp.get_address() + i] = rv::load_le32(gp.get_data_ptr() + i);
             }
         };
-        scu->set_irq_handler([this](bool level) { irq_levels.push_back(level); });
+        // The wires: the interrupt line (recorded) and the frame-done wire (the test drives it).
+        irq_line = &make<sc_core::sc_signal<bool, sc_core::SC_MANY_WRITERS>>("irq_line");
+        frame_line = &make<sc_core::sc_signal<rv::frame_report>>("frame_done_line");
+        irq_probe = &make<signal_probe<bool>>("irq_probe");
+        scu->irq.bind(*irq_line);
+        irq_probe->in.bind(*irq_line);
+        scu->frame_done_in.bind(*frame_line);
         elaborate();
     }
     uint32_t reg(uint32_t offset) { return host->read32(offset); }
@@ -99,7 +105,30 @@ protected:
     test_initiator* host = nullptr;
     recording_target* units = nullptr;
     std::map<uint64_t, uint32_t> written;
-    std::vector<bool> irq_levels;
+    // The levels the interrupt line took, each settled (the SCU drives it as a signal).
+    const std::vector<bool>& irq_levels()
+    {
+        settle();
+        return irq_probe->values;
+    }
+    // The shading unit's frame-done wire: a new report at `when`.
+    void frame_done(const sc_time& when, uint64_t rays, uint64_t samples, uint64_t conflicts,
+                    uint64_t stalls)
+    {
+        rv::frame_report r;
+        r.frame = ++frames;
+        r.done_at = when;
+        r.rays = rays;
+        r.samples = samples;
+        r.conflicts = conflicts;
+        r.stall_cycles = stalls;
+        frame_line->write(r);
+        settle();
+    }
+    sc_core::sc_signal<bool, sc_core::SC_MANY_WRITERS>* irq_line = nullptr;
+    sc_core::sc_signal<rv::frame_report>* frame_line = nullptr;
+    signal_probe<bool>* irq_probe = nullptr;
+    uint64_t frames = 0;
 };
 
 TEST_F(Scu, RegisterAccessRules)
@@ -396,11 +425,12 @@ TEST_F(Scu, FrameDoneFillsTheFrameRegistersAndRaisesDoneAtItsTime)
 {
     ready_to_render();
     set(RV_SCU_CTRL, RV_SCU_CTRL_IRQ_EN);
-    irq_levels.clear();
+    settle();
+    irq_probe->values.clear();
     set(RV_SCU_CMD, RV_SCU_CMD_RENDER);
     // Discrete: 160 ns a cycle. The frame starts after the 10 parameter bursts.
     const sc_time frame_start = units->seen.back().at() + k_internal;
-    scu->frame_done(frame_start + ns(1000), 4, 8, 1, 2);
+    frame_done(frame_start + ns(1000), 4, 8, 1, 2);
     EXPECT_TRUE(reg(RV_SCU_STATUS) & RV_SCU_STATUS_FRAME_VALID);
     EXPECT_EQ(reg(RV_SCU_FRAME_NS_LO), 1000u);
     EXPECT_EQ(reg(RV_SCU_FRAME_RAYS), 4u);
@@ -416,11 +446,11 @@ TEST_F(Scu, FrameDoneFillsTheFrameRegistersAndRaisesDoneAtItsTime)
     run(ns(2));
     EXPECT_EQ(reg(RV_SCU_IRQ_STATUS), RV_SCU_IRQ_DONE);
     EXPECT_FALSE(reg(RV_SCU_STATUS) & RV_SCU_STATUS_BUSY);
-    EXPECT_EQ(irq_levels, std::vector<bool>{true});
+    EXPECT_EQ(irq_levels(), std::vector<bool>{true});
     set(RV_SCU_IRQ_STATUS, RV_SCU_IRQ_DONE);
-    EXPECT_EQ(irq_levels, (std::vector<bool>{true, false}));
+    EXPECT_EQ(irq_levels(), (std::vector<bool>{true, false}));
     // A second frame-done without a render is ignored.
-    scu->frame_done(sc_core::sc_time_stamp(), 99, 0, 0, 0);
+    frame_done(sc_core::sc_time_stamp(), 99, 0, 0, 0);
     EXPECT_EQ(reg(RV_SCU_FRAME_RAYS), 4u);
 }
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The shading unit alone (s.4.1): its registers on the internal-bus socket, composited rows on its
 // link, the row writes it makes to a recording target standing for the frame buffer, the
-// frame-done wire, and ray tracing's children on the feedback socket (another recording target,
-// standing for the ray generator).
+// frame-done wire (a signal, recorded by a probe standing for the SCU), and ray tracing's children
+// returned in the batch.
 //
 // A pixel is RGB = factor K + A background, alpha = 1 - A (eq::pixel_of); the factor is 1 without
 // shading, ambient + diffuse |n . d| with it (docs/design.md, "Depth-gradient shading").
@@ -73,16 +73,13 @@ protected:
         bus = &make<test_initiator>("scu");
         vcp = &make<test_initiator>("vcp");
         frame = &make<recording_target>("frame");
-        raygen = &make<recording_target>("raygen");
+        done_line = &make<sc_core::sc_signal<rv::frame_report>>("frame_done_line");
+        done_probe = &make<signal_probe<rv::frame_report>>("scu");
         bus->socket.bind(shading->in);
         vcp->socket.bind(shading->pixels_in);
         shading->frame_out.bind(frame->socket);
-        shading->children_out.bind(raygen->socket);
-        shading->set_frame_done(
-            [this](const sc_time& when, const rv::shading_unit::frame_figures& f) {
-                done_at.push_back(when);
-                figures.push_back(f);
-            });
+        shading->frame_done.bind(*done_line);
+        done_probe->in.bind(*done_line);
         elaborate();
     }
     // CTRL .. SPACING_Z, one burst as the SCU writes it.
@@ -99,9 +96,20 @@ protected:
     test_initiator* bus = nullptr;
     test_initiator* vcp = nullptr;
     recording_target* frame = nullptr;
-    recording_target* raygen = nullptr;
-    std::vector<sc_time> done_at;
-    std::vector<rv::shading_unit::frame_figures> figures;
+    sc_core::sc_signal<rv::frame_report>* done_line = nullptr;
+    signal_probe<rv::frame_report>* done_probe = nullptr;
+    // The frame-done wire's reports so far (settled: it is a signal), and their times.
+    const std::vector<rv::frame_report>& figures()
+    {
+        settle();
+        return done_probe->values;
+    }
+    std::vector<sc_time> done_at()
+    {
+        std::vector<sc_time> at;
+        for (const rv::frame_report& r : figures()) at.push_back(r.done_at);
+        return at;
+    }
 };
 
 TEST_F(ShadingUnit, RegistersAndTheirDecoding)
@@ -142,7 +150,7 @@ TEST_F(ShadingUnit, WithoutShadingARowIsWrittenAsItArrives)
     // (0.4, 0.2, 0.1) + 0.5 (0.2, 0.4, 0.6), opacity 0.5; the clear ray shows the background.
     expect_pixels(w, {{0.5f, 0.4f, 0.4f, 0.5f}, {0.2f, 0.4f, 0.6f, 0.0f}});
     EXPECT_EQ(w.delay, ns(5) + ps(k_cycle_ps)) << "LATENCY (1) cycles before the write";
-    EXPECT_TRUE(done_at.empty()) << "not the frame's last row";
+    EXPECT_TRUE(done_at().empty()) << "not the frame's last row";
 }
 
 TEST_F(ShadingUnit, FrameDoneReportsTheFiguresWhenTheLastPixelIsWritten)
@@ -158,18 +166,18 @@ TEST_F(ShadingUnit, FrameDoneReportsTheFiguresWhenTheLastPixelIsWritten)
     ASSERT_EQ(vcp->send(r0), tlm::TLM_OK_RESPONSE);
     sc_time delay = ns(100);
     ASSERT_EQ(vcp->send(r1, delay), tlm::TLM_OK_RESPONSE);
-    ASSERT_EQ(done_at.size(), 1u);
-    EXPECT_EQ(done_at[0], ns(100) + ps(k_cycle_ps) + ns(10)) << "after the last row's write";
-    EXPECT_EQ(figures[0].rays, 4u);
-    EXPECT_EQ(figures[0].samples, 4u * 2 + 1);
-    EXPECT_EQ(figures[0].conflicts, 2u);
-    EXPECT_EQ(figures[0].stall_cycles, 4u);
+    ASSERT_EQ(done_at().size(), 1u);
+    EXPECT_EQ(done_at()[0], ns(100) + ps(k_cycle_ps) + ns(10)) << "after the last row's write";
+    EXPECT_EQ(figures()[0].rays, 4u);
+    EXPECT_EQ(figures()[0].samples, 4u * 2 + 1);
+    EXPECT_EQ(figures()[0].conflicts, 2u);
+    EXPECT_EQ(figures()[0].stall_cycles, 4u);
     // The next frame counts from zero.
     rv::ray_batch only = row(0, 1, {rv::eq::clear_leaf}, {}, true);
     ASSERT_EQ(vcp->send(only), tlm::TLM_OK_RESPONSE);
-    ASSERT_EQ(figures.size(), 2u);
-    EXPECT_EQ(figures[1].rays, 1u);
-    EXPECT_EQ(figures[1].stall_cycles, 0u);
+    ASSERT_EQ(figures().size(), 2u);
+    EXPECT_EQ(figures()[1].rays, 1u);
+    EXPECT_EQ(figures()[1].stall_cycles, 0u);
 }
 
 TEST_F(ShadingUnit, TheLineBufferShadesARowWhenItsLowerNeighbourHasArrived)
@@ -192,7 +200,7 @@ TEST_F(ShadingUnit, TheLineBufferShadesARowWhenItsLowerNeighbourHasArrived)
         EXPECT_EQ(frame->seen[w].address, 3u * w * RV_FB_PIXEL_BYTES) << "rows in order";
         expect_pixels(frame->seen[w], {pixel(k, factor), pixel(k, factor), pixel(k, factor)});
     }
-    EXPECT_EQ(done_at.size(), 1u);
+    EXPECT_EQ(done_at().size(), 1u);
 }
 
 TEST_F(ShadingUnit, AnIsolatedRowFacesTheViewer)
@@ -226,12 +234,12 @@ TEST_F(ShadingUnit, AFrameWhoseLastRowWasNotWrittenIsNotDone)
     frame->answer = tlm::TLM_ADDRESS_ERROR_RESPONSE;
     rv::ray_batch last = row(0, 1, {rv::eq::clear_leaf}, {}, true);
     EXPECT_NE(vcp->send(last), tlm::TLM_OK_RESPONSE);
-    EXPECT_TRUE(done_at.empty());
+    EXPECT_TRUE(done_at().empty());
     // The next frame is reported, with its own figures only.
     frame->answer = tlm::TLM_OK_RESPONSE;
     ASSERT_EQ(vcp->send(last), tlm::TLM_OK_RESPONSE);
-    ASSERT_EQ(figures.size(), 1u);
-    EXPECT_EQ(figures[0].rays, 1u);
+    ASSERT_EQ(figures().size(), 1u);
+    EXPECT_EQ(figures()[0].rays, 1u);
 }
 
 TEST_F(ShadingUnit, RayTracingReturnsChildrenThenWritesTheWeightedSum)
@@ -259,9 +267,8 @@ TEST_F(ShadingUnit, RayTracingReturnsChildrenThenWritesTheWeightedSum)
     sc_time delay = ns(2);
     ASSERT_EQ(vcp->send(gen0, delay), tlm::TLM_OK_RESPONSE);
     EXPECT_TRUE(frame->seen.empty()) << "the row waits for its higher-order rays";
-    ASSERT_EQ(raygen->batches().size(), 1u);
-    EXPECT_EQ(raygen->batches()[0]->delay, ns(2) + ps(k_cycle_ps));
-    const std::vector<rv::ray_record>& kids = raygen->batches()[0]->batch.children;
+    EXPECT_EQ(delay, ns(2) + ps(k_cycle_ps)) << "the unit's one cycle";
+    const std::vector<rv::ray_record> kids = gen0.children; // back in the batch, as its answer
     ASSERT_EQ(kids.size(), 1u);
     EXPECT_EQ(kids[0].pixel, 0u);
     EXPECT_EQ(kids[0].generation, 1);
@@ -280,13 +287,7 @@ TEST_F(ShadingUnit, RayTracingReturnsChildrenThenWritesTheWeightedSum)
     EXPECT_EQ(frame->seen[0].address, 0u);
     expect_pixels(frame->seen[0],
                   {pixel(ka{0.5f, 0.2f, 0.1f, 0.15f}, 1.0f), pixel(rv::eq::clear_leaf, 1.0f)});
-    EXPECT_EQ(done_at.size(), 1u);
-    // An error on the feedback link comes back.
-    raygen->answer = tlm::TLM_GENERIC_ERROR_RESPONSE;
-    rv::ray_batch again = row(0, 2, {k0, rv::eq::clear_leaf});
-    again.rays = gen0.rays;
-    again.hits = gen0.hits;
-    EXPECT_EQ(vcp->send(again), tlm::TLM_GENERIC_ERROR_RESPONSE);
+    EXPECT_EQ(done_at().size(), 1u);
 }
 
 } // namespace

@@ -69,6 +69,35 @@ protected:
         sc_core::sc_start(t);
         if (sc_core::sc_pending_activity_at_current_time()) sc_core::sc_start(SC_ZERO_TIME);
     }
+    // Runs the delta cycles due now (a signal the test or a host access wrote settles).
+    static void settle()
+    {
+        while (sc_core::sc_pending_activity_at_current_time()) sc_core::sc_start(SC_ZERO_TIME);
+    }
+};
+
+// Records every value a signal takes (the interrupt line, the frame-done wire), with its time.
+template <class T>
+class signal_probe : public sc_core::sc_module {
+public:
+    sc_core::sc_in<T> in;
+    std::vector<T> values;
+    std::vector<sc_time> times;
+
+    SC_HAS_PROCESS(signal_probe);
+    explicit signal_probe(sc_core::sc_module_name name) : sc_module(name), in("in")
+    {
+        SC_METHOD(changed);
+        sensitive << in;
+        dont_initialize();
+    }
+
+private:
+    void changed()
+    {
+        values.push_back(in.read());
+        times.push_back(sc_core::sc_time_stamp());
+    }
 };
 
 // One transaction a recording_target saw.
