@@ -24,26 +24,24 @@ static const platform_config& validated(const platform_config& c)
 
 platform::platform(sc_core::sc_module_name name, const platform_config& config)
     : sc_module(name),
-      host("host", validated(config).host_bus),         // the host computer's bus interface
+      host("host", validated(config).host_bus),          // the host computer's bus interface
       host_bus("host_bus", config.host_bus),             // host <-> SCU
       control("scu", config.nodes, config.host_bus),     // System Control Unit (s.4.1)
       internal_bus("internal_bus", config.internal_bus), // SCU <-> units
       raygen("raygen"),                                  // ray generation stage
       nodes("vmu", config.nodes,
             [](const char* n, size_t i) { return new vmu_node(n, static_cast<unsigned>(i)); }),
-      vmu("vmu_beam", nodes),                            // the beam read over all nodes
-      lut("lut"),                                        // c/alpha-LUT
-      vcp("vcp"),                                        // VCP tree
-      shading("shading"),                                // shading stage
-      frame("frame"),                                    // frame buffer
+      vmu("vmu_beam", nodes), // the beam read over all nodes
+      lut("lut"),             // c/alpha-LUT
+      vcp("vcp"),             // VCP tree
+      shading("shading"),     // shading stage
+      frame("frame"),         // frame buffer
       link_rays("link_rays", "raygen", "vmu_beam", link_monitor::payload::rays),
       link_values("link_values", "vmu_beam", "lut", link_monitor::payload::rays),
       link_leaves("link_leaves", "lut", "vcp", link_monitor::payload::rays),
       link_pixels("link_pixels", "vcp", "shading", link_monitor::payload::rays),
       link_frame("link_frame", "shading", "frame", link_monitor::payload::bytes),
-      irq_line("irq_line"),
-      frame_done_line("frame_done_line"),
-      debug_port("debug_port"),
+      irq_line("irq_line"), frame_done_line("frame_done_line"), debug_port("debug_port"),
       m_config(config)
 {
     // Host bus: the host sees only the SCU.
@@ -78,13 +76,13 @@ platform::platform(sc_core::sc_module_name name, const platform_config& config)
     internal_bus.map(t++, RV_FB_BASE, RV_FB_MEM_BASE + RV_FB_MEM_SIZE - RV_FB_BASE, "frame");
 
     // The pipeline's links (s.4.1, Fig. 2): one transaction per batch of rays.
-    raygen.out.bind(link_rays.in);        // rays -> every node reads its slice
+    raygen.out.bind(link_rays.in); // rays -> every node reads its slice
     link_rays.out.bind(vmu.rays_in);
-    vmu.values_out.bind(link_values.in);  // voxel values -> colour and transparency
+    vmu.values_out.bind(link_values.in); // voxel values -> colour and transparency
     link_values.out.bind(lut.values_in);
-    lut.leaves_out.bind(link_leaves.in);  // (K, alpha) leaves -> eq. (4) tree
+    lut.leaves_out.bind(link_leaves.in); // (K, alpha) leaves -> eq. (4) tree
     link_leaves.out.bind(vcp.leaves_in);
-    vcp.pixels_out.bind(link_pixels.in);  // composited rays -> pixels
+    vcp.pixels_out.bind(link_pixels.in); // composited rays -> pixels
     link_pixels.out.bind(shading.pixels_in);
     shading.frame_out.bind(link_frame.in); // shaded rows -> frame memory
     link_frame.out.bind(frame.pixels_in);
@@ -134,7 +132,8 @@ std::map<std::string, uint64_t> platform::transaction_counts() const
 
 std::string platform::describe_address_map() const
 {
-    return "host bus:\n" + host_bus.describe_map() + "internal bus:\n" + internal_bus.describe_map();
+    return "host bus:\n" + host_bus.describe_map() + "internal bus:\n" +
+           internal_bus.describe_map();
 }
 
 } // namespace rv

@@ -11,6 +11,7 @@
 
 #include "bus/system_bus.h"
 #include "common/bus_config.h"
+#include "common/link_monitor.h"
 #include "common/trace.h"
 #include "control/scu.h"
 #include "frame/frame_buffer.h"
@@ -18,7 +19,6 @@
 #include "pixel/vcp_tree.h"
 #include "raygen/ray_generator.h"
 #include "shading/shading_unit.h"
-#include "common/link_monitor.h"
 #include "voxel/c_alpha_lut.h"
 #include "voxel/vmu_array.h"
 #include "voxel/vmu_node.h"
@@ -26,8 +26,8 @@
 namespace rv {
 
 struct platform_config {
-    unsigned nodes = 512;     // VMU nodes: the largest volume side
-    bus_config host_bus{};    // default: 32-bit, 33 MHz, 4 KiB bursts
+    unsigned nodes = 512;                        // VMU nodes: the largest volume side
+    bus_config host_bus{};                       // default: 32-bit, 33 MHz, 4 KiB bursts
     bus_config internal_bus{8, 66.0e6, 1, 4096}; // 64-bit, 66 MHz
     void validate() const;
 };

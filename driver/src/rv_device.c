@@ -24,29 +24,18 @@ rv_status rv_reg_write(rv_device *dev, uint32_t offset, uint32_t value)
 rv_status rv_status_from_device(uint32_t device_error)
 {
     switch (device_error) {
-    case RV_SCU_ERR_NONE:
-        return RV_OK;
-    case RV_SCU_ERR_BAD_DIMS:
-        return RV_ERR_BAD_DIMS;
-    case RV_SCU_ERR_BAD_FORMAT:
-        return RV_ERR_BAD_FORMAT;
-    case RV_SCU_ERR_BAD_LUT_SIZE:
-        return RV_ERR_LUT_SIZE;
-    case RV_SCU_ERR_NO_VOLUME:
-        return RV_ERR_NO_VOLUME;
-    case RV_SCU_ERR_NO_LUT:
-        return RV_ERR_NO_LUT;
-    case RV_SCU_ERR_LUT_MISMATCH:
-        return RV_ERR_LUT_MISMATCH;
-    case RV_SCU_ERR_BAD_VIEW:
-        return RV_ERR_BAD_VIEW;
-    case RV_SCU_ERR_UNSUPPORTED:
-        return RV_ERR_UNSUPPORTED;
+    case RV_SCU_ERR_NONE: return RV_OK;
+    case RV_SCU_ERR_BAD_DIMS: return RV_ERR_BAD_DIMS;
+    case RV_SCU_ERR_BAD_FORMAT: return RV_ERR_BAD_FORMAT;
+    case RV_SCU_ERR_BAD_LUT_SIZE: return RV_ERR_LUT_SIZE;
+    case RV_SCU_ERR_NO_VOLUME: return RV_ERR_NO_VOLUME;
+    case RV_SCU_ERR_NO_LUT: return RV_ERR_NO_LUT;
+    case RV_SCU_ERR_LUT_MISMATCH: return RV_ERR_LUT_MISMATCH;
+    case RV_SCU_ERR_BAD_VIEW: return RV_ERR_BAD_VIEW;
+    case RV_SCU_ERR_UNSUPPORTED: return RV_ERR_UNSUPPORTED;
     case RV_SCU_ERR_BAD_TIMING:
-    case RV_SCU_ERR_BAD_RAYTRACE:
-        return RV_ERR_BAD_VALUE;
-    default:
-        return RV_ERR_DEVICE;
+    case RV_SCU_ERR_BAD_RAYTRACE: return RV_ERR_BAD_VALUE;
+    default: return RV_ERR_DEVICE;
     }
 }
 

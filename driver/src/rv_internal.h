@@ -16,7 +16,7 @@
 #define RV_STREAM_CHUNK_BYTES 65536u
 
 struct rv_device {
-    rv_hal hal;          /* fixed after open */
+    rv_hal hal; /* fixed after open */
     /* state: what the device holds, as far as the driver has seen it complete */
     bool volume_valid;
     rv_volume_desc volume;

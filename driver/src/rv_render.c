@@ -124,7 +124,8 @@ rv_status rv_set_cut_planes(rv_device *dev, const rv_plane *planes, uint32_t cou
     }
     for (uint32_t i = 0; i < count; ++i) {
         if (!finite3(planes[i].point) || !finite3(planes[i].normal) ||
-            (planes[i].normal[0] == 0.0f && planes[i].normal[1] == 0.0f && planes[i].normal[2] == 0.0f)) {
+            (planes[i].normal[0] == 0.0f && planes[i].normal[1] == 0.0f &&
+             planes[i].normal[2] == 0.0f)) {
             return RV_ERR_BAD_VALUE;
         }
     }
@@ -155,14 +156,19 @@ rv_status rv_set_section(rv_device *dev, const rv_section *section)
         (section->over_volume != 0 && section->over_volume != 1)) {
         return RV_ERR_BAD_VALUE;
     }
-    if (section->enabled && (!finite3(p->point) || !finite3(p->normal) ||
-                             (p->normal[0] == 0.0f && p->normal[1] == 0.0f && p->normal[2] == 0.0f))) {
+    if (section->enabled &&
+        (!finite3(p->point) || !finite3(p->normal) ||
+         (p->normal[0] == 0.0f && p->normal[1] == 0.0f && p->normal[2] == 0.0f))) {
         return RV_ERR_BAD_VALUE;
     }
-    const uint32_t words[7] = {
-        (section->enabled ? RV_SECTION_ON : 0u) | (section->over_volume ? RV_SECTION_OVER_VOLUME : 0u),
-        rv_f32_bits(p->point[0]), rv_f32_bits(p->point[1]), rv_f32_bits(p->point[2]),
-        rv_f32_bits(p->normal[0]), rv_f32_bits(p->normal[1]), rv_f32_bits(p->normal[2])};
+    const uint32_t words[7] = {(section->enabled ? RV_SECTION_ON : 0u) |
+                                   (section->over_volume ? RV_SECTION_OVER_VOLUME : 0u),
+                               rv_f32_bits(p->point[0]),
+                               rv_f32_bits(p->point[1]),
+                               rv_f32_bits(p->point[2]),
+                               rv_f32_bits(p->normal[0]),
+                               rv_f32_bits(p->normal[1]),
+                               rv_f32_bits(p->normal[2])};
     /* SECTION_CTRL, PX .. NZ are neighbours (revolver_regs.h checks it). */
     for (uint32_t i = 0; i < 7; ++i) {
         const rv_status st = rv_reg_write(dev, RV_SCU_SECTION_CTRL + 4u * i, words[i]);
@@ -240,7 +246,8 @@ rv_status rv_render_start(rv_device *dev)
     if (!dev->lut_valid) {
         return RV_ERR_NO_LUT;
     }
-    uint32_t needed = dev->volume.format == RV_VOXEL_U16 ? RV_LUT_ENTRIES_16BIT : RV_LUT_ENTRIES_8BIT;
+    uint32_t needed =
+        dev->volume.format == RV_VOXEL_U16 ? RV_LUT_ENTRIES_16BIT : RV_LUT_ENTRIES_8BIT;
     if (dev->lut_entries != needed) {
         return RV_ERR_LUT_MISMATCH;
     }

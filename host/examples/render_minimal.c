@@ -37,7 +37,9 @@ int main(void)
     }
     rv_view view = {0};
     view.projection = RV_PERSPECTIVE;
-    view.eye[0] = 80.0f; view.eye[1] = -40.0f; view.eye[2] = 50.0f;
+    view.eye[0] = 80.0f;
+    view.eye[1] = -40.0f;
+    view.eye[2] = 50.0f;
     view.center[0] = view.center[1] = view.center[2] = N / 2.0f;
     view.up[2] = 1.0f;
     view.fov_deg = 30.0f;

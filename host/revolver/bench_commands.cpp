@@ -53,8 +53,8 @@ int run_bench(const bench_options& opt)
     std::vector<double> vp_times, plain_times;
     rv_frame_info info{};
     std::vector<float> vp_frame;
-    const rv::plain::volume_view view{{l.v.dims[0], l.v.dims[1], l.v.dims[2]}, l.v.voxel_bytes,
-                                      l.v.voxels.data()};
+    const rv::plain::volume_view view{
+        {l.v.dims[0], l.v.dims[1], l.v.dims[2]}, l.v.voxel_bytes, l.v.voxels.data()};
     const auto table = rv::plain::hardware_table(l.lut.data(), l.lut.size());
     auto settings = rv::plain::settings_from(l.s.view, l.s.mode, l.s.spacing);
     settings.cut_planes = rv::plain::planes_from(l.s.cut_planes.data(), l.s.cut_planes.size());
@@ -109,8 +109,9 @@ int run_conflicts(const conflict_options& opt)
         {RV_MEMORY_SLICES, RV_SAMPLING_PRINCIPAL}, {RV_MEMORY_SLICES, RV_SAMPLING_EQUAL_STEP}};
     output_set out;
     csv_output csv(out, opt.csv_path, false);
-    csv.header("size,sweep,angle_deg,memory,sampling,model,rays,samples,conflicts,conflicts_per_ray,"
-               "stall_cycles,frame_ms");
+    csv.header(
+        "size,sweep,angle_deg,memory,sampling,model,rays,samples,conflicts,conflicts_per_ray,"
+        "stall_cycles,frame_ms");
     const double pi = 3.14159265358979323846;
     for (uint32_t n : opt.sizes) {
         loaded_scene l;
@@ -208,16 +209,16 @@ int run_speed_vs_error(const speed_error_options& opt)
         }
         if (std::strcmp(name, "radial-ball") == 0) {
             // Translucent shells: opacity rises with the value.
-            l.s.lut_points = {{0, 0, 0, 0, 0, 1}, {128, 0.9, 0.7, 0.4, 0.01, 1},
-                              {255, 1, 0.95, 0.8, 0.15, 1}};
+            l.s.lut_points = {
+                {0, 0, 0, 0, 0, 1}, {128, 0.9, 0.7, 0.4, 0.01, 1}, {255, 1, 0.95, 0.8, 0.15, 1}};
         }
         l.v = rv::host::load_volume(l.s);
         l.lut = rv::host::build_lut(l.s, l.v);
         // The truth: the continuous field, trilinear, small steps.
         rv_mode truth_mode = l.s.mode;
         truth_mode.model = RV_CONTINUOUS;
-        const rv::reference::volume_view view{{l.v.dims[0], l.v.dims[1], l.v.dims[2]}, l.v.voxel_bytes,
-                                          l.v.voxels.data()};
+        const rv::reference::volume_view view{
+            {l.v.dims[0], l.v.dims[1], l.v.dims[2]}, l.v.voxel_bytes, l.v.voxels.data()};
         auto t = clock_type::now();
         const rv::reference::frame truth = rv::reference::render(
             view, l.lut, rv::reference::settings_from(l.s.view, truth_mode, opt.step, l.s.spacing));

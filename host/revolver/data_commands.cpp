@@ -37,8 +37,9 @@ int run_info(const info_options& opt)
     }
     const size_t count = static_cast<size_t>(v.dims[0]) * v.dims[1] * v.dims[2];
     auto stored = [&](size_t i) {
-        return v.voxel_bytes == 2 ? static_cast<double>(v.voxels[2 * i] | (v.voxels[2 * i + 1] << 8))
-                                  : static_cast<double>(v.voxels[i]);
+        return v.voxel_bytes == 2
+                   ? static_cast<double>(v.voxels[2 * i] | (v.voxels[2 * i + 1] << 8))
+                   : static_cast<double>(v.voxels[i]);
     };
     auto value = [&](double s) { return v.slope * (s - v.value_offset) + v.intercept; };
     double lo = INFINITY, hi = -INFINITY;
@@ -49,7 +50,8 @@ int run_info(const info_options& opt)
     constexpr int bins = 16;
     std::vector<uint64_t> histogram(bins, 0);
     for (size_t i = 0; i < count; ++i) {
-        const int b = hi > lo ? std::min(bins - 1, static_cast<int>((stored(i) - lo) / (hi - lo) * bins)) : 0;
+        const int b =
+            hi > lo ? std::min(bins - 1, static_cast<int>((stored(i) - lo) / (hi - lo) * bins)) : 0;
         ++histogram[b];
     }
     const double vlo = std::min(value(lo), value(hi)), vhi = std::max(value(lo), value(hi));
@@ -80,9 +82,10 @@ int run_resample(const resample_options& opt)
     }
     rv::host::volume_load_options large;
     large.max_side = 8192;
-    volume v = opt.dims.empty() ? rv::host::load_volume_file(opt.path, large)
-                                : rv::host::load_raw(opt.path, {opt.dims.at(0), opt.dims.at(1), opt.dims.at(2)},
-                                                     rv::host::parse_voxel_type(opt.type), large);
+    volume v = opt.dims.empty()
+                   ? rv::host::load_volume_file(opt.path, large)
+                   : rv::host::load_raw(opt.path, {opt.dims.at(0), opt.dims.at(1), opt.dims.at(2)},
+                                        rv::host::parse_voxel_type(opt.type), large);
     const auto before = v.dims;
     do {
         v = rv::host::halve(v);
@@ -90,8 +93,13 @@ int run_resample(const resample_options& opt)
     output_set out;
     rv::host::write_nrrd(out.temp_for(opt.output), v);
     out.commit();
-    std::cout << nlohmann::json{{"input", opt.path}, {"input_dims", before}, {"output", opt.output},
-                                {"output_dims", v.dims}, {"spacing", v.spacing}}.dump(2) << '\n';
+    std::cout << nlohmann::json{{"input", opt.path},
+                                {"input_dims", before},
+                                {"output", opt.output},
+                                {"output_dims", v.dims},
+                                {"spacing", v.spacing}}
+                     .dump(2)
+              << '\n';
     return 0;
 }
 
@@ -120,11 +128,13 @@ int run_upload(const upload_options& opt)
     check(rv_load_lut(m.dev(), l.lut.data(), l.lut.size()), "LUT load");
     const double lut_ns = m.now_ns() - t0;
     output_set out;
-    if (!opt.trace_path.empty() && rv_vp_trace_write(m.vp(), out.temp_for(opt.trace_path).c_str()) != 0) {
+    if (!opt.trace_path.empty() &&
+        rv_vp_trace_write(m.vp(), out.temp_for(opt.trace_path).c_str()) != 0) {
         throw run_error("cannot write the trace " + opt.trace_path);
     }
     const nlohmann::json report = {
-        {"volume", {{"phantom", "shepp-logan"}, {"dims", {opt.side, opt.side, opt.side}}, {"type", "uint8"}}},
+        {"volume",
+         {{"phantom", "shepp-logan"}, {"dims", {opt.side, opt.side, opt.side}}, {"type", "uint8"}}},
         {"upload_bytes", l.v.voxels.size()},
         {"upload_ns", upload_ns},
         {"lut_load_ns", lut_ns},

@@ -56,21 +56,23 @@ void write_difference_png(const std::string& path, const image& a, const image& 
     double top = 0;
     for (size_t p = 0; p < pixels; ++p) {
         for (int c = 0; c < 4; ++c) {
-            err[p] = std::max(err[p], std::fabs(static_cast<double>(a.rgba[4 * p + c]) - b.rgba[4 * p + c]));
+            err[p] = std::max(
+                err[p], std::fabs(static_cast<double>(a.rgba[4 * p + c]) - b.rgba[4 * p + c]));
         }
         top = std::max(top, err[p]);
     }
     const double scale = full_scale > 0 ? full_scale : top;
     // The ramp's stops, 8-bit sRGB.
-    static const double stops[5][3] = {{0, 0, 0}, {30, 60, 200}, {220, 40, 40}, {250, 220, 40},
-                                       {255, 255, 255}};
+    static const double stops[5][3] = {
+        {0, 0, 0}, {30, 60, 200}, {220, 40, 40}, {250, 220, 40}, {255, 255, 255}};
     std::vector<uint8_t> rgb(3 * pixels);
     for (size_t p = 0; p < pixels; ++p) {
         const double x = scale > 0 ? std::clamp(err[p] / scale, 0.0, 1.0) * 4.0 : 0.0;
         const int i = std::min(static_cast<int>(x), 3);
         const double f = x - i;
         for (int c = 0; c < 3; ++c) {
-            rgb[3 * p + c] = static_cast<uint8_t>(std::lround(stops[i][c] + f * (stops[i + 1][c] - stops[i][c])));
+            rgb[3 * p + c] = static_cast<uint8_t>(
+                std::lround(stops[i][c] + f * (stops[i + 1][c] - stops[i][c])));
         }
     }
     write_png_rgb8(path, rgb, a.width, a.height);

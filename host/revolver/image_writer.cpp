@@ -54,8 +54,9 @@ image read_exr(const std::string& path)
         img.rgba.assign(4 * static_cast<size_t>(img.width) * img.height, 0.0f);
         Imf::FrameBuffer fb;
         const size_t xs = 4 * sizeof(float), ys = xs * img.width;
-        char* base = reinterpret_cast<char*>(img.rgba.data()) -
-                     (static_cast<ptrdiff_t>(win.min.x) * xs + static_cast<ptrdiff_t>(win.min.y) * ys);
+        char* base =
+            reinterpret_cast<char*>(img.rgba.data()) -
+            (static_cast<ptrdiff_t>(win.min.x) * xs + static_cast<ptrdiff_t>(win.min.y) * ys);
         const char* names[4] = {"R", "G", "B", "A"};
         for (int c = 0; c < 4; ++c) {
             if (file.header().channels().findChannel(names[c]) == nullptr) {
@@ -107,21 +108,24 @@ void write_gif(const std::string& path, const std::vector<std::vector<float>>& f
 {
     int err = 0;
     GifFileType* gif = EGifOpenFileName(path.c_str(), false, &err);
-    if (gif == nullptr) throw std::runtime_error("cannot write " + path + ": " + GifErrorString(err));
+    if (gif == nullptr)
+        throw std::runtime_error("cannot write " + path + ": " + GifErrorString(err));
     auto fail = [&](const char* what) {
         int close_err = 0;
         EGifCloseFile(gif, &close_err);
         throw std::runtime_error("cannot write " + path + ": " + what);
     };
     EGifSetGifVersion(gif, true);
-    if (EGifPutScreenDesc(gif, static_cast<int>(width), static_cast<int>(height), 8, 0, nullptr) == GIF_ERROR) {
+    if (EGifPutScreenDesc(gif, static_cast<int>(width), static_cast<int>(height), 8, 0, nullptr) ==
+        GIF_ERROR) {
         fail("screen descriptor");
     }
     // NETSCAPE2.0: loop forever.
     const unsigned char loop[3] = {1, 0, 0};
     if (EGifPutExtensionLeader(gif, APPLICATION_EXT_FUNC_CODE) == GIF_ERROR ||
         EGifPutExtensionBlock(gif, 11, "NETSCAPE2.0") == GIF_ERROR ||
-        EGifPutExtensionBlock(gif, 3, loop) == GIF_ERROR || EGifPutExtensionTrailer(gif) == GIF_ERROR) {
+        EGifPutExtensionBlock(gif, 3, loop) == GIF_ERROR ||
+        EGifPutExtensionTrailer(gif) == GIF_ERROR) {
         fail("loop extension");
     }
     const size_t pixels = static_cast<size_t>(width) * height;
@@ -144,20 +148,25 @@ void write_gif(const std::string& path, const std::vector<std::vector<float>>& f
         gcb.TransparentColor = NO_TRANSPARENT_COLOR;
         GifByteType ext[4];
         const size_t len = EGifGCBToExtension(&gcb, ext);
-        const bool ok = EGifPutExtension(gif, GRAPHICS_EXT_FUNC_CODE, static_cast<int>(len), ext) != GIF_ERROR &&
-                        EGifPutImageDesc(gif, 0, 0, static_cast<int>(width), static_cast<int>(height), false, map) != GIF_ERROR;
+        const bool ok = EGifPutExtension(gif, GRAPHICS_EXT_FUNC_CODE, static_cast<int>(len), ext) !=
+                            GIF_ERROR &&
+                        EGifPutImageDesc(gif, 0, 0, static_cast<int>(width),
+                                         static_cast<int>(height), false, map) != GIF_ERROR;
         GifFreeMapObject(map);
         if (!ok) fail("frame header");
         for (uint32_t y = 0; y < height; ++y) {
-            if (EGifPutLine(gif, index.data() + static_cast<size_t>(y) * width, static_cast<int>(width)) == GIF_ERROR) {
+            if (EGifPutLine(gif, index.data() + static_cast<size_t>(y) * width,
+                            static_cast<int>(width)) == GIF_ERROR) {
                 fail("pixels");
             }
         }
     }
-    if (EGifCloseFile(gif, &err) == GIF_ERROR) throw std::runtime_error("cannot write " + path + ": " + GifErrorString(err));
+    if (EGifCloseFile(gif, &err) == GIF_ERROR)
+        throw std::runtime_error("cannot write " + path + ": " + GifErrorString(err));
     // giflib creates the file 0600; an image is for everyone to read, like the PNGs.
-    std::filesystem::permissions(path, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write |
-                                           std::filesystem::perms::group_read | std::filesystem::perms::others_read);
+    std::filesystem::permissions(
+        path, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write |
+                  std::filesystem::perms::group_read | std::filesystem::perms::others_read);
 }
 
 } // namespace rv::host

@@ -18,7 +18,8 @@ namespace {
 
 void add_scene_options(CLI::App* cmd, scene_options& o)
 {
-    cmd->add_option("scene", o.path, "Scene file (JSON, docs/scene-format.md); default: the built-in scene")
+    cmd->add_option("scene", o.path,
+                    "Scene file (JSON, docs/scene-format.md); default: the built-in scene")
         ->check(CLI::ExistingFile);
     cmd->add_option("--model", o.model, "Override the scene's volume model")
         ->check(CLI::IsMember({"discrete", "continuous"}));
@@ -77,7 +78,8 @@ int main(int argc, char** argv)
                           "reference (CSV)");
     bench_error->add_option("--side", se.side, "Volume side (1..512)")->check(CLI::Range(1u, 512u));
     bench_error->add_option("--image", se.image, "Image side")->check(CLI::Range(1u, 2048u));
-    bench_error->add_option("--step", se.step, "Reference step in voxels")->check(CLI::Range(1e-3, 1.0));
+    bench_error->add_option("--step", se.step, "Reference step in voxels")
+        ->check(CLI::Range(1e-3, 1.0));
     bench_error->add_option("--csv", se.csv_path, "Write the CSV here (default: stdout)");
     bench_error->add_flag("--append", se.append, "Add the lines to the CSV file (no header)");
 
@@ -85,7 +87,8 @@ int main(int argc, char** argv)
     CLI::App* upload = app.add_subcommand(
         "upload", "Upload the default volume (Shepp-Logan phantom) and LUT through the SCU and "
                   "print the report");
-    upload->add_option("--side", up.side, "Phantom side in voxels (1..512)")->check(CLI::Range(1u, 512u));
+    upload->add_option("--side", up.side, "Phantom side in voxels (1..512)")
+        ->check(CLI::Range(1u, 512u));
     upload->add_option("--report", up.report_path, "Also write the report JSON here");
     upload->add_option("--trace", up.trace_path, "Write the bus trace (Perfetto JSON) here");
 
@@ -107,8 +110,9 @@ int main(int argc, char** argv)
     compare->add_option("a", cp.a, "First image (EXR)")->required()->check(CLI::ExistingFile);
     compare->add_option("b", cp.b, "Second image (EXR)")->required()->check(CLI::ExistingFile);
     compare->add_option("--diff", cp.diff_path, "Write the difference as a false-colour PNG");
-    compare->add_option("--full-scale", cp.full_scale,
-                        "Difference at the top of the colour ramp (default: the largest)")
+    compare
+        ->add_option("--full-scale", cp.full_scale,
+                     "Difference at the top of the colour ramp (default: the largest)")
         ->check(CLI::PositiveNumber);
 
     CLI::App* paper = app.add_subcommand(
@@ -130,7 +134,9 @@ int main(int argc, char** argv)
     resample_options rs;
     CLI::App* resample = app.add_subcommand(
         "resample", "Halve a volume (2 x 2 x 2 means) until every side fits 512; writes NRRD");
-    resample->add_option("volume", rs.path, "Volume file (as for info)")->required()->check(CLI::ExistingFile);
+    resample->add_option("volume", rs.path, "Volume file (as for info)")
+        ->required()
+        ->check(CLI::ExistingFile);
     resample->add_option("-o,--output", rs.output, "Output NRRD file")->required();
     resample->add_option("--dims", rs.dims, "Raw files: NX NY NZ")->expected(3);
     resample->add_option("--type", rs.type, "Raw files: voxel type")
@@ -143,7 +149,8 @@ int main(int argc, char** argv)
     add_scene_options(orbit, ob.scene);
     orbit->add_option("--frames", ob.frames, "Frames in the orbit")->check(CLI::Range(1u, 3600u));
     orbit->add_option("-o,--output", ob.dir, "Output folder");
-    orbit->add_option("--delay-ms", ob.delay_ms, "GIF delay between frames")->check(CLI::Range(10u, 10000u));
+    orbit->add_option("--delay-ms", ob.delay_ms, "GIF delay between frames")
+        ->check(CLI::Range(10u, 10000u));
 
     CLI::App* default_scene = app.add_subcommand(
         "default-scene", "Print the built-in default scene as a scene file to start from");

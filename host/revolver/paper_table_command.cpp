@@ -28,7 +28,8 @@ int run_paper_table()
         l.s.view.center[i] = c;
     }
     l.s.view.width = l.s.view.height = 512;
-    std::cout << "Generating the 512^3 volume and uploading it (3 copies: 384 MiB of banks)...\n" << std::flush;
+    std::cout << "Generating the 512^3 volume and uploading it (3 copies: 384 MiB of banks)...\n"
+              << std::flush;
     const auto t0 = clock_type::now();
     l.v = rv::host::load_volume(l.s);
     l.lut = rv::host::build_lut(l.s, l.v);
@@ -37,14 +38,16 @@ int run_paper_table()
     prepare(m, l, upload_ns, lut_ns);
     struct row {
         rv_model model;
-        double paper_ms;    // as printed in the paper
-        double formula_ms;  // the paper's own formula
+        double paper_ms;   // as printed in the paper
+        double formula_ms; // the paper's own formula
     };
     const row rows[] = {{RV_DISCRETE, 42, 512.0 * 512 * 160e-6},
                         {RV_CONTINUOUS, 125, 512.0 * 512 * 480e-6}};
-    std::printf("\nReVolver performance, s.4.4 / s.5.3: 512^3 volume, 512 x 512 screen, DRAM 160 ns "
-                "random / 80 ns page mode\n\n");
-    std::printf("| mode | machine cycle | model frame (simulated) | paper | paper's formula | model / formula | wall |\n");
+    std::printf(
+        "\nReVolver performance, s.4.4 / s.5.3: 512^3 volume, 512 x 512 screen, DRAM 160 ns "
+        "random / 80 ns page mode\n\n");
+    std::printf("| mode | machine cycle | model frame (simulated) | paper | paper's formula | "
+                "model / formula | wall |\n");
     std::printf("|---|---|---|---|---|---|---|\n");
     for (const row& r : rows) {
         l.s.mode.model = r.model;
@@ -54,9 +57,11 @@ int run_paper_table()
         render_frame(m, l, info);
         const double wall = seconds_since(t);
         const double ms = static_cast<double>(info.simulated_ns) / 1e6;
-        std::printf("| %s | %.0f ns | %.3f ms (%u rays, %.1f M samples) | %.0f ms | %.2f ms | %.5f | %.1f s |\n",
-                    rv::host::name_of(rv::host::k_model_names, r.model), info.machine_cycle_ps / 1e3,
-                    ms, info.rays, info.samples / 1e6, r.paper_ms, r.formula_ms, ms / r.formula_ms, wall);
+        std::printf("| %s | %.0f ns | %.3f ms (%u rays, %.1f M samples) | %.0f ms | %.2f ms | %.5f "
+                    "| %.1f s |\n",
+                    rv::host::name_of(rv::host::k_model_names, r.model),
+                    info.machine_cycle_ps / 1e3, ms, info.rays, info.samples / 1e6, r.paper_ms,
+                    r.formula_ms, ms / r.formula_ms, wall);
     }
     // Ray tracing (s.5.3): the paper's worst case, 3 intersections for every pixel. Nested
     // shells seen from their centre give it: every ray of the first 3 generations meets a shell,
@@ -67,7 +72,8 @@ int run_paper_table()
     l.v = rv::host::load_volume(l.s);
     std::vector<rv_lut_entry> shells(256);
     for (unsigned i = 0; i < 256; ++i) {
-        shells[i] = i >= 100 ? rv_lut_entry{0.9f, 0.8f, 0.6f, 0.02f, 1.0f} : rv_lut_entry{0, 0, 0, 0, 1.0f};
+        shells[i] =
+            i >= 100 ? rv_lut_entry{0.9f, 0.8f, 0.6f, 0.02f, 1.0f} : rv_lut_entry{0, 0, 0, 0, 1.0f};
     }
     const rv_volume_desc desc{512, 512, 512, RV_VOXEL_U8};
     check(rv_upload_volume(m.dev(), &desc, l.v.voxels.data(), l.v.voxels.size()), "upload");
@@ -92,12 +98,14 @@ int run_paper_table()
         const double wall = seconds_since(t);
         const double ms = static_cast<double>(info.simulated_ns) / 1e6;
         const double formula_ms = 512.0 * 512 * 15 * 640e-6;
-        std::printf("| ray tracing, 3 bounces (nested shells, eye inside) | %.0f ns | %.3f ms (%u rays = "
-                    "%.2f per pixel, %.1f M samples) | 2520 ms | %.2f ms | %.5f | %.1f s |\n",
-                    info.machine_cycle_ps / 1e3, ms, info.rays, info.rays / (512.0 * 512),
-                    info.samples / 1e6, formula_ms, ms / formula_ms, wall);
+        std::printf(
+            "| ray tracing, 3 bounces (nested shells, eye inside) | %.0f ns | %.3f ms (%u rays = "
+            "%.2f per pixel, %.1f M samples) | 2520 ms | %.2f ms | %.5f | %.1f s |\n",
+            info.machine_cycle_ps / 1e3, ms, info.rays, info.rays / (512.0 * 512),
+            info.samples / 1e6, formula_ms, ms / formula_ms, wall);
     }
-    std::printf("\nupload %.1f ms simulated; total wall %.1f s\n", upload_ns / 1e6, seconds_since(t0));
+    std::printf("\nupload %.1f ms simulated; total wall %.1f s\n", upload_ns / 1e6,
+                seconds_since(t0));
     return 0;
 }
 

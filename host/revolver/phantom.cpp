@@ -36,7 +36,8 @@ struct point {
 
 double distance(const point& a, const point& b)
 {
-    return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
+    return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) +
+                     (a.z - b.z) * (a.z - b.z));
 }
 
 // nx x ny x nz voxels, x fastest, each `value_at` its centre (i + 0.5, j + 0.5, k + 0.5),
@@ -70,7 +71,8 @@ std::vector<uint8_t> shepp_logan(uint32_t nx, uint32_t ny, uint32_t nz)
             const double dx = x - e.x0, dy = y - e.y0, dz = z - e.z0;
             const double u = std::cos(phi) * dx + std::sin(phi) * dy;
             const double w = -std::sin(phi) * dx + std::cos(phi) * dy;
-            const double r = (u * u) / (e.a * e.a) + (w * w) / (e.b * e.b) + (dz * dz) / (e.c * e.c);
+            const double r =
+                (u * u) / (e.a * e.a) + (w * w) / (e.b * e.b) + (dz * dz) / (e.c * e.c);
             if (r <= 1.0) value += e.intensity;
         }
         return std::clamp(value, 0.0, 1.0) * 255.0;
@@ -103,7 +105,8 @@ std::vector<uint8_t> glass_ball(uint32_t nx, uint32_t ny, uint32_t nz)
     const double n = std::min({nx, ny, nz});
     const double pi = 3.14159265358979323846;
     const double period = n / 8.0, edge = std::max(2.0, n / 32.0);
-    const point glass_centre{0.5 * nx, 0.28 * ny, 0.5 * nz}, cloud_centre{0.5 * nx, 0.64 * ny, 0.5 * nz};
+    const point glass_centre{0.5 * nx, 0.28 * ny, 0.5 * nz},
+        cloud_centre{0.5 * nx, 0.64 * ny, 0.5 * nz};
     return generate(nx, ny, nz, [&](const point& p) {
         // The glass's edge voxels hold their share inside (partial volume, as a scanner sees an
         // edge), which lets the hits lie between samples (rt::crossing).

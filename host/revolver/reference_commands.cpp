@@ -23,10 +23,12 @@ int run_reference(const reference_options& opt)
 {
     const auto wall_start = clock_type::now();
     const loaded_scene l = load(opt.scene);
-    if (l.s.section.enabled) throw run_error("reference: the cross-section has no reference; remove it");
+    if (l.s.section.enabled)
+        throw run_error("reference: the cross-section has no reference; remove it");
     if (l.s.mode.raytrace) {
-        throw run_error("reference: ray tracing has no reference renderer (its surfaces and normals are "
-                        "the machine's own definition); use \"mode\": \"volume\"");
+        throw run_error(
+            "reference: ray tracing has no reference renderer (its surfaces and normals are "
+            "the machine's own definition); use \"mode\": \"volume\"");
     }
     rv::reference::settings settings;
     try {
@@ -35,8 +37,8 @@ int run_reference(const reference_options& opt)
     } catch (const std::invalid_argument& e) {
         throw run_error(std::string("reference: ") + e.what());
     }
-    const rv::reference::volume_view view{{l.v.dims[0], l.v.dims[1], l.v.dims[2]}, l.v.voxel_bytes,
-                                      l.v.voxels.data()};
+    const rv::reference::volume_view view{
+        {l.v.dims[0], l.v.dims[1], l.v.dims[2]}, l.v.voxel_bytes, l.v.voxels.data()};
     const rv::reference::frame f = rv::reference::render(view, l.lut, settings);
     output_set out;
     rv::host::write_exr(out.temp_for(opt.exr_path), f.rgba, f.width, f.height,
@@ -44,16 +46,13 @@ int run_reference(const reference_options& opt)
                          {"revolver:mode", "reference"},
                          {"revolver:model", l.s.model_name},
                          {"revolver:reference_step", std::to_string(opt.step)}});
-    if (!opt.png_path.empty()) rv::host::write_png(out.temp_for(opt.png_path), f.rgba, f.width, f.height);
+    if (!opt.png_path.empty())
+        rv::host::write_png(out.temp_for(opt.png_path), f.rgba, f.width, f.height);
     const nlohmann::json report = {
-        {"scene", l.s.name},
-        {"mode", "reference"},
-        {"model", l.s.model_name},
-        {"projection", l.s.projection},
-        {"step_voxels", opt.step},
-        {"rays", f.rays},
-        {"samples", f.samples},
-        {"wall_seconds", seconds_since(wall_start)},
+        {"scene", l.s.name},       {"mode", "reference"},
+        {"model", l.s.model_name}, {"projection", l.s.projection},
+        {"step_voxels", opt.step}, {"rays", f.rays},
+        {"samples", f.samples},    {"wall_seconds", seconds_since(wall_start)},
     };
     write_report(out, report, opt.report_path);
     return 0;

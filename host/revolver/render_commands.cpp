@@ -43,7 +43,8 @@ int run_render(const render_options& opt)
                          {"revolver:model", l.s.model_name},
                          {"revolver:simulated_ns", std::to_string(info.simulated_ns)}});
     if (!opt.png_path.empty()) rv::host::write_png(out.temp_for(opt.png_path), frame, w, h);
-    if (!opt.trace_path.empty() && rv_vp_trace_write(m.vp(), out.temp_for(opt.trace_path).c_str()) != 0) {
+    if (!opt.trace_path.empty() &&
+        rv_vp_trace_write(m.vp(), out.temp_for(opt.trace_path).c_str()) != 0) {
         throw run_error("cannot write the trace " + opt.trace_path);
     }
     write_report(out, render_report(l, info, figures), opt.report_path);
@@ -87,16 +88,18 @@ int run_orbit(const orbit_options& opt)
         rv::host::write_png(out.temp_for((std::filesystem::path(opt.dir) / name).string()),
                             frames.back(), view.width, view.height);
         out.commit();
-        report["frames"].push_back({{"file", name}, {"angle_deg", 360.0 * k / opt.frames},
-                                    {"simulated_ns", info.simulated_ns}, {"samples", info.samples},
+        report["frames"].push_back({{"file", name},
+                                    {"angle_deg", 360.0 * k / opt.frames},
+                                    {"simulated_ns", info.simulated_ns},
+                                    {"samples", info.samples},
                                     {"wall_seconds", seconds_since(t)}});
         bar.show(static_cast<double>(k + 1) / opt.frames,
                  "frame " + std::to_string(k + 1) + "/" + std::to_string(opt.frames));
         check_interrupt();
     }
     output_set out;
-    rv::host::write_gif(out.temp_for((std::filesystem::path(opt.dir) / "orbit.gif").string()), frames,
-                        v0.width, v0.height, opt.delay_ms);
+    rv::host::write_gif(out.temp_for((std::filesystem::path(opt.dir) / "orbit.gif").string()),
+                        frames, v0.width, v0.height, opt.delay_ms);
     write_report(out, report, (std::filesystem::path(opt.dir) / "orbit.json").string());
     return 0;
 }

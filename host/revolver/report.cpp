@@ -53,8 +53,10 @@ nlohmann::json render_report(const loaded_scene& l, const rv_frame_info& info,
         {"projection", l.s.projection},
         {"lut_index", l.s.index_name},
         {"depth_gradient_shading", l.s.mode.depth_gradient_shading != 0},
-        {"volume", {{"dims", l.v.dims}, {"type", rv::host::voxel_type_name(l.v.file_type)},
-                    {"spacing", {l.s.spacing[0], l.s.spacing[1], l.s.spacing[2]}}}},
+        {"volume",
+         {{"dims", l.v.dims},
+          {"type", rv::host::voxel_type_name(l.v.file_type)},
+          {"spacing", {l.s.spacing[0], l.s.spacing[1], l.s.spacing[2]}}}},
         {"image", {{"width", w}, {"height", h}}},
         {"simulated_ns", info.simulated_ns},
         {"ray_issue_ns", static_cast<double>(info.rays) * info.machine_cycle_ps / 1e3},
@@ -63,16 +65,19 @@ nlohmann::json render_report(const loaded_scene& l, const rv_frame_info& info,
         {"upload_ns", figures.upload_ns},
         {"lut_load_ns", figures.lut_ns},
         {"machine_cycle_ns", info.machine_cycle_ps / 1e3},
-        {"timing", {{"dram_access_ns", l.s.timing.dram_access_ps / 1e3},
-                    {"dram_page_ns", l.s.timing.dram_page_ps / 1e3},
-                    {"layout", name_of(rv::host::k_layout_names, l.s.timing.layout)}}},
+        {"timing",
+         {{"dram_access_ns", l.s.timing.dram_access_ps / 1e3},
+          {"dram_page_ns", l.s.timing.dram_page_ps / 1e3},
+          {"layout", name_of(rv::host::k_layout_names, l.s.timing.layout)}}},
         {"rays", info.rays},
         {"samples", info.samples},
-        {"vmu", {{"memory", name_of(rv::host::k_memory_names, l.s.mode.memory)},
-                 {"sampling", name_of(rv::host::k_sampling_names, l.s.mode.sampling)},
-                 {"bank_conflicts", info.bank_conflicts},
-                 {"conflicts_per_ray", info.rays ? static_cast<double>(info.bank_conflicts) / info.rays : 0.0},
-                 {"stall_cycles", info.stall_cycles}}},
+        {"vmu",
+         {{"memory", name_of(rv::host::k_memory_names, l.s.mode.memory)},
+          {"sampling", name_of(rv::host::k_sampling_names, l.s.mode.sampling)},
+          {"bank_conflicts", info.bank_conflicts},
+          {"conflicts_per_ray",
+           info.rays ? static_cast<double>(info.bank_conflicts) / info.rays : 0.0},
+          {"stall_cycles", info.stall_cycles}}},
         {"transactions", count_difference(figures.counts_before, figures.counts_after)},
         {"transactions_total", count_difference({}, figures.counts_after)},
         {"render_wall_seconds", figures.render_wall_seconds},
@@ -129,6 +134,9 @@ void csv_output::finish()
     if (!m_file) throw run_error("cannot write " + m_path);
 }
 
-std::ostream& csv_output::stream() { return m_path.empty() ? std::cout : m_file; }
+std::ostream& csv_output::stream()
+{
+    return m_path.empty() ? std::cout : m_file;
+}
 
 } // namespace rv::cli

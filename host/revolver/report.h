@@ -30,7 +30,7 @@ struct render_figures {
     double upload_ns = 0, lut_ns = 0;
     transaction_counts counts_before, counts_after; // around the frame
     double render_wall_seconds = 0;
-    clock_type::time_point wall_start;              // of the whole run
+    clock_type::time_point wall_start; // of the whole run
 };
 // The render report; its "wall_seconds" is the time since figures.wall_start.
 nlohmann::json render_report(const loaded_scene& l, const rv_frame_info& info,

@@ -31,12 +31,14 @@ scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const 
     read_volume(top.child("volume"), base_dir, s);
     const std::string model = top.has("model") ? top.name("model", k_model_names) : "discrete";
     const std::string mode = top.has("mode") ? top.text("mode", {"volume", "raytrace"}) : "volume";
-    if (top.has("raytrace") && mode != "raytrace") top.fail("needs \"mode\": \"raytrace\"", "raytrace");
+    if (top.has("raytrace") && mode != "raytrace")
+        top.fail("needs \"mode\": \"raytrace\"", "raytrace");
     read_lut(top.child("lut"), s);
     read_camera(top.child("camera"), s);
     if (model == "discrete" && s.index_name == "interpolated") {
         top.fail("\"interpolated\" needs the continuous model (the discrete model has no "
-                 "interpolated value)", "lut.index");
+                 "interpolated value)",
+                 "lut.index");
     }
     set_model(s, model);
     set_projection(s, s.projection);
@@ -61,7 +63,8 @@ scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const 
             if (!t.has(key)) return fallback;
             const double ns = t.number(key);
             const double v = std::round(ns * 1e3);
-            if (!(v >= 1.0 && v <= RV_DRAM_TIME_MAX_PS)) t.fail("must be in 0.001 .. 1000000 ns", key);
+            if (!(v >= 1.0 && v <= RV_DRAM_TIME_MAX_PS))
+                t.fail("must be in 0.001 .. 1000000 ns", key);
             return static_cast<uint32_t>(v);
         };
         s.timing.dram_access_ps = ps("dram_access_ns", RV_DRAM_ACCESS_PS);
@@ -77,7 +80,8 @@ scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const 
             const reader pl(planes[i], "cut_planes[" + std::to_string(i) + "]", top.origin());
             pl.allow({"point", "normal"});
             const auto q = pl.vec3("point"), n = pl.vec3("normal");
-            if (n[0] == 0 && n[1] == 0 && n[2] == 0) pl.fail("must not be the zero vector", "normal");
+            if (n[0] == 0 && n[1] == 0 && n[2] == 0)
+                pl.fail("must not be the zero vector", "normal");
             rv_plane p{};
             for (int k = 0; k < 3; ++k) {
                 p.point[k] = static_cast<float>(q[k]);
@@ -131,7 +135,8 @@ scene load_scene(const std::string& path)
     try {
         doc = nlohmann::json::parse(in);
     } catch (const nlohmann::json::parse_error& e) {
-        throw scene_error(path + ": not valid JSON (NaN and Infinity are not JSON numbers): " + e.what());
+        throw scene_error(path +
+                          ": not valid JSON (NaN and Infinity are not JSON numbers): " + e.what());
     }
     const std::filesystem::path p(path);
     scene s = parse_scene(doc, p.parent_path().string(), path);
@@ -149,23 +154,26 @@ nlohmann::json default_scene_json()
         {"mode", "volume"},
         // The phantom's ventricles (0) clear, brain (51) a faint blue-grey, the small features
         // (76) orange, the skull (255) ivory.
-        {"lut", {{"index", "value"},
-                 {"points", {{0, 0, 0, 0, 0, 1},
-                             {40, 0.2, 0.3, 0.5, 0.0, 1},
-                             {51, 0.35, 0.5, 0.9, 0.004, 1},
-                             {64, 0.5, 0.5, 0.7, 0.004, 1},
-                             {76, 1.0, 0.45, 0.1, 0.06, 1},
-                             {120, 1.0, 0.6, 0.2, 0.06, 1},
-                             {200, 0.9, 0.85, 0.75, 0.02, 1},
-                             {255, 1.0, 0.95, 0.85, 0.03, 1}}}}},
-        {"camera", {{"projection", "perspective"},
-                    {"eye", {435.2, -230.4, 281.6}},
-                    {"center", {128, 128, 128}},
-                    {"up", {0, 0, 1}},
-                    {"fov_deg", 30},
-                    {"view_height", 281.6},
-                    {"width", 512},
-                    {"height", 512}}},
+        {"lut",
+         {{"index", "value"},
+          {"points",
+           {{0, 0, 0, 0, 0, 1},
+            {40, 0.2, 0.3, 0.5, 0.0, 1},
+            {51, 0.35, 0.5, 0.9, 0.004, 1},
+            {64, 0.5, 0.5, 0.7, 0.004, 1},
+            {76, 1.0, 0.45, 0.1, 0.06, 1},
+            {120, 1.0, 0.6, 0.2, 0.06, 1},
+            {200, 0.9, 0.85, 0.75, 0.02, 1},
+            {255, 1.0, 0.95, 0.85, 0.03, 1}}}}},
+        {"camera",
+         {{"projection", "perspective"},
+          {"eye", {435.2, -230.4, 281.6}},
+          {"center", {128, 128, 128}},
+          {"up", {0, 0, 1}},
+          {"fov_deg", 30},
+          {"view_height", 281.6},
+          {"width", 512},
+          {"height", 512}}},
         {"shading", {{"depth_gradient", false}}},
         {"background", {0.02, 0.02, 0.02}},
     };

@@ -32,10 +32,10 @@ struct scene {
     // Volume: a file (raw or NRRD) or a generated phantom.
     // raw: dims and type from the scene; nrrd: any file with a header (NRRD, NIfTI, MetaImage).
     enum class source { raw, nrrd, phantom } volume_source = source::phantom;
-    std::string volume_path;           // resolved against the scene file's folder
-    std::array<uint32_t, 3> dims{};    // raw and phantom
-    voxel_type type = voxel_type::u8;  // raw
-    std::string phantom;               // "shepp-logan"
+    std::string volume_path;          // resolved against the scene file's folder
+    std::array<uint32_t, 3> dims{};   // raw and phantom
+    voxel_type type = voxel_type::u8; // raw
+    std::string phantom;              // "shepp-logan"
     std::string model_name = "discrete";
     std::string index_name = "value";
     std::vector<lut_point> lut_points;

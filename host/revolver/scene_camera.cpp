@@ -41,7 +41,8 @@ void read_camera(const reader& r, scene& s)
     }
     if (s.projection == "perspective") {
         const double fov = r.number("fov_deg");
-        if (!(fov > 0.0 && fov < 180.0)) r.fail("must be in (0, 180) degrees, got " + json(fov).dump(), "fov_deg");
+        if (!(fov > 0.0 && fov < 180.0))
+            r.fail("must be in (0, 180) degrees, got " + json(fov).dump(), "fov_deg");
         v.fov_deg = static_cast<float>(fov);
         v.view_height = r.has("view_height") ? static_cast<float>(r.number("view_height")) : 1.0f;
     } else {
@@ -49,7 +50,8 @@ void read_camera(const reader& r, scene& s)
         if (!(h > 0.0)) r.fail("must be > 0", "view_height");
         v.view_height = static_cast<float>(h);
         v.fov_deg = r.has("fov_deg") ? static_cast<float>(r.number("fov_deg")) : 30.0f;
-        if (!(v.fov_deg > 0.0f && v.fov_deg < 180.0f)) r.fail("must be in (0, 180) degrees", "fov_deg");
+        if (!(v.fov_deg > 0.0f && v.fov_deg < 180.0f))
+            r.fail("must be in (0, 180) degrees", "fov_deg");
     }
     v.width = r.integer("width", 1, RV_MAX_IMAGE_SIDE);
     v.height = r.integer("height", 1, RV_MAX_IMAGE_SIDE);
@@ -58,7 +60,8 @@ void read_camera(const reader& r, scene& s)
 void read_raytrace(const reader& top, scene& s)
 {
     s.mode.raytrace = 1;
-    if (!top.has("raytrace")) top.fail("is missing: ray tracing needs at least \"delta\"", "raytrace");
+    if (!top.has("raytrace"))
+        top.fail("is missing: ray tracing needs at least \"delta\"", "raytrace");
     const reader rt = top.child("raytrace");
     rt.allow({"delta", "max_bounces", "skip", "weighting", "reflect", "transmit"});
     const double delta = rt.number("delta");
@@ -116,7 +119,8 @@ void check_mode(const reader& top, const scene& s)
 void set_model(scene& s, const std::string& model)
 {
     const std::optional<rv_model> value = value_of(k_model_names, model);
-    if (!value) throw scene_error("model \"" + model + "\" is not one of " + name_list(k_model_names));
+    if (!value)
+        throw scene_error("model \"" + model + "\" is not one of " + name_list(k_model_names));
     if (model == "discrete" && s.index_name == "interpolated") {
         throw scene_error("lut.index \"interpolated\" needs the continuous model (the discrete "
                           "model has no interpolated value)");

@@ -11,9 +11,9 @@ namespace rv::cli {
 
 rv::host::scene scene_of(const scene_options& o)
 {
-    rv::host::scene s = o.path.empty()
-                            ? rv::host::parse_scene(rv::host::default_scene_json(), ".", "default scene")
-                            : rv::host::load_scene(o.path);
+    rv::host::scene s =
+        o.path.empty() ? rv::host::parse_scene(rv::host::default_scene_json(), ".", "default scene")
+                       : rv::host::load_scene(o.path);
     if (!o.model.empty()) rv::host::set_model(s, o.model);
     if (!o.projection.empty()) rv::host::set_projection(s, o.projection);
     if (o.size != 0) s.view.width = s.view.height = o.size;
@@ -46,7 +46,8 @@ void prepare(session& m, const loaded_scene& l, double& upload_ns, double& lut_n
     check(rv_set_mode(m.dev(), &l.s.mode), "mode");
     check(rv_set_timing(m.dev(), &l.s.timing), "timing");
     check(rv_set_spacing(m.dev(), l.s.spacing), "spacing");
-    check(rv_set_cut_planes(m.dev(), l.s.cut_planes.data(), static_cast<uint32_t>(l.s.cut_planes.size())),
+    check(rv_set_cut_planes(m.dev(), l.s.cut_planes.data(),
+                            static_cast<uint32_t>(l.s.cut_planes.size())),
           "cut planes");
     check(rv_set_section(m.dev(), &l.s.section), "cross-section");
     if (l.s.mode.raytrace) check(rv_set_raytrace(m.dev(), &l.s.raytrace), "ray tracing");
@@ -60,12 +61,15 @@ namespace {
 double expected_frame_ns(const loaded_scene& l)
 {
     const rv_timing& t = l.s.timing;
-    const double cycle_ns = rv_machine_cycle_ps(l.s.mode.model == RV_CONTINUOUS, t.dram_access_ps,
-                                                 t.dram_page_ps, static_cast<uint32_t>(t.layout),
-                                                 l.s.mode.raytrace != 0) / 1e3;
+    const double cycle_ns =
+        rv_machine_cycle_ps(l.s.mode.model == RV_CONTINUOUS, t.dram_access_ps, t.dram_page_ps,
+                            static_cast<uint32_t>(t.layout), l.s.mode.raytrace != 0) /
+        1e3;
     // Ray tracing: the worst case, 2^(b+1) - 1 rays a pixel (the display shows the share of it).
     const double rays_per_pixel = l.s.mode.raytrace ? (2u << l.s.raytrace.max_bounces) - 1 : 1;
-    return (static_cast<double>(l.s.view.width) * l.s.view.height * rays_per_pixel + RV_PIPELINE_LATENCY_CYCLES) * cycle_ns;
+    return (static_cast<double>(l.s.view.width) * l.s.view.height * rays_per_pixel +
+            RV_PIPELINE_LATENCY_CYCLES) *
+           cycle_ns;
 }
 
 } // namespace

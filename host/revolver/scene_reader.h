@@ -58,7 +58,10 @@ public:
         return m_node.at(key);
     }
     reader child(const char* key) const { return reader(at(key), sub(key), m_origin); }
-    std::string sub(const std::string& key) const { return m_path.empty() ? key : m_path + "." + key; }
+    std::string sub(const std::string& key) const
+    {
+        return m_path.empty() ? key : m_path + "." + key;
+    }
 
     double number(const char* key) const { return number_of(at(key), key); }
     double number(const char* key, double fallback) const
@@ -79,7 +82,8 @@ public:
         const long long n = v.get<long long>();
         if (n < lo || n > hi) {
             fail("must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " +
-                     std::to_string(n), key);
+                     std::to_string(n),
+                 key);
         }
         return static_cast<uint32_t>(n);
     }
@@ -126,7 +130,8 @@ public:
         const json& v = at(key);
         if (!v.is_array() || v.size() != 3) fail("must be an array of 3 numbers", key);
         std::array<double, 3> out{};
-        for (int i = 0; i < 3; ++i) out[i] = number_of(v[i], std::string(key) + "[" + std::to_string(i) + "]");
+        for (int i = 0; i < 3; ++i)
+            out[i] = number_of(v[i], std::string(key) + "[" + std::to_string(i) + "]");
         return out;
     }
     std::array<uint32_t, 3> dims(const char* key) const
@@ -138,7 +143,8 @@ public:
             if (!v[i].is_number_integer() || v[i].get<long long>() < 1 ||
                 v[i].get<long long>() > k_max_side) {
                 fail("sides must be integers in 1.." + std::to_string(k_max_side) +
-                         " (the machine has 512 nodes)", key);
+                         " (the machine has 512 nodes)",
+                     key);
             }
             out[i] = v[i].get<uint32_t>();
         }

@@ -39,7 +39,8 @@ void read_volume(const reader& r, const std::string& base_dir, scene& s)
     if (r.has("phantom") == r.has("file")) r.fail("give either \"file\" or \"phantom\"");
     if (r.has("phantom")) {
         s.volume_source = scene::source::phantom;
-        s.phantom = r.text("phantom", {"shepp-logan", "radial-ball", "nested-shells", "glass-ball"});
+        s.phantom =
+            r.text("phantom", {"shepp-logan", "radial-ball", "nested-shells", "glass-ball"});
         s.dims = r.dims("dims");
         if (r.has("type") && r.text("type") != "uint8") r.fail("a phantom is uint8", "type");
         return;
@@ -51,7 +52,8 @@ void read_volume(const reader& r, const std::string& base_dir, scene& s)
     std::transform(name.begin(), name.end(), name.begin(), ::tolower);
     if (loader_for(name) != nullptr) {
         s.volume_source = scene::source::nrrd; // a file whose header gives dims and type
-        if (r.has("dims") || r.has("type")) r.fail("this file's header gives dims and type; remove them here");
+        if (r.has("dims") || r.has("type"))
+            r.fail("this file's header gives dims and type; remove them here");
         return;
     }
     s.volume_source = scene::source::raw;
@@ -68,15 +70,19 @@ void read_lut(const reader& r, scene& s)
     r.allow({"index", "points"});
     s.index_name = r.has("index") ? r.name("index", k_lut_index_names) : "value";
     const json& points = r.at("points");
-    if (!points.is_array() || points.empty()) r.fail("must be a non-empty array of points", "points");
+    if (!points.is_array() || points.empty())
+        r.fail("must be a non-empty array of points", "points");
     for (size_t i = 0; i < points.size(); ++i) {
         const std::string key = "points[" + std::to_string(i) + "]";
         const json& p = points[i];
         if (!p.is_array() || (p.size() != 5 && p.size() != 6)) {
-            r.fail("must be [value, r, g, b, opacity] or [value, r, g, b, opacity, refractive_index]", key);
+            r.fail(
+                "must be [value, r, g, b, opacity] or [value, r, g, b, opacity, refractive_index]",
+                key);
         }
         double v[6] = {0, 0, 0, 0, 0, 1.0};
-        for (size_t j = 0; j < p.size(); ++j) v[j] = r.number_of(p[j], key + "[" + std::to_string(j) + "]");
+        for (size_t j = 0; j < p.size(); ++j)
+            v[j] = r.number_of(p[j], key + "[" + std::to_string(j) + "]");
         const lut_point pt{v[0], v[1], v[2], v[3], v[4], v[5]};
         if (pt.r < 0 || pt.g < 0 || pt.b < 0) r.fail("colours must be >= 0", key);
         if (pt.opacity < 0 || pt.opacity > 1) r.fail("opacity must be in [0, 1]", key);
@@ -128,14 +134,17 @@ std::vector<rv_lut_entry> build_lut(const scene& s, const volume& v)
         // The table index in the data's own units (file value, then NIfTI's scaling).
         const double value = v.slope * (static_cast<double>(i) - v.value_offset) + v.intercept;
         // The first point above the value; clamped to the first and last point.
-        const auto above = std::upper_bound(pts.begin(), pts.end(), value,
-                                            [](double x, const lut_point& p) { return x < p.value; });
+        const auto above =
+            std::upper_bound(pts.begin(), pts.end(), value,
+                             [](double x, const lut_point& p) { return x < p.value; });
         const lut_point& a = above == pts.begin() ? pts.front() : *(above - 1);
         const lut_point& b = above == pts.end() ? pts.back() : *above;
-        const double f = b.value > a.value ? std::clamp((value - a.value) / (b.value - a.value), 0.0, 1.0) : 0.0;
+        const double f =
+            b.value > a.value ? std::clamp((value - a.value) / (b.value - a.value), 0.0, 1.0) : 0.0;
         auto mix = [f](double p, double q) { return static_cast<float>(p + f * (q - p)); };
-        lut[i] = rv_lut_entry{mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b), mix(a.opacity, b.opacity),
-                              mix(a.refractive_index, b.refractive_index)};
+        lut[i] =
+            rv_lut_entry{mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b), mix(a.opacity, b.opacity),
+                         mix(a.refractive_index, b.refractive_index)};
     }
     return lut;
 }

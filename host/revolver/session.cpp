@@ -28,10 +28,16 @@ void check(rv_status st, const std::string& what)
 // kernel has switched stacks upsets AddressSanitizer, and there is nothing else to undo.
 namespace {
 volatile std::sig_atomic_t g_interrupted = 0;
-extern "C" void on_interrupt(int) { g_interrupted = 1; }
+extern "C" void on_interrupt(int)
+{
+    g_interrupted = 1;
+}
 } // namespace
 
-void catch_interrupts() { std::signal(SIGINT, on_interrupt); }
+void catch_interrupts()
+{
+    std::signal(SIGINT, on_interrupt);
+}
 
 void check_interrupt()
 {
@@ -48,9 +54,9 @@ void progress::show(double fraction, const std::string& detail)
 {
     if (!m_tty) return;
     const int width = 30, done = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * width);
-    std::fprintf(stderr, "\r%s [%s%s] %3.0f%% %s   ", m_label.c_str(), std::string(done, '#').c_str(),
-                 std::string(width - done, '.').c_str(), 100 * std::clamp(fraction, 0.0, 1.0),
-                 detail.c_str());
+    std::fprintf(stderr, "\r%s [%s%s] %3.0f%% %s   ", m_label.c_str(),
+                 std::string(done, '#').c_str(), std::string(width - done, '.').c_str(),
+                 100 * std::clamp(fraction, 0.0, 1.0), detail.c_str());
     std::fflush(stderr);
     m_shown = true;
 }
@@ -64,7 +70,8 @@ session::session()
 {
     char error[256] = "";
     m_vp = rv_vp_create(nullptr, error, sizeof error);
-    if (m_vp == nullptr) throw run_error(std::string("cannot build the virtual platform: ") + error);
+    if (m_vp == nullptr)
+        throw run_error(std::string("cannot build the virtual platform: ") + error);
     const rv_status st = rv_open(&m_dev, rv_vp_hal(m_vp));
     if (st != RV_OK) {
         rv_vp_destroy(m_vp);

@@ -24,7 +24,8 @@ uint64_t voxel_count(const std::string& what, const std::array<uint32_t, 3>& dim
                               " is outside 1.." + std::to_string(max_side);
             if (max_side == k_max_side) {
                 why += " (the machine has " + std::to_string(k_max_side) +
-                       " nodes; halve the volume with `revolver resample " + what + " -o OUT.nrrd`)";
+                       " nodes; halve the volume with `revolver resample " + what +
+                       " -o OUT.nrrd`)";
             }
             throw volume_error(why);
         }
@@ -36,7 +37,8 @@ std::vector<uint8_t> read_all(const std::string& path)
 {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw volume_error(path + ": cannot open (" + std::strerror(errno) + ")");
-    std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                               std::istreambuf_iterator<char>());
     if (in.bad()) throw volume_error(path + ": read error");
     return bytes;
 }

@@ -15,7 +15,10 @@
 
 namespace rv::host::detail {
 
-inline unsigned file_bytes_of(voxel_type t) { return t == voxel_type::u8 ? 1u : 2u; }
+inline unsigned file_bytes_of(voxel_type t)
+{
+    return t == voxel_type::u8 ? 1u : 2u;
+}
 
 // The voxel count of dims; a volume_error naming `what` if a side is outside 1..max_side (with
 // the way out, `revolver resample`, when the limit is the machine's).

@@ -38,9 +38,9 @@ struct volume {
     // The data's own units (e.g. Hounsfield) of a stored value v: slope (v - value_offset) +
     // intercept (NIfTI's scl_slope / scl_inter; 1 and 0 elsewhere).
     double slope = 1.0, intercept = 0.0;
-    std::string format;                           // "raw", "nrrd", "nifti", "metaimage", "phantom"
-    std::string orientation;                      // what the header says (reported, not applied)
-    std::string stored_from;                      // a wider file type mapped onto 16 bits, if any
+    std::string format;      // "raw", "nrrd", "nifti", "metaimage", "phantom"
+    std::string orientation; // what the header says (reported, not applied)
+    std::string stored_from; // a wider file type mapped onto 16 bits, if any
 };
 
 constexpr uint32_t k_max_side = 512; // the VMU has 512 nodes (s.4.2.2)

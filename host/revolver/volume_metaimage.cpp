@@ -31,7 +31,8 @@ volume load_metaimage(const std::string& path, const volume_load_options& option
         pos = end < file.size() ? end + 1 : end;
         const size_t eq = line.find('=');
         if (trim(line).empty()) continue;
-        if (eq == std::string::npos) throw volume_error(path + ": malformed MetaImage line \"" + line + "\"");
+        if (eq == std::string::npos)
+            throw volume_error(path + ": malformed MetaImage line \"" + line + "\"");
         const std::string key = trim(line.substr(0, eq)), value = trim(line.substr(eq + 1));
         fields[key] = value;
         if (key == "ElementDataFile") {
@@ -48,7 +49,8 @@ volume load_metaimage(const std::string& path, const volume_load_options& option
     };
     if (!found_data) throw volume_error(path + ": MetaImage header has no ElementDataFile");
     if (fields.count("NDims") && field("NDims") != "3") {
-        throw volume_error(path + ": MetaImage NDims is " + field("NDims") + ", only 3 is supported");
+        throw volume_error(path + ": MetaImage NDims is " + field("NDims") +
+                           ", only 3 is supported");
     }
     std::array<uint32_t, 3> dims{};
     {
@@ -56,7 +58,8 @@ volume load_metaimage(const std::string& path, const volume_load_options& option
         for (auto& d : dims) {
             long long n = 0;
             if (!(s >> n) || n <= 0 || n > 0xFFFFFFFFLL) {
-                throw volume_error(path + ": MetaImage DimSize \"" + field("DimSize") + "\" is not 3 positive integers");
+                throw volume_error(path + ": MetaImage DimSize \"" + field("DimSize") +
+                                   "\" is not 3 positive integers");
             }
             d = static_cast<uint32_t>(n);
         }
@@ -64,12 +67,18 @@ volume load_metaimage(const std::string& path, const volume_load_options& option
     voxel_count(path, dims, options);
     const std::string& et = field("ElementType");
     voxel_type type;
-    if (et == "MET_UCHAR") type = voxel_type::u8;
-    else if (et == "MET_SHORT") type = voxel_type::i16;
-    else if (et == "MET_USHORT") type = voxel_type::u16;
-    else throw volume_error(path + ": MetaImage ElementType " + et + " is not supported (MET_UCHAR, MET_SHORT, MET_USHORT)");
+    if (et == "MET_UCHAR")
+        type = voxel_type::u8;
+    else if (et == "MET_SHORT")
+        type = voxel_type::i16;
+    else if (et == "MET_USHORT")
+        type = voxel_type::u16;
+    else
+        throw volume_error(path + ": MetaImage ElementType " + et +
+                           " is not supported (MET_UCHAR, MET_SHORT, MET_USHORT)");
     if (fields.count("ElementNumberOfChannels") && fields["ElementNumberOfChannels"] != "1") {
-        throw volume_error(path + ": MetaImage with " + fields["ElementNumberOfChannels"] + " channels is not supported");
+        throw volume_error(path + ": MetaImage with " + fields["ElementNumberOfChannels"] +
+                           " channels is not supported");
     }
     auto is_true = [](const std::string& v) { return v == "True" || v == "true" || v == "1"; };
     bool big_endian = false;
@@ -84,7 +93,8 @@ volume load_metaimage(const std::string& path, const volume_load_options& option
         raw.assign(file.begin() + static_cast<ptrdiff_t>(data_start), file.end());
     } else {
         if (data_file == "LIST" || data_file.find('%') != std::string::npos) {
-            throw volume_error(path + ": MetaImage ElementDataFile lists and patterns are not supported");
+            throw volume_error(path +
+                               ": MetaImage ElementDataFile lists and patterns are not supported");
         }
         std::filesystem::path p(data_file);
         if (p.is_relative()) p = std::filesystem::path(path).parent_path() / p;
@@ -94,7 +104,8 @@ volume load_metaimage(const std::string& path, const volume_load_options& option
     if (fields.count("HeaderSize")) {
         const long long skip = std::atoll(fields["HeaderSize"].c_str());
         if (skip < 0) throw volume_error(path + ": MetaImage HeaderSize -1 is not supported");
-        if (static_cast<size_t>(skip) > raw.size()) throw volume_error(what + ": HeaderSize is past the end of the data");
+        if (static_cast<size_t>(skip) > raw.size())
+            throw volume_error(what + ": HeaderSize is past the end of the data");
         raw.erase(raw.begin(), raw.begin() + skip);
     }
     const uint64_t expected = voxel_count(path, dims, options) * file_bytes_of(type);
@@ -108,7 +119,9 @@ volume load_metaimage(const std::string& path, const volume_load_options& option
     }
     v.format = "metaimage";
     for (const char* key : {"AnatomicalOrientation", "TransformMatrix", "Offset"}) {
-        if (fields.count(key)) v.orientation += std::string(v.orientation.empty() ? "" : "; ") + key + " = " + fields[key];
+        if (fields.count(key))
+            v.orientation +=
+                std::string(v.orientation.empty() ? "" : "; ") + key + " = " + fields[key];
     }
     return v;
 }

@@ -24,12 +24,14 @@ volume load_nifti(const std::string& path, const volume_load_options& options)
                            " bytes, the header alone is 348)");
     }
     auto u32 = [&](size_t o, bool swap) {
-        uint32_t v = file[o] | (file[o + 1] << 8) | (file[o + 2] << 16) | (static_cast<uint32_t>(file[o + 3]) << 24);
+        uint32_t v = file[o] | (file[o + 1] << 8) | (file[o + 2] << 16) |
+                     (static_cast<uint32_t>(file[o + 3]) << 24);
         return swap ? __builtin_bswap32(v) : v;
     };
     bool swap = false;
     if (u32(0, false) != 348) {
-        if (u32(0, true) != 348) throw volume_error(path + ": not a NIfTI-1 file (sizeof_hdr is not 348)");
+        if (u32(0, true) != 348)
+            throw volume_error(path + ": not a NIfTI-1 file (sizeof_hdr is not 348)");
         swap = true;
     }
     auto i16 = [&](size_t o) {
@@ -45,20 +47,25 @@ volume load_nifti(const std::string& path, const volume_load_options& options)
     };
     const std::string magic(reinterpret_cast<const char*>(file.data()) + 344, 3);
     if (magic != "n+1" && magic != "ni1") {
-        throw volume_error(path + ": NIfTI magic is not n+1 or ni1 (NIfTI-2 and Analyze are not supported)");
+        throw volume_error(
+            path + ": NIfTI magic is not n+1 or ni1 (NIfTI-2 and Analyze are not supported)");
     }
     const int ndim = i16(40);
-    if (ndim < 3 || ndim > 7) throw volume_error(path + ": NIfTI dim[0] is " + std::to_string(ndim) + ", need 3");
+    if (ndim < 3 || ndim > 7)
+        throw volume_error(path + ": NIfTI dim[0] is " + std::to_string(ndim) + ", need 3");
     for (int d = 4; d <= ndim; ++d) {
         if (i16(40 + 2 * d) > 1) {
             throw volume_error(path + ": NIfTI dim[" + std::to_string(d) + "] is " +
-                               std::to_string(i16(40 + 2 * d)) + ": only one 3D volume is supported");
+                               std::to_string(i16(40 + 2 * d)) +
+                               ": only one 3D volume is supported");
         }
     }
     std::array<uint32_t, 3> dims{};
     for (int a = 0; a < 3; ++a) {
         const int n = i16(42 + 2 * a);
-        if (n <= 0) throw volume_error(path + ": NIfTI dim[" + std::to_string(a + 1) + "] is " + std::to_string(n));
+        if (n <= 0)
+            throw volume_error(path + ": NIfTI dim[" + std::to_string(a + 1) + "] is " +
+                               std::to_string(n));
         dims[a] = static_cast<uint32_t>(n);
     }
     const int datatype = i16(70);
@@ -71,11 +78,26 @@ volume load_nifti(const std::string& path, const volume_load_options& options)
     case 2: type = voxel_type::u8; break;
     case 4: type = voxel_type::i16; break;
     case 512: type = voxel_type::u16; break;
-    case 256: wide_bytes = 1; wide_name = "int8"; break;
-    case 8: wide_bytes = 4; wide_name = "int32"; break;
-    case 768: wide_bytes = 4; wide_name = "uint32"; break;
-    case 16: wide_bytes = 4; wide_name = "float32"; break;
-    case 64: wide_bytes = 8; wide_name = "float64"; break;
+    case 256:
+        wide_bytes = 1;
+        wide_name = "int8";
+        break;
+    case 8:
+        wide_bytes = 4;
+        wide_name = "int32";
+        break;
+    case 768:
+        wide_bytes = 4;
+        wide_name = "uint32";
+        break;
+    case 16:
+        wide_bytes = 4;
+        wide_name = "float32";
+        break;
+    case 64:
+        wide_bytes = 8;
+        wide_name = "float64";
+        break;
     default:
         throw volume_error(path + ": NIfTI datatype " + std::to_string(datatype) +
                            " is not supported (2 uint8, 4 int16, 8 int32, 16 float32, 64 float64, "
@@ -87,16 +109,19 @@ volume load_nifti(const std::string& path, const volume_load_options& options)
     if (magic == "n+1") {
         const float vox_offset = f32(108);
         if (!(vox_offset >= 348.0f) || vox_offset > static_cast<float>(file.size())) {
-            throw volume_error(path + ": NIfTI vox_offset " + std::to_string(vox_offset) + " is outside the file");
+            throw volume_error(path + ": NIfTI vox_offset " + std::to_string(vox_offset) +
+                               " is outside the file");
         }
         data.assign(file.begin() + static_cast<ptrdiff_t>(vox_offset), file.end());
         // A single file may carry padding or extensions after the voxels: take what is needed.
-        const uint64_t need = voxel_count(path, dims, options) * (wide_bytes ? wide_bytes : file_bytes_of(type));
+        const uint64_t need =
+            voxel_count(path, dims, options) * (wide_bytes ? wide_bytes : file_bytes_of(type));
         if (data.size() > need) data.resize(need);
     } else {
         std::string img = path;
         const size_t dot = img.rfind(".hdr");
-        if (dot == std::string::npos) throw volume_error(path + ": a ni1 header must be a .hdr with its .img");
+        if (dot == std::string::npos)
+            throw volume_error(path + ": a ni1 header must be a .hdr with its .img");
         img.replace(dot, 4, ".img");
         what = img;
         data = read_maybe_gzip(img);
@@ -107,9 +132,10 @@ volume load_nifti(const std::string& path, const volume_load_options& options)
     } else {
         const uint64_t count = voxel_count(path, dims, options);
         if (data.size() < count * wide_bytes) {
-            throw volume_error(what + ": truncated: " + std::to_string(data.size()) + " bytes of voxel data, " +
-                               wide_name + " " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) +
-                               "x" + std::to_string(dims[2]) + " needs " + std::to_string(count * wide_bytes));
+            throw volume_error(
+                what + ": truncated: " + std::to_string(data.size()) + " bytes of voxel data, " +
+                wide_name + " " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" +
+                std::to_string(dims[2]) + " needs " + std::to_string(count * wide_bytes));
         }
         std::vector<double> x(count);
         for (uint64_t i = 0; i < count; ++i) {
@@ -118,16 +144,38 @@ volume load_nifti(const std::string& path, const volume_load_options& options)
             if (swap) std::reverse(b, b + wide_bytes);
             switch (datatype) {
             case 256: x[i] = static_cast<int8_t>(b[0]); break;
-            case 8: { int32_t t; std::memcpy(&t, b, 4); x[i] = t; break; }
-            case 768: { uint32_t t; std::memcpy(&t, b, 4); x[i] = t; break; }
-            case 16: { float t; std::memcpy(&t, b, 4); x[i] = t; break; }
-            default: { double t; std::memcpy(&t, b, 8); x[i] = t; break; }
+            case 8: {
+                int32_t t;
+                std::memcpy(&t, b, 4);
+                x[i] = t;
+                break;
+            }
+            case 768: {
+                uint32_t t;
+                std::memcpy(&t, b, 4);
+                x[i] = t;
+                break;
+            }
+            case 16: {
+                float t;
+                std::memcpy(&t, b, 4);
+                x[i] = t;
+                break;
+            }
+            default: {
+                double t;
+                std::memcpy(&t, b, 8);
+                x[i] = t;
+                break;
+            }
             }
             if (!std::isfinite(x[i])) {
-                throw volume_error(what + ": voxel " + std::to_string(i) + " is not a finite number");
+                throw volume_error(what + ": voxel " + std::to_string(i) +
+                                   " is not a finite number");
             }
         }
-        const double lo = *std::min_element(x.begin(), x.end()), hi = *std::max_element(x.begin(), x.end());
+        const double lo = *std::min_element(x.begin(), x.end()),
+                     hi = *std::max_element(x.begin(), x.end());
         const double step = hi > lo ? (hi - lo) / 65535.0 : 1.0;
         v.dims = dims;
         v.file_type = voxel_type::u16;
@@ -153,7 +201,8 @@ volume load_nifti(const std::string& path, const volume_load_options& options)
         v.slope = slope * v.slope;
     }
     v.format = "nifti";
-    v.orientation = "qform_code " + std::to_string(i16(252)) + ", sform_code " + std::to_string(i16(254));
+    v.orientation =
+        "qform_code " + std::to_string(i16(252)) + ", sform_code " + std::to_string(i16(254));
     return v;
 }
 

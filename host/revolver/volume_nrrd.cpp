@@ -25,15 +25,21 @@ namespace {
 
 voxel_type nrrd_type(const std::string& path, const std::string& t)
 {
-    static const std::map<std::string, voxel_type> names = {
-        {"uchar", voxel_type::u8},          {"unsigned char", voxel_type::u8},
-        {"uint8", voxel_type::u8},          {"uint8_t", voxel_type::u8},
-        {"ushort", voxel_type::u16},        {"unsigned short", voxel_type::u16},
-        {"unsigned short int", voxel_type::u16}, {"uint16", voxel_type::u16},
-        {"uint16_t", voxel_type::u16},      {"short", voxel_type::i16},
-        {"short int", voxel_type::i16},     {"signed short", voxel_type::i16},
-        {"signed short int", voxel_type::i16}, {"int16", voxel_type::i16},
-        {"int16_t", voxel_type::i16}};
+    static const std::map<std::string, voxel_type> names = {{"uchar", voxel_type::u8},
+                                                            {"unsigned char", voxel_type::u8},
+                                                            {"uint8", voxel_type::u8},
+                                                            {"uint8_t", voxel_type::u8},
+                                                            {"ushort", voxel_type::u16},
+                                                            {"unsigned short", voxel_type::u16},
+                                                            {"unsigned short int", voxel_type::u16},
+                                                            {"uint16", voxel_type::u16},
+                                                            {"uint16_t", voxel_type::u16},
+                                                            {"short", voxel_type::i16},
+                                                            {"short int", voxel_type::i16},
+                                                            {"signed short", voxel_type::i16},
+                                                            {"signed short int", voxel_type::i16},
+                                                            {"int16", voxel_type::i16},
+                                                            {"int16_t", voxel_type::i16}};
     auto it = names.find(t);
     if (it == names.end()) {
         throw volume_error(path + ": NRRD type \"" + t +
@@ -58,8 +64,8 @@ volume load_nrrd(const std::string& path, const volume_load_options& options)
         return true;
     };
     std::string line;
-    if (!next_line(line) || line.rfind("NRRD000", 0) != 0 || line.size() != 8 ||
-        line[7] < '1' || line[7] > '5') {
+    if (!next_line(line) || line.rfind("NRRD000", 0) != 0 || line.size() != 8 || line[7] < '1' ||
+        line[7] > '5') {
         throw volume_error(path + ": not a NRRD file (the first line must be NRRD0001..NRRD0005)");
     }
     std::map<std::string, std::string> fields;
@@ -85,12 +91,14 @@ volume load_nrrd(const std::string& path, const volume_load_options& options)
     }
     auto field = [&](const std::string& key) -> const std::string& {
         auto it = fields.find(key);
-        if (it == fields.end()) throw volume_error(path + ": NRRD header has no \"" + key + "\" field");
+        if (it == fields.end())
+            throw volume_error(path + ": NRRD header has no \"" + key + "\" field");
         return it->second;
     };
     const voxel_type type = nrrd_type(path, field("type"));
     if (field("dimension") != "3") {
-        throw volume_error(path + ": NRRD dimension is " + field("dimension") + ", only 3 is supported");
+        throw volume_error(path + ": NRRD dimension is " + field("dimension") +
+                           ", only 3 is supported");
     }
     std::array<uint32_t, 3> dims{};
     {
@@ -98,18 +106,22 @@ volume load_nrrd(const std::string& path, const volume_load_options& options)
         for (int a = 0; a < 3; ++a) {
             long long n = -1;
             if (!(s >> n) || n <= 0 || n > 0xFFFFFFFFLL) {
-                throw volume_error(path + ": NRRD sizes \"" + field("sizes") + "\" are not 3 positive integers");
+                throw volume_error(path + ": NRRD sizes \"" + field("sizes") +
+                                   "\" are not 3 positive integers");
             }
             dims[a] = static_cast<uint32_t>(n);
         }
         std::string extra;
-        if (s >> extra) throw volume_error(path + ": NRRD sizes \"" + field("sizes") + "\" has more than 3 values");
+        if (s >> extra)
+            throw volume_error(path + ": NRRD sizes \"" + field("sizes") +
+                               "\" has more than 3 values");
     }
     voxel_count(path, dims, options);
     std::string encoding = field("encoding");
     if (encoding == "gz") encoding = "gzip";
     if (encoding != "raw" && encoding != "gzip") {
-        throw volume_error(path + ": NRRD encoding \"" + encoding + "\" is not supported (raw or gzip)");
+        throw volume_error(path + ": NRRD encoding \"" + encoding +
+                           "\" is not supported (raw or gzip)");
     }
     bool big_endian = false;
     if (type != voxel_type::u8) {
@@ -127,7 +139,8 @@ volume load_nrrd(const std::string& path, const volume_load_options& options)
         try {
             byte_skip = std::stoll(fields["byte skip"]);
         } catch (const std::exception&) {
-            throw volume_error(path + ": NRRD byte skip \"" + fields["byte skip"] + "\" is not an integer");
+            throw volume_error(path + ": NRRD byte skip \"" + fields["byte skip"] +
+                               "\" is not an integer");
         }
         if (byte_skip < 0) throw volume_error(path + ": NRRD byte skip -1 is not supported");
     }
@@ -147,12 +160,14 @@ volume load_nrrd(const std::string& path, const volume_load_options& options)
         data = data_file.data();
         size = data_file.size();
     } else {
-        if (!header_done) throw volume_error(path + ": NRRD header has no end (blank line) and no data");
+        if (!header_done)
+            throw volume_error(path + ": NRRD header has no end (blank line) and no data");
         data = file.data() + pos;
         size = file.size() - pos;
     }
     if (static_cast<unsigned long long>(byte_skip) > size) {
-        throw volume_error(what + ": NRRD byte skip " + std::to_string(byte_skip) + " is past the end of the data");
+        throw volume_error(what + ": NRRD byte skip " + std::to_string(byte_skip) +
+                           " is past the end of the data");
     }
     data += byte_skip;
     size -= static_cast<size_t>(byte_skip);
@@ -162,7 +177,9 @@ volume load_nrrd(const std::string& path, const volume_load_options& options)
     volume v = from_file_bytes(what, dims, type, big_endian, bytes, options);
     v.format = "nrrd";
     for (const char* key : {"space", "space directions", "space origin"}) {
-        if (fields.count(key)) v.orientation += std::string(v.orientation.empty() ? "" : "; ") + key + ": " + fields[key];
+        if (fields.count(key))
+            v.orientation +=
+                std::string(v.orientation.empty() ? "" : "; ") + key + ": " + fields[key];
     }
     if (fields.count("spacings")) {
         std::istringstream s(fields["spacings"]);
@@ -176,17 +193,22 @@ void write_nrrd(const std::string& path, const volume& v)
 {
     std::ofstream f(path, std::ios::binary);
     if (!f) throw volume_error(path + ": cannot create");
-    const char* type = v.file_type == voxel_type::u8 ? "uchar" : v.file_type == voxel_type::u16 ? "ushort" : "short";
-    f << "NRRD0004\n# written by revolver resample\ntype: " << type << "\ndimension: 3\nsizes: "
-      << v.dims[0] << ' ' << v.dims[1] << ' ' << v.dims[2] << "\nspacings: " << v.spacing[0] << ' '
-      << v.spacing[1] << ' ' << v.spacing[2] << "\nencoding: raw\nendian: little\n\n";
+    const char* type = v.file_type == voxel_type::u8    ? "uchar"
+                       : v.file_type == voxel_type::u16 ? "ushort"
+                                                        : "short";
+    f << "NRRD0004\n# written by revolver resample\ntype: " << type
+      << "\ndimension: 3\nsizes: " << v.dims[0] << ' ' << v.dims[1] << ' ' << v.dims[2]
+      << "\nspacings: " << v.spacing[0] << ' ' << v.spacing[1] << ' ' << v.spacing[2]
+      << "\nencoding: raw\nendian: little\n\n";
     if (v.file_type == voxel_type::i16) {
         // Back from the machine's offset storage to the file's signed values.
         std::vector<uint8_t> raw(v.voxels);
         for (size_t i = 1; i < raw.size(); i += 2) raw[i] ^= 0x80;
-        f.write(reinterpret_cast<const char*>(raw.data()), static_cast<std::streamsize>(raw.size()));
+        f.write(reinterpret_cast<const char*>(raw.data()),
+                static_cast<std::streamsize>(raw.size()));
     } else {
-        f.write(reinterpret_cast<const char*>(v.voxels.data()), static_cast<std::streamsize>(v.voxels.size()));
+        f.write(reinterpret_cast<const char*>(v.voxels.data()),
+                static_cast<std::streamsize>(v.voxels.size()));
     }
     if (!f) throw volume_error(path + ": write failed");
 }

@@ -15,8 +15,9 @@ void value_range(const volume& v, double& low, double& high)
     const size_t count = static_cast<size_t>(v.dims[0]) * v.dims[1] * v.dims[2];
     uint32_t lo = UINT32_MAX, hi = 0;
     for (size_t i = 0; i < count; ++i) {
-        const uint32_t s = v.voxel_bytes == 2 ? static_cast<uint32_t>(v.voxels[2 * i] | (v.voxels[2 * i + 1] << 8))
-                                              : v.voxels[i];
+        const uint32_t s = v.voxel_bytes == 2
+                               ? static_cast<uint32_t>(v.voxels[2 * i] | (v.voxels[2 * i + 1] << 8))
+                               : v.voxels[i];
         lo = std::min(lo, s);
         hi = std::max(hi, s);
     }
@@ -28,15 +29,19 @@ void value_range(const volume& v, double& low, double& high)
 
 volume apply_window(const volume& v, double low, double high)
 {
-    if (!(high > low)) throw volume_error("window [" + std::to_string(low) + ", " + std::to_string(high) + "] is empty");
+    if (!(high > low))
+        throw volume_error("window [" + std::to_string(low) + ", " + std::to_string(high) +
+                           "] is empty");
     volume out = v;
     const size_t count = static_cast<size_t>(v.dims[0]) * v.dims[1] * v.dims[2];
     out.voxels.assign(count, 0);
     for (size_t i = 0; i < count; ++i) {
-        const double s = v.voxel_bytes == 2 ? static_cast<double>(v.voxels[2 * i] | (v.voxels[2 * i + 1] << 8))
-                                            : v.voxels[i];
+        const double s = v.voxel_bytes == 2
+                             ? static_cast<double>(v.voxels[2 * i] | (v.voxels[2 * i + 1] << 8))
+                             : v.voxels[i];
         const double value = v.slope * (s - v.value_offset) + v.intercept;
-        out.voxels[i] = static_cast<uint8_t>(std::lround(std::clamp((value - low) / (high - low), 0.0, 1.0) * 255.0));
+        out.voxels[i] = static_cast<uint8_t>(
+            std::lround(std::clamp((value - low) / (high - low), 0.0, 1.0) * 255.0));
     }
     out.voxel_bytes = 1;
     out.file_type = voxel_type::u8;
@@ -62,10 +67,12 @@ volume halve(const volume& v)
     const size_t nx = v.dims[0], ny = v.dims[1];
     auto at = [&](size_t x, size_t y, size_t z) -> uint32_t {
         const size_t i = x + nx * (y + ny * z);
-        return v.voxel_bytes == 2 ? static_cast<uint32_t>(v.voxels[2 * i] | (v.voxels[2 * i + 1] << 8))
-                                  : v.voxels[i];
+        return v.voxel_bytes == 2
+                   ? static_cast<uint32_t>(v.voxels[2 * i] | (v.voxels[2 * i + 1] << 8))
+                   : v.voxels[i];
     };
-    out.voxels.assign(static_cast<size_t>(out.dims[0]) * out.dims[1] * out.dims[2] * v.voxel_bytes, 0);
+    out.voxels.assign(static_cast<size_t>(out.dims[0]) * out.dims[1] * out.dims[2] * v.voxel_bytes,
+                      0);
     for (uint32_t z = 0; z < out.dims[2]; ++z)
         for (uint32_t y = 0; y < out.dims[1]; ++y)
             for (uint32_t x = 0; x < out.dims[0]; ++x) {
@@ -78,7 +85,8 @@ volume halve(const volume& v)
                             ++n;
                         }
                 const uint32_t mean = static_cast<uint32_t>((sum + n / 2) / n);
-                const size_t i = x + static_cast<size_t>(out.dims[0]) * (y + static_cast<size_t>(out.dims[1]) * z);
+                const size_t i = x + static_cast<size_t>(out.dims[0]) *
+                                         (y + static_cast<size_t>(out.dims[1]) * z);
                 if (v.voxel_bytes == 2) {
                     out.voxels[2 * i] = static_cast<uint8_t>(mean);
                     out.voxels[2 * i + 1] = static_cast<uint8_t>(mean >> 8);

@@ -20,7 +20,7 @@ namespace rv {
 
 class system_bus : public sc_core::sc_module {
 public:
-    tlm_utils::multi_passthrough_target_socket<system_bus> in;   // initiators bind here
+    tlm_utils::multi_passthrough_target_socket<system_bus> in;     // initiators bind here
     tlm_utils::multi_passthrough_initiator_socket<system_bus> out; // targets bind here
 
     system_bus(sc_core::sc_module_name name, const bus_config& config);
@@ -52,7 +52,7 @@ private:
     std::map<uint64_t, range> m_ranges; // by base
     std::vector<std::string> m_initiators;
     trace_sink* m_trace = nullptr;
-    std::vector<uint64_t> m_served;   // per target index
+    std::vector<uint64_t> m_served; // per target index
     uint64_t m_unmapped = 0;
 };
 

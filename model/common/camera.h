@@ -30,10 +30,10 @@ struct ray_geometry {
 // parameter t stays the world distance; principal axis and slices are the voxel grid's.
 inline ray_geometry index_ray(const ray_geometry& world, const double spacing[3])
 {
-    return ray_geometry{{world.origin.x / spacing[0], world.origin.y / spacing[1],
-                         world.origin.z / spacing[2]},
-                        {world.direction.x / spacing[0], world.direction.y / spacing[1],
-                         world.direction.z / spacing[2]}};
+    return ray_geometry{
+        {world.origin.x / spacing[0], world.origin.y / spacing[1], world.origin.z / spacing[2]},
+        {world.direction.x / spacing[0], world.direction.y / spacing[1],
+         world.direction.z / spacing[2]}};
 }
 
 // The ray through pixel (column c, row w); row 0 is the top.

@@ -46,8 +46,10 @@ inline void clip_samples(slice_range& s, const ray_geometry& ray, const double s
     int first = -1, last = -1;
     for (int j = 0; j < s.count; ++j) {
         double t;
-        if (s.equal_step) t = s.t0 + j;
-        else t = (s.first + j * s.step + 0.5 - ray.origin[s.axis]) / ray.direction[s.axis];
+        if (s.equal_step)
+            t = s.t0 + j;
+        else
+            t = (s.first + j * s.step + 0.5 - ray.origin[s.axis]) / ray.direction[s.axis];
         if (kept(t)) {
             if (first < 0) first = j;
             last = j;
@@ -59,8 +61,10 @@ inline void clip_samples(slice_range& s, const ray_geometry& ray, const double s
         s.count = 0;
         return;
     }
-    if (s.equal_step) s.t0 += first;
-    else s.first += first * s.step;
+    if (s.equal_step)
+        s.t0 += first;
+    else
+        s.first += first * s.step;
     s.count = last - first + 1;
 }
 
@@ -91,7 +95,8 @@ inline void clip_to_behind(slice_range& s, const ray_geometry& ray, const double
                            const plane& pl)
 {
     double a = 0;
-    for (unsigned ax = 0; ax < 3; ++ax) a += (ray.origin[ax] * spacing[ax] - pl.point[ax]) * pl.normal[ax];
+    for (unsigned ax = 0; ax < 3; ++ax)
+        a += (ray.origin[ax] * spacing[ax] - pl.point[ax]) * pl.normal[ax];
     const plane facing{pl.point, a > 0 ? pl.normal : pl.normal * -1.0};
     clip_samples(s, ray, spacing, &facing, 1);
 }

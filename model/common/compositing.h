@@ -137,8 +137,8 @@ inline ka tree_composite_fixed(const ka* samples, const slice_range& s, int n, u
     const int first = first_leaf(s, n);
     for (int j = 0; j < s.count; ++j) {
         const ka& k = samples[j];
-        scratch[static_cast<size_t>(first + j)] =
-            ka_fixed{to_fixed(k.r, one), to_fixed(k.g, one), to_fixed(k.b, one), to_fixed(k.alpha, one)};
+        scratch[static_cast<size_t>(first + j)] = ka_fixed{
+            to_fixed(k.r, one), to_fixed(k.g, one), to_fixed(k.b, one), to_fixed(k.alpha, one)};
     }
     for (size_t width = scratch.size(); width > 1; width /= 2) {
         for (size_t l = 0; l < width / 2; ++l) {

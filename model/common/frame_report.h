@@ -14,14 +14,14 @@
 namespace rv {
 
 struct frame_report {
-    uint64_t frame = 0; // frames finished so far, this one included
+    uint64_t frame = 0;                               // frames finished so far, this one included
     sc_core::sc_time done_at = sc_core::SC_ZERO_TIME; // the last pixel's write
     uint64_t rays = 0, samples = 0, conflicts = 0, stall_cycles = 0;
 
     bool operator==(const frame_report& o) const
     {
-        return frame == o.frame && done_at == o.done_at && rays == o.rays &&
-               samples == o.samples && conflicts == o.conflicts && stall_cycles == o.stall_cycles;
+        return frame == o.frame && done_at == o.done_at && rays == o.rays && samples == o.samples &&
+               conflicts == o.conflicts && stall_cycles == o.stall_cycles;
     }
 };
 

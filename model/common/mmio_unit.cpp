@@ -3,8 +3,7 @@
 
 namespace rv {
 
-mmio_unit::mmio_unit(sc_core::sc_module_name name, const std::string& reg_unit,
-                     uint64_t regs_size)
+mmio_unit::mmio_unit(sc_core::sc_module_name name, const std::string& reg_unit, uint64_t regs_size)
     : sc_module(name), in("in"), m_regs(reg_unit), m_regs_size(regs_size)
 {
     in.register_b_transport(this, &mmio_unit::b_transport);

@@ -32,9 +32,9 @@ constexpr int k_neighbour_slices = 4;
 enum class weighting : uint32_t { fresnel = 0, fixed = 1 };
 
 struct params {
-    float delta = 0.0f;          // surface threshold on adjacent sample values (s.5.1)
-    unsigned max_bounces = 3;    // intersections traced per pixel (s.5.3)
-    unsigned skip = 1;           // a higher-order ray ignores its first `skip` differences
+    float delta = 0.0f;       // surface threshold on adjacent sample values (s.5.1)
+    unsigned max_bounces = 3; // intersections traced per pixel (s.5.3)
+    unsigned skip = 1;        // a higher-order ray ignores its first `skip` differences
     weighting weights = weighting::fresnel;
     float reflect = 0.0f, transmit = 0.0f; // weighting::fixed coefficients
 };
@@ -73,11 +73,11 @@ inline void cross_read(const Fetch& voxel, double pu, double pv, int nu, int nv,
 
 // What the VCP tree hands the shading stage about a traced ray's surface.
 struct hit_record {
-    int main = -1;              // sample index of the main ray's hit (-1: none)
-    int par[4] = {-1, -1, -1, -1}; // the parallel rays' hits
+    int main = -1;                         // sample index of the main ray's hit (-1: none)
+    int par[4] = {-1, -1, -1, -1};         // the parallel rays' hits
     float n_before = 1.0f, n_after = 1.0f; // refractive indices before and after the surface
-    float v_main[2] = {0, 0};   // values of samples main-1, main (the gradient fallback)
-    float v_par[4][2] = {};     // the parallel rays' values there
+    float v_main[2] = {0, 0};              // values of samples main-1, main (the gradient fallback)
+    float v_par[4][2] = {};                // the parallel rays' values there
     // Where between samples hit-1 and hit each ray's surface lies (0: at hit-1, 1: at hit).
     float at_main = 0.5f, at_par[4] = {0.5f, 0.5f, 0.5f, 0.5f};
 };
@@ -89,7 +89,8 @@ struct hit_record {
 // partial-volume data it follows the voxels' shares. The paper leaves the hit's position open.
 inline float crossing(const float* v, int j, int count, int stride = 1)
 {
-    const float before = v[std::max(j - 2, 0) * stride], after = v[std::min(j + 1, count - 1) * stride];
+    const float before = v[std::max(j - 2, 0) * stride],
+                after = v[std::min(j + 1, count - 1) * stride];
     const float a = v[(j - 1) * stride], b = v[j * stride];
     const float level = 0.5f * (before + after);
     return std::clamp((level - a) / (b - a), 0.0f, 1.0f); // b != a: j is a candidate
@@ -135,8 +136,8 @@ inline hit_record select_hits(const uint8_t* flags, int main_count, int parallel
 
 // The point of a hit at sample j of the ray offset by (du, dv): the fraction `at` of the way
 // from sample j-1 to sample j (crossing), in voxel-index space.
-inline vec3 hit_point(const eq::ray_geometry& ray, const eq::slice_range& s, int j, int du,
-                      int dv, float at)
+inline vec3 hit_point(const eq::ray_geometry& ray, const eq::slice_range& s, int j, int du, int dv,
+                      float at)
 {
     const double ta = eq::sample_t(ray, s, j - 1), tb = eq::sample_t(ray, s, j);
     vec3 p = ray.origin + ray.direction * (ta + at * (tb - ta));
@@ -154,8 +155,8 @@ inline vec3 to_world(const vec3& p, const double spacing[3])
 enum class normal_source { parallel_rays, partial, gradient, facing };
 
 struct surface {
-    vec3 point;   // the hit A, voxel-index space
-    vec3 normal;  // world space, unit, facing the incoming ray
+    vec3 point;  // the hit A, voxel-index space
+    vec3 normal; // world space, unit, facing the incoming ray
     normal_source source;
 };
 
@@ -182,7 +183,8 @@ inline surface surface_at(const eq::ray_geometry& ray, const eq::slice_range& s,
         arm[p] = to_world(q, spacing) - a;
     }
     // The formula's terms in its order: AN x AW, AW x AS, AS x AE, AE x AN.
-    static const unsigned pairs[4][2] = {{north, west}, {west, south}, {south, east}, {east, north}};
+    static const unsigned pairs[4][2] = {
+        {north, west}, {west, south}, {south, east}, {east, north}};
     vec3 sum{0, 0, 0};
     unsigned terms = 0;
     for (const auto& pr : pairs) {
@@ -197,8 +199,9 @@ inline surface surface_at(const eq::ray_geometry& ray, const eq::slice_range& s,
         double g[3];
         g[s.u] = ((h.v_par[east][0] + h.v_par[east][1]) - (h.v_par[west][0] + h.v_par[west][1])) /
                  4.0 / spacing[s.u];
-        g[s.v] = ((h.v_par[north][0] + h.v_par[north][1]) -
-                  (h.v_par[south][0] + h.v_par[south][1])) / 4.0 / spacing[s.v];
+        g[s.v] =
+            ((h.v_par[north][0] + h.v_par[north][1]) - (h.v_par[south][0] + h.v_par[south][1])) /
+            4.0 / spacing[s.v];
         g[s.axis] = (static_cast<double>(h.v_main[1]) - h.v_main[0]) * s.step / spacing[s.axis];
         sum = {g[0], g[1], g[2]};
         len = glm::length(sum);
@@ -312,15 +315,17 @@ inline unsigned children_of(const eq::ray_geometry& ray, const eq::slice_range& 
     unsigned n = 0;
     const float wr = reach * kr, wt = reach * kt;
     if (wr > 0.0f && std::isfinite(wr)) out[n++] = child_ray{sf.point, sc.reflected, wr};
-    if (wt > 0.0f && std::isfinite(wt)) out[n++] = child_ray{sf.point, sc.refracted, wt}; // 0 under TIR
+    if (wt > 0.0f && std::isfinite(wt))
+        out[n++] = child_ray{sf.point, sc.refracted, wt}; // 0 under TIR
     return n;
 }
 
 // A child's ray in voxel-index space (as eq::index_ray: t stays the world distance).
 inline eq::ray_geometry child_geometry(const child_ray& c, const double spacing[3])
 {
-    return eq::ray_geometry{c.origin, {c.direction.x / spacing[0], c.direction.y / spacing[1],
-                                       c.direction.z / spacing[2]}};
+    return eq::ray_geometry{
+        c.origin,
+        {c.direction.x / spacing[0], c.direction.y / spacing[1], c.direction.z / spacing[2]}};
 }
 
 } // namespace rv::rt

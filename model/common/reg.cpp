@@ -21,9 +21,13 @@ const char* reg_access_name(reg_access access)
 
 const std::vector<reg_def>& register_list()
 {
-#define RV_REG_DEF(unit, name, offset, access, reset, desc)                                      \
-    reg_def{#unit, #name, RV_##unit##_##name, static_cast<reg_access>(RV_ACCESS_##access),       \
-            static_cast<uint32_t>(reset), desc},
+#define RV_REG_DEF(unit, name, offset, access, reset, desc)                                        \
+    reg_def{#unit,                                                                                 \
+            #name,                                                                                 \
+            RV_##unit##_##name,                                                                    \
+            static_cast<reg_access>(RV_ACCESS_##access),                                           \
+            static_cast<uint32_t>(reset),                                                          \
+            desc},
     static const std::vector<reg_def> list = {RV_REGISTER_LIST(RV_REG_DEF)};
 #undef RV_REG_DEF
     return list;

@@ -53,7 +53,7 @@ private:
 };
 
 // A field defined by the shared header's RV_<NAME>_MASK and RV_<NAME>_SHIFT pair.
-#define RV_REG_FIELD(T, bank, offset, name) \
+#define RV_REG_FIELD(T, bank, offset, name)                                                        \
     reg_field<T>((bank), (offset), RV_##name##_MASK, RV_##name##_SHIFT)
 
 } // namespace rv

@@ -28,11 +28,11 @@ inline unsigned principal_axis(const vec3& d)
 // other two axes, at t >= 0, nearest the origin first.
 // ---------------------------------------------------------------------------------------------
 struct slice_range {
-    unsigned axis;     // principal axis
-    unsigned u, v;     // the other two axes, lower index first
-    int first;         // first slice in depth order
-    int step;          // +1 or -1
-    int count;         // samples (0: the ray misses the volume)
+    unsigned axis; // principal axis
+    unsigned u, v; // the other two axes, lower index first
+    int first;     // first slice in depth order
+    int step;      // +1 or -1
+    int count;     // samples (0: the ray misses the volume)
     // Equal-step sampling (the what-if of s.6.1, not the machine's): sample j is at
     // t0 + j, one voxel apart along the ray; first = 0, step = +1.
     bool equal_step = false;

@@ -46,10 +46,14 @@ inline bool tangent(const surface_point* before, const surface_point* centre,
                     const surface_point* after, vec3& out)
 {
     auto ok = [](const surface_point* p) { return p != nullptr && p->valid; };
-    if (ok(before) && ok(after)) out = (after->p - before->p) * 0.5;
-    else if (ok(centre) && ok(after)) out = after->p - centre->p;
-    else if (ok(before) && ok(centre)) out = centre->p - before->p;
-    else return false;
+    if (ok(before) && ok(after))
+        out = (after->p - before->p) * 0.5;
+    else if (ok(centre) && ok(after))
+        out = after->p - centre->p;
+    else if (ok(before) && ok(centre))
+        out = centre->p - before->p;
+    else
+        return false;
     return true;
 }
 

@@ -16,8 +16,8 @@ struct trace_event {
     std::string initiator; // unit that started the transaction
     std::string target;    // unit that served it
     tlm::tlm_command command;
-    uint64_t address;      // address on the bus that carried it (0 on point-to-point links)
-    uint32_t length;       // bytes
+    uint64_t address; // address on the bus that carried it (0 on point-to-point links)
+    uint32_t length;  // bytes
     sc_core::sc_time begin;
     sc_core::sc_time end;
     tlm::tlm_response_status response;

@@ -26,8 +26,7 @@ inline float bilinear(float v0, float v1, float v2, float v3, float fx, float fy
 // `voxel(iu, iv)` returns the slice's value at (iu, iv); nu, nv are the slice's sides.
 // ---------------------------------------------------------------------------------------------
 template <class Fetch>
-inline float slice_sample(const Fetch& voxel, double pu, double pv, int nu, int nv,
-                          bool continuous)
+inline float slice_sample(const Fetch& voxel, double pu, double pv, int nu, int nv, bool continuous)
 {
     if (!continuous) {
         // The voxel whose cell [i, i+1) holds the point; the far face belongs to the last cell.
@@ -59,14 +58,17 @@ inline float point_sample(const Fetch3& voxel, const vec3& p, const slice_range&
     const int nu = static_cast<int>(dims[s.u]), nv = static_cast<int>(dims[s.v]);
     if (!continuous) {
         const int k = std::clamp(static_cast<int>(std::floor(pa)), 0, n - 1);
-        return slice_sample([&](int iu, int iv) { return voxel(k, iu, iv); }, pu, pv, nu, nv, false);
+        return slice_sample([&](int iu, int iv) { return voxel(k, iu, iv); }, pu, pv, nu, nv,
+                            false);
     }
     const double ga = pa - 0.5, ga_floor = std::floor(ga);
     const float fa = static_cast<float>(ga - ga_floor);
     const int k0 = std::clamp(static_cast<int>(ga_floor), 0, n - 1);
     const int k1 = std::clamp(static_cast<int>(ga_floor) + 1, 0, n - 1);
-    const float v0 = slice_sample([&](int iu, int iv) { return voxel(k0, iu, iv); }, pu, pv, nu, nv, true);
-    const float v1 = slice_sample([&](int iu, int iv) { return voxel(k1, iu, iv); }, pu, pv, nu, nv, true);
+    const float v0 =
+        slice_sample([&](int iu, int iv) { return voxel(k0, iu, iv); }, pu, pv, nu, nv, true);
+    const float v1 =
+        slice_sample([&](int iu, int iv) { return voxel(k1, iu, iv); }, pu, pv, nu, nv, true);
     return (1 - fa) * v0 + fa * v1;
 }
 

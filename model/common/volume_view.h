@@ -25,7 +25,8 @@ inline uint32_t decode_voxel(const uint8_t* p, unsigned voxel_bytes)
 // Voxel (x, y, z) of the volume.
 inline uint32_t voxel_at(const volume_view& v, uint32_t x, uint32_t y, uint32_t z)
 {
-    const size_t index = x + static_cast<size_t>(v.dims[0]) * (y + static_cast<size_t>(v.dims[1]) * z);
+    const size_t index =
+        x + static_cast<size_t>(v.dims[0]) * (y + static_cast<size_t>(v.dims[1]) * z);
     return decode_voxel(v.data + index * v.voxel_bytes, v.voxel_bytes);
 }
 

@@ -13,14 +13,8 @@ using sc_core::sc_time;
 using sc_core::sc_time_stamp;
 
 scu::scu(sc_core::sc_module_name name, unsigned nodes, const bus_config& host_bus)
-    : sc_module(name),
-      host_in("host_in"),
-      bus_out("bus_out"),
-      irq("irq"),
-      frame_done_in("frame_done_in"),
-      m_nodes(nodes),
-      m_host_bus(host_bus),
-      m_regs("SCU")
+    : sc_module(name), host_in("host_in"), bus_out("bus_out"), irq("irq"),
+      frame_done_in("frame_done_in"), m_nodes(nodes), m_host_bus(host_bus), m_regs("SCU")
 {
     m_regs.on_write(RV_SCU_CTRL, [this](uint32_t v) {
         if (v & RV_SCU_CTRL_RESET) {
@@ -32,9 +26,8 @@ scu::scu(sc_core::sc_module_name name, unsigned nodes, const bus_config& host_bu
     m_regs.on_read(RV_SCU_STATUS, [this] { return status(); });
     m_regs.on_write(RV_SCU_IRQ_STATUS, [this](uint32_t) { update_irq(); });
     m_regs.on_write(RV_SCU_CMD, [this](uint32_t v) { push_command(v); });
-    m_regs.on_read(RV_SCU_CMD_FREE, [this] {
-        return static_cast<uint32_t>(RV_SCU_CMD_FIFO_DEPTH - m_fifo.size());
-    });
+    m_regs.on_read(RV_SCU_CMD_FREE,
+                   [this] { return static_cast<uint32_t>(RV_SCU_CMD_FIFO_DEPTH - m_fifo.size()); });
     m_regs.on_read(RV_SCU_NODES, [this] { return m_nodes; });
     m_regs.on_read(RV_SCU_STREAM_LEFT, [this] {
         return static_cast<uint32_t>(std::min<uint64_t>(m_stream_left, UINT32_MAX));
@@ -105,8 +98,8 @@ void scu::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay)
     const unsigned len = gp.get_data_length();
     static_assert(RV_HOST_SCU_REGS_BASE == 0, "the register block starts the host map");
     if (addr < RV_HOST_SCU_REGS_SIZE) {
-        st = m_regs.access(is_write, static_cast<uint32_t>(addr - RV_HOST_SCU_REGS_BASE), data,
-                           len, false);
+        st = m_regs.access(is_write, static_cast<uint32_t>(addr - RV_HOST_SCU_REGS_BASE), data, len,
+                           false);
     } else if (addr >= RV_HOST_STREAM_BASE && addr < RV_HOST_STREAM_BASE + RV_HOST_STREAM_SIZE) {
         st = is_write ? stream_in(data, len, delay) : tlm::TLM_COMMAND_ERROR_RESPONSE;
     } else if (addr >= RV_HOST_FRAME_BASE && addr < RV_HOST_FRAME_BASE + RV_HOST_FRAME_SIZE) {
@@ -115,8 +108,8 @@ void scu::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay)
         } else {
             // The frame window is passed through to the frame buffer's memory.
             m_engine_time = std::max(m_engine_time, m_now);
-            st = internal(tlm::TLM_READ_COMMAND, RV_FB_MEM_BASE + (addr - RV_HOST_FRAME_BASE),
-                          data, len)
+            st = internal(tlm::TLM_READ_COMMAND, RV_FB_MEM_BASE + (addr - RV_HOST_FRAME_BASE), data,
+                          len)
                      ? tlm::TLM_OK_RESPONSE
                      : tlm::TLM_ADDRESS_ERROR_RESPONSE;
             delay = m_engine_time - sc_time_stamp();
@@ -134,9 +127,9 @@ unsigned scu::transport_dbg(tlm::tlm_generic_payload& gp)
         gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
         return 0; // the windows have side effects: no debug access
     }
-    tlm::tlm_response_status st = m_regs.access(gp.get_command() == tlm::TLM_WRITE_COMMAND,
-                                                static_cast<uint32_t>(addr), gp.get_data_ptr(),
-                                                gp.get_data_length(), true);
+    tlm::tlm_response_status st =
+        m_regs.access(gp.get_command() == tlm::TLM_WRITE_COMMAND, static_cast<uint32_t>(addr),
+                      gp.get_data_ptr(), gp.get_data_length(), true);
     gp.set_response_status(st);
     return st == tlm::TLM_OK_RESPONSE ? gp.get_data_length() : 0;
 }
@@ -163,20 +156,11 @@ void scu::start_next()
         uint32_t code = m_fifo.front();
         m_fifo.pop_front();
         switch (code) {
-        case RV_SCU_CMD_NOP:
-            break;
-        case RV_SCU_CMD_UPLOAD_VOLUME:
-            start_upload();
-            break;
-        case RV_SCU_CMD_LOAD_LUT:
-            start_lut_load();
-            break;
-        case RV_SCU_CMD_RENDER:
-            start_render();
-            break;
-        default:
-            fail(RV_SCU_ERR_BAD_COMMAND);
-            break;
+        case RV_SCU_CMD_NOP: break;
+        case RV_SCU_CMD_UPLOAD_VOLUME: start_upload(); break;
+        case RV_SCU_CMD_LOAD_LUT: start_lut_load(); break;
+        case RV_SCU_CMD_RENDER: start_render(); break;
+        default: fail(RV_SCU_ERR_BAD_COMMAND); break;
         }
     }
 }
@@ -195,7 +179,8 @@ void scu::fail(uint32_t error)
 void scu::complete_at(const sc_time& when)
 {
     m_pending_generation = m_generation;
-    m_complete_event.notify(when > sc_time_stamp() ? when - sc_time_stamp() : sc_core::SC_ZERO_TIME);
+    m_complete_event.notify(when > sc_time_stamp() ? when - sc_time_stamp()
+                                                   : sc_core::SC_ZERO_TIME);
 }
 
 void scu::on_complete()

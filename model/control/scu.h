@@ -23,8 +23,8 @@ namespace rv {
 
 class scu : public sc_core::sc_module {
 public:
-    tlm_utils::simple_target_socket<scu> host_in;     // host bus: registers, windows
-    tlm_utils::simple_initiator_socket<scu> bus_out;  // internal bus: the units
+    tlm_utils::simple_target_socket<scu> host_in;    // host bus: registers, windows
+    tlm_utils::simple_initiator_socket<scu> bus_out; // internal bus: the units
 
     SC_HAS_PROCESS(scu);
     scu(sc_core::sc_module_name name, unsigned nodes, const bus_config& host_bus);
@@ -75,12 +75,12 @@ private:
     const unsigned m_nodes;
     const bus_config m_host_bus; // how fast stream data arrives within a burst
     reg_bank m_regs;
-    sc_core::sc_time m_now;          // time of the host access being served
-    sc_core::sc_time m_engine_time;  // when the SCU's internal engine is next free
+    sc_core::sc_time m_now;         // time of the host access being served
+    sc_core::sc_time m_engine_time; // when the SCU's internal engine is next free
     std::deque<uint32_t> m_fifo;
     activity m_activity = activity::idle;
     sc_core::sc_event m_complete_event;
-    uint64_t m_generation = 0;       // bumped by reset: a stale completion is ignored
+    uint64_t m_generation = 0; // bumped by reset: a stale completion is ignored
     uint64_t m_pending_generation = 0;
 
     // Volume stream: one z-plane is gathered, then fanned out to the three banks.

@@ -92,21 +92,22 @@ bool scu::pass_parameters(uint32_t cycle_ps)
     const uint32_t section = reg(RV_SCU_SECTION_CTRL);
     const uint32_t lut_mode = (mode & RV_LUT_MODE_FIELDS) |
                               ((section & RV_SECTION_OVER_VOLUME) ? RV_LUT_MODE_SECTION_OVER : 0u);
-    return internal_write32s(RV_FB_BASE + RV_FB_WIDTH,
-                             {reg(RV_SCU_IMG_WIDTH), reg(RV_SCU_IMG_HEIGHT), RV_FB_CTRL_CONFIGURE}) &&
+    return internal_write32s(
+               RV_FB_BASE + RV_FB_WIDTH,
+               {reg(RV_SCU_IMG_WIDTH), reg(RV_SCU_IMG_HEIGHT), RV_FB_CTRL_CONFIGURE}) &&
            internal_write32s(RV_BEAM_BASE + RV_BEAM_MODE,
                              {mode & RV_BEAM_MODE_FIELDS, reg(RV_SCU_RT_DELTA), cycle_ps}) &&
            internal_write32s(RV_LUT_BASE + RV_LUT_MODE, {lut_mode, cycle_ps}) &&
            // The depth channel is composited only when the shading stage needs it.
-           internal_write32s(RV_VCP_BASE + RV_VCP_CTRL,
-                             {(shaded ? RV_VCP_CTRL_DEPTH : 0u) | (mode & RV_VCP_CTRL_FIELDS),
-                              cycle_ps}) &&
-           internal_write32s(RV_SHADE_BASE + RV_SHADE_CTRL,
-                             {(shaded ? RV_SHADE_CTRL_DEPTH_GRADIENT : 0u) |
-                                  (mode & RV_SHADE_CTRL_FIELDS),
-                              reg(RV_SCU_BG_R), reg(RV_SCU_BG_G), reg(RV_SCU_BG_B),
-                              reg(RV_SCU_SHADE_AMBIENT), reg(RV_SCU_SHADE_DIFFUSE), cycle_ps,
-                              reg(RV_SCU_SPACING_X), reg(RV_SCU_SPACING_Y), reg(RV_SCU_SPACING_Z)}) &&
+           internal_write32s(
+               RV_VCP_BASE + RV_VCP_CTRL,
+               {(shaded ? RV_VCP_CTRL_DEPTH : 0u) | (mode & RV_VCP_CTRL_FIELDS), cycle_ps}) &&
+           internal_write32s(
+               RV_SHADE_BASE + RV_SHADE_CTRL,
+               {(shaded ? RV_SHADE_CTRL_DEPTH_GRADIENT : 0u) | (mode & RV_SHADE_CTRL_FIELDS),
+                reg(RV_SCU_BG_R), reg(RV_SCU_BG_G), reg(RV_SCU_BG_B), reg(RV_SCU_SHADE_AMBIENT),
+                reg(RV_SCU_SHADE_DIFFUSE), cycle_ps, reg(RV_SCU_SPACING_X), reg(RV_SCU_SPACING_Y),
+                reg(RV_SCU_SPACING_Z)}) &&
            // The ray-tracing parameters only when they are used.
            (!raytrace ||
             (internal_write32s(RV_LUT_BASE + RV_LUT_RT_DELTA, {reg(RV_SCU_RT_DELTA)}) &&
@@ -146,8 +147,8 @@ void scu::start_render()
         return;
     }
     m_frame_start = m_engine_time;
-    m_regs.set(RV_SCU_FRAME_PARAM_NS, static_cast<uint32_t>(
-                                          (m_frame_start - render_start).to_seconds() * 1e9 + 0.5));
+    m_regs.set(RV_SCU_FRAME_PARAM_NS,
+               static_cast<uint32_t>((m_frame_start - render_start).to_seconds() * 1e9 + 0.5));
     m_rendering = true;
     m_activity = activity::draining;
 }

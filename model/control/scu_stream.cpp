@@ -96,7 +96,8 @@ tlm::tlm_response_status scu::stream_in(const unsigned char* data, unsigned len,
             consumed += static_cast<unsigned>(take);
             if (m_plane_fill == m_plane.size()) {
                 const uint64_t beat = (consumed + width - 1) / width;
-                const sc_time arrival = data_end - period * static_cast<double>(beats - beat) + stall;
+                const sc_time arrival =
+                    data_end - period * static_cast<double>(beats - beat) + stall;
                 // Two plane buffers: the host waits only while the engine still drains the
                 // plane before this one.
                 if (m_engine_time > arrival) {

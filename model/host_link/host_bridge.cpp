@@ -70,7 +70,8 @@ bool host_bridge::write_block(uint32_t address, const void* data, size_t len)
     auto* p = static_cast<unsigned char*>(const_cast<void*>(data));
     for (size_t done = 0; done < len;) {
         unsigned n = static_cast<unsigned>(std::min<size_t>(m_max_burst, len - done));
-        if (!transport(tlm::TLM_WRITE_COMMAND, address + static_cast<uint32_t>(done), p + done, n)) {
+        if (!transport(tlm::TLM_WRITE_COMMAND, address + static_cast<uint32_t>(done), p + done,
+                       n)) {
             sync();
             return false;
         }

@@ -66,7 +66,7 @@ int hal_wait_irq(void* ctx, uint32_t timeout_us)
 {
     try {
         return bridge(ctx).wait_irq(sc_core::sc_time(timeout_us, sc_core::SC_US)) ? RV_HAL_OK
-                                                                                   : RV_HAL_TIMEOUT;
+                                                                                  : RV_HAL_TIMEOUT;
     } catch (...) {
         return RV_HAL_BUS_ERROR;
     }
@@ -138,8 +138,8 @@ rv_vp* rv_vp_create(const rv_vp_config* config, char* error, size_t error_size)
         auto vp = std::make_unique<rv_vp>();
         vp->machine = std::make_unique<rv::platform>("revolver", pc);
         sc_core::sc_start(sc_core::SC_ZERO_TIME); // finish elaboration, run initialisation
-        vp->hal = rv_hal{vp.get(), hal_read32, hal_write32, hal_write_block, hal_read_block,
-                         hal_wait_irq};
+        vp->hal = rv_hal{vp.get(),        hal_read32,     hal_write32,
+                         hal_write_block, hal_read_block, hal_wait_irq};
         return vp.release();
     } catch (const std::exception& e) {
         set_error(error, error_size, e.what());

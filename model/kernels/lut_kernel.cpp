@@ -19,7 +19,8 @@ void mark_candidates(const lut_config& c, const lut_table& table, ray_batch& bat
         uint8_t* flag = batch.candidates.data() + ray.first_value;
         const double step = c.opacity_correct ? eq::sample_step(ray.geom, ray.slices) : 1.0;
         for (uint32_t j = 0; j < ray.read_main; ++j) {
-            const eq::lut_entry e = table.lookup(eq::lut_index(c.by_difference, v, static_cast<int>(j)));
+            const eq::lut_entry e =
+                table.lookup(eq::lut_index(c.by_difference, v, static_cast<int>(j)));
             leaf[j] = c.opacity_correct ? eq::leaf_of(e, step) : eq::leaf_of(e);
             index[j] = c.by_difference ? table.lookup(v[j]).refractive_index : e.refractive_index;
             if (rt::is_candidate(v, static_cast<int>(j), ray.candidates_from, c.rt_delta)) {
@@ -29,7 +30,8 @@ void mark_candidates(const lut_config& c, const lut_table& table, ray_batch& bat
         const float* par = batch.parallel_values.data() + ray.first_parallel;
         for (uint32_t j = 0; j < ray.read_parallel; ++j) {
             for (unsigned p = 0; p < 4; ++p) {
-                if (rt::is_candidate(par + p, static_cast<int>(j), ray.candidates_from, c.rt_delta, 4)) {
+                if (rt::is_candidate(par + p, static_cast<int>(j), ray.candidates_from, c.rt_delta,
+                                     4)) {
                     flag[j] |= static_cast<uint8_t>(2u << p);
                 }
             }
@@ -45,7 +47,8 @@ void lut_classify(const lut_config& c, const lut_table& table, ray_batch& batch)
     batch.section_leaves.resize(batch.section_values.size());
     for (size_t r = 0; r < batch.section_values.size(); ++r) {
         if (!batch.rays[r].section) continue;
-        batch.section_leaves[r] = eq::section_leaf(table.lookup(batch.section_values[r]), c.section_over);
+        batch.section_leaves[r] =
+            eq::section_leaf(table.lookup(batch.section_values[r]), c.section_over);
     }
     if (c.raytrace) {
         mark_candidates(c, table, batch);

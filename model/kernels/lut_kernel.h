@@ -18,7 +18,7 @@ struct lut_config {
     bool opacity_correct = false; // raise each transparency to the sample's step
     bool section_over = false;    // the section's leaf keeps the table's opacity
     bool raytrace = false;
-    float rt_delta = 0.0f;        // ray tracing: the surface-candidate threshold
+    float rt_delta = 0.0f; // ray tracing: the surface-candidate threshold
 };
 
 // The table as the LUT's memory holds it.

@@ -21,8 +21,8 @@ struct ray_record {
     uint32_t pixel;        // x + width * y
     eq::ray_geometry geom; // voxel-index space
     eq::slice_range slices;
-    int tree_span = 0;     // the VCP tree's leaves for this ray's principal axis (eq::tree_span)
-    uint32_t first_value;  // offset of this ray's samples in ray_batch::values / leaves
+    int tree_span = 0;    // the VCP tree's leaves for this ray's principal axis (eq::tree_span)
+    uint32_t first_value; // offset of this ray's samples in ray_batch::values / leaves
     // The cross-section's sample on this ray (docs/design.md, "Cross-sections").
     bool section = false;
     eq::vec3 section_point{0, 0, 0}; // voxel-index space

@@ -8,8 +8,8 @@ namespace {
 // A ray's samples and its place in the batch's value memory.
 void place(const raygen_config& c, ray_record& r, uint32_t& samples)
 {
-    r.slices = c.equal_step ? eq::equal_step_samples(r.geom, c.dims)
-                            : eq::sample_slices(r.geom, c.dims);
+    r.slices =
+        c.equal_step ? eq::equal_step_samples(r.geom, c.dims) : eq::sample_slices(r.geom, c.dims);
     eq::clip_samples(r.slices, r.geom, c.spacing, c.cuts, c.cut_count);
     r.spawns = c.raytrace && r.generation < c.max_bounces;
     r.candidates_from = rt::first_candidate(r.generation, c.skip);
@@ -37,10 +37,12 @@ void generate_row(const raygen_config& c, uint32_t row, ray_batch& batch)
         r.geom = eq::index_ray(eq::camera_ray(cam, col, row), c.spacing);
         place(c, r, samples);
         if (c.section_on) {
-            r.section = eq::section_hit(r.geom, c.spacing, c.section, c.dims, r.section_t,
-                                        r.section_point);
-            if (!c.section_over) r.slices.count = 0; // the section alone
-            else eq::clip_to_behind(r.slices, r.geom, c.spacing, c.section);
+            r.section =
+                eq::section_hit(r.geom, c.spacing, c.section, c.dims, r.section_t, r.section_point);
+            if (!c.section_over)
+                r.slices.count = 0; // the section alone
+            else
+                eq::clip_to_behind(r.slices, r.geom, c.spacing, c.section);
         }
         set_tree_span(c, r);
         batch.rays.push_back(r);

@@ -19,7 +19,7 @@ struct raygen_config {
     double spacing[3] = {1.0, 1.0, 1.0}; // world units per voxel
     bool equal_step = false;             // the what-if sampling (s.6.1)
     bool raytrace = false;
-    unsigned max_bounces = 0, skip = 1;  // ray tracing (s.5)
+    unsigned max_bounces = 0, skip = 1; // ray tracing (s.5)
     eq::plane cuts[RV_MAX_CUT_PLANES];
     unsigned cut_count = 0;
     bool section_on = false, section_over = false;

@@ -31,7 +31,8 @@ void shade_row(const shading_config& c, const shaded_row* up, const shaded_row& 
             for (int r = 0; r < 3; ++r) {
                 for (int k = 0; k < 3; ++k) {
                     const size_t at = col + k - 1; // wraps past the left edge: rejected below
-                    window[r][k] = rows[r] != nullptr && at < width ? &rows[r]->points[at] : nullptr;
+                    window[r][k] =
+                        rows[r] != nullptr && at < width ? &rows[r]->points[at] : nullptr;
                 }
             }
             factor = eq::shade_factor(window, c.ambient, c.diffuse);
@@ -59,7 +60,8 @@ bool trace_generation(const shading_config& c, trace_sums& sums, ray_batch& batc
         rt::surface surf;
         const unsigned n = rt::children_of(ray.geom, ray.slices, c.dims, c.spacing, h, ray.weight,
                                            batch.composited[r].alpha, c.rt, kids, &surf);
-        if (primary != nullptr && ray.generation == 0) primary->push_back(primary_hit{ray.pixel, surf});
+        if (primary != nullptr && ray.generation == 0)
+            primary->push_back(primary_hit{ray.pixel, surf});
         for (unsigned k = 0; k < n; ++k) {
             ray_record child;
             child.pixel = ray.pixel;

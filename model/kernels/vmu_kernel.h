@@ -22,7 +22,7 @@ namespace rv::kernel {
 struct vmu_config {
     bool continuous = false;
     uint32_t memory = RV_MODE_MEMORY_TRIPLE; // the what-if memory organisation (s.6.1)
-    bool account = false;  // count bank loads even for the machine's own organisation
+    bool account = false; // count bank loads even for the machine's own organisation
     bool raytrace = false;
     float rt_delta = 0.0f; // ray tracing: the surface threshold (s.5.1)
     // Ray tracing: read every sample of all 5 rays (the plain renderer's oracle reading) instead

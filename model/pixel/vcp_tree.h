@@ -15,7 +15,7 @@ namespace rv {
 
 class vcp_tree : public mmio_unit {
 public:
-    tlm_utils::simple_target_socket<vcp_tree> leaves_in;    // from the LUT
+    tlm_utils::simple_target_socket<vcp_tree> leaves_in;     // from the LUT
     tlm_utils::simple_initiator_socket<vcp_tree> pixels_out; // to the shading unit
 
     explicit vcp_tree(sc_core::sc_module_name name);

@@ -145,8 +145,7 @@ stage_configs configs_of(const volume_view& volume, const settings& s)
 
 // The pipeline of Fig. 2 as a loop: each row's batch through the same kernels the units call,
 // in the same order, with the ray-tracing generations fed back as the ray generator does.
-frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
-             const settings& s)
+frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table, const settings& s)
 {
     if (table.empty()) throw std::invalid_argument("plain renderer: empty LUT");
     const stage_configs c = configs_of(volume, s);
@@ -170,7 +169,8 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
     auto write = [&](const kernel::shaded_row* up, const kernel::shaded_row& cur,
                      const kernel::shaded_row* down) {
         kernel::shade_row(c.shading, up, cur, down, rgba);
-        std::copy(rgba.begin(), rgba.end(), out.rgba.begin() + 4 * static_cast<size_t>(cur.first_pixel));
+        std::copy(rgba.begin(), rgba.end(),
+                  out.rgba.begin() + 4 * static_cast<size_t>(cur.first_pixel));
     };
     for (uint32_t row = 0; row < cam.height; ++row) {
         kernel::generate_row(c.raygen, row, batch);
@@ -196,7 +196,8 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
             }
         }
     }
-    for (const kernel::primary_hit& h : primary) out.surfaces[h.pixel] = primary_surface{true, h.surface};
+    for (const kernel::primary_hit& h : primary)
+        out.surfaces[h.pixel] = primary_surface{true, h.surface};
     return out;
 }
 

@@ -25,8 +25,8 @@ struct settings {
     bool depth_gradient = false;
     bool equal_step = false; // the what-if sampling (docs/design.md, "Bank conflicts")
     bool opacity_correct = false;
-    double spacing[3] = {1.0, 1.0, 1.0}; // world units per voxel
-    std::vector<eq::plane> cut_planes;    // as rv_set_cut_planes
+    double spacing[3] = {1.0, 1.0, 1.0};           // world units per voxel
+    std::vector<eq::plane> cut_planes;             // as rv_set_cut_planes
     bool section_on = false, section_over = false; // as rv_set_section
     eq::plane section{{0, 0, 0}, {0, 0, 1}};
     unsigned fixed_bits = 0; // 0: float
@@ -52,8 +52,7 @@ struct frame {
 
 // The settings the device would run with after rv_set_view and rv_set_mode (its registers hold
 // float32, so the camera is taken from the same floats).
-settings settings_from(const rv_view& view, const rv_mode& mode,
-                       const float spacing[3] = nullptr);
+settings settings_from(const rv_view& view, const rv_mode& mode, const float spacing[3] = nullptr);
 
 // The cross-section of rv_set_section into the settings.
 void set_section(settings& s, const rv_section& section);
@@ -67,8 +66,7 @@ std::vector<eq::plane> planes_from(const rv_plane* planes, size_t count);
 // The table the LUT holds after rv_load_lut: transparency = 1 - opacity, as the driver stores it.
 std::vector<eq::lut_entry> hardware_table(const rv_lut_entry* entries, size_t count);
 
-frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
-             const settings& s);
+frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table, const settings& s);
 
 } // namespace rv::plain
 

@@ -30,7 +30,9 @@ ray_generator::ray_generator(sc_core::sc_module_name name)
 
 kernel::raygen_config ray_generator::config() const
 {
-    auto f = [this](uint32_t reg) { return static_cast<double>(reg_value<float>(m_regs, reg).get()); };
+    auto f = [this](uint32_t reg) {
+        return static_cast<double>(reg_value<float>(m_regs, reg).get());
+    };
     auto vec = [&](uint32_t x) { return eq::vec3{f(x), f(x + 4), f(x + 8)}; };
     kernel::raygen_config c;
     eq::camera& cam = c.camera;

@@ -54,8 +54,7 @@ lut_double lookup(const std::vector<rv_lut_entry>& lut, double value)
 
 } // namespace
 
-frame render(const volume_view& volume, const std::vector<rv_lut_entry>& lut,
-             const settings& s)
+frame render(const volume_view& volume, const std::vector<rv_lut_entry>& lut, const settings& s)
 {
     if (lut.empty()) throw std::invalid_argument("reference: empty LUT");
     const uint32_t* dims = volume.dims;
@@ -70,7 +69,8 @@ frame render(const volume_view& volume, const std::vector<rv_lut_entry>& lut,
     auto value_at = [&](const eq::vec3& p) -> double {
         if (!s.continuous) {
             int c[3];
-            for (int a = 0; a < 3; ++a) c[a] = std::clamp(static_cast<int>(std::floor(p[a])), 0, n[a] - 1);
+            for (int a = 0; a < 3; ++a)
+                c[a] = std::clamp(static_cast<int>(std::floor(p[a])), 0, n[a] - 1);
             return voxel(c[0], c[1], c[2]);
         }
         int lo[3], hi[3];
@@ -83,9 +83,10 @@ frame render(const volume_view& volume, const std::vector<rv_lut_entry>& lut,
         }
         double v = 0.0;
         for (int k = 0; k < 8; ++k) {
-            const int x = k & 1 ? hi[0] : lo[0], y = k & 2 ? hi[1] : lo[1], z = k & 4 ? hi[2] : lo[2];
-            const double w = (k & 1 ? f[0] : 1 - f[0]) * (k & 2 ? f[1] : 1 - f[1]) *
-                             (k & 4 ? f[2] : 1 - f[2]);
+            const int x = k & 1 ? hi[0] : lo[0], y = k & 2 ? hi[1] : lo[1],
+                      z = k & 4 ? hi[2] : lo[2];
+            const double w =
+                (k & 1 ? f[0] : 1 - f[0]) * (k & 2 ? f[1] : 1 - f[1]) * (k & 4 ? f[2] : 1 - f[2]);
             v += w * voxel(x, y, z);
         }
         return v;
@@ -116,15 +117,19 @@ frame render(const volume_view& volume, const std::vector<rv_lut_entry>& lut,
                     a += (ray.origin[ax] * s.spacing[ax] - pl.point[ax]) * pl.normal[ax];
                     b += ray.direction[ax] * s.spacing[ax] * pl.normal[ax];
                 }
-                if (b > 0) t_out = std::min(t_out, -a / b);
-                else if (b < 0) t_in = std::max(t_in, -a / b);
-                else if (a > 0) inside = false;
+                if (b > 0)
+                    t_out = std::min(t_out, -a / b);
+                else if (b < 0)
+                    t_in = std::max(t_in, -a / b);
+                else if (a > 0)
+                    inside = false;
             }
             if (inside && t_out > t_in) {
                 // Equal segments of at most `step`, sampled at their midpoints; a segment of
                 // length h with opacity a per voxel has opacity 1 - (1 - a)^h.
                 const double length = t_out - t_in;
-                const uint64_t segments = std::max<uint64_t>(1, static_cast<uint64_t>(std::ceil(length / s.step)));
+                const uint64_t segments =
+                    std::max<uint64_t>(1, static_cast<uint64_t>(std::ceil(length / s.step)));
                 const double h = length / static_cast<double>(segments);
                 out.samples += segments;
                 for (uint64_t i = 0; i < segments && transparency > 0.0; ++i) {
@@ -138,7 +143,8 @@ frame render(const volume_view& volume, const std::vector<rv_lut_entry>& lut,
                 }
             }
             float* px = out.rgba.data() + 4 * (c + static_cast<size_t>(cam.width) * w);
-            for (int k = 0; k < 3; ++k) px[k] = static_cast<float>(col[k] + transparency * s.background[k]);
+            for (int k = 0; k < 3; ++k)
+                px[k] = static_cast<float>(col[k] + transparency * s.background[k]);
             px[3] = static_cast<float>(1.0 - transparency);
         }
     }

@@ -23,10 +23,10 @@ using rv::volume_view; // the host-order volume (common/volume_view.h)
 struct settings {
     eq::camera camera;
     bool continuous = true;
-    double step = 0.125;                  // largest step along the ray, in voxels
+    double step = 0.125; // largest step along the ray, in voxels
     double background[3] = {0, 0, 0};
-    double spacing[3] = {1, 1, 1};        // world units per voxel
-    std::vector<eq::plane> cut_planes;    // each removes the side its normal points to
+    double spacing[3] = {1, 1, 1};     // world units per voxel
+    std::vector<eq::plane> cut_planes; // each removes the side its normal points to
 };
 
 struct frame {
@@ -41,8 +41,7 @@ settings settings_from(const rv_view& view, const rv_mode& mode, double step,
                        const float spacing[3] = nullptr);
 
 // Renders `volume` with the LUT given as the user gives it (opacity, not transparency).
-frame render(const volume_view& volume, const std::vector<rv_lut_entry>& lut,
-             const settings& s);
+frame render(const volume_view& volume, const std::vector<rv_lut_entry>& lut, const settings& s);
 
 } // namespace rv::reference
 

@@ -29,7 +29,8 @@ kernel::shading_config shading_unit::config() const
     c.ambient = f(RV_SHADE_AMBIENT);
     c.diffuse = f(RV_SHADE_DIFFUSE);
     c.raytrace = m_raytrace;
-    c.rt.weights = m_weighting == RV_RT_WEIGHT_FIXED ? rt::weighting::fixed : rt::weighting::fresnel;
+    c.rt.weights =
+        m_weighting == RV_RT_WEIGHT_FIXED ? rt::weighting::fixed : rt::weighting::fresnel;
     c.rt.reflect = f(RV_SHADE_RT_REFLECT);
     c.rt.transmit = f(RV_SHADE_RT_TRANSMIT);
     return c;
@@ -64,10 +65,10 @@ void shading_unit::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time
         }
         ok = emit_row(c, nullptr, row, nullptr, delay);
     } else {
-        m_lines.push(c, batch, [&](const kernel::shaded_row* up, const kernel::shaded_row& cur,
-                                   const kernel::shaded_row* down) {
-            ok = emit_row(c, up, cur, down, delay) && ok;
-        });
+        m_lines.push(
+            c, batch,
+            [&](const kernel::shaded_row* up, const kernel::shaded_row& cur,
+                const kernel::shaded_row* down) { ok = emit_row(c, up, cur, down, delay) && ok; });
     }
     gp.set_response_status(ok ? tlm::TLM_OK_RESPONSE : tlm::TLM_GENERIC_ERROR_RESPONSE);
     if (batch.last) {

@@ -21,7 +21,7 @@ namespace rv {
 
 class shading_unit : public mmio_unit {
 public:
-    tlm_utils::simple_target_socket<shading_unit> pixels_in;   // from the VCP tree
+    tlm_utils::simple_target_socket<shading_unit> pixels_in;    // from the VCP tree
     tlm_utils::simple_initiator_socket<shading_unit> frame_out; // to the frame buffer's pixels
 
     explicit shading_unit(sc_core::sc_module_name name);

@@ -8,8 +8,7 @@ namespace rv {
 
 vmu_array::vmu_array(sc_core::sc_module_name name, sc_core::sc_vector<vmu_node>& nodes)
     : mmio_unit(name, "BEAM", RV_BEAM_SIZE), rays_in("rays_in"), values_out("values_out"),
-      m_nodes(nodes),
-      m_continuous(RV_REG_FIELD(bool, m_regs, RV_BEAM_MODE, MODE_MODEL)),
+      m_nodes(nodes), m_continuous(RV_REG_FIELD(bool, m_regs, RV_BEAM_MODE, MODE_MODEL)),
       m_account(RV_REG_FIELD(bool, m_regs, RV_BEAM_MODE, MODE_ACCOUNT)),
       m_raytrace(RV_REG_FIELD(bool, m_regs, RV_BEAM_MODE, MODE_RAYTRACE)),
       m_memory(RV_REG_FIELD(uint32_t, m_regs, RV_BEAM_MODE, MODE_MEMORY)),

@@ -23,7 +23,7 @@ namespace rv {
 
 class vmu_array : public mmio_unit {
 public:
-    tlm_utils::simple_target_socket<vmu_array> rays_in;      // from the ray generator
+    tlm_utils::simple_target_socket<vmu_array> rays_in;       // from the ray generator
     tlm_utils::simple_initiator_socket<vmu_array> values_out; // to the c/alpha-LUT
 
     vmu_array(sc_core::sc_module_name name, sc_core::sc_vector<vmu_node>& nodes);

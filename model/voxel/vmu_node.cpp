@@ -46,8 +46,8 @@ uint32_t vmu_node::voxel(axis a, uint32_t u, uint32_t v) const
     return decode_voxel(m_banks[a].data() + offset, m_voxel_bytes);
 }
 
-tlm::tlm_response_status vmu_node::serve_memory(bool is_write, uint64_t addr,
-                                                unsigned char* data, unsigned len, bool)
+tlm::tlm_response_status vmu_node::serve_memory(bool is_write, uint64_t addr, unsigned char* data,
+                                                unsigned len, bool)
 {
     static const uint64_t bank_base[3] = {RV_VMU_BANK_X_OFFSET, RV_VMU_BANK_Y_OFFSET,
                                           RV_VMU_BANK_Z_OFFSET};

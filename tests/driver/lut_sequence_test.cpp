@@ -55,8 +55,8 @@ TEST_F(lut_load, TableOf65536EntriesIsTwentyBlocks)
     const auto t = table(65536);
     ASSERT_EQ(rv_load_lut(dev, t.data(), t.size()), RV_OK);
     lines blocks(20, stream_block(65536));
-    EXPECT_EQ(take(), cat({{W(RV_SCU_LUT_ENTRIES, 65536)}, command(RV_SCU_CMD_LOAD_LUT), blocks,
-                           done()}));
+    EXPECT_EQ(take(),
+              cat({{W(RV_SCU_LUT_ENTRIES, 65536)}, command(RV_SCU_CMD_LOAD_LUT), blocks, done()}));
     EXPECT_EQ(f.written.size(), 65536 * RV_LUT_ENTRY_BYTES);
 }
 
@@ -79,8 +79,8 @@ TEST_F(lut_load, ARefusedCommandStreamsNothing)
     f.regs[RV_SCU_ERROR] = RV_SCU_ERR_BAD_LUT_SIZE;
     const auto t = table(256);
     EXPECT_EQ(rv_load_lut(dev, t.data(), t.size()), RV_ERR_LUT_SIZE);
-    EXPECT_EQ(take(), cat({{W(RV_SCU_LUT_ENTRIES, 256)}, command(RV_SCU_CMD_LOAD_LUT),
-                           device_error()}));
+    EXPECT_EQ(take(),
+              cat({{W(RV_SCU_LUT_ENTRIES, 256)}, command(RV_SCU_CMD_LOAD_LUT), device_error()}));
     EXPECT_EQ(f.written.size(), 0u);
 }
 

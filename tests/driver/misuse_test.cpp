@@ -17,8 +17,12 @@ rv_view good_view()
 {
     rv_view v{};
     v.projection = RV_PERSPECTIVE;
-    v.eye[0] = 2; v.eye[1] = 2; v.eye[2] = -10;
-    v.center[0] = 2; v.center[1] = 2; v.center[2] = 2;
+    v.eye[0] = 2;
+    v.eye[1] = 2;
+    v.eye[2] = -10;
+    v.center[0] = 2;
+    v.center[1] = 2;
+    v.center[2] = 2;
     v.up[1] = 1;
     v.fov_deg = 30;
     v.view_height = 4;
@@ -133,7 +137,9 @@ TEST(DriverMisuse, BadViews)
     v.fov_deg = 180;
     EXPECT_EQ(rv_set_view(d.dev(), &v), RV_ERR_BAD_VIEW);
     v = good_view();
-    v.up[0] = 0; v.up[1] = 0; v.up[2] = 1; // parallel to the view direction
+    v.up[0] = 0;
+    v.up[1] = 0;
+    v.up[2] = 1; // parallel to the view direction
     EXPECT_EQ(rv_set_view(d.dev(), &v), RV_ERR_BAD_VIEW);
     v = good_view();
     v.eye[1] = std::nanf("");

@@ -43,16 +43,23 @@ TEST_F(render, ViewWritesTheCameraThenTheModeWord)
 {
     const rv_view v = view();
     ASSERT_EQ(rv_set_view(dev, &v), RV_OK);
-    const lines expected = {
-        W(RV_SCU_EYE_X, bits(1.0f)),      W(RV_SCU_EYE_Y, bits(-9.5f)),
-        W(RV_SCU_EYE_Z, bits(2.25f)),     W(RV_SCU_CENTER_X, bits(1.0f)),
-        W(RV_SCU_CENTER_Y, bits(1.0f)),   W(RV_SCU_CENTER_Z, bits(1.5f)),
-        W(RV_SCU_UP_X, bits(0.0f)),       W(RV_SCU_UP_Y, bits(0.0f)),
-        W(RV_SCU_UP_Z, bits(1.0f)),       W(RV_SCU_IMG_WIDTH, 8),
-        W(RV_SCU_IMG_HEIGHT, 6),          W(RV_SCU_FOV_DEG, bits(30.0f)),
-        W(RV_SCU_VIEW_HEIGHT, bits(3.0f)), W(RV_SCU_BG_R, bits(0.125f)),
-        W(RV_SCU_BG_G, bits(0.25f)),      W(RV_SCU_BG_B, bits(0.5f)),
-        W(RV_SCU_RENDER_MODE, RV_MODE_PROJ_PERSPECTIVE << RV_MODE_PROJ_SHIFT)};
+    const lines expected = {W(RV_SCU_EYE_X, bits(1.0f)),
+                            W(RV_SCU_EYE_Y, bits(-9.5f)),
+                            W(RV_SCU_EYE_Z, bits(2.25f)),
+                            W(RV_SCU_CENTER_X, bits(1.0f)),
+                            W(RV_SCU_CENTER_Y, bits(1.0f)),
+                            W(RV_SCU_CENTER_Z, bits(1.5f)),
+                            W(RV_SCU_UP_X, bits(0.0f)),
+                            W(RV_SCU_UP_Y, bits(0.0f)),
+                            W(RV_SCU_UP_Z, bits(1.0f)),
+                            W(RV_SCU_IMG_WIDTH, 8),
+                            W(RV_SCU_IMG_HEIGHT, 6),
+                            W(RV_SCU_FOV_DEG, bits(30.0f)),
+                            W(RV_SCU_VIEW_HEIGHT, bits(3.0f)),
+                            W(RV_SCU_BG_R, bits(0.125f)),
+                            W(RV_SCU_BG_G, bits(0.25f)),
+                            W(RV_SCU_BG_B, bits(0.5f)),
+                            W(RV_SCU_RENDER_MODE, RV_MODE_PROJ_PERSPECTIVE << RV_MODE_PROJ_SHIFT)};
     EXPECT_EQ(take(), expected);
     rv_view bad = v;
     bad.width = 0;
@@ -88,11 +95,11 @@ TEST_F(render, ModeWritesTheShadingTermsThenTheModeWord)
     w.memory = RV_MEMORY_SLICES;
     w.count_bank_loads = 1;
     ASSERT_EQ(rv_set_mode(dev, &w), RV_OK);
-    EXPECT_EQ(take(), lines{W(RV_SCU_RENDER_MODE,
-                              RV_MODE_PROJ_PERSPECTIVE << RV_MODE_PROJ_SHIFT |
-                                  RV_MODE_SAMPLING_EQUAL_STEP << RV_MODE_SAMPLING_SHIFT |
-                                  RV_MODE_MEMORY_SLICES << RV_MODE_MEMORY_SHIFT |
-                                  RV_MODE_ACCOUNT_MASK)});
+    EXPECT_EQ(take(),
+              lines{W(RV_SCU_RENDER_MODE,
+                      RV_MODE_PROJ_PERSPECTIVE << RV_MODE_PROJ_SHIFT |
+                          RV_MODE_SAMPLING_EQUAL_STEP << RV_MODE_SAMPLING_SHIFT |
+                          RV_MODE_MEMORY_SLICES << RV_MODE_MEMORY_SHIFT | RV_MODE_ACCOUNT_MASK)});
 }
 
 // The RENDER command; the wait: the interrupt, DONE cleared, then the frame's figures (the
@@ -106,21 +113,21 @@ TEST_F(render, StartWaitFiguresAndFrame)
     EXPECT_EQ(take(), command(RV_SCU_CMD_RENDER));
 
     const uint32_t figures[][2] = {
-        {RV_SCU_FRAME_NS_LO, 0x89ABCDEF},    {RV_SCU_FRAME_NS_HI, 0x1},
-        {RV_SCU_FRAME_RAYS, 48},            {RV_SCU_FRAME_SAMPLES_LO, 96},
-        {RV_SCU_FRAME_SAMPLES_HI, 2},       {RV_SCU_FRAME_CYCLE_PS, 160000},
-        {RV_SCU_FRAME_PARAM_NS, 1234},      {RV_SCU_FRAME_FILL_NS, 1920},
-        {RV_SCU_FRAME_CONFLICTS_LO, 5},     {RV_SCU_FRAME_CONFLICTS_HI, 3},
-        {RV_SCU_FRAME_STALLS_LO, 7},        {RV_SCU_FRAME_STALLS_HI, 4}};
+        {RV_SCU_FRAME_NS_LO, 0x89ABCDEF}, {RV_SCU_FRAME_NS_HI, 0x1},
+        {RV_SCU_FRAME_RAYS, 48},          {RV_SCU_FRAME_SAMPLES_LO, 96},
+        {RV_SCU_FRAME_SAMPLES_HI, 2},     {RV_SCU_FRAME_CYCLE_PS, 160000},
+        {RV_SCU_FRAME_PARAM_NS, 1234},    {RV_SCU_FRAME_FILL_NS, 1920},
+        {RV_SCU_FRAME_CONFLICTS_LO, 5},   {RV_SCU_FRAME_CONFLICTS_HI, 3},
+        {RV_SCU_FRAME_STALLS_LO, 7},      {RV_SCU_FRAME_STALLS_HI, 4}};
     for (const auto& r : figures) f.regs[r[0]] = r[1];
     ASSERT_EQ(rv_wait(dev, 1000), RV_OK);
-    EXPECT_EQ(take(), cat({done(),
-                           {R(RV_SCU_FRAME_NS_LO), R(RV_SCU_FRAME_CONFLICTS_LO),
-                            R(RV_SCU_FRAME_CONFLICTS_HI), R(RV_SCU_FRAME_STALLS_LO),
-                            R(RV_SCU_FRAME_STALLS_HI), R(RV_SCU_FRAME_CYCLE_PS),
-                            R(RV_SCU_FRAME_PARAM_NS), R(RV_SCU_FRAME_FILL_NS),
-                            R(RV_SCU_FRAME_NS_HI), R(RV_SCU_FRAME_RAYS),
-                            R(RV_SCU_FRAME_SAMPLES_LO), R(RV_SCU_FRAME_SAMPLES_HI)}}));
+    EXPECT_EQ(
+        take(),
+        cat({done(),
+             {R(RV_SCU_FRAME_NS_LO), R(RV_SCU_FRAME_CONFLICTS_LO), R(RV_SCU_FRAME_CONFLICTS_HI),
+              R(RV_SCU_FRAME_STALLS_LO), R(RV_SCU_FRAME_STALLS_HI), R(RV_SCU_FRAME_CYCLE_PS),
+              R(RV_SCU_FRAME_PARAM_NS), R(RV_SCU_FRAME_FILL_NS), R(RV_SCU_FRAME_NS_HI),
+              R(RV_SCU_FRAME_RAYS), R(RV_SCU_FRAME_SAMPLES_LO), R(RV_SCU_FRAME_SAMPLES_HI)}}));
     rv_frame_info info{};
     ASSERT_EQ(rv_frame_info_get(dev, &info), RV_OK);
     EXPECT_EQ(info.simulated_ns, 0x189ABCDEFull) << "high word above the low";
@@ -187,10 +194,10 @@ TEST_F(render, CutPlanesSectionSpacingAndTiming)
     ASSERT_EQ(rv_set_spacing(dev, spacing), RV_OK);
     const rv_timing t{100000, 30000, RV_LAYOUT_RANDOM};
     ASSERT_EQ(rv_set_timing(dev, &t), RV_OK);
-    EXPECT_EQ(take(), (lines{W(RV_SCU_SPACING_X, bits(0.5f)), W(RV_SCU_SPACING_Y, bits(1)),
-                             W(RV_SCU_SPACING_Z, bits(2)), W(RV_SCU_DRAM_ACCESS_PS, 100000),
-                             W(RV_SCU_DRAM_PAGE_PS, 30000),
-                             W(RV_SCU_DRAM_LAYOUT, RV_DRAM_LAYOUT_RANDOM)}));
+    EXPECT_EQ(take(),
+              (lines{W(RV_SCU_SPACING_X, bits(0.5f)), W(RV_SCU_SPACING_Y, bits(1)),
+                     W(RV_SCU_SPACING_Z, bits(2)), W(RV_SCU_DRAM_ACCESS_PS, 100000),
+                     W(RV_SCU_DRAM_PAGE_PS, 30000), W(RV_SCU_DRAM_LAYOUT, RV_DRAM_LAYOUT_RANDOM)}));
 }
 
 // Ray tracing: its six parameters in register order, the RAYTRACE bit; with a cross-section the
@@ -207,13 +214,16 @@ TEST_F(render, RayTracingParametersAndTheSectionRefusal)
     const rv_section s{1, 0, {{1, 1, 1}, {0, 1, 0}}};
     ASSERT_EQ(rv_set_section(dev, &s), RV_OK);
     const lines log = take();
-    const lines params = {W(RV_SCU_RT_DELTA, bits(40.0f)), W(RV_SCU_RT_BOUNCES, 3),
-                          W(RV_SCU_RT_SKIP, 1), W(RV_SCU_RT_WEIGHTING, RV_RT_WEIGHT_FIXED),
-                          W(RV_SCU_RT_REFLECT, bits(0.25f)), W(RV_SCU_RT_TRANSMIT, bits(0.5f))};
+    const lines params = {W(RV_SCU_RT_DELTA, bits(40.0f)),
+                          W(RV_SCU_RT_BOUNCES, 3),
+                          W(RV_SCU_RT_SKIP, 1),
+                          W(RV_SCU_RT_WEIGHTING, RV_RT_WEIGHT_FIXED),
+                          W(RV_SCU_RT_REFLECT, bits(0.25f)),
+                          W(RV_SCU_RT_TRANSMIT, bits(0.5f))};
     ASSERT_GE(log.size(), 17 + 6 + 1u);
     EXPECT_EQ(lines(log.begin() + 17, log.begin() + 23), params) << "after the view's 17 writes";
-    EXPECT_EQ(log[23], W(RV_SCU_RENDER_MODE, RV_MODE_RAYTRACE_MASK |
-                                                 RV_MODE_PROJ_PERSPECTIVE << RV_MODE_PROJ_SHIFT));
+    EXPECT_EQ(log[23], W(RV_SCU_RENDER_MODE,
+                         RV_MODE_RAYTRACE_MASK | RV_MODE_PROJ_PERSPECTIVE << RV_MODE_PROJ_SHIFT));
     EXPECT_EQ(rv_render_start(dev), RV_ERR_UNSUPPORTED);
     EXPECT_EQ(take(), lines{}) << "refused by the driver's mode check";
     rv_section off = s;

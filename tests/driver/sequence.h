@@ -30,7 +30,10 @@ inline std::string hex(uint32_t v)
 
 // A read or write of the SCU register at offset; a block into the stream window; a block read of
 // the frame window; the wait for the interrupt.
-inline std::string R(uint32_t offset) { return "R " + hex(RV_HOST_SCU_REGS_BASE + offset); }
+inline std::string R(uint32_t offset)
+{
+    return "R " + hex(RV_HOST_SCU_REGS_BASE + offset);
+}
 inline std::string W(uint32_t offset, uint32_t value)
 {
     return "W " + hex(RV_HOST_SCU_REGS_BASE + offset) + " = " + hex(value);

@@ -95,8 +95,10 @@ TEST_F(upload, ARefusedCommandStreamsNothing)
     const rv_volume_desc desc{2, 2, 2, RV_VOXEL_U8};
     const auto voxels = ramp(8);
     EXPECT_EQ(rv_upload_volume(dev, &desc, voxels.data(), voxels.size()), RV_ERR_BAD_FORMAT);
-    EXPECT_EQ(take(), cat({{R(RV_SCU_NODES)}, geometry(2, 2, 2, RV_VOL_FORMAT_U8),
-                           command(RV_SCU_CMD_UPLOAD_VOLUME), device_error()}));
+    EXPECT_EQ(take(), cat({{R(RV_SCU_NODES)},
+                           geometry(2, 2, 2, RV_VOL_FORMAT_U8),
+                           command(RV_SCU_CMD_UPLOAD_VOLUME),
+                           device_error()}));
     EXPECT_EQ(f.written.size(), 0u);
     EXPECT_EQ(rv_render_start(dev), RV_ERR_NO_VOLUME);
 }
@@ -108,8 +110,8 @@ TEST_F(upload, AFullCommandFifoIsBusy)
     const rv_volume_desc desc{2, 2, 2, RV_VOXEL_U8};
     const auto voxels = ramp(8);
     EXPECT_EQ(rv_upload_volume(dev, &desc, voxels.data(), voxels.size()), RV_ERR_BUSY);
-    EXPECT_EQ(take(), cat({{R(RV_SCU_NODES)}, geometry(2, 2, 2, RV_VOL_FORMAT_U8),
-                           {R(RV_SCU_CMD_FREE)}}));
+    EXPECT_EQ(take(),
+              cat({{R(RV_SCU_NODES)}, geometry(2, 2, 2, RV_VOL_FORMAT_U8), {R(RV_SCU_CMD_FREE)}}));
 }
 
 // The upload fails at its end (IRQ_STATUS.ERROR): the code is read and both causes cleared.
@@ -121,9 +123,12 @@ TEST_F(upload, AnErrorAtTheEndIsReadAndCleared)
     const auto voxels = ramp(8);
     EXPECT_EQ(rv_upload_volume(dev, &desc, voxels.data(), voxels.size()), RV_ERR_DEVICE);
     EXPECT_EQ(rv_device_error(dev), RV_SCU_ERR_INTERNAL_BUS);
-    EXPECT_EQ(take(), cat({{R(RV_SCU_NODES)}, geometry(2, 2, 2, RV_VOL_FORMAT_U8),
-                           command(RV_SCU_CMD_UPLOAD_VOLUME), {stream_block(8)},
-                           {wait_irq, R(RV_SCU_IRQ_STATUS)}, device_error()}));
+    EXPECT_EQ(take(), cat({{R(RV_SCU_NODES)},
+                           geometry(2, 2, 2, RV_VOL_FORMAT_U8),
+                           command(RV_SCU_CMD_UPLOAD_VOLUME),
+                           {stream_block(8)},
+                           {wait_irq, R(RV_SCU_IRQ_STATUS)},
+                           device_error()}));
 }
 
 // A bus error in the second block stops the stream there.
@@ -133,7 +138,8 @@ TEST_F(upload, ABusErrorStopsTheStream)
     const auto voxels = ramp(196608);
     f.fail_access = f.accesses + 1 + 4 + 3 + 1; // NODES, geometry, command, then block 2
     EXPECT_EQ(rv_upload_volume(dev, &desc, voxels.data(), voxels.size()), RV_ERR_BUS);
-    EXPECT_EQ(take(), cat({{R(RV_SCU_NODES)}, geometry(256, 256, 3, RV_VOL_FORMAT_U8),
+    EXPECT_EQ(take(), cat({{R(RV_SCU_NODES)},
+                           geometry(256, 256, 3, RV_VOL_FORMAT_U8),
                            command(RV_SCU_CMD_UPLOAD_VOLUME),
                            {stream_block(65536), stream_block(65536)}}));
     EXPECT_EQ(rv_render_start(dev), RV_ERR_NO_VOLUME);

@@ -61,9 +61,11 @@ TEST(Accuracy, OpacityCorrectionBringsObliqueViewsToTheReference)
                 double t_in, t_out;
                 const uint32_t dims[3] = {40, 40, 40};
                 if (!rv::eq::box_interval(ray, dims, t_in, t_out)) continue;
-                const double step = 1 / std::fabs(ray.direction[rv::eq::principal_axis(ray.direction)]);
+                const double step =
+                    1 / std::fabs(ray.direction[rv::eq::principal_axis(ray.direction)]);
                 const double bound = std::pow(0.95, std::max(0.0, t_out - t_in - step)) *
-                                     (1 - std::pow(0.95, step)) + 1e-6;
+                                         (1 - std::pow(0.95, step)) +
+                                     1e-6;
                 EXPECT_LE(diff, bound) << "pixel " << c << "," << w;
             }
         }
@@ -91,7 +93,8 @@ TEST(Accuracy, FixedPointTreesStayWithinTheirBoundsOnLongRays)
         for (int kind = 0; kind < 3; ++kind) {
             std::vector<rv::eq::ka> leaves(n);
             for (int j = 0; j < n; ++j) {
-                const float alpha = kind == 0 ? 1 - 1 / 255.0f : (kind == 1 ? (j == 0 ? 0.0f : 0.5f) : 0.97f);
+                const float alpha =
+                    kind == 0 ? 1 - 1 / 255.0f : (kind == 1 ? (j == 0 ? 0.0f : 0.5f) : 0.97f);
                 const float c = 0.25f + 0.5f * ((j * 37) % 100) / 100.0f;
                 leaves[j] = rv::eq::ka{c * (1 - alpha), c * (1 - alpha), 1.0f * (1 - alpha), alpha};
             }

@@ -64,7 +64,8 @@ TEST(Analytic, HomogeneousBlockGivesTheClosedFormAlongEveryAxis)
                 const size_t pixels = f.size() / 4;
                 size_t wrong = 0;
                 for (size_t p = 0; p < pixels; ++p) {
-                    wrong += std::fabs(f[4 * p + 0] - (1.0 * coverage + 0.25 * (1 - coverage))) > bound;
+                    wrong +=
+                        std::fabs(f[4 * p + 0] - (1.0 * coverage + 0.25 * (1 - coverage))) > bound;
                     wrong += std::fabs(f[4 * p + 1] - 0.5 * coverage) > bound;
                     wrong += std::fabs(f[4 * p + 2] - 0.25 * coverage) > bound;
                     wrong += std::fabs(f[4 * p + 3] - coverage) > bound;
@@ -88,14 +89,20 @@ TEST(Analytic, EmptyVolumeGivesTheBackgroundExactly)
             s.lut[0].opacity = 0.0f; // value 0 is clear; its colour must not leak
             s.lut[0].r = 1.0f;
             s.view.projection = proj;
-            s.view.eye[0] = 15; s.view.eye[1] = -30; s.view.eye[2] = 12;
-            s.view.center[0] = 15; s.view.center[1] = 10; s.view.center[2] = 5;
+            s.view.eye[0] = 15;
+            s.view.eye[1] = -30;
+            s.view.eye[2] = 12;
+            s.view.center[0] = 15;
+            s.view.center[1] = 10;
+            s.view.center[2] = 5;
             s.view.up[2] = 1;
             s.view.fov_deg = 60;
             s.view.view_height = 40;
             s.view.width = 31;
             s.view.height = 23;
-            s.view.background[0] = 0.3f; s.view.background[1] = 0.6f; s.view.background[2] = 0.9f;
+            s.view.background[0] = 0.3f;
+            s.view.background[1] = 0.6f;
+            s.view.background[2] = 0.9f;
             s.mode.model = model;
             s.mode.depth_gradient_shading = 1;
             s.mode.shading_ambient = 0.2f;
@@ -123,7 +130,9 @@ scene rotated(const scene& s, unsigned a)
     m[b] = n[c];
     m[c] = n[b];
     scene r = s;
-    r.desc.nx = m[0]; r.desc.ny = m[1]; r.desc.nz = m[2];
+    r.desc.nx = m[0];
+    r.desc.ny = m[1];
+    r.desc.nz = m[2];
     for (uint32_t z = 0; z < n[2]; ++z)
         for (uint32_t y = 0; y < n[1]; ++y)
             for (uint32_t x = 0; x < n[0]; ++x) {
@@ -159,8 +168,12 @@ TEST(Analytic, RotatingVolumeAndCameraTogetherBy90DegreesGivesTheSameImage)
                 s.lut = ramp_lut(256, 0.4f);
                 s.view.projection = proj;
                 // Coordinates that are exact in float, a view with no principal-axis ties.
-                s.view.eye[0] = 47.25f; s.view.eye[1] = -33.5f; s.view.eye[2] = 29.75f;
-                s.view.center[0] = 10.5f; s.view.center[1] = 14.25f; s.view.center[2] = 7.5f;
+                s.view.eye[0] = 47.25f;
+                s.view.eye[1] = -33.5f;
+                s.view.eye[2] = 29.75f;
+                s.view.center[0] = 10.5f;
+                s.view.center[1] = 14.25f;
+                s.view.center[2] = 7.5f;
                 s.view.up[2] = 1.0f;
                 s.view.up[0] = 0.125f;
                 s.view.fov_deg = 45;
@@ -181,7 +194,8 @@ TEST(Analytic, RotatingVolumeAndCameraTogetherBy90DegreesGivesTheSameImage)
                 // the same voxels (the view puts no sample exactly on a cell face): exact.
                 const double bound = model == RV_DISCRETE ? 0.0 : 2e-6;
                 double worst = 0;
-                for (size_t i = 0; i < f1.size(); ++i) worst = std::max(worst, double(std::fabs(f1[i] - f2[i])));
+                for (size_t i = 0; i < f1.size(); ++i)
+                    worst = std::max(worst, double(std::fabs(f1[i] - f2[i])));
                 EXPECT_LE(worst, bound) << "axis " << a << " model " << model << " proj " << proj;
                 double lit = 0;
                 for (size_t p = 0; p < f1.size() / 4; ++p) lit += f1[4 * p + 3];
@@ -198,8 +212,12 @@ TEST(Analytic, EyeInsideTheVolumeSamplesOnlyWhatIsInFront)
         for (int sign : {+1, -1}) {
             scene s = block_scene(16, 16, 16, model);
             s.view.projection = RV_PERSPECTIVE;
-            s.view.eye[0] = 8.25f; s.view.eye[1] = 7.75f; s.view.eye[2] = 5.2f;
-            s.view.center[0] = 8.25f; s.view.center[1] = 7.75f; s.view.center[2] = 5.2f + sign;
+            s.view.eye[0] = 8.25f;
+            s.view.eye[1] = 7.75f;
+            s.view.eye[2] = 5.2f;
+            s.view.center[0] = 8.25f;
+            s.view.center[1] = 7.75f;
+            s.view.center[2] = 5.2f + sign;
             s.view.up[1] = 1;
             s.view.fov_deg = 30;
             s.view.width = s.view.height = 9; // the centre pixel's ray is the view direction
@@ -239,7 +257,9 @@ TEST(Analytic, FortyFiveDegreeViewShowsNoSeam)
         s.lut = ramp_lut(256, 0.15f);
         s.view.projection = RV_PERSPECTIVE;
         const float c = n / 2.0f;
-        s.view.eye[0] = c + 50; s.view.eye[1] = c + 50; s.view.eye[2] = c + 12;
+        s.view.eye[0] = c + 50;
+        s.view.eye[1] = c + 50;
+        s.view.eye[2] = c + 12;
         s.view.center[0] = s.view.center[1] = s.view.center[2] = c;
         s.view.up[2] = 1;
         s.view.fov_deg = 24;
@@ -254,13 +274,16 @@ TEST(Analytic, FortyFiveDegreeViewShowsNoSeam)
         for (uint32_t row = 0; row < h; ++row) {
             for (uint32_t col = 0; col < w; ++col)
                 for (int ch = 0; ch < 4; ++ch)
-                    asym = std::max(asym, double(std::fabs(at(col, row, ch) - at(w - 1 - col, row, ch))));
+                    asym = std::max(asym,
+                                    double(std::fabs(at(col, row, ch) - at(w - 1 - col, row, ch))));
             for (uint32_t col = 1; col + 1 < w; ++col) {
                 if (at(col - 1, row, 3) < 0.2f || at(col + 1, row, 3) < 0.2f) continue;
                 // The step between neighbouring columns, beyond what the local slope predicts.
                 double step = 0;
                 for (int ch = 0; ch < 4; ++ch)
-                    step = std::max(step, double(std::fabs(at(col + 1, row, ch) - 2 * at(col, row, ch) + at(col - 1, row, ch))));
+                    step = std::max(step,
+                                    double(std::fabs(at(col + 1, row, ch) - 2 * at(col, row, ch) +
+                                                     at(col - 1, row, ch))));
                 (col == mid ? seam : elsewhere) = std::max(col == mid ? seam : elsewhere, step);
             }
         }

@@ -39,7 +39,10 @@ scene sweep_scene(double angle_deg, bool oblique, rv_model model)
     return s;
 }
 
-uint64_t cycle_ns(rv_model model) { return model == RV_DISCRETE ? 160 : 480; }
+uint64_t cycle_ns(rv_model model)
+{
+    return model == RV_DISCRETE ? 160 : 480;
+}
 
 TEST(BankConflicts, TripleBanksWithPrincipalAxisSamplingNeverConflict)
 {
@@ -73,7 +76,8 @@ measured run(double angle, bool oblique, rv_memory memory, rv_sampling sampling,
     rv_frame_info info{};
     render_vp(d, s, &info);
     // Every stall holds the whole pipeline for a cycle.
-    EXPECT_EQ(info.simulated_ns, (info.rays + info.stall_cycles + k_drain_cycles) * cycle_ns(model));
+    EXPECT_EQ(info.simulated_ns,
+              (info.rays + info.stall_cycles + k_drain_cycles) * cycle_ns(model));
     return measured{info.bank_conflicts, info.stall_cycles, info.simulated_ns, info.rays};
 }
 
@@ -99,7 +103,8 @@ TEST(BankConflicts, EqualStepSamplingConflictsEvenInTripleBanks)
         EXPECT_GT(m.conflicts, 0u) << angle;
         EXPECT_GT(m.stalls, 0u) << angle;
     }
-    EXPECT_GT(run(30.0, true, RV_MEMORY_TRIPLE, RV_SAMPLING_EQUAL_STEP, RV_CONTINUOUS).conflicts, 0u);
+    EXPECT_GT(run(30.0, true, RV_MEMORY_TRIPLE, RV_SAMPLING_EQUAL_STEP, RV_CONTINUOUS).conflicts,
+              0u);
 }
 
 TEST(BankConflicts, OneCopyInZSlicesConflictsUnlessTheRaysRunAlongZ)
@@ -109,8 +114,12 @@ TEST(BankConflicts, OneCopyInZSlicesConflictsUnlessTheRaysRunAlongZ)
     EXPECT_GT(side.conflicts, 0u);
     // Looking down z, every sample is in another z-slice.
     scene s = sweep_scene(0, false, RV_DISCRETE);
-    s.view.eye[0] = 32; s.view.eye[1] = 32; s.view.eye[2] = 200;
-    s.view.up[0] = 0; s.view.up[1] = 1; s.view.up[2] = 0;
+    s.view.eye[0] = 32;
+    s.view.eye[1] = 32;
+    s.view.eye[2] = 200;
+    s.view.up[0] = 0;
+    s.view.up[1] = 1;
+    s.view.up[2] = 0;
     s.mode.memory = RV_MEMORY_SLICES;
     vp_device d;
     rv_frame_info info{};

@@ -10,7 +10,8 @@ namespace {
 
 using namespace rv::test;
 
-std::vector<float> render_section(scene& s, const rv_section& section, rv_frame_info* info = nullptr)
+std::vector<float> render_section(scene& s, const rv_section& section,
+                                  rv_frame_info* info = nullptr)
 {
     vp_device d;
     check(rv_set_section(d.dev(), &section), "section");
@@ -41,8 +42,12 @@ TEST(CrossSection, AloneOnASlicePlaneShowsThatSlicesVoxels)
     const uint32_t n = 12;
     scene s = random_volume(n);
     s.view.projection = RV_PARALLEL;
-    s.view.eye[0] = 6; s.view.eye[1] = 6; s.view.eye[2] = -5;
-    s.view.center[0] = 6; s.view.center[1] = 6; s.view.center[2] = 6;
+    s.view.eye[0] = 6;
+    s.view.eye[1] = 6;
+    s.view.eye[2] = -5;
+    s.view.center[0] = 6;
+    s.view.center[1] = 6;
+    s.view.center[2] = 6;
     s.view.up[1] = 1;
     s.view.view_height = 12;
     s.view.width = s.view.height = 12; // one pixel per voxel
@@ -55,7 +60,8 @@ TEST(CrossSection, AloneOnASlicePlaneShowsThatSlicesVoxels)
     for (uint32_t w = 0; w < n; ++w) {
         for (uint32_t c = 0; c < n; ++c) {
             const rv::eq::ray_geometry r = rv::eq::camera_ray(cam, c, w);
-            const int x = static_cast<int>(std::floor(r.origin.x)), y = static_cast<int>(std::floor(r.origin.y));
+            const int x = static_cast<int>(std::floor(r.origin.x)),
+                      y = static_cast<int>(std::floor(r.origin.y));
             const uint8_t v = s.voxels[x + n * (y + n * 5)];
             const float* p = f.data() + 4 * (c + n * w);
             EXPECT_EQ(p[0], v / 255.0f) << c << "," << w;
@@ -74,8 +80,12 @@ TEST(CrossSection, ObliqueSectionsAloneAndOverTheVolumeInEveryModel)
                 s.voxels = smooth_volume(24, 20, 16, 1);
                 s.lut = ramp_lut(256, 0.3f);
                 s.view.projection = RV_PERSPECTIVE;
-                s.view.eye[0] = 50; s.view.eye[1] = -30; s.view.eye[2] = 30;
-                s.view.center[0] = 12; s.view.center[1] = 10; s.view.center[2] = 8;
+                s.view.eye[0] = 50;
+                s.view.eye[1] = -30;
+                s.view.eye[2] = 30;
+                s.view.center[0] = 12;
+                s.view.center[1] = 10;
+                s.view.center[2] = 8;
                 s.view.up[2] = 1;
                 s.view.fov_deg = 40;
                 s.view.width = 30;

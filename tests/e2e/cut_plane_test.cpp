@@ -19,15 +19,20 @@ scene block_along_z(uint32_t n)
     s.lut.assign(256, rv_lut_entry{0, 0, 0, 0, 1});
     for (int i = 190; i <= 210; ++i) s.lut[i] = rv_lut_entry{1, 1, 1, 0.1f, 1};
     s.view.projection = RV_PARALLEL;
-    s.view.eye[0] = n / 2.0f; s.view.eye[1] = n / 2.0f; s.view.eye[2] = -5;
-    s.view.center[0] = n / 2.0f; s.view.center[1] = n / 2.0f; s.view.center[2] = n / 2.0f;
+    s.view.eye[0] = n / 2.0f;
+    s.view.eye[1] = n / 2.0f;
+    s.view.eye[2] = -5;
+    s.view.center[0] = n / 2.0f;
+    s.view.center[1] = n / 2.0f;
+    s.view.center[2] = n / 2.0f;
     s.view.up[1] = 1;
     s.view.view_height = static_cast<float>(n);
     s.view.width = s.view.height = n;
     return s;
 }
 
-std::vector<float> render_cut(scene& s, const std::vector<rv_plane>& planes, rv_frame_info* info = nullptr)
+std::vector<float> render_cut(scene& s, const std::vector<rv_plane>& planes,
+                              rv_frame_info* info = nullptr)
 {
     vp_device d;
     check(rv_set_cut_planes(d.dev(), planes.data(), static_cast<uint32_t>(planes.size())), "cut");
@@ -36,7 +41,9 @@ std::vector<float> render_cut(scene& s, const std::vector<rv_plane>& planes, rv_
     const rv::plain::volume_view v{{s.desc.nx, s.desc.ny, s.desc.nz}, 1, s.voxels.data()};
     auto settings = rv::plain::settings_from(s.view, s.mode);
     settings.cut_planes = rv::plain::planes_from(planes.data(), planes.size());
-    EXPECT_EQ(vp, rv::plain::render(v, rv::plain::hardware_table(s.lut.data(), s.lut.size()), settings).rgba);
+    EXPECT_EQ(
+        vp,
+        rv::plain::render(v, rv::plain::hardware_table(s.lut.data(), s.lut.size()), settings).rgba);
     return vp;
 }
 
@@ -50,8 +57,10 @@ TEST(CutPlanes, APlaneThroughTheCentreRemovesExactlyItsHalf)
     for (uint32_t w = 0; w < n; ++w) {
         for (uint32_t c = 0; c < n; ++c) {
             const float a = f[4 * (c + n * w) + 3];
-            if (c >= 8) EXPECT_NEAR(a, 1 - std::pow(0.9, n), 1e-6) << c;
-            else EXPECT_EQ(a, 0.0f) << c;
+            if (c >= 8)
+                EXPECT_NEAR(a, 1 - std::pow(0.9, n), 1e-6) << c;
+            else
+                EXPECT_EQ(a, 0.0f) << c;
         }
     }
 }
@@ -80,8 +89,12 @@ TEST(CutPlanes, SeveralObliquePlanesMatchThePlainRenderer)
     s.voxels = smooth_volume(30, 24, 20, 1);
     s.lut = ramp_lut(256, 0.3f);
     s.view.projection = RV_PERSPECTIVE;
-    s.view.eye[0] = 70; s.view.eye[1] = -40; s.view.eye[2] = 35;
-    s.view.center[0] = 15; s.view.center[1] = 12; s.view.center[2] = 10;
+    s.view.eye[0] = 70;
+    s.view.eye[1] = -40;
+    s.view.eye[2] = 35;
+    s.view.center[0] = 15;
+    s.view.center[1] = 12;
+    s.view.center[2] = 10;
     s.view.up[2] = 1;
     s.view.fov_deg = 40;
     s.view.width = 40;

@@ -82,8 +82,8 @@ TEST(HardCases, ThinSlabOneByFiveTwelveByFiveTwelve)
 
 TEST(HardCases, OpacitiesOfExactlyZeroAndOneInEveryPrecision)
 {
-    for (rv_precision p : {RV_PRECISION_FLOAT, RV_PRECISION_FIXED16, RV_PRECISION_FIXED12,
-                           RV_PRECISION_FIXED8}) {
+    for (rv_precision p :
+         {RV_PRECISION_FLOAT, RV_PRECISION_FIXED16, RV_PRECISION_FIXED12, RV_PRECISION_FIXED8}) {
         const double step = p == RV_PRECISION_FLOAT ? 0 : 0.5 / ((1u << (4 + 4 * p)) - 1);
         for (float a : {0.0f, 1.0f}) {
             scene s = block(16, 16, 16, a);
@@ -156,9 +156,8 @@ TEST(HardCases, LongRaysNearlyClearAndOpaqueInEveryPrecision)
             rv_frame_info info{};
             const std::vector<float> f = render_vp(d, s, &info);
             EXPECT_EQ(info.samples, 4u * 512);
-            const double bound = p == RV_PRECISION_FLOAT
-                                     ? (511 + 18) * std::ldexp(1.0, -24) + 1e-6
-                                     : 512.0 / ((1u << (4 + 4 * p)) - 1);
+            const double bound = p == RV_PRECISION_FLOAT ? (511 + 18) * std::ldexp(1.0, -24) + 1e-6
+                                                         : 512.0 / ((1u << (4 + 4 * p)) - 1);
             for (size_t px = 0; px < 4; ++px) {
                 for (int ch = 0; ch < 4; ++ch) {
                     EXPECT_NEAR(f[4 * px + ch], ref.rgba[4 * px + ch], bound)
@@ -175,7 +174,8 @@ TEST(HardCases, EyeOnASlicePlane)
     // counts (t >= 0): slices 5..15, 11 samples. Looking -z: slices 5..0, 6 samples.
     for (int sign : {+1, -1}) {
         scene s = block(16, 16, 16, 0.1f);
-        const float eye[3] = {8.25f, 7.75f, 5.5f}, c[3] = {8.25f, 7.75f, 5.5f + sign}, up[3] = {0, 1, 0};
+        const float eye[3] = {8.25f, 7.75f, 5.5f}, c[3] = {8.25f, 7.75f, 5.5f + sign},
+                    up[3] = {0, 1, 0};
         look(s, eye, c, up, true, 20, 1, 1);
         vp_device d;
         rv_frame_info info{};
@@ -213,8 +213,9 @@ void expect_within_correction_bound(const scene& s, const char* what)
             const unsigned axis = rv::eq::principal_axis(ray.direction);
             axes_seen |= 1u << axis;
             const double step = 1 / std::fabs(ray.direction[axis]);
-            const double bound = std::pow(1 - a, std::max(0.0, t_out - t_in - step)) *
-                                 (1 - std::pow(1 - a, step)) + 1e-6;
+            const double bound =
+                std::pow(1 - a, std::max(0.0, t_out - t_in - step)) * (1 - std::pow(1 - a, step)) +
+                1e-6;
             const size_t px = c + s.view.width * static_cast<size_t>(w);
             EXPECT_LE(std::fabs(f[4 * px + 3] - ref.rgba[4 * px + 3]), bound)
                 << what << " pixel " << c << "," << w;

@@ -2,14 +2,14 @@
 // Volume ray tracing (s.5): the virtual platform against the plain renderer, and the hard cases.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
 #include "common/raytrace.h"
-#include "support/render_support.h"
 #include "phantom.h"
+#include "support/render_support.h"
 
 namespace {
 
@@ -18,16 +18,18 @@ using rv::test::scene;
 // A ball of radius `radius` about `centre`, value `inside` (0 outside). `antialiased`: each
 // voxel holds the share of it inside the ball, estimated from the distance of its centre
 // (partial-volume data, as a scanner measures it).
-std::vector<uint8_t> ball(uint32_t n, double cx, double cy, double cz, double radius, uint8_t inside,
-                          bool antialiased)
+std::vector<uint8_t> ball(uint32_t n, double cx, double cy, double cz, double radius,
+                          uint8_t inside, bool antialiased)
 {
     std::vector<uint8_t> v(static_cast<size_t>(n) * n * n);
     for (uint32_t z = 0; z < n; ++z)
         for (uint32_t y = 0; y < n; ++y)
             for (uint32_t x = 0; x < n; ++x) {
-                const double d = std::sqrt((x + 0.5 - cx) * (x + 0.5 - cx) + (y + 0.5 - cy) * (y + 0.5 - cy) +
-                                           (z + 0.5 - cz) * (z + 0.5 - cz));
-                const double share = antialiased ? std::clamp(radius - d + 0.5, 0.0, 1.0) : (d <= radius ? 1.0 : 0.0);
+                const double d =
+                    std::sqrt((x + 0.5 - cx) * (x + 0.5 - cx) + (y + 0.5 - cy) * (y + 0.5 - cy) +
+                              (z + 0.5 - cz) * (z + 0.5 - cz));
+                const double share = antialiased ? std::clamp(radius - d + 0.5, 0.0, 1.0)
+                                                 : (d <= radius ? 1.0 : 0.0);
                 v[x + static_cast<size_t>(n) * (y + static_cast<size_t>(n) * z)] =
                     static_cast<uint8_t>(std::lround(inside * share));
             }
@@ -74,7 +76,6 @@ double angle_deg(const rv::eq::vec3& a, const rv::eq::vec3& b)
     return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
 }
 
-
 // The scene through the VP with ray tracing `rt`, and through the plain renderer.
 struct traced {
     std::vector<float> vp;
@@ -89,16 +90,19 @@ traced render_both(const scene& s, const rv_raytrace& rt, const std::vector<rv_p
     rv::test::vp_device d;
     rv::test::check(rv_set_raytrace(d.dev(), &rt), "raytrace");
     if (!cuts.empty()) {
-        rv::test::check(rv_set_cut_planes(d.dev(), cuts.data(), static_cast<uint32_t>(cuts.size())), "cuts");
+        rv::test::check(rv_set_cut_planes(d.dev(), cuts.data(), static_cast<uint32_t>(cuts.size())),
+                        "cuts");
     }
     if (spacing != nullptr) rv::test::check(rv_set_spacing(d.dev(), spacing), "spacing");
     out.vp = rv::test::render_vp(d, s, &out.info);
     const rv::plain::volume_view v{{s.desc.nx, s.desc.ny, s.desc.nz},
-                                   s.desc.format == RV_VOXEL_U16 ? 2u : 1u, s.voxels.data()};
+                                   s.desc.format == RV_VOXEL_U16 ? 2u : 1u,
+                                   s.voxels.data()};
     auto settings = rv::plain::settings_from(s.view, s.mode, spacing);
     rv::plain::set_raytrace(settings, rt);
     settings.cut_planes = rv::plain::planes_from(cuts.data(), cuts.size());
-    out.plain = rv::plain::render(v, rv::plain::hardware_table(s.lut.data(), s.lut.size()), settings);
+    out.plain =
+        rv::plain::render(v, rv::plain::hardware_table(s.lut.data(), s.lut.size()), settings);
     return out;
 }
 
@@ -125,9 +129,12 @@ std::vector<rv_lut_entry> cloud_and_glass_lut()
     std::vector<rv_lut_entry> lut(256);
     for (unsigned i = 0; i < 256; ++i) {
         const float f = i / 255.0f;
-        if (i >= 200) lut[i] = rv_lut_entry{0.9f, 0.95f, 1.0f, 0.003f, 1.5f};
-        else if (i >= 20 && i <= 110) lut[i] = rv_lut_entry{f * 3, 0.5f, 1 - f * 2, 0.05f, 1.0f};
-        else lut[i] = rv_lut_entry{0, 0, 0, 0, 1.0f};
+        if (i >= 200)
+            lut[i] = rv_lut_entry{0.9f, 0.95f, 1.0f, 0.003f, 1.5f};
+        else if (i >= 20 && i <= 110)
+            lut[i] = rv_lut_entry{f * 3, 0.5f, 1 - f * 2, 0.05f, 1.0f};
+        else
+            lut[i] = rv_lut_entry{0, 0, 0, 0, 1.0f};
     }
     return lut;
 }
@@ -144,15 +151,20 @@ TEST(RaytraceVpAgainstPlain, SameBitsAndRays)
         bool diagonal = false; // parallel rays with |dx| = |dy|: a tie of the principal axis
     };
     const variant variants[] = {
-        {"glass ball, perspective, Fresnel", 64, 64, 64, true, false, false, false, false, false, fresnel(100)},
+        {"glass ball, perspective, Fresnel", 64, 64, 64, true, false, false, false, false, false,
+         fresnel(100)},
         {"glass ball, parallel, fixed shares", 64, 64, 64, false, false, false, false, false, false,
          rv_raytrace{100, 3, 1, RV_WEIGHT_FIXED, 0.3f, 0.6f}},
-        {"non-cubic, cut plane, anisotropic", 48, 40, 56, true, true, true, false, false, false, fresnel(100, 2)},
-        {"opacity correction, 5 bounces, skip 0", 64, 48, 64, true, false, false, true, false, false,
-         rv_raytrace{100, 5, 0, RV_WEIGHT_FRESNEL, 0, 0}},
-        {"16-bit volume, difference index", 40, 40, 40, true, false, false, false, true, true, fresnel(100 * 257)},
-        {"no bounces: eq. (1) only", 64, 64, 64, true, false, false, false, false, false, fresnel(100, 0)},
-        {"principal-axis ties, parallel", 64, 64, 64, false, false, false, false, false, false, fresnel(100), true},
+        {"non-cubic, cut plane, anisotropic", 48, 40, 56, true, true, true, false, false, false,
+         fresnel(100, 2)},
+        {"opacity correction, 5 bounces, skip 0", 64, 48, 64, true, false, false, true, false,
+         false, rv_raytrace{100, 5, 0, RV_WEIGHT_FRESNEL, 0, 0}},
+        {"16-bit volume, difference index", 40, 40, 40, true, false, false, false, true, true,
+         fresnel(100 * 257)},
+        {"no bounces: eq. (1) only", 64, 64, 64, true, false, false, false, false, false,
+         fresnel(100, 0)},
+        {"principal-axis ties, parallel", 64, 64, 64, false, false, false, false, false, false,
+         fresnel(100), true},
     };
     for (const variant& v : variants) {
         SCOPED_TRACE(v.name);
@@ -178,8 +190,10 @@ TEST(RaytraceVpAgainstPlain, SameBitsAndRays)
         const float c[3] = {v.nx / 2.0f, v.ny / 2.0f, v.nz / 2.0f};
         const float eye[3] = {v.diagonal ? c[0] - 2.2f * v.nx : c[0] + 15, c[1] - 2.2f * v.ny,
                               v.diagonal ? c[2] : c[2] + 20};
-        s.view = v.perspective ? perspective_view(eye, c, 48, 40) : parallel_view(v.nx, eye, 48, 60);
-        if (!v.perspective) for (int i = 0; i < 3; ++i) s.view.center[i] = c[i];
+        s.view =
+            v.perspective ? perspective_view(eye, c, 48, 40) : parallel_view(v.nx, eye, 48, 60);
+        if (!v.perspective)
+            for (int i = 0; i < 3; ++i) s.view.center[i] = c[i];
         std::vector<rv_plane> cuts;
         if (v.cut) cuts.push_back(rv_plane{{c[0], c[1], c[2]}, {0.3f, 0.2f, 1.0f}});
         const float spacing[3] = {1.0f, 1.25f, 0.8f};
@@ -190,8 +204,10 @@ TEST(RaytraceVpAgainstPlain, SameBitsAndRays)
         EXPECT_EQ(differ, 0u);
         EXPECT_EQ(t.info.rays, t.plain.rays);
         const uint64_t pixels = 48u * 48u;
-        if (v.rt.max_bounces == 0) EXPECT_EQ(t.info.rays, pixels);
-        else EXPECT_GT(t.info.rays, pixels) << "some rays hit the glass";
+        if (v.rt.max_bounces == 0)
+            EXPECT_EQ(t.info.rays, pixels);
+        else
+            EXPECT_GT(t.info.rays, pixels) << "some rays hit the glass";
         EXPECT_LE(t.info.rays, pixels * ((2u << v.rt.max_bounces) - 1));
         EXPECT_EQ(t.info.machine_cycle_ps, 640000u) << "3 x 160 + 2 x 80 ns (s.5.3)";
         for (float x : t.vp) ASSERT_TRUE(std::isfinite(x));
@@ -223,7 +239,8 @@ TEST(RaytraceNormals, BallAlongAnAxisWithinTheQuantisationBound)
     rv::plain::set_raytrace(settings, fresnel(100));
     settings.record_surfaces = true;
     const rv::plain::volume_view vol{{n, n, n}, 1, s.voxels.data()};
-    const auto f = rv::plain::render(vol, rv::plain::hardware_table(s.lut.data(), s.lut.size()), settings);
+    const auto f =
+        rv::plain::render(vol, rv::plain::hardware_table(s.lut.data(), s.lut.size()), settings);
     const double bound = 2 * std::atan(0.51 * std::sqrt(2.0) / 2) * 180 / 3.14159265358979323846;
     double worst = 0, sum = 0;
     unsigned count = 0;
@@ -236,8 +253,9 @@ TEST(RaytraceNormals, BallAlongAnAxisWithinTheQuantisationBound)
         sum += e;
         ++count;
     }
-    std::printf("ball along z: %u hits within 60 deg of facing, mean %.2f, worst %.2f deg (bound %.2f)\n",
-                count, sum / count, worst, bound);
+    std::printf(
+        "ball along z: %u hits within 60 deg of facing, mean %.2f, worst %.2f deg (bound %.2f)\n",
+        count, sum / count, worst, bound);
     EXPECT_GT(count, 3000u);
     EXPECT_LE(worst, bound);
     // Facing the ray at the centre pixel, the neighbours' hits are level: exact.
@@ -284,7 +302,8 @@ TEST(RaytraceNormals, FallbacksAreFiniteUnitVectors)
     EXPECT_EQ(sf.source, rv::rt::normal_source::partial);
     EXPECT_NEAR(glm::length(sf.normal), 1.0, 1e-12);
     EXPECT_LT(sf.normal.z, 0.0);
-    EXPECT_GT(sf.normal.x, 0.0) << "the surface recedes towards +x, so the normal facing the ray leans to +x";
+    EXPECT_GT(sf.normal.x, 0.0)
+        << "the surface recedes towards +x, so the normal facing the ray leans to +x";
     // Nothing usable and flat values: the normal faces the ray.
     for (int& p : h.par) p = -1;
     h.v_main[0] = h.v_main[1] = 100;
@@ -339,8 +358,10 @@ TEST(RaytraceNormals, ObliqueViewFiguresAndUnitNormals)
         rv::plain::set_raytrace(settings, fresnel(100));
         settings.record_surfaces = true;
         const rv::plain::volume_view vol{{n, n, n}, 1, s.voxels.data()};
-        const auto f = rv::plain::render(vol, rv::plain::hardware_table(s.lut.data(), s.lut.size()), settings);
-        const rv::eq::vec3 d = rv::eq::normalize(rv::eq::vec3{c, c, c} - rv::eq::vec3{eye[0], eye[1], eye[2]});
+        const auto f =
+            rv::plain::render(vol, rv::plain::hardware_table(s.lut.data(), s.lut.size()), settings);
+        const rv::eq::vec3 d =
+            rv::eq::normalize(rv::eq::vec3{c, c, c} - rv::eq::vec3{eye[0], eye[1], eye[2]});
         std::vector<double> errs;
         unsigned fallback = 0;
         for (const auto& p : f.surfaces) {
@@ -356,8 +377,9 @@ TEST(RaytraceNormals, ObliqueViewFiguresAndUnitNormals)
         std::sort(errs.begin(), errs.end());
         ASSERT_GT(errs.size(), 3000u);
         std::printf("%s ball, oblique view: %zu hits, median %.1f, 90th percentile %.1f deg; %u "
-                    "normals from the fallbacks\n", partial_volume ? "partial-volume" : "binary",
-                    errs.size(), errs[errs.size() / 2], errs[errs.size() * 9 / 10], fallback);
+                    "normals from the fallbacks\n",
+                    partial_volume ? "partial-volume" : "binary", errs.size(),
+                    errs[errs.size() / 2], errs[errs.size() * 9 / 10], fallback);
         // The silhouette's rays have neighbours that miss: the fallbacks are exercised.
         EXPECT_GT(fallback, 0u);
     }
@@ -373,10 +395,12 @@ scene slab_scene(float tilt_deg, float glass_index)
     s.voxels.assign(static_cast<size_t>(n) * n * n, 0);
     for (uint32_t z = 0; z < n; ++z)
         for (uint32_t y = 0; y < n; ++y)
-            for (uint32_t x = 32; x < n; ++x) s.voxels[x + n * (y + static_cast<size_t>(n) * z)] = 200;
+            for (uint32_t x = 32; x < n; ++x)
+                s.voxels[x + n * (y + static_cast<size_t>(n) * z)] = 200;
     s.lut = glass_lut(100, glass_index);
     const double a = tilt_deg * 3.14159265358979323846 / 180;
-    const float eye[3] = {static_cast<float>(32 - 200 * std::cos(a)), static_cast<float>(32 - 200 * std::sin(a)), 32};
+    const float eye[3] = {static_cast<float>(32 - 200 * std::cos(a)),
+                          static_cast<float>(32 - 200 * std::sin(a)), 32};
     s.view = parallel_view(n, eye, 16, 16);
     s.mode.raytrace = 1;
     return s;
@@ -411,7 +435,8 @@ TEST(RaytraceHardCases, SecondaryRayDoesNotRedetectItsSurface)
 TEST(RaytraceHardCases, RaysThatLeaveTheVolumeSeeTheBackground)
 {
     for (int reflect : {1, 0}) {
-        const rv_raytrace rt{100, 3, 1, RV_WEIGHT_FIXED, reflect ? 1.0f : 0.0f, reflect ? 0.0f : 1.0f};
+        const rv_raytrace rt{
+            100, 3, 1, RV_WEIGHT_FIXED, reflect ? 1.0f : 0.0f, reflect ? 0.0f : 1.0f};
         const traced t = render_both(slab_scene(25, 1.0f), rt);
         for (size_t p = 0; p < 16 * 16; ++p) {
             EXPECT_EQ(t.vp[4 * p + 0], 0.1f);
@@ -478,7 +503,8 @@ TEST(RaytraceHardCases, TotalInternalReflectionIssuesOnlyTheReflection)
         for (uint8_t& v : s.voxels) v = v == 200 ? 0 : 200;
         s.lut = glass_lut(100, 1.5f);
         const double a = tilt * 3.14159265358979323846 / 180;
-        const float eye[3] = {static_cast<float>(32 - 20 * std::cos(a)), static_cast<float>(32 - 20 * std::sin(a)), 32};
+        const float eye[3] = {static_cast<float>(32 - 20 * std::cos(a)),
+                              static_cast<float>(32 - 20 * std::sin(a)), 32};
         s.view = parallel_view(64, eye, 8, 4);
         for (int i = 0; i < 3; ++i) s.view.center[i] = 32;
         const traced t = render_both(s, fresnel(100));
@@ -533,7 +559,8 @@ TEST(RaytraceHardCases, IndexRatioOneIsVolumeRendering)
     rv::test::vp_device d;
     const std::vector<float> volume = rv::test::render_vp(d, v);
     double worst = 0;
-    for (size_t i = 0; i < volume.size(); ++i) worst = std::max(worst, std::fabs(double(volume[i]) - t.vp[i]));
+    for (size_t i = 0; i < volume.size(); ++i)
+        worst = std::max(worst, std::fabs(double(volume[i]) - t.vp[i]));
     std::printf("index ratio 1: ray-traced vs volume-rendered, worst %.3g\n", worst);
     EXPECT_LE(worst, 4 * 75 * std::ldexp(1.0, -24));
     EXPECT_GT(t.info.rays, 48u * 48u) << "the glass was hit";
@@ -655,7 +682,8 @@ TEST(PaperTable, RayTracingFrameTimeWithinOnePercent)
     EXPECT_EQ(info.machine_cycle_ps, 640000u);
     EXPECT_NEAR(static_cast<double>(info.simulated_ns), expected_ns, 0.01 * expected_ns)
         << "paper: 2520 ms";
-    std::printf("ray tracing 512^3, 512^2: %u rays, %.2f ms simulated\n", info.rays, info.simulated_ns / 1e6);
+    std::printf("ray tracing 512^3, 512^2: %u rays, %.2f ms simulated\n", info.rays,
+                info.simulated_ns / 1e6);
 }
 
 } // namespace

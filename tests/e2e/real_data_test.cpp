@@ -15,8 +15,8 @@ namespace {
 using namespace rv::test;
 
 struct real_scene {
-    const char* file;     // under host/examples/scenes
-    const char* needs;    // the data file it reads
+    const char* file;  // under host/examples/scenes
+    const char* needs; // the data file it reads
     const char* package;
 };
 
@@ -32,13 +32,16 @@ TEST_P(RealData, RendersTheHeadFromEverySide)
         GTEST_SKIP() << needs << " is missing: install Debian's " << r.package
                      << " with scripts/get-real-data.sh";
     }
-    rv::host::scene s = rv::host::load_scene(std::string(RV_SOURCE_DIR) + "/host/examples/scenes/" + r.file);
+    rv::host::scene s =
+        rv::host::load_scene(std::string(RV_SOURCE_DIR) + "/host/examples/scenes/" + r.file);
     const rv::host::volume v = rv::host::load_volume(s);
     const std::vector<rv_lut_entry> lut = rv::host::build_lut(s, v);
     float spacing[3];
-    for (int i = 0; i < 3; ++i) spacing[i] = s.spacing_given ? s.spacing[i] : static_cast<float>(v.spacing[i]);
+    for (int i = 0; i < 3; ++i)
+        spacing[i] = s.spacing_given ? s.spacing[i] : static_cast<float>(v.spacing[i]);
     vp_device d;
-    const rv_volume_desc desc{v.dims[0], v.dims[1], v.dims[2], v.voxel_bytes == 2 ? RV_VOXEL_U16 : RV_VOXEL_U8};
+    const rv_volume_desc desc{v.dims[0], v.dims[1], v.dims[2],
+                              v.voxel_bytes == 2 ? RV_VOXEL_U16 : RV_VOXEL_U8};
     check(rv_upload_volume(d.dev(), &desc, v.voxels.data(), v.voxels.size()), "upload");
     check(rv_load_lut(d.dev(), lut.data(), lut.size()), "lut");
     check(rv_set_spacing(d.dev(), spacing), "spacing");
@@ -81,16 +84,18 @@ TEST_P(RealData, RendersTheHeadFromEverySide)
 
 INSTANTIATE_TEST_SUITE_P(
     Scenes, RealData,
-    testing::Values(real_scene{"ct-head-bone.json", "out/data/cranium.nhdr", "invesalius-examples"},
-                    real_scene{"ct-head-skin.json", "out/data/cranium.nhdr", "invesalius-examples"},
-                    real_scene{"ct-head-glass.json", "out/data/cranium.nhdr", "invesalius-examples"},
-                    real_scene{"mri-head.json", "/usr/share/mricron/templates/ch2.nii.gz", "mricron-data"},
-                    real_scene{"mri-head-translucent.json", "/usr/share/mricron/templates/ch2.nii.gz",
-                               "mricron-data"}),
+    testing::Values(
+        real_scene{"ct-head-bone.json", "out/data/cranium.nhdr", "invesalius-examples"},
+        real_scene{"ct-head-skin.json", "out/data/cranium.nhdr", "invesalius-examples"},
+        real_scene{"ct-head-glass.json", "out/data/cranium.nhdr", "invesalius-examples"},
+        real_scene{"mri-head.json", "/usr/share/mricron/templates/ch2.nii.gz", "mricron-data"},
+        real_scene{"mri-head-translucent.json", "/usr/share/mricron/templates/ch2.nii.gz",
+                   "mricron-data"}),
     [](const testing::TestParamInfo<real_scene>& i) {
         std::string name = i.param.file;
         name = name.substr(0, name.find('.'));
-        for (char& ch : name) if (ch == '-') ch = '_';
+        for (char& ch : name)
+            if (ch == '-') ch = '_';
         return name;
     });
 

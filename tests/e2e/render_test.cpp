@@ -26,8 +26,12 @@ rv_view axis_view(uint32_t n, uint32_t pixels)
 {
     rv_view v{};
     v.projection = RV_PARALLEL;
-    v.eye[0] = n / 2.0f; v.eye[1] = n / 2.0f; v.eye[2] = -10.0f;
-    v.center[0] = n / 2.0f; v.center[1] = n / 2.0f; v.center[2] = n / 2.0f;
+    v.eye[0] = n / 2.0f;
+    v.eye[1] = n / 2.0f;
+    v.eye[2] = -10.0f;
+    v.center[0] = n / 2.0f;
+    v.center[1] = n / 2.0f;
+    v.center[2] = n / 2.0f;
     v.up[1] = 1.0f;
     v.view_height = static_cast<float>(n);
     v.width = v.height = pixels;

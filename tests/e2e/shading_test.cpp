@@ -24,7 +24,8 @@ scene tilted_view_of_slab(double theta_deg)
     s.voxels.resize(nx * ny * nz);
     for (uint32_t z = 0; z < nz; ++z) {
         const double v = std::clamp(128 + 12.0 * (z + 0.5 - 16), 0.0, 255.0);
-        for (uint32_t i = 0; i < nx * ny; ++i) s.voxels[i + nx * ny * z] = static_cast<uint8_t>(std::lround(v));
+        for (uint32_t i = 0; i < nx * ny; ++i)
+            s.voxels[i + nx * ny * z] = static_cast<uint8_t>(std::lround(v));
     }
     s.lut.resize(256);
     for (int i = 0; i < 256; ++i) {
@@ -33,7 +34,9 @@ scene tilted_view_of_slab(double theta_deg)
     }
     const double t = theta_deg * 3.14159265358979323846 / 180.0;
     s.view.projection = RV_PARALLEL;
-    s.view.center[0] = 32; s.view.center[1] = 32; s.view.center[2] = 16;
+    s.view.center[0] = 32;
+    s.view.center[1] = 32;
+    s.view.center[2] = 16;
     s.view.eye[0] = static_cast<float>(32 - 40 * std::sin(t));
     s.view.eye[1] = 32;
     s.view.eye[2] = static_cast<float>(16 - 40 * std::cos(t));
@@ -77,13 +80,19 @@ TEST(DepthGradientShading, FullAmbientIsTheUnshadedImageAndTheBackgroundIsUntouc
     s.lut = ramp_lut(256, 0.3f);
     for (int i = 0; i < 120; ++i) s.lut[i].opacity = 0; // clear regions: background pixels
     s.view.projection = RV_PERSPECTIVE;
-    s.view.eye[0] = 70; s.view.eye[1] = -30; s.view.eye[2] = 40;
-    s.view.center[0] = 12; s.view.center[1] = 10; s.view.center[2] = 14;
+    s.view.eye[0] = 70;
+    s.view.eye[1] = -30;
+    s.view.eye[2] = 40;
+    s.view.center[0] = 12;
+    s.view.center[1] = 10;
+    s.view.center[2] = 14;
     s.view.up[2] = 1;
     s.view.fov_deg = 40;
     s.view.width = 40;
     s.view.height = 36;
-    s.view.background[0] = 0.2f; s.view.background[1] = 0.3f; s.view.background[2] = 0.4f;
+    s.view.background[0] = 0.2f;
+    s.view.background[1] = 0.3f;
+    s.view.background[2] = 0.4f;
     s.mode.model = RV_CONTINUOUS;
     vp_device d1;
     const std::vector<float> off = render_vp(d1, s);

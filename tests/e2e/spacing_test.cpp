@@ -27,8 +27,12 @@ TEST(Spacing, ThickSlicesCoverTheSameWorldExtent)
         s.voxels.assign(64 * nz, 200);
         s.lut = ramp_lut(256, 0.2f);
         s.view.projection = RV_PARALLEL;
-        s.view.eye[0] = -10; s.view.eye[1] = 4; s.view.eye[2] = 4;
-        s.view.center[0] = 4; s.view.center[1] = 4; s.view.center[2] = 4;
+        s.view.eye[0] = -10;
+        s.view.eye[1] = 4;
+        s.view.eye[2] = 4;
+        s.view.center[0] = 4;
+        s.view.center[1] = 4;
+        s.view.center[2] = 4;
         s.view.up[2] = 1;
         s.view.view_height = 12;
         s.view.width = s.view.height = 24;
@@ -58,8 +62,12 @@ TEST(Spacing, AnisotropicVolumesMatchThePlainRendererInEveryMode)
             s.lut = ramp_lut(256, 0.2f);
             s.view.projection = proj;
             const float spacing[3] = {0.75f, 0.9f, 2.5f}; // a CT: fine pixels, thick slices
-            s.view.eye[0] = 60; s.view.eye[1] = -30; s.view.eye[2] = 40;
-            s.view.center[0] = 11; s.view.center[1] = 11; s.view.center[2] = 15;
+            s.view.eye[0] = 60;
+            s.view.eye[1] = -30;
+            s.view.eye[2] = 40;
+            s.view.center[0] = 11;
+            s.view.center[1] = 11;
+            s.view.center[2] = 15;
             s.view.up[2] = 1;
             s.view.fov_deg = 40;
             s.view.view_height = 40;
@@ -72,9 +80,9 @@ TEST(Spacing, AnisotropicVolumesMatchThePlainRendererInEveryMode)
             s.mode.opacity_correction = 1;
             const std::vector<float> vp = render_with_spacing(s, spacing);
             const rv::plain::volume_view v{{30, 24, 12}, 1, s.voxels.data()};
-            const rv::plain::frame plain = rv::plain::render(
-                v, rv::plain::hardware_table(s.lut.data(), s.lut.size()),
-                rv::plain::settings_from(s.view, s.mode, spacing));
+            const rv::plain::frame plain =
+                rv::plain::render(v, rv::plain::hardware_table(s.lut.data(), s.lut.size()),
+                                  rv::plain::settings_from(s.view, s.mode, spacing));
             EXPECT_EQ(vp, plain.rgba) << "shaded " << shaded << " projection " << proj;
         }
     }

@@ -16,8 +16,12 @@ scene small_block(rv_model model)
     s.voxels.assign(512, 200);
     s.lut = ramp_lut(256, 0.2f);
     s.view.projection = RV_PARALLEL;
-    s.view.eye[0] = 4; s.view.eye[1] = 4; s.view.eye[2] = -10;
-    s.view.center[0] = 4; s.view.center[1] = 4; s.view.center[2] = 4;
+    s.view.eye[0] = 4;
+    s.view.eye[1] = 4;
+    s.view.eye[2] = -10;
+    s.view.center[0] = 4;
+    s.view.center[1] = 4;
+    s.view.center[2] = 4;
     s.view.up[1] = 1;
     s.view.view_height = 8;
     s.view.width = 10;
@@ -73,10 +77,10 @@ TEST(Timing, EveryRayTakesACycleWhetherOrNotItMeetsTheVolume)
 TEST(Timing, BadTimingIsRefusedByTheDriverAndByTheDevice)
 {
     vp_device d;
-    for (const rv_timing t : {rv_timing{0, 80000, RV_LAYOUT_PAGE_PAIRS},
-                              rv_timing{160000, 0, RV_LAYOUT_PAGE_PAIRS},
-                              rv_timing{RV_DRAM_TIME_MAX_PS + 1, 80000, RV_LAYOUT_PAGE_PAIRS},
-                              rv_timing{160000, 80000, static_cast<rv_dram_layout>(3)}}) {
+    for (const rv_timing t :
+         {rv_timing{0, 80000, RV_LAYOUT_PAGE_PAIRS}, rv_timing{160000, 0, RV_LAYOUT_PAGE_PAIRS},
+          rv_timing{RV_DRAM_TIME_MAX_PS + 1, 80000, RV_LAYOUT_PAGE_PAIRS},
+          rv_timing{160000, 80000, static_cast<rv_dram_layout>(3)}}) {
         EXPECT_EQ(rv_set_timing(d.dev(), &t), RV_ERR_BAD_VALUE);
     }
     EXPECT_EQ(rv_set_timing(d.dev(), nullptr), RV_ERR_NULL);
@@ -108,7 +112,9 @@ TEST(PaperTable, FrameTimesWithinOnePercentOfThePaper)
     s.voxels.assign(static_cast<size_t>(512) * 512 * 512, 0);
     s.lut = ramp_lut(256, 0.1f);
     s.view.projection = RV_PERSPECTIVE;
-    s.view.eye[0] = 256 + 1.2f * 512; s.view.eye[1] = 256 - 1.4f * 512; s.view.eye[2] = 256 + 0.6f * 512;
+    s.view.eye[0] = 256 + 1.2f * 512;
+    s.view.eye[1] = 256 - 1.4f * 512;
+    s.view.eye[2] = 256 + 0.6f * 512;
     s.view.center[0] = s.view.center[1] = s.view.center[2] = 256;
     s.view.up[2] = 1;
     s.view.fov_deg = 30;

@@ -25,8 +25,7 @@ std::string combo_name(const testing::TestParamInfo<combo>& info)
     const combo& c = info.param;
     return std::string(c.model == RV_CONTINUOUS ? "Continuous" : "Discrete") +
            (c.projection == RV_PERSPECTIVE ? "Perspective" : "Parallel") +
-           (c.index == RV_INDEX_DIFFERENCE ? "Difference" : "Value") +
-           (c.shading ? "Shaded" : "");
+           (c.index == RV_INDEX_DIFFERENCE ? "Difference" : "Value") + (c.shading ? "Shaded" : "");
 }
 
 // A non-cubic, non-power-of-two volume seen obliquely, so that rays of all three principal axes,
@@ -39,14 +38,20 @@ scene oblique_scene(const combo& c, uint32_t nx, uint32_t ny, uint32_t nz, unsig
     s.lut = ramp_lut(bytes == 2 ? RV_LUT_ENTRIES_16BIT : RV_LUT_ENTRIES_8BIT, 0.3f);
     s.view.projection = c.projection;
     const float cx = nx / 2.0f, cy = ny / 2.0f, cz = nz / 2.0f;
-    s.view.eye[0] = cx + 40.0f; s.view.eye[1] = cy - 52.0f; s.view.eye[2] = cz + 31.0f;
-    s.view.center[0] = cx; s.view.center[1] = cy; s.view.center[2] = cz;
+    s.view.eye[0] = cx + 40.0f;
+    s.view.eye[1] = cy - 52.0f;
+    s.view.eye[2] = cz + 31.0f;
+    s.view.center[0] = cx;
+    s.view.center[1] = cy;
+    s.view.center[2] = cz;
     s.view.up[2] = 1.0f;
     s.view.fov_deg = 50.0f;
     s.view.view_height = 60.0f;
     s.view.width = 45;
     s.view.height = 38;
-    s.view.background[0] = 0.1f; s.view.background[1] = 0.2f; s.view.background[2] = 0.3f;
+    s.view.background[0] = 0.1f;
+    s.view.background[1] = 0.2f;
+    s.view.background[2] = 0.3f;
     s.mode.model = c.model;
     s.mode.lut_index = c.index;
     s.mode.depth_gradient_shading = c.shading ? 1 : 0;
@@ -110,11 +115,12 @@ TEST(VpAgainstPlainWide, SixteenBitVolumeWithTheFullTable)
 
 TEST(VpAgainstPlainWide, OpacityCorrectionAndEveryPrecision)
 {
-    for (rv_precision p : {RV_PRECISION_FLOAT, RV_PRECISION_FIXED8, RV_PRECISION_FIXED12,
-                           RV_PRECISION_FIXED16}) {
+    for (rv_precision p :
+         {RV_PRECISION_FLOAT, RV_PRECISION_FIXED8, RV_PRECISION_FIXED12, RV_PRECISION_FIXED16}) {
         for (int correct : {0, 1}) {
-            scene s = oblique_scene(combo{RV_CONTINUOUS, RV_PERSPECTIVE, RV_INDEX_VALUE, p == RV_PRECISION_FIXED12},
-                                    37, 29, 23, 1);
+            scene s = oblique_scene(
+                combo{RV_CONTINUOUS, RV_PERSPECTIVE, RV_INDEX_VALUE, p == RV_PRECISION_FIXED12}, 37,
+                29, 23, 1);
             s.mode.precision = p;
             s.mode.opacity_correction = correct;
             vp_device d;
@@ -148,7 +154,9 @@ TEST(VpAgainstPlainWide, EyeInsideTheVolume)
     for (rv_model m : {RV_DISCRETE, RV_CONTINUOUS}) {
         combo c{m, RV_PERSPECTIVE, RV_INDEX_VALUE, false};
         scene s = oblique_scene(c, 37, 29, 23, 1);
-        s.view.eye[0] = 20.0f; s.view.eye[1] = 10.0f; s.view.eye[2] = 12.0f;
+        s.view.eye[0] = 20.0f;
+        s.view.eye[1] = 10.0f;
+        s.view.eye[2] = 12.0f;
         s.view.fov_deg = 100.0f;
         vp_device d;
         rv_frame_info info{};

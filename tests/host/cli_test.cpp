@@ -66,7 +66,8 @@ protected:
     void expect_failure(const std::string& scene_path, const std::string& needle)
     {
         const std::string out = path("out.exr"), png = path("out.png"), rep = path("r.json");
-        EXPECT_EQ(run("render " + scene_path + " -o " + out + " --png " + png + " --report " + rep), 1)
+        EXPECT_EQ(run("render " + scene_path + " -o " + out + " --png " + png + " --report " + rep),
+                  1)
             << m_err;
         EXPECT_NE(m_err.find(needle), std::string::npos) << "stderr: " << m_err;
         for (const auto& entry : fs::directory_iterator(m_dir)) {
@@ -83,14 +84,17 @@ TEST_F(Cli, RendersASceneWithEveryOutput)
 {
     const std::string scene = write_scene("s.json", small_scene().dump());
     ASSERT_EQ(run("render " + scene + " -o " + path("o.exr") + " --png " + path("o.png") +
-                  " --report " + path("r.json") + " --trace " + path("t.json")), 0) << m_err;
+                  " --report " + path("r.json") + " --trace " + path("t.json")),
+              0)
+        << m_err;
     for (const char* f : {"o.exr", "o.png", "r.json", "t.json"}) {
         EXPECT_TRUE(fs::exists(path(f))) << f;
         EXPECT_FALSE(fs::exists(path(std::string(f) + ".partial"))) << f;
     }
     const json report = json::parse(std::ifstream(path("r.json")));
-    for (const char* key : {"mode", "model", "simulated_ns", "upload_ns", "lut_load_ns",
-                            "wall_seconds", "rays", "samples", "machine_cycle_ns", "transactions"}) {
+    for (const char* key :
+         {"mode", "model", "simulated_ns", "upload_ns", "lut_load_ns", "wall_seconds", "rays",
+          "samples", "machine_cycle_ns", "transactions"}) {
         EXPECT_TRUE(report.contains(key)) << key;
     }
     EXPECT_EQ(report["mode"], "volume");
@@ -150,7 +154,9 @@ TEST_F(Cli, RendersARayTracedScene)
                    "fov_deg": 40, "width": 24, "height": 24}
     })");
     const std::string scene = write_scene("rt.json", d.dump());
-    ASSERT_EQ(run("render " + scene + " -o " + path("rt.exr") + " --report " + path("rt.out.json")), 0) << m_err;
+    ASSERT_EQ(run("render " + scene + " -o " + path("rt.exr") + " --report " + path("rt.out.json")),
+              0)
+        << m_err;
     const json report = json::parse(std::ifstream(path("rt.out.json")));
     EXPECT_EQ(report["mode"], "raytrace");
     EXPECT_EQ(report["machine_cycle_ns"], 640.0);
@@ -176,7 +182,8 @@ TEST_F(Cli, TheScenesDramTimesSetTheFrameTime)
         json d = small_scene();
         d["timing"] = {{"dram_access_ns", 100}, {"dram_page_ns", 30}, {"layout", layout}};
         const std::string scene = write_scene("t.json", d.dump());
-        ASSERT_EQ(run("render " + scene + " -o " + path("t.exr") + " --report " + path("t.json.out")), 0)
+        ASSERT_EQ(
+            run("render " + scene + " -o " + path("t.exr") + " --report " + path("t.json.out")), 0)
             << m_err;
         const json report = json::parse(std::ifstream(path("t.json.out")));
         EXPECT_EQ(report["machine_cycle_ns"], cycle_ns) << layout;
@@ -214,7 +221,8 @@ TEST_F(Cli, CorruptVolumeFilesFailAndLeaveEarlierOutputAlone)
     d["volume"] = {{"file", "v.raw"}, {"dims", {5, 5, 5}}, {"type", "uint8"}};
     expect_failure(write_scene("raw.json", d.dump()), "truncated");
     std::ofstream(path("v.nrrd"), std::ios::binary)
-        << "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 4 4\nencoding: raw\n\n" << std::string(60, 'x');
+        << "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 4 4\nencoding: raw\n\n"
+        << std::string(60, 'x');
     d["volume"] = {{"file", "v.nrrd"}};
     expect_failure(write_scene("nrrd.json", d.dump()), "truncated");
     // An output from an earlier run stays as it was.
@@ -247,7 +255,8 @@ TEST_F(Cli, ReferenceAndCompare)
     ASSERT_EQ(run("reference " + scene + " -o " + path("ref.exr") + " --step 0.25"), 0) << m_err;
     ASSERT_EQ(run("compare " + path("vp.exr") + " " + path("vp.exr")), 0) << m_err;
     EXPECT_TRUE(json::parse(std::ifstream(path("stdout.txt")))["identical"].get<bool>());
-    ASSERT_EQ(run("compare " + path("vp.exr") + " " + path("ref.exr") + " --diff " + path("d.png")), 0)
+    ASSERT_EQ(run("compare " + path("vp.exr") + " " + path("ref.exr") + " --diff " + path("d.png")),
+              0)
         << m_err;
     const json m = json::parse(std::ifstream(path("stdout.txt")));
     EXPECT_FALSE(m["identical"].get<bool>());
@@ -268,12 +277,14 @@ TEST_F(Cli, ReferenceAndCompare)
 // The CI preset of the speed-against-error report: every configuration, tiny scenes.
 TEST_F(Cli, SpeedVsErrorPreset)
 {
-    ASSERT_EQ(run("bench speed-vs-error --side 24 --image 24 --step 0.25 --csv " + path("se.csv")), 0)
+    ASSERT_EQ(run("bench speed-vs-error --side 24 --image 24 --step 0.25 --csv " + path("se.csv")),
+              0)
         << m_err;
     std::ifstream in(path("se.csv"));
     std::string header, line;
     std::getline(in, header);
-    EXPECT_EQ(header.rfind("scene,side,image,model,opacity_correction,precision,simulated_ms", 0), 0u);
+    EXPECT_EQ(header.rfind("scene,side,image,model,opacity_correction,precision,simulated_ms", 0),
+              0u);
     std::map<std::string, double> rmse;
     size_t rows = 0;
     while (std::getline(in, line)) {
@@ -294,7 +305,8 @@ TEST_F(Cli, SpeedVsErrorPreset)
 TEST_F(Cli, InfoReportsWhatAVolumeFileHolds)
 {
     std::ofstream(path("v.nrrd"), std::ios::binary)
-        << "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 2 1\nspacings: 0.5 0.5 2\nencoding: raw\n\n"
+        << "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 2 1\nspacings: 0.5 0.5 2\nencoding: "
+           "raw\n\n"
         << std::string("\x00\x10\x20\x30\x40\x50\x60\xff", 8);
     ASSERT_EQ(run("info " + path("v.nrrd")), 0) << m_err;
     const json j = json::parse(std::ifstream(path("stdout.txt")));
@@ -319,7 +331,9 @@ TEST_F(Cli, TooLargeVolumesSayHowToResampleAndResampleFits)
     std::ofstream(path("big.raw"), std::ios::binary) << raw;
     EXPECT_EQ(run("info " + path("big.raw") + " --dims 600 4 3 --type uint8"), 1);
     EXPECT_NE(m_err.find("revolver resample"), std::string::npos) << m_err;
-    ASSERT_EQ(run("resample " + path("big.raw") + " --dims 600 4 3 --type uint8 -o " + path("half.nrrd")), 0)
+    ASSERT_EQ(
+        run("resample " + path("big.raw") + " --dims 600 4 3 --type uint8 -o " + path("half.nrrd")),
+        0)
         << m_err;
     ASSERT_EQ(run("info " + path("half.nrrd")), 0) << m_err;
     const json j = json::parse(std::ifstream(path("stdout.txt")));
@@ -357,7 +371,8 @@ TEST_F(Cli, OrbitWritesNumberedFramesAGifAndAReport)
 TEST_F(Cli, AProgressBarOnATerminal)
 {
     // `script` gives the program a pseudo-terminal, as a user's shell would.
-    if (std::system("command -v script > /dev/null") != 0) GTEST_SKIP() << "no `script` (util-linux)";
+    if (std::system("command -v script > /dev/null") != 0)
+        GTEST_SKIP() << "no `script` (util-linux)";
     json d = small_scene();
     d["camera"]["width"] = d["camera"]["height"] = 256;
     const std::string scene = write_scene("p.json", d.dump());
@@ -379,8 +394,8 @@ TEST_F(Cli, CtrlCStopsCleanlyWithoutPartialFiles)
     const std::string scene = write_scene("big.json", d.dump());
     const std::string out = path("int.exr");
     const std::string cmd = "timeout --preserve-status -s INT 1 " + std::string(RV_REVOLVER_EXE) +
-                            " render " + scene + " -o " + out +
-                            " --png " + path("int.png") + " > " + path("o.txt") + " 2> " + path("e.txt");
+                            " render " + scene + " -o " + out + " --png " + path("int.png") +
+                            " > " + path("o.txt") + " 2> " + path("e.txt");
     const int status = std::system(cmd.c_str());
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 130);

@@ -103,8 +103,8 @@ TEST(Scene, RaytraceKeysAreRead)
 {
     json d = minimal();
     d["mode"] = "raytrace";
-    d["raytrace"] = {{"delta", 40}, {"max_bounces", 5}, {"skip", 2}, {"weighting", "fixed"},
-                     {"reflect", 0.25}, {"transmit", 0.5}};
+    d["raytrace"] = {{"delta", 40},          {"max_bounces", 5}, {"skip", 2},
+                     {"weighting", "fixed"}, {"reflect", 0.25},  {"transmit", 0.5}};
     d["volume"] = {{"phantom", "glass-ball"}, {"dims", {8, 8, 8}}};
     const scene s = parse_scene(d, "/", "s.json");
     EXPECT_EQ(s.mode.raytrace, 1);
@@ -179,7 +179,8 @@ TEST(Scene, NonFiniteNumbersAreErrors)
 TEST(Scene, NaNInTheFileTextIsAParseErrorWithItsPosition)
 {
     const std::filesystem::path dir = std::filesystem::temp_directory_path();
-    const std::string path = (dir / ("rv_scene_nan_" + std::to_string(::getpid()) + ".json")).string();
+    const std::string path =
+        (dir / ("rv_scene_nan_" + std::to_string(::getpid()) + ".json")).string();
     std::string text = minimal().dump(1);
     text.replace(text.find("30"), 2, "NaN");
     std::ofstream(path) << text;
@@ -346,13 +347,14 @@ TEST(Scene, RayTracingExclusionsNameTheSceneKeyWithTheDriversReason)
 TEST(Scene, LutPointsAreSampledAtEveryIntegerValue)
 {
     json d = minimal();
-    d["lut"]["points"] = {{10, 0, 0, 0, 0, 1.0}, {20, 1, 0.5, 0, 1, 2.0}, {30, 1, 0.5, 0, 0.5, 1.0}};
+    d["lut"]["points"] = {
+        {10, 0, 0, 0, 0, 1.0}, {20, 1, 0.5, 0, 1, 2.0}, {30, 1, 0.5, 0, 0.5, 1.0}};
     const scene s = parse_scene(d, "/", "s.json");
     volume v8;
     v8.voxel_bytes = 1;
     const auto lut = build_lut(s, v8);
     ASSERT_EQ(lut.size(), 256u);
-    EXPECT_EQ(lut[0].opacity, 0.0f);   // clamped below the first point
+    EXPECT_EQ(lut[0].opacity, 0.0f); // clamped below the first point
     EXPECT_EQ(lut[10].opacity, 0.0f);
     EXPECT_FLOAT_EQ(lut[15].opacity, 0.5f);
     EXPECT_FLOAT_EQ(lut[15].g, 0.25f);

@@ -3,8 +3,8 @@
 // the loaders' options and the loader table.
 #include <algorithm>
 #include <array>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -98,18 +98,32 @@ TEST_F(VolumeFiles, RawInt16IsOffsetTo16BitUnsigned)
 TEST_F(VolumeFiles, RawSizeMismatchesAreErrors)
 {
     const std::string data = bytes_0_to(59);
-    expect_error([&] { load_raw(write("short.raw", data), {3, 4, 5}, voxel_type::u8); },
-                 "truncated");
-    expect_error([&] { load_raw(write("long.raw", bytes_0_to(61)), {3, 4, 5}, voxel_type::u8); },
-                 "does not match");
-    expect_error([&] { load_raw(write("odd.raw", bytes_0_to(119)), {3, 4, 5}, voxel_type::u16); },
-                 "truncated");
-    expect_error([&] { load_raw(write("big.raw", ""), {513, 1, 1}, voxel_type::u8); },
-                 "outside 1..512");
-    expect_error([&] { load_raw(write("zero.raw", ""), {1, 0, 1}, voxel_type::u8); },
-                 "along y");
-    expect_error([&] { load_raw((m_dir / "missing.raw").string(), {1, 1, 1}, voxel_type::u8); },
-                 "cannot open");
+    expect_error(
+        [&] {
+            load_raw(write("short.raw", data), {3, 4, 5}, voxel_type::u8);
+        },
+        "truncated");
+    expect_error(
+        [&] {
+            load_raw(write("long.raw", bytes_0_to(61)), {3, 4, 5}, voxel_type::u8);
+        },
+        "does not match");
+    expect_error(
+        [&] {
+            load_raw(write("odd.raw", bytes_0_to(119)), {3, 4, 5}, voxel_type::u16);
+        },
+        "truncated");
+    expect_error(
+        [&] {
+            load_raw(write("big.raw", ""), {513, 1, 1}, voxel_type::u8);
+        },
+        "outside 1..512");
+    expect_error([&] { load_raw(write("zero.raw", ""), {1, 0, 1}, voxel_type::u8); }, "along y");
+    expect_error(
+        [&] {
+            load_raw((m_dir / "missing.raw").string(), {1, 1, 1}, voxel_type::u8);
+        },
+        "cannot open");
     expect_error([] { parse_voxel_type("float"); }, "float");
 }
 
@@ -141,8 +155,8 @@ TEST_F(VolumeFiles, NrrdBigEndianShortsAndDetachedData)
     const volume v = load_nrrd(write("be.nrrd", header("ushort", "2 1 1", "raw", "big") + be));
     EXPECT_EQ(v.voxels, (std::vector<uint8_t>{0x02, 0x01, 0x00, 0x80}));
     write("data.raw", std::string("\x09\x08", 2));
-    const volume d = load_nrrd(write("d.nhdr", header("uchar", "1 2 1", "raw", "little",
-                                                      "data file: data.raw\n")));
+    const volume d = load_nrrd(
+        write("d.nhdr", header("uchar", "1 2 1", "raw", "little", "data file: data.raw\n")));
     EXPECT_EQ(d.voxels, (std::vector<uint8_t>{9, 8}));
 }
 
@@ -156,34 +170,45 @@ TEST_F(VolumeFiles, NrrdProblemsAreNamed)
                  "are not 3 positive integers");
     expect_error([&] { load_nrrd(write("e.nrrd", header("uchar", "5 3 2", "bzip2") + data)); },
                  "encoding \"bzip2\"");
-    expect_error([&] { load_nrrd(write("s.nrrd", header("uchar", "5 3 2", "raw") + data.substr(0, 29))); },
-                 "truncated");
+    expect_error(
+        [&] { load_nrrd(write("s.nrrd", header("uchar", "5 3 2", "raw") + data.substr(0, 29))); },
+        "truncated");
     expect_error([&] { load_nrrd(write("l.nrrd", header("uchar", "5 3 2", "raw") + data + "x")); },
                  "does not match");
     expect_error([&] { load_nrrd(write("b.nrrd", header("uchar", "600 1 1", "raw") + data)); },
                  "outside 1..512");
-    expect_error([&] { load_nrrd(write("g.nrrd", header("uchar", "5 3 2", "gzip") + gzip(data).substr(0, 12))); },
-                 "gzip data is truncated");
+    expect_error(
+        [&] {
+            load_nrrd(write("g.nrrd", header("uchar", "5 3 2", "gzip") + gzip(data).substr(0, 12)));
+        },
+        "gzip data is truncated");
     std::string bad = gzip(data);
     bad[12] = static_cast<char>(bad[12] ^ 0x55);
     bad[13] = static_cast<char>(bad[13] ^ 0x55);
     expect_error([&] { load_nrrd(write("c.nrrd", header("uchar", "5 3 2", "gzip") + bad)); },
                  "gzip");
-    expect_error([&] { load_nrrd(write("n.nrrd", "NRRD0004\ntype: uchar\nsizes: 5 3 2\nencoding: raw\n\n" + data)); },
-                 "no \"dimension\" field");
+    expect_error(
+        [&] {
+            load_nrrd(
+                write("n.nrrd", "NRRD0004\ntype: uchar\nsizes: 5 3 2\nencoding: raw\n\n" + data));
+        },
+        "no \"dimension\" field");
     expect_error([&] { load_nrrd(write("x.nrrd", "NRRD0004\ntype uchar\n\n")); }, "malformed");
-    expect_error([&] { load_nrrd(write("u.nrrd", header("short", "5 3 1", "raw", "middle") + data)); },
-                 "endian");
+    expect_error(
+        [&] { load_nrrd(write("u.nrrd", header("short", "5 3 1", "raw", "middle") + data)); },
+        "endian");
 }
 
 // A NIfTI-1 single-file image: the 348-byte header, 4 bytes of extension flag, then the voxels.
-std::string nifti(int16_t datatype, int16_t bitpix, std::array<int16_t, 3> dims, const std::string& voxels,
-                  float slope = 0, float inter = 0, bool big_endian = false, const char* magic = "n+1")
+std::string nifti(int16_t datatype, int16_t bitpix, std::array<int16_t, 3> dims,
+                  const std::string& voxels, float slope = 0, float inter = 0,
+                  bool big_endian = false, const char* magic = "n+1")
 {
     std::string h(352, '\0');
     auto put = [&](size_t o, const void* v, size_t n) {
         std::memcpy(&h[o], v, n);
-        if (big_endian) std::reverse(h.begin() + static_cast<long>(o), h.begin() + static_cast<long>(o + n));
+        if (big_endian)
+            std::reverse(h.begin() + static_cast<long>(o), h.begin() + static_cast<long>(o + n));
     };
     const int32_t size = 348;
     put(0, &size, 4);
@@ -216,11 +241,13 @@ TEST_F(VolumeFiles, NiftiPlainAndGzipBothByteOrdersWithSpacingAndScaling)
     EXPECT_EQ(word(a, 0), 32769);
     EXPECT_EQ(word(a, 2), 0);
     const std::string be("\x00\x01\xff\xff\x80\x00\x00\x10", 8);
-    const volume b = load_nifti(write("b.nii.gz", gzip(nifti(4, 16, {4, 1, 1}, be, 2.0f, -1024.0f, true))));
+    const volume b =
+        load_nifti(write("b.nii.gz", gzip(nifti(4, 16, {4, 1, 1}, be, 2.0f, -1024.0f, true))));
     EXPECT_EQ(a.voxels, b.voxels) << "big-endian, gzip";
     // A header and its image.
     write("c.img", std::string("\x05\x06", 2));
-    const volume c = load_nifti(write("c.hdr", nifti(2, 8, {1, 2, 1}, "", 0, 0, false, "ni1").substr(0, 348)));
+    const volume c =
+        load_nifti(write("c.hdr", nifti(2, 8, {1, 2, 1}, "", 0, 0, false, "ni1").substr(0, 348)));
     EXPECT_EQ(c.voxels, (std::vector<uint8_t>{5, 6}));
     EXPECT_EQ(load_volume_file(path_of("a.nii")).voxels, a.voxels);
 }
@@ -232,12 +259,19 @@ TEST_F(VolumeFiles, NiftiFloatDataIsMappedOntoSixteenBitsInItsOwnUnits)
     const volume v = load_nifti(write("f.nii", nifti(16, 32, {4, 1, 1}, raw)));
     EXPECT_EQ(v.voxel_bytes, 2u);
     EXPECT_EQ(v.stored_from, "float32");
-    auto value = [&](int i) { return v.slope * ((v.voxels[2 * i] | (v.voxels[2 * i + 1] << 8)) - v.value_offset) + v.intercept; };
+    auto value = [&](int i) {
+        return v.slope * ((v.voxels[2 * i] | (v.voxels[2 * i + 1] << 8)) - v.value_offset) +
+               v.intercept;
+    };
     for (int i = 0; i < 4; ++i) EXPECT_NEAR(value(i), values[i], 12.5 / 65535) << i; // half a step
     std::string nan_raw = raw;
     const float nan = std::nanf("");
     std::memcpy(&nan_raw[4], &nan, 4);
-    expect_error([&] { load_nifti(write("n.nii", nifti(16, 32, {4, 1, 1}, nan_raw))); }, "not a finite number");
+    expect_error(
+        [&] {
+            load_nifti(write("n.nii", nifti(16, 32, {4, 1, 1}, nan_raw)));
+        },
+        "not a finite number");
 }
 
 TEST_F(VolumeFiles, NiftiProblemsAreNamed)
@@ -246,14 +280,27 @@ TEST_F(VolumeFiles, NiftiProblemsAreNamed)
     std::string bad = nifti(2, 8, {2, 2, 2}, std::string(8, 'x'));
     bad[0] = 7;
     expect_error([&] { load_nifti(write("m.nii", bad)); }, "sizeof_hdr");
-    expect_error([&] { load_nifti(write("f.nii", nifti(128, 24, {2, 2, 2}, std::string(24, 'x')))); },
-                 "datatype 128");
-    expect_error([&] { load_nifti(write("t.nii", nifti(2, 8, {2, 2, 2}, std::string(7, 'x')))); },
-                 "truncated");
-    expect_error([&] { load_nifti(write("d.nii", nifti(2, 8, {600, 1, 1}, std::string(600, 'x')))); },
-                 "outside 1..512");
-    expect_error([&] { load_nifti(write("z.nii.gz", gzip(nifti(2, 8, {2, 2, 2}, std::string(8, 'x'))).substr(0, 40))); },
-                 "gzip");
+    expect_error(
+        [&] {
+            load_nifti(write("f.nii", nifti(128, 24, {2, 2, 2}, std::string(24, 'x'))));
+        },
+        "datatype 128");
+    expect_error(
+        [&] {
+            load_nifti(write("t.nii", nifti(2, 8, {2, 2, 2}, std::string(7, 'x'))));
+        },
+        "truncated");
+    expect_error(
+        [&] {
+            load_nifti(write("d.nii", nifti(2, 8, {600, 1, 1}, std::string(600, 'x'))));
+        },
+        "outside 1..512");
+    expect_error(
+        [&] {
+            load_nifti(
+                write("z.nii.gz", gzip(nifti(2, 8, {2, 2, 2}, std::string(8, 'x'))).substr(0, 40)));
+        },
+        "gzip");
     std::string two = nifti(2, 8, {2, 2, 2}, std::string(8, 'x'));
     two[40] = 4; // dim[0] = 4 dimensions,
     two[48] = 3; // dim[4] = 3: a time series of three volumes
@@ -263,26 +310,33 @@ TEST_F(VolumeFiles, NiftiProblemsAreNamed)
 TEST_F(VolumeFiles, MetaImageLocalDetachedAndCompressed)
 {
     const std::string data = bytes_0_to(3 * 2 * 2);
-    const std::string header = "ObjectType = Image\nNDims = 3\nDimSize = 3 2 2\nElementType = MET_UCHAR\n"
-                               "ElementSpacing = 0.9 0.9 3\n";
+    const std::string header =
+        "ObjectType = Image\nNDims = 3\nDimSize = 3 2 2\nElementType = MET_UCHAR\n"
+        "ElementSpacing = 0.9 0.9 3\n";
     const volume a = load_metaimage(write("a.mha", header + "ElementDataFile = LOCAL\n" + data));
     EXPECT_EQ(a.format, "metaimage");
     EXPECT_EQ(std::string(a.voxels.begin(), a.voxels.end()), data);
     EXPECT_DOUBLE_EQ(a.spacing[2], 3.0);
     write("a.raw", data);
-    EXPECT_EQ(load_metaimage(write("b.mhd", header + "ElementDataFile = a.raw\n")).voxels, a.voxels);
+    EXPECT_EQ(load_metaimage(write("b.mhd", header + "ElementDataFile = a.raw\n")).voxels,
+              a.voxels);
     std::string z;
     {
         z.resize(compressBound(data.size()));
         uLongf n = z.size();
-        compress(reinterpret_cast<Bytef*>(z.data()), &n, reinterpret_cast<const Bytef*>(data.data()), data.size());
+        compress(reinterpret_cast<Bytef*>(z.data()), &n,
+                 reinterpret_cast<const Bytef*>(data.data()), data.size());
         z.resize(n);
     }
-    EXPECT_EQ(load_metaimage(write("c.mha", header + "CompressedData = True\nElementDataFile = LOCAL\n" + z)).voxels,
+    EXPECT_EQ(load_metaimage(
+                  write("c.mha", header + "CompressedData = True\nElementDataFile = LOCAL\n" + z))
+                  .voxels,
               a.voxels);
     const std::string shorts("\x00\x01\x80\x00", 4);
-    const volume s16 = load_metaimage(write("s.mha", "NDims = 3\nDimSize = 2 1 1\nElementType = MET_SHORT\n"
-                                                     "BinaryDataByteOrderMSB = True\nElementDataFile = LOCAL\n" + shorts));
+    const volume s16 =
+        load_metaimage(write("s.mha", "NDims = 3\nDimSize = 2 1 1\nElementType = MET_SHORT\n"
+                                      "BinaryDataByteOrderMSB = True\nElementDataFile = LOCAL\n" +
+                                          shorts));
     EXPECT_EQ(s16.value_offset, 32768);
     EXPECT_EQ(s16.voxels[0] | (s16.voxels[1] << 8), 1 + 32768);
 }
@@ -298,7 +352,8 @@ TEST_F(VolumeFiles, AWindowMapsTheDataOntoEightBits)
     EXPECT_DOUBLE_EQ(hi, 3000);
     const volume w = apply_window(v, -1000, 1000);
     EXPECT_EQ(w.voxel_bytes, 1u);
-    EXPECT_EQ(w.voxels, (std::vector<uint8_t>{0, 128, 255, 255})) << "0 HU: 127.5 rounds up; 3000 clamps";
+    EXPECT_EQ(w.voxels, (std::vector<uint8_t>{0, 128, 255, 255}))
+        << "0 HU: 127.5 rounds up; 3000 clamps";
     EXPECT_DOUBLE_EQ(w.intercept, -1000);
     EXPECT_DOUBLE_EQ(w.slope * 255, 2000);
     expect_error([&] { apply_window(v, 5, 5); }, "empty");
@@ -307,16 +362,40 @@ TEST_F(VolumeFiles, AWindowMapsTheDataOntoEightBits)
 TEST_F(VolumeFiles, MetaImageProblemsAreNamed)
 {
     const std::string data = bytes_0_to(12);
-    expect_error([&] { load_metaimage(write("a.mha", "NDims = 3\nDimSize = 3 2 2\nElementType = MET_FLOAT\nElementDataFile = LOCAL\n" + data)); },
-                 "MET_FLOAT");
-    expect_error([&] { load_metaimage(write("b.mha", "NDims = 2\nDimSize = 3 2\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n")); },
-                 "NDims is 2");
-    expect_error([&] { load_metaimage(write("c.mha", "NDims = 3\nDimSize = 3 2 2\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n" + data.substr(0, 5))); },
-                 "truncated");
-    expect_error([&] { load_metaimage(write("d.mha", "NDims = 3\nDimSize = 3 2 2\nElementType = MET_UCHAR\n")); },
-                 "ElementDataFile");
-    expect_error([&] { load_metaimage(write("e.mhd", "NDims = 3\nDimSize = 3 2 2\nElementType = MET_UCHAR\nElementDataFile = nope.raw\n")); },
-                 "cannot open");
+    expect_error(
+        [&] {
+            load_metaimage(write(
+                "a.mha",
+                "NDims = 3\nDimSize = 3 2 2\nElementType = MET_FLOAT\nElementDataFile = LOCAL\n" +
+                    data));
+        },
+        "MET_FLOAT");
+    expect_error(
+        [&] {
+            load_metaimage(write(
+                "b.mha",
+                "NDims = 2\nDimSize = 3 2\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n"));
+        },
+        "NDims is 2");
+    expect_error(
+        [&] {
+            load_metaimage(write(
+                "c.mha",
+                "NDims = 3\nDimSize = 3 2 2\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n" +
+                    data.substr(0, 5)));
+        },
+        "truncated");
+    expect_error(
+        [&] {
+            load_metaimage(write("d.mha", "NDims = 3\nDimSize = 3 2 2\nElementType = MET_UCHAR\n"));
+        },
+        "ElementDataFile");
+    expect_error(
+        [&] {
+            load_metaimage(write("e.mhd", "NDims = 3\nDimSize = 3 2 2\nElementType = "
+                                          "MET_UCHAR\nElementDataFile = nope.raw\n"));
+        },
+        "cannot open");
     expect_error([&] { load_volume_file(write("x.vol", "")); }, "unknown volume format");
 }
 
@@ -329,8 +408,10 @@ TEST_F(VolumeFiles, TheSideLimitIsALoaderOption)
     volume_load_options wide;
     wide.max_side = 1024;
     EXPECT_EQ(load_raw(raw, {600, 1, 1}, voxel_type::u8, wide).dims[0], 600u);
-    const std::string nrrd = write("long.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 600 1 1\n"
-                                                "encoding: raw\n\n" + std::string(600, 'x'));
+    const std::string nrrd =
+        write("long.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 600 1 1\n"
+                           "encoding: raw\n\n" +
+                               std::string(600, 'x'));
     expect_error([&] { load_volume_file(nrrd); }, "outside 1..512 (the machine has 512 nodes");
     EXPECT_EQ(load_volume_file(nrrd, wide).dims[0], 600u);
     wide.max_side = 599;
@@ -338,7 +419,8 @@ TEST_F(VolumeFiles, TheSideLimitIsALoaderOption)
         load_nrrd(nrrd, wide);
         ADD_FAILURE() << "600 > 599 accepted";
     } catch (const volume_error& e) {
-        EXPECT_EQ(std::string(e.what()), nrrd + ": size 600 along x is outside 1..599") << "no hint";
+        EXPECT_EQ(std::string(e.what()), nrrd + ": size 600 along x is outside 1..599")
+            << "no hint";
     }
     // The default applies again: nothing is left over from the call before.
     expect_error([&] { load_nrrd(nrrd); }, "outside 1..512");
@@ -348,9 +430,12 @@ TEST_F(VolumeFiles, TheLoaderTableGoesByExtension)
 {
     EXPECT_EQ(volume_extension_list(), ".nrrd, .nhdr, .nii, .nii.gz, .hdr, .mha, .mhd");
     for (const auto& [name, format] : {std::pair<const char*, const char*>{"a.nrrd", "nrrd"},
-                                       {"a.nhdr", "nrrd"}, {"dir.x/a.nii", "nifti"},
-                                       {"a.nii.gz", "nifti"}, {"a.hdr", "nifti"},
-                                       {"a.mha", "metaimage"}, {"a.mhd", "metaimage"}}) {
+                                       {"a.nhdr", "nrrd"},
+                                       {"dir.x/a.nii", "nifti"},
+                                       {"a.nii.gz", "nifti"},
+                                       {"a.hdr", "nifti"},
+                                       {"a.mha", "metaimage"},
+                                       {"a.mhd", "metaimage"}}) {
         const volume_loader* loader = loader_for(name);
         ASSERT_NE(loader, nullptr) << name;
         EXPECT_STREQ(loader->format, format) << name;

@@ -14,7 +14,10 @@ using rv::reference::settings;
 struct volume {
     uint32_t dims[3];
     std::vector<uint8_t> voxels;
-    rv::reference::volume_view view() const { return {{dims[0], dims[1], dims[2]}, 1, voxels.data()}; }
+    rv::reference::volume_view view() const
+    {
+        return {{dims[0], dims[1], dims[2]}, 1, voxels.data()};
+    }
 };
 
 // The ray's length inside [0, n]^3 from t >= 0, by the slab method (written out here, not the
@@ -45,8 +48,11 @@ TEST(Reference, HomogeneousBlockAtAnyAngleGivesOneMinusTransparencyToTheLength)
             settings s;
             s.continuous = continuous;
             const double t = yaw * 3.14159265358979323846 / 180;
-            s.camera = rv::eq::camera{true, {20 + 90 * std::cos(t), 15 - 90 * std::sin(t), 35},
-                                      {20, 15, 10}, {0, 0, 1}, 30, 1, 24, 20};
+            s.camera =
+                rv::eq::camera{true,         {20 + 90 * std::cos(t), 15 - 90 * std::sin(t), 35},
+                               {20, 15, 10}, {0, 0, 1},
+                               30,           1,
+                               24,           20};
             const frame f = rv::reference::render(v.view(), lut, s);
             size_t hit = 0;
             for (uint32_t w = 0; w < 20; ++w) {
@@ -74,7 +80,9 @@ double ramp_closed_form(double sigma, double n, double c0, double slope)
 {
     // Antiderivative of (alpha + beta x) sigma e^(-sigma x): -(alpha + beta x + beta / sigma) e^(-sigma x).
     auto piece = [sigma](double alpha, double beta, double x0, double x1) {
-        auto F = [&](double x) { return -(alpha + beta * x + beta / sigma) * std::exp(-sigma * x); };
+        auto F = [&](double x) {
+            return -(alpha + beta * x + beta / sigma) * std::exp(-sigma * x);
+        };
         return F(x1) - F(x0);
     };
     const double c_lo = c0, c_hi = c0 + slope * (n - 1);

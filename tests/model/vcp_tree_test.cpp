@@ -69,7 +69,8 @@ void expect_within_bound(const std::vector<ka>& leaves, const char* what)
     EXPECT_LE(std::fabs(tree.g - exact.g), k_bound * exact.g + floor) << what;
     EXPECT_LE(std::fabs(tree.b - exact.b), k_bound * exact.b + floor) << what;
     EXPECT_LE(std::fabs(tree.alpha - exact.alpha), a_bound * exact.alpha + floor) << what;
-    if (exact.alpha > 1e-30) g_worst_a = std::max(g_worst_a, std::fabs(tree.alpha - exact.alpha) / exact.alpha);
+    if (exact.alpha > 1e-30)
+        g_worst_a = std::max(g_worst_a, std::fabs(tree.alpha - exact.alpha) / exact.alpha);
     if (exact.r > 1e-30) g_worst_k = std::max(g_worst_k, std::fabs(tree.r - exact.r) / exact.r);
 }
 
@@ -85,7 +86,8 @@ TEST(VcpTree, MatchesSequentialCompositingOn512SampleRays)
     std::vector<ka> clear = random_leaves(512, 0.9995, 0.9995, 7);
     expect_within_bound(clear, "constant 0.9995");
     std::printf("worst relative error: colour %.3g, transparency %.3g (bounds %.3g, %.3g)\n",
-                g_worst_k, g_worst_a, (511 + 18) * std::ldexp(1.0, -24), 511 * std::ldexp(1.0, -24));
+                g_worst_k, g_worst_a, (511 + 18) * std::ldexp(1.0, -24),
+                511 * std::ldexp(1.0, -24));
 }
 
 TEST(VcpTree, PaddedLeavesChangeNothing)

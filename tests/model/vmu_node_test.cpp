@@ -98,15 +98,19 @@ TEST(VmuNode, BankAccessBeyondTheVolumeIsAnAddressError)
     ASSERT_EQ(rv_upload_volume(d.dev(), &desc, v.data(), v.size()), RV_OK);
     uint8_t buf[8];
     EXPECT_EQ(d.machine().debug_access(tlm::TLM_READ_COMMAND,
-                                       RV_VMU_NODE_BASE(0) + RV_VMU_BANK_X_OFFSET, buf, 4), 4u);
+                                       RV_VMU_NODE_BASE(0) + RV_VMU_BANK_X_OFFSET, buf, 4),
+              4u);
     EXPECT_EQ(d.machine().debug_access(tlm::TLM_READ_COMMAND,
-                                       RV_VMU_NODE_BASE(0) + RV_VMU_BANK_X_OFFSET, buf, 5), 0u);
+                                       RV_VMU_NODE_BASE(0) + RV_VMU_BANK_X_OFFSET, buf, 5),
+              0u);
     EXPECT_EQ(d.machine().debug_access(tlm::TLM_READ_COMMAND,
-                                       RV_VMU_NODE_BASE(2) + RV_VMU_BANK_X_OFFSET, buf, 1), 0u)
+                                       RV_VMU_NODE_BASE(2) + RV_VMU_BANK_X_OFFSET, buf, 1),
+              0u)
         << "node 2 holds no x slice of a 2-wide volume";
     uint32_t status = 0;
     ASSERT_EQ(d.machine().debug_access(tlm::TLM_READ_COMMAND,
-                                       RV_VMU_NODE_BASE(1) + RV_VMU_BANK_STATUS, &status, 4), 4u);
+                                       RV_VMU_NODE_BASE(1) + RV_VMU_BANK_STATUS, &status, 4),
+              4u);
     EXPECT_EQ(status, RV_VMU_BANK_X_PRESENT | RV_VMU_BANK_Y_PRESENT | RV_VMU_BANK_Z_PRESENT);
 }
 

@@ -43,19 +43,18 @@ TEST(RegisterMap, EveryUnitBuildsItsRegisterBank)
 // six words are at 0x104 + 24 i .. + 20 in both the SCU and the ray generator.
 TEST(RegisterMap, CutPlanesArePlaneIOfOneStride)
 {
-    const uint32_t scu[6][6] = {
-        {RV_SCU_CUT0_PX, RV_SCU_CUT0_PY, RV_SCU_CUT0_PZ, RV_SCU_CUT0_NX, RV_SCU_CUT0_NY,
-         RV_SCU_CUT0_NZ},
-        {RV_SCU_CUT1_PX, RV_SCU_CUT1_PY, RV_SCU_CUT1_PZ, RV_SCU_CUT1_NX, RV_SCU_CUT1_NY,
-         RV_SCU_CUT1_NZ},
-        {RV_SCU_CUT2_PX, RV_SCU_CUT2_PY, RV_SCU_CUT2_PZ, RV_SCU_CUT2_NX, RV_SCU_CUT2_NY,
-         RV_SCU_CUT2_NZ},
-        {RV_SCU_CUT3_PX, RV_SCU_CUT3_PY, RV_SCU_CUT3_PZ, RV_SCU_CUT3_NX, RV_SCU_CUT3_NY,
-         RV_SCU_CUT3_NZ},
-        {RV_SCU_CUT4_PX, RV_SCU_CUT4_PY, RV_SCU_CUT4_PZ, RV_SCU_CUT4_NX, RV_SCU_CUT4_NY,
-         RV_SCU_CUT4_NZ},
-        {RV_SCU_CUT5_PX, RV_SCU_CUT5_PY, RV_SCU_CUT5_PZ, RV_SCU_CUT5_NX, RV_SCU_CUT5_NY,
-         RV_SCU_CUT5_NZ}};
+    const uint32_t scu[6][6] = {{RV_SCU_CUT0_PX, RV_SCU_CUT0_PY, RV_SCU_CUT0_PZ, RV_SCU_CUT0_NX,
+                                 RV_SCU_CUT0_NY, RV_SCU_CUT0_NZ},
+                                {RV_SCU_CUT1_PX, RV_SCU_CUT1_PY, RV_SCU_CUT1_PZ, RV_SCU_CUT1_NX,
+                                 RV_SCU_CUT1_NY, RV_SCU_CUT1_NZ},
+                                {RV_SCU_CUT2_PX, RV_SCU_CUT2_PY, RV_SCU_CUT2_PZ, RV_SCU_CUT2_NX,
+                                 RV_SCU_CUT2_NY, RV_SCU_CUT2_NZ},
+                                {RV_SCU_CUT3_PX, RV_SCU_CUT3_PY, RV_SCU_CUT3_PZ, RV_SCU_CUT3_NX,
+                                 RV_SCU_CUT3_NY, RV_SCU_CUT3_NZ},
+                                {RV_SCU_CUT4_PX, RV_SCU_CUT4_PY, RV_SCU_CUT4_PZ, RV_SCU_CUT4_NX,
+                                 RV_SCU_CUT4_NY, RV_SCU_CUT4_NZ},
+                                {RV_SCU_CUT5_PX, RV_SCU_CUT5_PY, RV_SCU_CUT5_PZ, RV_SCU_CUT5_NX,
+                                 RV_SCU_CUT5_NY, RV_SCU_CUT5_NZ}};
     const uint32_t raygen[6] = {RV_RAYGEN_CUT0_PX, RV_RAYGEN_CUT1_PY, RV_RAYGEN_CUT2_PZ,
                                 RV_RAYGEN_CUT3_NX, RV_RAYGEN_CUT4_NY, RV_RAYGEN_CUT5_NZ};
     EXPECT_EQ(RV_CUT_PLANE_STRIDE, 24u);
@@ -106,11 +105,11 @@ TEST(RegisterMap, MachineCycleFromTheDramTimes)
         bool raytrace;
         uint64_t ps;
     };
-    const row rows[] = {{false, RV_DRAM_LAYOUT_PAGE_PAIRS, false, 160000},  // one access
-                        {true, RV_DRAM_LAYOUT_PAGE_PAIRS, false, 480000},   // 2 x (160 + 80)
-                        {true, RV_DRAM_LAYOUT_RANDOM, false, 640000},       // 4 x 160
-                        {true, RV_DRAM_LAYOUT_PAGE_ROW, false, 400000},     // 160 + 3 x 80
-                        {false, RV_DRAM_LAYOUT_PAGE_PAIRS, true, 640000}};  // 3 x 160 + 2 x 80
+    const row rows[] = {{false, RV_DRAM_LAYOUT_PAGE_PAIRS, false, 160000}, // one access
+                        {true, RV_DRAM_LAYOUT_PAGE_PAIRS, false, 480000},  // 2 x (160 + 80)
+                        {true, RV_DRAM_LAYOUT_RANDOM, false, 640000},      // 4 x 160
+                        {true, RV_DRAM_LAYOUT_PAGE_ROW, false, 400000},    // 160 + 3 x 80
+                        {false, RV_DRAM_LAYOUT_PAGE_PAIRS, true, 640000}}; // 3 x 160 + 2 x 80
     for (const row& r : rows) {
         EXPECT_EQ(rv_machine_cycle_ps(r.continuous, RV_DRAM_ACCESS_PS, RV_DRAM_PAGE_PS, r.layout,
                                       r.raytrace),

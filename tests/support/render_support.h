@@ -46,7 +46,8 @@ inline std::vector<float> render_vp(vp_device& d, const scene& s, rv_frame_info*
 inline plain::frame render_plain(const scene& s)
 {
     const plain::volume_view v{{s.desc.nx, s.desc.ny, s.desc.nz},
-                               s.desc.format == RV_VOXEL_U16 ? 2u : 1u, s.voxels.data()};
+                               s.desc.format == RV_VOXEL_U16 ? 2u : 1u,
+                               s.voxels.data()};
     return plain::render(v, plain::hardware_table(s.lut.data(), s.lut.size()),
                          plain::settings_from(s.view, s.mode));
 }
@@ -62,7 +63,8 @@ inline std::vector<uint8_t> smooth_volume(uint32_t nx, uint32_t ny, uint32_t nz,
                 const double f = 0.5 + 0.25 * std::sin(0.41 * x + 0.2 * z) +
                                  0.25 * std::cos(0.33 * y - 0.17 * x + 0.05 * z * z);
                 const uint32_t q = static_cast<uint32_t>(std::lround(f * top));
-                const size_t i = (x + static_cast<size_t>(nx) * (y + static_cast<size_t>(ny) * z)) * bytes;
+                const size_t i =
+                    (x + static_cast<size_t>(nx) * (y + static_cast<size_t>(ny) * z)) * bytes;
                 v[i] = static_cast<uint8_t>(q);
                 if (bytes == 2) v[i + 1] = static_cast<uint8_t>(q >> 8);
             }

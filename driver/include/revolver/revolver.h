@@ -17,28 +17,28 @@ extern "C" {
 /** Result of every driver call. 0 is success; each misuse has its own code. */
 typedef enum rv_status {
     RV_OK = 0,
-    RV_ERR_NULL = 1,           /**< a required pointer argument is NULL */
-    RV_ERR_BAD_HAL = 2,        /**< the HAL lacks an operation */
-    RV_ERR_NO_DEVICE = 3,      /**< the ID register did not read 'RVLV' */
-    RV_ERR_BUS = 4,            /**< a bus access failed */
-    RV_ERR_TIMEOUT = 5,        /**< the device did not finish within the timeout */
-    RV_ERR_BAD_DIMS = 6,       /**< a volume side is 0 or above the node count (512) */
-    RV_ERR_BAD_FORMAT = 7,     /**< unknown voxel format */
-    RV_ERR_BAD_SIZE = 8,       /**< a buffer's size does not match what the call needs */
-    RV_ERR_LUT_SIZE = 9,       /**< a LUT is neither 256 nor 65536 entries */
-    RV_ERR_LUT_MISMATCH = 10,  /**< the LUT's size does not match the volume's voxel format */
-    RV_ERR_BAD_VALUE = 11,     /**< a number is out of range or not finite */
-    RV_ERR_BAD_VIEW = 12,      /**< an image side out of 1..8192, or a degenerate camera */
-    RV_ERR_NO_VOLUME = 13,     /**< render before a volume was uploaded */
-    RV_ERR_NO_LUT = 14,        /**< render before a LUT was loaded */
-    RV_ERR_NO_VIEW = 15,       /**< render before a view was set */
-    RV_ERR_BUSY = 16,          /**< a command while a render is running: call rv_wait first */
-    RV_ERR_NOT_STARTED = 17,   /**< rv_wait with no render started */
-    RV_ERR_NO_FRAME = 18,      /**< read a frame that was never rendered */
-    RV_ERR_DEVICE = 19,        /**< the device reported an error (see rv_device_error) */
-    RV_ERR_UNSUPPORTED = 20,   /**< the device does not implement the requested mode */
-    RV_ERR_NO_MEMORY = 21,     /**< the driver could not allocate its state */
-    RV_ERR_NO_RAYTRACE = 22,   /**< ray tracing is on but rv_set_raytrace was never called */
+    RV_ERR_NULL = 1,          /**< a required pointer argument is NULL */
+    RV_ERR_BAD_HAL = 2,       /**< the HAL lacks an operation */
+    RV_ERR_NO_DEVICE = 3,     /**< the ID register did not read 'RVLV' */
+    RV_ERR_BUS = 4,           /**< a bus access failed */
+    RV_ERR_TIMEOUT = 5,       /**< the device did not finish within the timeout */
+    RV_ERR_BAD_DIMS = 6,      /**< a volume side is 0 or above the node count (512) */
+    RV_ERR_BAD_FORMAT = 7,    /**< unknown voxel format */
+    RV_ERR_BAD_SIZE = 8,      /**< a buffer's size does not match what the call needs */
+    RV_ERR_LUT_SIZE = 9,      /**< a LUT is neither 256 nor 65536 entries */
+    RV_ERR_LUT_MISMATCH = 10, /**< the LUT's size does not match the volume's voxel format */
+    RV_ERR_BAD_VALUE = 11,    /**< a number is out of range or not finite */
+    RV_ERR_BAD_VIEW = 12,     /**< an image side out of 1..8192, or a degenerate camera */
+    RV_ERR_NO_VOLUME = 13,    /**< render before a volume was uploaded */
+    RV_ERR_NO_LUT = 14,       /**< render before a LUT was loaded */
+    RV_ERR_NO_VIEW = 15,      /**< render before a view was set */
+    RV_ERR_BUSY = 16,         /**< a command while a render is running: call rv_wait first */
+    RV_ERR_NOT_STARTED = 17,  /**< rv_wait with no render started */
+    RV_ERR_NO_FRAME = 18,     /**< read a frame that was never rendered */
+    RV_ERR_DEVICE = 19,       /**< the device reported an error (see rv_device_error) */
+    RV_ERR_UNSUPPORTED = 20,  /**< the device does not implement the requested mode */
+    RV_ERR_NO_MEMORY = 21,    /**< the driver could not allocate its state */
+    RV_ERR_NO_RAYTRACE = 22,  /**< ray tracing is on but rv_set_raytrace was never called */
 } rv_status;
 
 /** Opaque device handle. */
@@ -120,8 +120,9 @@ typedef struct rv_mode {
 
 /** How the reflected and refracted rays weigh into the pixel (docs/design.md, "Ray tracing"). */
 typedef enum rv_weighting {
-    RV_WEIGHT_FRESNEL = 0, /**< Fresnel reflectance from the two refractive indices; the rest refracts */
-    RV_WEIGHT_FIXED = 1    /**< the fixed shares `reflect` and `transmit` */
+    RV_WEIGHT_FRESNEL =
+        0, /**< Fresnel reflectance from the two refractive indices; the rest refracts */
+    RV_WEIGHT_FIXED = 1 /**< the fixed shares `reflect` and `transmit` */
 } rv_weighting;
 
 /** Volume ray tracing (s.5, docs/design.md "Ray tracing"). */

@@ -16,11 +16,11 @@ extern "C" {
 typedef struct rv_vp rv_vp;
 
 typedef struct rv_vp_config {
-    uint32_t nodes;               /**< VMU nodes, 1..512 (default 512) */
-    uint32_t host_bus_width;      /**< host bus width in bytes (default 4) */
-    double host_bus_mhz;          /**< host bus clock (default 33) */
-    uint32_t internal_bus_width;  /**< internal bus width in bytes (default 8) */
-    double internal_bus_mhz;      /**< internal bus clock (default 66) */
+    uint32_t nodes;              /**< VMU nodes, 1..512 (default 512) */
+    uint32_t host_bus_width;     /**< host bus width in bytes (default 4) */
+    double host_bus_mhz;         /**< host bus clock (default 33) */
+    uint32_t internal_bus_width; /**< internal bus width in bytes (default 8) */
+    double internal_bus_mhz;     /**< internal bus clock (default 66) */
 } rv_vp_config;
 
 /** Fill a configuration with the defaults. */
