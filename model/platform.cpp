@@ -41,8 +41,8 @@ platform::platform(sc_core::sc_module_name name, const platform_config& config)
       link_leaves("link_leaves", "lut", "vcp", link_monitor::payload::rays),
       link_pixels("link_pixels", "vcp", "shading", link_monitor::payload::rays),
       link_frame("link_frame", "shading", "frame", link_monitor::payload::bytes),
-      irq_line("irq_line"), frame_done_line("frame_done_line"), debug_port("debug_port"),
-      m_config(config)
+      irq_line("irq_line"), frame_done_line("frame_done_line"),
+      frames_aborted_line("frames_aborted_line"), debug_port("debug_port"), m_config(config)
 {
     // Host bus: the host sees only the SCU.
     host.out.bind(host_bus.in);
@@ -88,6 +88,8 @@ platform::platform(sc_core::sc_module_name name, const platform_config& config)
     link_frame.out.bind(frame.pixels_in);
     shading.frame_done.bind(frame_done_line); // the frame-done wire to the SCU
     control.frame_done_in.bind(frame_done_line);
+    raygen.frames_aborted.bind(frames_aborted_line); // a frame a stage's error ended
+    control.frames_aborted_in.bind(frames_aborted_line);
 }
 
 unsigned platform::debug_access(tlm::tlm_command command, uint64_t address, void* data,

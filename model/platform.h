@@ -51,6 +51,7 @@ public:
     // The wires (signals, not transactions): the host interrupt and the frame-done report.
     sc_core::sc_signal<bool, sc_core::SC_MANY_WRITERS> irq_line;
     sc_core::sc_signal<frame_report> frame_done_line;
+    sc_core::sc_signal<uint64_t> frames_aborted_line;
 
     // Debug port on the internal bus (transport_dbg only: no time, no side effects).
     tlm_utils::simple_initiator_socket<platform> debug_port;

@@ -14,7 +14,8 @@ using sc_core::sc_time_stamp;
 
 scu::scu(sc_core::sc_module_name name, unsigned nodes, const bus_config& host_bus)
     : sc_module(name), host_in("host_in"), bus_out("bus_out"), irq("irq"),
-      frame_done_in("frame_done_in"), m_nodes(nodes), m_host_bus(host_bus), m_regs("SCU")
+      frame_done_in("frame_done_in"), frames_aborted_in("frames_aborted_in"), m_nodes(nodes),
+      m_host_bus(host_bus), m_regs("SCU")
 {
     m_regs.on_write(RV_SCU_CTRL, [this](uint32_t v) {
         if (v & RV_SCU_CTRL_RESET) {
@@ -39,6 +40,9 @@ scu::scu(sc_core::sc_module_name name, unsigned nodes, const bus_config& host_bu
     dont_initialize();
     SC_METHOD(frame_done);
     sensitive << frame_done_in;
+    dont_initialize();
+    SC_METHOD(frame_aborted);
+    sensitive << frames_aborted_in;
     dont_initialize();
 }
 

@@ -7,7 +7,6 @@
 
 #include <cstdint>
 #include <deque>
-#include <functional>
 #include <vector>
 
 #include <systemc>
@@ -33,6 +32,7 @@ public:
     // from the shading unit: signals, not transactions.
     sc_core::sc_out<bool> irq;
     sc_core::sc_in<frame_report> frame_done_in;
+    sc_core::sc_in<uint64_t> frames_aborted_in; // from the ray generator
 
     // Level the SCU drives on the interrupt line.
     bool irq_level() const { return m_irq; }
@@ -59,6 +59,7 @@ private:
     void reset();
     void update_irq();
     void frame_done();
+    void frame_aborted();
     uint32_t status() const;
 
     // Stream window.

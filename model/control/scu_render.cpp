@@ -14,12 +14,6 @@ namespace rv {
 using sc_core::sc_time;
 using sc_core::sc_time_stamp;
 
-// Every RENDER_MODE field the machine knows (bits outside it are refused).
-constexpr uint32_t k_known_mode_fields =
-    RV_MODE_MODEL_MASK | RV_MODE_PROJ_MASK | RV_MODE_INDEX_MASK | RV_MODE_SHADING_MASK |
-    RV_MODE_SAMPLING_MASK | RV_MODE_MEMORY_MASK | RV_MODE_ACCOUNT_MASK |
-    RV_MODE_OPACITY_CORRECT_MASK | RV_MODE_PRECISION_MASK | RV_MODE_RAYTRACE_MASK;
-
 // The machine cycle the frame's registers give (s.4.4: the voxel read time), 0 when out of range.
 uint32_t scu::frame_cycle_ps() const
 {
@@ -46,7 +40,7 @@ uint32_t scu::render_error() const
     }
     const uint32_t mode = m_regs.get(RV_SCU_RENDER_MODE);
     if (((mode & RV_MODE_MEMORY_MASK) >> RV_MODE_MEMORY_SHIFT) > RV_MODE_MEMORY_SLICES ||
-        (mode & ~k_known_mode_fields) != 0 ||
+        (mode & ~RV_MODE_KNOWN_FIELDS) != 0 ||
         ((mode & RV_MODE_INDEX_MASK) >> RV_MODE_INDEX_SHIFT) > RV_MODE_INDEX_DIFFERENCE) {
         return RV_SCU_ERR_UNSUPPORTED;
     }
@@ -151,6 +145,17 @@ void scu::start_render()
                static_cast<uint32_t>((m_frame_start - render_start).to_seconds() * 1e9 + 0.5));
     m_rendering = true;
     m_activity = activity::draining;
+}
+
+// The frame-abort wire changed: a unit answered the frame's rays with an error, so no frame-done
+// will come. The command fails (IRQ ERROR) instead of leaving the SCU busy.
+void scu::frame_aborted()
+{
+    if (!m_rendering) {
+        return;
+    }
+    m_rendering = false;
+    fail(RV_SCU_ERR_INTERNAL_BUS);
 }
 
 // The frame-done wire changed: the shading unit wrote the frame's last pixel at r.done_at.

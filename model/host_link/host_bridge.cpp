@@ -118,8 +118,10 @@ bool host_bridge::wait_irq(const sc_core::sc_time& timeout)
     while (!m_irq && sc_core::sc_time_stamp() < deadline) {
         sc_core::sc_start(deadline - sc_core::sc_time_stamp());
     }
-    if (!m_irq && sc_core::sc_pending_activity_at_current_time()) {
-        sc_core::sc_start(sc_core::SC_ZERO_TIME); // an interrupt due exactly at the deadline
+    // An interrupt due exactly at the deadline: its delta cycles (the SCU's write, the line's
+    // update, this bridge's method) all run at the deadline's time.
+    while (!m_irq && sc_core::sc_pending_activity_at_current_time()) {
+        sc_core::sc_start(sc_core::SC_ZERO_TIME);
     }
     return m_irq;
 }

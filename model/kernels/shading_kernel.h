@@ -64,6 +64,9 @@ public:
         }
     }
 
+    // Forgets the rows held (a new frame).
+    void clear() { m_window.clear(); }
+
 private:
     static shaded_row row_of(const shading_config& c, const ray_batch& batch);
     std::deque<shaded_row> m_window;

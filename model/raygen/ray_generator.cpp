@@ -9,7 +9,7 @@
 namespace rv {
 
 ray_generator::ray_generator(sc_core::sc_module_name name)
-    : mmio_unit(name, "RAYGEN", RV_RAYGEN_SIZE), out("out"),
+    : mmio_unit(name, "RAYGEN", RV_RAYGEN_SIZE), out("out"), frames_aborted("frames_aborted"),
       m_projection(RV_REG_FIELD(uint32_t, m_regs, RV_RAYGEN_MODE, MODE_PROJ)),
       m_sampling(RV_REG_FIELD(uint32_t, m_regs, RV_RAYGEN_MODE, MODE_SAMPLING)),
       m_raytrace(RV_REG_FIELD(bool, m_regs, RV_RAYGEN_MODE, MODE_RAYTRACE)),
@@ -85,7 +85,8 @@ bool ray_generator::issue(ray_batch& batch, const sc_core::sc_time& cycle)
 // generation by generation, until a generation has no children. The model issues a row's
 // generations back to back; the machine would interleave them with the next rows' rays to hide
 // the pipeline's round trip, so only the rays count, one cycle each (docs/design.md, "Timing").
-// A stage that answers with an error ends the frame: the SCU sees no frame-done and times out.
+// A stage that answers with an error ends the frame, and the frame-abort wire tells the SCU
+// (which reports RV_SCU_ERR_INTERNAL_BUS instead of waiting for a frame-done that cannot come).
 void ray_generator::generate_frame()
 {
     const kernel::raygen_config c = config();
@@ -98,6 +99,7 @@ void ray_generator::generate_frame()
         do {
             if (!issue(batch, cycle)) {
                 m_failed = true;
+                frames_aborted.write(++m_aborted);
                 return;
             }
         } while (kernel::next_generation(c, batch));

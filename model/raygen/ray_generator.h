@@ -17,6 +17,8 @@ namespace rv {
 class ray_generator : public mmio_unit {
 public:
     tlm_utils::simple_initiator_socket<ray_generator> out; // link to the VMU nodes
+    // The frame-abort wire to the SCU: counts the frames a stage's error answer ended.
+    sc_core::sc_out<uint64_t> frames_aborted;
 
     SC_HAS_PROCESS(ray_generator);
     explicit ray_generator(sc_core::sc_module_name name);
@@ -38,6 +40,7 @@ private:
     sc_core::sc_event m_start;
     bool m_busy = false;
     bool m_failed = false;
+    uint64_t m_aborted = 0;
 };
 
 } // namespace rv

@@ -14,6 +14,13 @@ shading_unit::shading_unit(sc_core::sc_module_name name)
       m_raytrace(RV_REG_FIELD(bool, m_regs, RV_SHADE_CTRL, MODE_RAYTRACE))
 {
     pixels_in.register_b_transport(this, &shading_unit::link_transport);
+    // The SCU writes CTRL when a frame starts: nothing of an earlier (perhaps aborted) frame, its
+    // figures or the rows in the line buffer, carries over.
+    m_regs.on_write(RV_SHADE_CTRL, [this](uint32_t) {
+        m_figures = frame_report{};
+        m_lines.clear();
+        m_trace = kernel::trace_sums{};
+    });
 }
 
 kernel::shading_config shading_unit::config() const

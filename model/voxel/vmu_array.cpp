@@ -16,6 +16,9 @@ vmu_array::vmu_array(sc_core::sc_module_name name, sc_core::sc_vector<vmu_node>&
       m_load(static_cast<unsigned>(nodes.size()))
 {
     rays_in.register_b_transport(this, &vmu_array::b_transport);
+    // The SCU writes MODE when a frame starts: no stall of an earlier (perhaps aborted) frame
+    // carries over.
+    m_regs.on_write(RV_BEAM_MODE, [this](uint32_t) { m_frame_stalls = 0; });
 }
 
 kernel::vmu_config vmu_array::config() const

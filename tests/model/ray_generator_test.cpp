@@ -33,8 +33,12 @@ protected:
         raygen = &make<rv::ray_generator>("raygen");
         bus = &make<test_initiator>("scu");
         vmu = &make<recording_target>("vmu_beam");
+        aborts = &make<sc_core::sc_signal<uint64_t>>("frames_aborted_line");
+        abort_probe = &make<signal_probe<uint64_t>>("scu_abort_input");
         bus->socket.bind(raygen->in);
         raygen->out.bind(vmu->socket);
+        raygen->frames_aborted.bind(*aborts);
+        abort_probe->in.bind(*aborts);
         elaborate();
     }
     // The view above, as the SCU's bursts write it (MODE..CYCLE_PS, EYE_X..VIEW_HEIGHT).
@@ -58,6 +62,8 @@ protected:
     static sc_time cycles(double n) { return ps(n * k_cycle_ps); }
 
     rv::ray_generator* raygen = nullptr;
+    sc_core::sc_signal<uint64_t>* aborts = nullptr;
+    signal_probe<uint64_t>* abort_probe = nullptr;
     test_initiator* bus = nullptr;
     recording_target* vmu = nullptr;
 };
@@ -154,12 +160,17 @@ TEST_F(RayGenerator, AnErrorAnswerEndsTheFrame)
     run(ns(10000));
     EXPECT_EQ(vmu->batches().size(), 1u) << "no row after the refused one";
     EXPECT_TRUE(raygen->failed());
+    settle();
+    EXPECT_EQ(abort_probe->values, std::vector<uint64_t>{1}) << "the abort wire tells the SCU";
+    EXPECT_EQ(abort_probe->times, std::vector<sc_time>{cycles(2)}) << "when row 0 was refused";
     EXPECT_EQ(bus->read32(RV_RAYGEN_STATUS), 0u) << "not left busy";
     vmu->answer = tlm::TLM_OK_RESPONSE;
     start(SC_ZERO_TIME);
     run(ns(10000));
     EXPECT_EQ(vmu->batches().size(), 3u);
     EXPECT_FALSE(raygen->failed());
+    settle();
+    EXPECT_EQ(abort_probe->values.size(), 1u) << "a good frame aborts nothing";
 }
 
 TEST_F(RayGenerator, ACutPlaneClipsEveryRaysSamples)

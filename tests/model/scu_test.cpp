@@ -44,6 +44,8 @@ protected:
         scu->irq.bind(*irq_line);
         irq_probe->in.bind(*irq_line);
         scu->frame_done_in.bind(*frame_line);
+        abort_line = &make<sc_core::sc_signal<uint64_t>>("frames_aborted_line");
+        scu->frames_aborted_in.bind(*abort_line);
         elaborate();
     }
     uint32_t reg(uint32_t offset) { return host->read32(offset); }
@@ -127,6 +129,7 @@ protected:
     }
     sc_core::sc_signal<bool, sc_core::SC_MANY_WRITERS>* irq_line = nullptr;
     sc_core::sc_signal<rv::frame_report>* frame_line = nullptr;
+    sc_core::sc_signal<uint64_t>* abort_line = nullptr;
     signal_probe<bool>* irq_probe = nullptr;
     uint64_t frames = 0;
 };
@@ -452,6 +455,31 @@ TEST_F(Scu, FrameDoneFillsTheFrameRegistersAndRaisesDoneAtItsTime)
     // A second frame-done without a render is ignored.
     frame_done(sc_core::sc_time_stamp(), 99, 0, 0, 0);
     EXPECT_EQ(reg(RV_SCU_FRAME_RAYS), 4u);
+}
+
+// The ray generator's abort wire: a unit answered the frame's rays with an error, so no
+// frame-done will come; the command fails at once instead of leaving the SCU busy.
+TEST_F(Scu, AnAbortedFrameFailsTheRenderCommand)
+{
+    abort_line->write(1);
+    settle();
+    EXPECT_EQ(reg(RV_SCU_ERROR), RV_SCU_ERR_NONE) << "no frame in flight: ignored";
+    ready_to_render();
+    set(RV_SCU_CTRL, RV_SCU_CTRL_IRQ_EN);
+    settle();
+    irq_probe->values.clear();
+    set(RV_SCU_CMD, RV_SCU_CMD_RENDER);
+    EXPECT_TRUE(reg(RV_SCU_STATUS) & RV_SCU_STATUS_BUSY);
+    abort_line->write(2);
+    settle();
+    EXPECT_EQ(reg(RV_SCU_ERROR), RV_SCU_ERR_INTERNAL_BUS);
+    EXPECT_EQ(reg(RV_SCU_IRQ_STATUS), RV_SCU_IRQ_ERROR);
+    EXPECT_EQ(irq_levels(), std::vector<bool>{true});
+    EXPECT_FALSE(reg(RV_SCU_STATUS) & RV_SCU_STATUS_BUSY);
+    EXPECT_FALSE(reg(RV_SCU_STATUS) & RV_SCU_STATUS_FRAME_VALID);
+    // A late frame-done of the aborted frame changes nothing.
+    frame_done(sc_core::sc_time_stamp(), 4, 8, 0, 0);
+    EXPECT_FALSE(reg(RV_SCU_STATUS) & RV_SCU_STATUS_FRAME_VALID);
 }
 
 TEST_F(Scu, TheFrameWindowReadsTheFrameBufferOverTheInternalBus)

@@ -242,6 +242,26 @@ TEST_F(ShadingUnit, AFrameWhoseLastRowWasNotWrittenIsNotDone)
     EXPECT_EQ(figures()[0].rays, 1u);
 }
 
+// A frame a stage's error ended leaves rows in the line buffer and figures behind; the SCU's
+// CTRL write at the next RENDER starts the new frame without them.
+TEST_F(ShadingUnit, ACtrlWriteStartsAFrameWithNothingOfTheAbortedOne)
+{
+    program(RV_SHADE_CTRL_DEPTH_GRADIENT);
+    const ka k{0.4f, 0.2f, 0.1f, 0.5f};
+    rv::ray_batch row0 = row(0, 2, {k, k}, {1.0f, 1.0f});
+    ASSERT_EQ(vcp->send(row0), tlm::TLM_OK_RESPONSE);
+    EXPECT_TRUE(frame->seen.empty()) << "held until its lower neighbour arrives";
+    program(RV_SHADE_CTRL_DEPTH_GRADIENT); // the next frame's RENDER
+    rv::ray_batch only = row(2, 2, {k, rv::eq::clear_leaf}, {1.0f, 0.0f}, true);
+    ASSERT_EQ(vcp->send(only), tlm::TLM_OK_RESPONSE);
+    ASSERT_EQ(frame->seen.size(), 1u) << "the aborted frame's row is not written";
+    EXPECT_EQ(frame->seen[0].address, 4u * RV_FB_PIXEL_BYTES);
+    expect_pixels(frame->seen[0],
+                  {pixel(k, k_ambient + k_diffuse), pixel(rv::eq::clear_leaf, 1.0f)});
+    ASSERT_EQ(figures().size(), 1u);
+    EXPECT_EQ(figures()[0].rays, 2u) << "only the new frame's rays";
+}
+
 TEST_F(ShadingUnit, RayTracingReturnsChildrenThenWritesTheWeightedSum)
 {
     program(RV_MODE_RAYTRACE_MASK);

@@ -247,11 +247,12 @@ TEST_F(VmuArray, ConflictingReadsStallThisRowAndEveryLaterRowOfTheFrame)
     EXPECT_EQ(out[1]->delay, cycles(1 + 2)) << "the first row's stall delays the second";
     EXPECT_EQ(out[2]->delay, cycles(1 + 1)) << "a new frame starts without stalls";
     // The machine's own triple storage, counted (ACCOUNT): slices 1 and 0 are in nodes 1 and 0.
+    // The SCU writes MODE when a frame starts, so the unfinished frame's stall is forgotten.
     set_mode(RV_MODE_ACCOUNT_MASK);
     rv::ray_batch triple = make_batch({along_minus_x()}, true);
     ASSERT_EQ(raygen->send(triple), tlm::TLM_OK_RESPONSE);
     EXPECT_EQ(lut->batches().at(3)->batch.conflicts, 0u);
-    EXPECT_EQ(lut->batches().at(3)->delay, cycles(1 + 1)) << "still this frame's earlier stall";
+    EXPECT_EQ(lut->batches().at(3)->delay, cycles(1)) << "a MODE write starts a frame: no stall";
 }
 
 TEST_F(VmuArray, ErrorsComeBackAndAPayloadWithoutABatchIsRefused)

@@ -509,6 +509,15 @@ RV_STATIC_ASSERT(RV_MODE_MODEL_DISCRETE == 0u && RV_MODE_SAMPLING_PRINCIPAL == 0
 #define RV_SHADE_CTRL_FIELDS RV_MODE_RAYTRACE_MASK
 #define RV_VCP_CTRL_DEPTH (1u << 0)    /* composite the depth channel too */
 #define RV_SHADE_CTRL_DEPTH_GRADIENT (1u << 0) /* depth-gradient shading on */
+/* Every RENDER_MODE field the machine knows: the SCU refuses a mode with any other bit. */
+#define RV_MODE_KNOWN_FIELDS                                                                       \
+    (RV_MODE_MODEL_MASK | RV_MODE_PROJ_MASK | RV_MODE_INDEX_MASK | RV_MODE_SHADING_MASK |         \
+     RV_MODE_SAMPLING_MASK | RV_MODE_MEMORY_MASK | RV_MODE_ACCOUNT_MASK |                          \
+     RV_MODE_OPACITY_CORRECT_MASK | RV_MODE_PRECISION_MASK | RV_MODE_RAYTRACE_MASK)
+/* A unit's own bits lie outside the RENDER_MODE fields its mode register also holds. */
+RV_STATIC_ASSERT((RV_LUT_MODE_SECTION_OVER & RV_MODE_KNOWN_FIELDS) == 0, "LUT_MODE bits overlap");
+RV_STATIC_ASSERT((RV_VCP_CTRL_DEPTH & RV_VCP_CTRL_FIELDS) == 0, "VCP_CTRL bits overlap");
+RV_STATIC_ASSERT((RV_SHADE_CTRL_DEPTH_GRADIENT & RV_SHADE_CTRL_FIELDS) == 0, "SHADE_CTRL bits overlap");
 
 /* --- RV_RAYGEN_CTRL / STATUS values --- */
 #define RV_RAYGEN_CTRL_START (1u << 0) /* write 1: generate the frame's rays */
