@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+
 namespace rv::host {
 
 namespace {
@@ -30,14 +33,12 @@ constexpr ellipsoid k_table[] = {
     {0.1, 0.0230, 0.046, 0.020, 0.06, -0.6050, 0.00, 0.0},
 };
 
-struct point {
-    double x, y, z;
-};
+using point = glm::dvec3;
 
+// |a - b|: the squares summed x, y, z as glm::length does.
 double distance(const point& a, const point& b)
 {
-    return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) +
-                     (a.z - b.z) * (a.z - b.z));
+    return glm::length(a - b);
 }
 
 // nx x ny x nz voxels, x fastest, each `value_at` its centre (i + 0.5, j + 0.5, k + 0.5),

@@ -27,6 +27,17 @@ inline unsigned principal_axis(const vec3& d)
 // centres. A ray is sampled on every slice whose crossing lies inside the volume's extent in the
 // other two axes, at t >= 0, nearest the origin first.
 // ---------------------------------------------------------------------------------------------
+// The two axes other than `axis`, lower index first: a slice's (u, v) coordinates, and the
+// layout of the VMU banks (voxel (u, v) of slice i of axis a at u + n_u v, s.4.2.2).
+inline unsigned slice_u(unsigned axis)
+{
+    return axis == 0 ? 1 : 0;
+}
+inline unsigned slice_v(unsigned axis)
+{
+    return axis == 2 ? 1 : 2;
+}
+
 struct slice_range {
     unsigned axis; // principal axis
     unsigned u, v; // the other two axes, lower index first
@@ -90,8 +101,8 @@ inline slice_range equal_step_samples(const ray_geometry& ray, const uint32_t di
 {
     slice_range s{};
     s.axis = principal_axis(ray.direction);
-    s.u = s.axis == 0 ? 1 : 0;
-    s.v = s.axis == 2 ? 1 : 2;
+    s.u = slice_u(s.axis);
+    s.v = slice_v(s.axis);
     s.step = 1;
     s.equal_step = true;
     double t_in, t_out;
@@ -119,8 +130,8 @@ inline slice_range sample_slices(const ray_geometry& ray, const uint32_t dims[3]
 {
     slice_range s{};
     s.axis = principal_axis(ray.direction);
-    s.u = s.axis == 0 ? 1 : 0;
-    s.v = s.axis == 2 ? 1 : 2;
+    s.u = slice_u(s.axis);
+    s.v = slice_v(s.axis);
     s.step = ray.direction[s.axis] > 0 ? 1 : -1;
     // The t interval inside the slab of each other axis, and t >= 0.
     double t_lo = 0.0, t_hi = INFINITY;

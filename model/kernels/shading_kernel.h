@@ -32,6 +32,16 @@ struct shaded_row {
     std::vector<eq::surface_point> points; // only with depth-gradient shading
 };
 
+// The frame's figures a batch adds (what the frame-done wire reports): its rays, and its samples
+// with the cross-section's one per ray that has it.
+inline void count_batch(const ray_batch& batch, uint64_t& rays, uint64_t& samples)
+{
+    for (const ray_record& ray : batch.rays) {
+        samples += static_cast<uint64_t>(ray.slices.count) + (ray.section ? 1 : 0);
+    }
+    rays += batch.rays.size();
+}
+
 // The pixels of row `cur` (RGBA, 4 floats each) with its neighbour rows (either may be null).
 void shade_row(const shading_config& c, const shaded_row* up, const shaded_row& cur,
                const shaded_row* down, std::vector<float>& rgba);

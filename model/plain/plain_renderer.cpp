@@ -80,8 +80,8 @@ struct volume_banks {
     {
         uint32_t at[3];
         at[a] = k;
-        at[a == 0 ? 1 : 0] = u;
-        at[a == 2 ? 1 : 2] = v;
+        at[eq::slice_u(a)] = u;
+        at[eq::slice_v(a)] = v;
         return voxel_at(volume, at[0], at[1], at[2]);
     }
     uint32_t dim(unsigned a) const { return volume.dims[a]; }
@@ -175,10 +175,7 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
     for (uint32_t row = 0; row < cam.height; ++row) {
         kernel::generate_row(c.raygen, row, batch);
         for (bool more = true; more;) {
-            for (const ray_record& ray : batch.rays) {
-                out.samples += static_cast<uint64_t>(ray.slices.count) + (ray.section ? 1 : 0);
-            }
-            out.rays += batch.rays.size();
+            kernel::count_batch(batch, out.rays, out.samples);
             kernel::vmu_read(c.vmu, banks, load, bank_count, batch);
             kernel::lut_classify(c.lut, lut, batch);
             kernel::vcp_composite(c.vcp, scratch, batch);

@@ -112,11 +112,9 @@ frame render(const volume_view& volume, const std::vector<rv_lut_entry>& lut, co
             // The cut planes: (p - q) . n <= 0 with p = (o + t d) x spacing, i.e. a + b t <= 0.
             for (const eq::plane& pl : s.cut_planes) {
                 if (!inside) break;
-                double a = 0, b = 0;
-                for (unsigned ax = 0; ax < 3; ++ax) {
-                    a += (ray.origin[ax] * s.spacing[ax] - pl.point[ax]) * pl.normal[ax];
-                    b += ray.direction[ax] * s.spacing[ax] * pl.normal[ax];
-                }
+                const eq::vec3 spacing{s.spacing[0], s.spacing[1], s.spacing[2]};
+                const double a = glm::dot(ray.origin * spacing - pl.point, pl.normal);
+                const double b = glm::dot(ray.direction * spacing, pl.normal);
                 if (b > 0)
                     t_out = std::min(t_out, -a / b);
                 else if (b < 0)

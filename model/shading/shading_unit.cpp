@@ -57,10 +57,7 @@ void shading_unit::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time
     ray_batch& batch = *in;
     const kernel::shading_config c = config();
     delay += cycles(m_latency, m_cycle_ps);
-    for (const ray_record& ray : batch.rays) {
-        m_figures.samples += static_cast<uint64_t>(ray.slices.count) + (ray.section ? 1 : 0);
-    }
-    m_figures.rays += batch.rays.size();
+    kernel::count_batch(batch, m_figures.rays, m_figures.samples);
     m_figures.conflicts += batch.conflicts;
     m_figures.stall_cycles += batch.stall_cycles;
     bool ok = true;

@@ -3,6 +3,7 @@
 
 #include <cstring>
 
+#include "common/sampling.h"
 #include "common/volume_view.h"
 #include "revolver/revolver_regs.h"
 
@@ -41,8 +42,7 @@ void vmu_node::configure()
 
 uint32_t vmu_node::voxel(axis a, uint32_t u, uint32_t v) const
 {
-    const unsigned lo = a == axis_x ? axis_y : axis_x;
-    const size_t offset = (u + static_cast<size_t>(m_dims[lo]) * v) * m_voxel_bytes;
+    const size_t offset = (u + static_cast<size_t>(m_dims[eq::slice_u(a)]) * v) * m_voxel_bytes;
     return decode_voxel(m_banks[a].data() + offset, m_voxel_bytes);
 }
 
