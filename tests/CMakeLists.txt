@@ -50,7 +50,7 @@ target_link_libraries(host_cli_test PRIVATE nlohmann_json::nlohmann_json OpenEXR
 target_compile_definitions(host_cli_test PRIVATE RV_REVOLVER_EXE="$<TARGET_FILE:revolver>")
 add_dependencies(host_cli_test revolver)
 rv_add_test(e2e_analytic_test LABEL e2e SOURCES e2e/analytic_test.cpp)
-rv_add_test(model_vcp_tree_test LABEL model SOURCES model/vcp_tree_test.cpp)
+rv_add_test(model_compositing_test LABEL model SOURCES model/compositing_test.cpp)
 rv_add_test(e2e_shading_test LABEL e2e SOURCES e2e/shading_test.cpp)
 # The C example runs end to end through the driver (it exits non-zero on any driver error).
 add_test(NAME Example.RenderMinimal COMMAND render_minimal)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The VCP tree unit alone (s.4.3): its control registers on the internal-bus socket, hand-built
 // batches of leaves on its link, and the composited rays it hands the recording target standing
-// for the shading unit. (vcp_tree_test.cpp checks eq. (4)'s arithmetic itself.)
+// for the shading unit. (compositing_test.cpp checks eq. (4)'s arithmetic itself.)
 //
 // The leaves used below, front to back: L0 = (0.5, 0, 0; 0.5) and L1 = (0, 0.8, 0; 0.2), with
 // alpha the transparency. eq. (4): K = K0 + a0 K1 = (0.5, 0.4, 0), A = a0 a1 = 0.1.
