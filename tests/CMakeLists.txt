@@ -91,7 +91,7 @@ rv_add_test(model_frame_buffer_test LABEL model SOURCES model/frame_buffer_test.
 rv_add_test(model_ray_generator_test LABEL model SOURCES model/ray_generator_test.cpp)
 rv_add_test(model_vmu_array_test LABEL model SOURCES model/vmu_array_test.cpp)
 rv_add_test(model_c_alpha_lut_test LABEL model SOURCES model/c_alpha_lut_test.cpp)
-rv_add_test(model_vcp_tree_unit_test LABEL model SOURCES model/vcp_tree_unit_test.cpp)
+rv_add_test(model_vcp_tree_test LABEL model SOURCES model/vcp_tree_test.cpp)
 rv_add_test(model_shading_unit_test LABEL model SOURCES model/shading_unit_test.cpp)
 rv_add_test(e2e_platform_test LABEL e2e SOURCES e2e/platform_test.cpp)
 rv_add_test(e2e_render_trace_test LABEL e2e SOURCES e2e/render_trace_test.cpp)
