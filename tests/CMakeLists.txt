@@ -35,11 +35,11 @@ add_dependencies(regs_test regmap_doc)
 
 rv_add_test(model_scu_test LABEL model SOURCES model/scu_test.cpp)
 rv_add_test(model_bus_test LABEL model SOURCES model/system_bus_test.cpp)
-rv_add_test(model_vmu_node_test LABEL model SOURCES model/vmu_node_test.cpp)
 rv_add_test(driver_test LABEL driver SOURCES driver/open_test.cpp driver/misuse_test.cpp
     driver/mode_check_test.cpp driver/upload_sequence_test.cpp driver/lut_sequence_test.cpp
     driver/render_sequence_test.cpp)
 rv_add_test(e2e_upload_test LABEL e2e SOURCES e2e/upload_trace_test.cpp)
+rv_add_test(e2e_upload_banks_test LABEL e2e SOURCES e2e/upload_banks_test.cpp)
 rv_add_test(e2e_render_test LABEL e2e SOURCES e2e/render_test.cpp)
 rv_add_test(e2e_vp_vs_plain_test LABEL e2e SOURCES e2e/vp_vs_plain_test.cpp)
 rv_add_test(host_files_test LABEL host SOURCES host/volume_io_test.cpp host/scene_test.cpp

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // VMU triple storage (s.4.2.2): voxel (p, q, r) lands in node p's X bank, node q's Y bank and node
 // r's Z bank; each node allocates only the banks the volume needs.
+// Uploads through the driver on the whole platform; the nodes alone: model/vmu_array_test.cpp.
 #include <gtest/gtest.h>
 
 #include "support/vp_device.h"
