@@ -81,8 +81,15 @@ add_test(NAME Install.OutOfTreeExample COMMAND ${CMAKE_COMMAND}
     "-DSANITIZE_FLAGS=${rv_sanitize_flags}" -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)
 set_tests_properties(Install.OutOfTreeExample PROPERTIES LABELS host TIMEOUT 300
     ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+# Ray tracing: the pure functions and the normals (plain renderer) without the platform; the
+# platform against the plain renderer, its hard cases, and the driver's refusals.
+rv_add_test(model_raytrace_equations_test LABEL model SOURCES model/raytrace_equations_test.cpp)
+rv_add_test(model_raytrace_normals_test LABEL model SOURCES model/raytrace_normals_test.cpp)
 rv_add_test(e2e_raytrace_test LABEL e2e SOURCES e2e/raytrace_test.cpp)
 target_link_libraries(e2e_raytrace_test PRIVATE revolver_host)
+rv_add_test(e2e_raytrace_hard_cases_test LABEL e2e SOURCES e2e/raytrace_hard_cases_test.cpp)
+target_link_libraries(e2e_raytrace_hard_cases_test PRIVATE revolver_host)
+rv_add_test(e2e_raytrace_driver_test LABEL e2e SOURCES e2e/raytrace_driver_test.cpp)
 # Unit test benches: each builds its unit alone with the test initiators and recording targets
 # of support/unit_bench.h.
 rv_add_test(model_reg_test LABEL model SOURCES model/reg_test.cpp)

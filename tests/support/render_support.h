@@ -11,17 +11,10 @@
 #include <vector>
 
 #include "plain/plain_renderer.h"
+#include "support/scene.h"
 #include "support/vp_device.h"
 
 namespace rv::test {
-
-struct scene {
-    rv_volume_desc desc{};
-    std::vector<uint8_t> voxels;
-    std::vector<rv_lut_entry> lut;
-    rv_view view{};
-    rv_mode mode{};
-};
 
 inline void check(rv_status st, const char* what)
 {
@@ -50,6 +43,36 @@ inline plain::frame render_plain(const scene& s)
                                s.voxels.data()};
     return plain::render(v, plain::hardware_table(s.lut.data(), s.lut.size()),
                          plain::settings_from(s.view, s.mode));
+}
+
+// The scene through the VP with ray tracing `rt`, and through the plain renderer.
+struct traced {
+    std::vector<float> vp;
+    rv::plain::frame plain;
+    rv_frame_info info{};
+};
+
+inline traced render_both(const scene& s, const rv_raytrace& rt,
+                          const std::vector<rv_plane>& cuts = {}, const float* spacing = nullptr)
+{
+    traced out;
+    rv::test::vp_device d;
+    rv::test::check(rv_set_raytrace(d.dev(), &rt), "raytrace");
+    if (!cuts.empty()) {
+        rv::test::check(rv_set_cut_planes(d.dev(), cuts.data(), static_cast<uint32_t>(cuts.size())),
+                        "cuts");
+    }
+    if (spacing != nullptr) rv::test::check(rv_set_spacing(d.dev(), spacing), "spacing");
+    out.vp = rv::test::render_vp(d, s, &out.info);
+    const rv::plain::volume_view v{{s.desc.nx, s.desc.ny, s.desc.nz},
+                                   s.desc.format == RV_VOXEL_U16 ? 2u : 1u,
+                                   s.voxels.data()};
+    auto settings = rv::plain::settings_from(s.view, s.mode, spacing);
+    rv::plain::set_raytrace(settings, rt);
+    settings.cut_planes = rv::plain::planes_from(cuts.data(), cuts.size());
+    out.plain =
+        rv::plain::render(v, rv::plain::hardware_table(s.lut.data(), s.lut.size()), settings);
+    return out;
 }
 
 // A smooth volume with structure on every axis (so that every index mode sees varied values).
