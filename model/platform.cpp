@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// The whole machine built and bound in the block diagram's order (Fig. 2; platform.h).
 #include "platform.h"
 
 #include <stdexcept>

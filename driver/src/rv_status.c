@@ -1,4 +1,5 @@
 /* SPDX-License-Identifier: MIT */
+/* Status codes as text (rv_status_str). */
 #include "revolver/revolver.h"
 
 const char *rv_status_str(rv_status status)

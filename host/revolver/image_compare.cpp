@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// Error metrics between two images and the difference image (image_compare.h).
 #include "image_compare.h"
 
 #include <algorithm>

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// A frame as OpenEXR and as an 8-bit sRGB PNG preview (image_writer.h).
 #include "image_writer.h"
 
 #include <algorithm>

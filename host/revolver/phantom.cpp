@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// Generated test volumes: Shepp-Logan, balls, shells, the glass skull (phantom.h).
 #include "phantom.h"
 
 #include <algorithm>

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// The buses: address decoding, transfer time, holes, tracing and counts (system_bus.h).
 #include "bus/system_bus.h"
 
 #include <cstdio>

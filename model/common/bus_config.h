@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// A bus's width, clock, address phase and largest burst: its transfer time.
 #ifndef RV_MODEL_COMMON_BUS_CONFIG_H
 #define RV_MODEL_COMMON_BUS_CONFIG_H
 

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// The internal-bus target base: register block, memory above it, debug access (mmio_unit.h).
 #include "common/mmio_unit.h"
 
 namespace rv {

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// Recorded transactions as Perfetto trace-event JSON (perfetto_writer.h, docs/tracing.md).
 #include "common/perfetto_writer.h"
 
 #include <map>

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// Register banks from the shared register list, with VCML's access rules (reg.h).
 #include "common/reg.h"
 
 #include <cstring>

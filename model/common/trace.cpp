@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// The in-memory trace recorder and its one-line event format (trace.h).
 #include "common/trace.h"
 
 #include <cstdio>

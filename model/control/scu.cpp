@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: MIT
+// The SCU (s.4.1): its registers, the host side, the command FIFO, the interrupt and the internal
+// bus; the stream commands are in scu_stream.cpp, RENDER in scu_render.cpp (scu.h).
 #include "control/scu.h"
 
 #include <algorithm>

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// The frame buffer: RGBA float32 pixels the shading unit writes (frame_buffer.h).
 #include "frame/frame_buffer.h"
 
 #include <cstring>

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// The host side of the host bus, driven from the host program's thread (host_bridge.h).
 #include "host_link/host_bridge.h"
 
 #include <algorithm>

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// The c/alpha-LUT kernel (s.4.2.3, s.5.1): leaves, opacity correction, candidates (lut_kernel.h).
 #include "kernels/lut_kernel.h"
 
 namespace rv::kernel {

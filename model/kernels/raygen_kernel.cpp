@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// The ray generation kernel (s.4.1, s.4.2.1): a row's rays, the next generation (raygen_kernel.h).
 #include "kernels/raygen_kernel.h"
 
 namespace rv::kernel {

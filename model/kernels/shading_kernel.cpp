@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// The shading kernel (s.4.1, s.5.2): rows, shading, ray-traced sums (shading_kernel.h).
 #include "kernels/shading_kernel.h"
 
 namespace rv::kernel {

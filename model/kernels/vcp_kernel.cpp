@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// The VCP tree kernel (s.4.3, eq. (4); s.5.1 hit selection) (vcp_kernel.h).
 #include "kernels/vcp_kernel.h"
 
 namespace rv::kernel {

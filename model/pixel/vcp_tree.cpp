@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// The VCP tree unit (s.4.3): its registers, its kernel, its latency (vcp_tree.h).
 #include "pixel/vcp_tree.h"
 
 #include "common/ray_link.h"

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// The plain renderer: the units' kernels in a loop over rows, no SystemC (plain_renderer.h).
 #include "plain/plain_renderer.h"
 
 #include <algorithm>

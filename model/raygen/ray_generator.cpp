@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// The ray generator unit (s.4.1, s.4.2.1): registers, rows, generations (ray_generator.h).
 #include "raygen/ray_generator.h"
 
 #include <algorithm>

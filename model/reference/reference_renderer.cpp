@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// The high-accuracy reference: double, small equal steps, trilinear (reference_renderer.h).
 #include "reference/reference_renderer.h"
 
 #include <algorithm>

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// The shading unit (s.4.1, s.5.2): registers, line buffer, frame writes (shading_unit.h).
 #include "shading/shading_unit.h"
 
 #include "common/ray_link.h"

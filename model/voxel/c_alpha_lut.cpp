@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// The c/alpha-LUT unit (s.4.2.3): its table memory, mode registers and latency (c_alpha_lut.h).
 #include "voxel/c_alpha_lut.h"
 
 #include <cmath>

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// The VMU beam read (s.4.2.2, s.6.1): mode registers, node reads, stalls (vmu_array.h).
 #include "voxel/vmu_array.h"
 
 #include "common/ray_link.h"

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// One VMU node (s.4.2.2): its X, Y, Z banks, allocated for the uploaded volume (vmu_node.h).
 #include "voxel/vmu_node.h"
 
 #include <cstring>
