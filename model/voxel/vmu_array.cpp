@@ -17,6 +17,7 @@ vmu_array::vmu_array(sc_core::sc_module_name name, sc_core::sc_vector<vmu_node>&
       m_load(static_cast<unsigned>(nodes.size()))
 {
     rays_in.register_b_transport(this, &vmu_array::b_transport);
+    for (const vmu_node& n : nodes) m_node_ptrs.push_back(&n);
     // The SCU writes MODE when a frame starts: no stall of an earlier (perhaps aborted) frame
     // carries over.
     m_regs.on_write(RV_BEAM_MODE, [this](uint32_t) { m_frame_stalls = 0; });
@@ -41,7 +42,8 @@ void vmu_array::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& dela
         return;
     }
     const kernel::vmu_config c = config();
-    kernel::vmu_read(c, node_banks{m_nodes}, m_load, static_cast<unsigned>(m_nodes.size()), *batch);
+    kernel::vmu_read(c, node_banks{m_node_ptrs.data()}, m_load,
+                     static_cast<unsigned>(m_nodes.size()), *batch);
     // The row's last ray leaves the nodes LATENCY cycles after it entered, later by every stall
     // of this frame so far (the pipeline waited for the busy banks).
     m_frame_stalls += batch->stall_cycles;

@@ -8,6 +8,8 @@
 #ifndef RV_MODEL_VOXEL_VMU_ARRAY_H
 #define RV_MODEL_VOXEL_VMU_ARRAY_H
 
+#include <vector>
+
 #include <systemc>
 #include <tlm>
 #include <tlm_utils/simple_initiator_socket.h>
@@ -33,18 +35,20 @@ public:
 
 private:
     // The nodes' banks as the kernel reads them: node k's bank of axis a.
+    // (Plain pointers: sc_vector's checked operator[] on every voxel read costs ~10 % of a frame.)
     struct node_banks {
-        const sc_core::sc_vector<vmu_node>& nodes;
+        const vmu_node* const* nodes;
         uint32_t voxel(unsigned a, unsigned k, uint32_t u, uint32_t v) const
         {
-            return nodes[k].voxel(static_cast<axis>(a), u, v);
+            return nodes[k]->voxel(static_cast<axis>(a), u, v);
         }
-        uint32_t dim(unsigned a) const { return nodes[0].dim(static_cast<axis>(a)); }
+        uint32_t dim(unsigned a) const { return nodes[0]->dim(static_cast<axis>(a)); }
     };
 
     void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
 
     sc_core::sc_vector<vmu_node>& m_nodes;
+    std::vector<const vmu_node*> m_node_ptrs; // the same nodes, for the kernel's reads
     const reg_field<bool> m_continuous, m_account, m_raytrace;
     const reg_field<uint32_t> m_memory;
     const reg_value<float> m_rt_delta;
