@@ -175,23 +175,23 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
     };
     for (uint32_t row = 0; row < cam.height; ++row) {
         kernel::generate_row(c.raygen, row, batch);
-        for (bool more = true; more;) {
+        // The row, then (ray tracing) each generation the shading kernel returned children for.
+        for (;;) {
             kernel::count_batch(batch, out.rays, out.samples);
             kernel::vmu_read(c.vmu, banks, load, bank_count, batch);
             kernel::lut_classify(c.lut, lut, batch);
             kernel::vcp_composite(c.vcp, scratch, batch);
-            more = false;
             if (!s.raytrace) {
                 lines.push(c.shading, batch, write);
-                continue;
+                break;
             }
             kernel::shaded_row done;
             if (kernel::trace_generation(c.shading, sums, batch, done,
                                          s.record_surfaces ? &primary : nullptr)) {
                 write(nullptr, done, nullptr);
-            } else {
-                more = kernel::next_generation(c.raygen, batch);
+                break;
             }
+            kernel::next_generation(c.raygen, batch); // the children become the batch's rays
         }
     }
     for (const kernel::primary_hit& h : primary)

@@ -78,7 +78,7 @@ void shading_unit::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time
     gp.set_response_status(ok ? tlm::TLM_OK_RESPONSE : tlm::TLM_GENERIC_ERROR_RESPONSE);
     if (batch.last) {
         // A frame whose last rows were refused is not done: the ray generator ends it on the
-        // error answer, and the SCU must see no frame-done (it times out).
+        // error answer and tells the SCU on its frame-abort wire, so no frame-done goes out.
         if (ok) {
             end_frame(sc_core::sc_time_stamp() + delay);
         } else {

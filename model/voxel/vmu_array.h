@@ -35,7 +35,8 @@ public:
 
 private:
     // The nodes' banks as the kernel reads them: node k's bank of axis a.
-    // (Plain pointers: sc_vector's checked operator[] on every voxel read costs ~10 % of a frame.)
+    // (Plain pointers: the kernel reads a node for every voxel, and sc_vector's operator[] is a
+    // checked lookup.)
     struct node_banks {
         const vmu_node* const* nodes;
         uint32_t voxel(unsigned a, unsigned k, uint32_t u, uint32_t v) const

@@ -55,16 +55,7 @@ std::vector<std::string> record_render_2x2(vp_device& d, std::vector<float>* fra
 TEST(RenderTrace, MatchesTheSequenceInTheDocs)
 {
     vp_device d;
-    const std::vector<std::string> actual = record_render_2x2(d);
-    const std::vector<std::string> expected =
-        rv::test::golden_block(std::string(RV_SOURCE_DIR) + "/docs/tracing.md", "render-2x2");
-    ASSERT_FALSE(expected.empty()) << "docs/tracing.md lacks the golden block";
-    std::ostringstream got;
-    for (const auto& l : actual) got << l << '\n';
-    ASSERT_EQ(actual.size(), expected.size()) << "recorded:\n" << got.str();
-    for (size_t i = 0; i < actual.size(); ++i) {
-        EXPECT_EQ(actual[i], expected[i]) << "transaction " << i;
-    }
+    rv::test::expect_golden(record_render_2x2(d), "render-2x2");
 }
 
 TEST(RenderTrace, IsTheSameOnEveryRun)

@@ -12,7 +12,7 @@
 
 namespace {
 
-using rv::test::golden_block;
+using rv::test::expect_golden;
 using rv::test::vp_device;
 
 std::vector<std::string> record_upload_4x4x4(vp_device& d)
@@ -28,16 +28,7 @@ std::vector<std::string> record_upload_4x4x4(vp_device& d)
 TEST(UploadTrace, MatchesTheSequenceInTheDocs)
 {
     vp_device d;
-    const std::vector<std::string> actual = record_upload_4x4x4(d);
-    const std::vector<std::string> expected =
-        golden_block(std::string(RV_SOURCE_DIR) + "/docs/tracing.md", "upload-4x4x4");
-    ASSERT_FALSE(expected.empty()) << "docs/tracing.md lacks the golden block";
-    std::ostringstream got;
-    for (const auto& l : actual) got << l << '\n';
-    ASSERT_EQ(actual.size(), expected.size()) << "recorded:\n" << got.str();
-    for (size_t i = 0; i < actual.size(); ++i) {
-        EXPECT_EQ(actual[i], expected[i]) << "transaction " << i;
-    }
+    expect_golden(record_upload_4x4x4(d), "upload-4x4x4");
 }
 
 TEST(UploadTrace, IsTheSameOnEveryRun)

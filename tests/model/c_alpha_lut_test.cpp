@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "revolver/revolver_regs.h"
+#include "support/ray_builders.h"
 #include "support/unit_bench.h"
 #include "voxel/c_alpha_lut.h"
 
@@ -32,17 +33,7 @@ void expect_leaf(const ka& got, const ka& want, const char* what)
 rv::ray_batch samples(std::vector<float> values)
 {
     rv::ray_batch b;
-    rv::ray_record r;
-    r.pixel = 0;
-    r.geom = {{0.5, 0.5, -1.0}, {0, 0, 1}};
-    r.slices = rv::eq::slice_range{};
-    r.slices.axis = 2;
-    r.slices.u = 0;
-    r.slices.v = 1;
-    r.slices.step = 1;
-    r.slices.count = static_cast<int>(values.size());
-    r.first_value = 0;
-    b.rays.push_back(r);
+    b.rays.push_back(ray_along_z(static_cast<int>(values.size())));
     b.values = std::move(values);
     b.section_values.assign(1, 0.0f);
     return b;

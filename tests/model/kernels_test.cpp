@@ -12,6 +12,7 @@
 #include "kernels/shading_kernel.h"
 #include "kernels/vcp_kernel.h"
 #include "kernels/vmu_kernel.h"
+#include "support/ray_builders.h"
 
 namespace {
 
@@ -31,16 +32,7 @@ struct fake_banks {
 
 ray_record traced_ray(int count)
 {
-    ray_record r;
-    r.pixel = 0;
-    r.geom = {{0.5, 0.5, -1.0}, {0, 0, 1}};
-    r.slices = rv::eq::slice_range{};
-    r.slices.axis = 2;
-    r.slices.u = 0;
-    r.slices.v = 1;
-    r.slices.step = 1;
-    r.slices.count = count;
-    r.first_value = 0;
+    ray_record r = rv::test::ray_along_z(count);
     r.spawns = true;
     r.candidates_from = 1;
     return r;

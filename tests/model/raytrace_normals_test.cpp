@@ -24,6 +24,18 @@ double angle_deg(const rv::eq::vec3& a, const rv::eq::vec3& b)
     return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
 }
 
+// The n^3 scene ray traced by the plain renderer (Fresnel, delta 100), keeping each pixel's
+// primary surface.
+rv::plain::frame primary_surfaces(scene& s, uint32_t n)
+{
+    s.mode.raytrace = 1;
+    auto settings = rv::plain::settings_from(s.view, s.mode);
+    rv::plain::set_raytrace(settings, fresnel(100));
+    settings.record_surfaces = true;
+    const rv::plain::volume_view vol{{n, n, n}, 1, s.voxels.data()};
+    return rv::plain::render(vol, rv::plain::hardware_table(s.lut.data(), s.lut.size()), settings);
+}
+
 // s.5.2 normals on a ball of radius 40 seen along the z axis, rays through the voxel centres.
 // Each hit lies within half a slice of where the ray crosses the voxelised surface; the normal
 // is (E - W) x (N - S), the sum of the paper's four products, so each slope is a central
@@ -42,13 +54,7 @@ TEST(RaytraceNormals, BallAlongAnAxisWithinTheQuantisationBound)
     s.view = parallel_view(n, eye, n, static_cast<float>(n));
     s.view.up[2] = 0;
     s.view.up[1] = 1;
-    s.mode.raytrace = 1;
-    auto settings = rv::plain::settings_from(s.view, s.mode);
-    rv::plain::set_raytrace(settings, fresnel(100));
-    settings.record_surfaces = true;
-    const rv::plain::volume_view vol{{n, n, n}, 1, s.voxels.data()};
-    const auto f =
-        rv::plain::render(vol, rv::plain::hardware_table(s.lut.data(), s.lut.size()), settings);
+    const rv::plain::frame f = primary_surfaces(s, n);
     const double bound = 2 * std::atan(0.51 * std::sqrt(2.0) / 2) * 180 / 3.14159265358979323846;
     double worst = 0, sum = 0;
     unsigned count = 0;
@@ -85,13 +91,7 @@ TEST(RaytraceNormals, ObliqueViewFiguresAndUnitNormals)
         s.lut = glass_lut(100, 1.5f);
         const float eye[3] = {64 + 200, 64 - 150, 64 + 90};
         s.view = parallel_view(n, eye, 128, 100);
-        s.mode.raytrace = 1;
-        auto settings = rv::plain::settings_from(s.view, s.mode);
-        rv::plain::set_raytrace(settings, fresnel(100));
-        settings.record_surfaces = true;
-        const rv::plain::volume_view vol{{n, n, n}, 1, s.voxels.data()};
-        const auto f =
-            rv::plain::render(vol, rv::plain::hardware_table(s.lut.data(), s.lut.size()), settings);
+        const rv::plain::frame f = primary_surfaces(s, n);
         const rv::eq::vec3 d =
             rv::eq::normalize(rv::eq::vec3{c, c, c} - rv::eq::vec3{eye[0], eye[1], eye[2]});
         std::vector<double> errs;

@@ -5,8 +5,11 @@
 #define RV_TESTS_SUPPORT_GOLDEN_BLOCK_H
 
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "common/trace.h"
 
@@ -32,6 +35,20 @@ inline std::vector<std::string> golden_block(const std::string& path, const std:
         if (inside) lines.push_back(line);
     }
     return lines;
+}
+
+// The recorded lines against the golden block NAME of docs/tracing.md, line by line.
+inline void expect_golden(const std::vector<std::string>& actual, const std::string& name)
+{
+    const std::vector<std::string> expected =
+        golden_block(std::string(RV_SOURCE_DIR) + "/docs/tracing.md", name);
+    ASSERT_FALSE(expected.empty()) << "docs/tracing.md lacks the golden block " << name;
+    std::ostringstream got;
+    for (const auto& l : actual) got << l << '\n';
+    ASSERT_EQ(actual.size(), expected.size()) << "recorded:\n" << got.str();
+    for (size_t i = 0; i < actual.size(); ++i) {
+        EXPECT_EQ(actual[i], expected[i]) << "transaction " << i;
+    }
 }
 
 // One rv::format_event line per recorded transaction, in the order they started.
