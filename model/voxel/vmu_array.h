@@ -39,7 +39,8 @@ private:
     // checked lookup.)
     struct node_banks {
         const vmu_node* const* nodes;
-        uint32_t voxel(unsigned a, unsigned k, uint32_t u, uint32_t v) const
+        // Forced inline: GCC keeps it out of line inside the large vmu_read, one call per voxel.
+        [[gnu::always_inline]] uint32_t voxel(unsigned a, unsigned k, uint32_t u, uint32_t v) const
         {
             return nodes[k]->voxel(static_cast<axis>(a), u, v);
         }

@@ -4,8 +4,6 @@
 
 #include <cstring>
 
-#include "common/sampling.h"
-#include "common/volume_view.h"
 #include "revolver/revolver_regs.h"
 
 namespace rv {
@@ -39,12 +37,6 @@ void vmu_node::configure()
         }
         m_banks[a].swap(bank); // frees what the previous volume needed
     }
-}
-
-uint32_t vmu_node::voxel(axis a, uint32_t u, uint32_t v) const
-{
-    const size_t offset = (u + static_cast<size_t>(m_dims[eq::slice_u(a)]) * v) * m_voxel_bytes;
-    return decode_voxel(m_banks[a].data() + offset, m_voxel_bytes);
 }
 
 tlm::tlm_response_status vmu_node::serve_memory(bool is_write, uint64_t addr, unsigned char* data,

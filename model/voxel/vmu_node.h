@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "common/mmio_unit.h"
+#include "common/sampling.h"
+#include "common/volume_view.h"
 
 namespace rv {
 
@@ -22,8 +24,13 @@ public:
     // Bytes held in the bank of `a` (0 when this node holds no slice of that axis).
     size_t bank_bytes(axis a) const { return m_banks[a].size(); }
     // Voxel (u, v) of this node's slice of axis a; u is the lower-numbered other axis.
-    // Layout (the shared header's RV_VMU_BANK_*_OFFSET): offset = u + n_u * v.
-    uint32_t voxel(axis a, uint32_t u, uint32_t v) const;
+    // Layout (the shared header's RV_VMU_BANK_*_OFFSET): offset = u + n_u * v. Inline: the beam's
+    // kernel reads every voxel through it.
+    uint32_t voxel(axis a, uint32_t u, uint32_t v) const
+    {
+        const size_t offset = (u + static_cast<size_t>(m_dims[eq::slice_u(a)]) * v) * m_voxel_bytes;
+        return decode_voxel(m_banks[a].data() + offset, m_voxel_bytes);
+    }
     uint32_t dim(axis a) const { return m_dims[a]; }
     unsigned voxel_bytes() const { return m_voxel_bytes; }
 
