@@ -26,6 +26,7 @@ find_package(ZLIB REQUIRED)
 find_package(GIF REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(TBB CONFIG REQUIRED) # the simulator's threads (model/kernels/executor.h)
 
 # Project code builds warning-free; dependencies come in as system headers.
 add_library(revolver_warnings INTERFACE)

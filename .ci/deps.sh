@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
     build-essential cmake ninja-build pkg-config
     libsystemc-dev libglm-dev libopenexr-dev libimath-dev
-    libgtest-dev nlohmann-json3-dev libpng-dev zlib1g-dev libcli11-dev libgif-dev clang-format
+    libgtest-dev nlohmann-json3-dev libpng-dev zlib1g-dev libcli11-dev libgif-dev libtbb-dev clang-format
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -3,9 +3,12 @@ add_library(revolver_kernels STATIC
     kernels/raygen_kernel.cpp
     kernels/lut_kernel.cpp
     kernels/vcp_kernel.cpp
-    kernels/shading_kernel.cpp)
+    kernels/shading_kernel.cpp
+    kernels/executor.cpp
+    kernels/occupancy.cpp)
 target_include_directories(revolver_kernels PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
-target_link_libraries(revolver_kernels PUBLIC revolver_regs glm::glm PRIVATE revolver_warnings)
+target_link_libraries(revolver_kernels PUBLIC revolver_regs glm::glm TBB::tbb
+    PRIVATE revolver_warnings)
 
 # The SystemC TLM-2.0 model: one file pair per hardware unit, folders by stage (Fig. 2).
 add_library(revolver_model STATIC

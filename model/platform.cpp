@@ -13,6 +13,7 @@ void platform_config::validate() const
     if (nodes == 0 || nodes > RV_MAX_NODES) {
         throw std::invalid_argument("platform: nodes must be 1.." + std::to_string(RV_MAX_NODES));
     }
+    simulation.validate();
     host_bus.validate("platform.host_bus");
     internal_bus.validate("platform.internal_bus");
 }
@@ -24,8 +25,8 @@ static const platform_config& validated(const platform_config& c)
 }
 
 platform::platform(sc_core::sc_module_name name, const platform_config& config)
-    : sc_module(name),
-      host("host", validated(config).host_bus),          // the host computer's bus interface
+    : sc_module(name), simulation(validated(config).simulation),
+      host("host", config.host_bus),                     // the host computer's bus interface
       host_bus("host_bus", config.host_bus),             // host <-> SCU
       control("scu", config.nodes, config.host_bus),     // System Control Unit (s.4.1)
       internal_bus("internal_bus", config.internal_bus), // SCU <-> units
@@ -77,6 +78,10 @@ platform::platform(sc_core::sc_module_name name, const platform_config& config)
     internal_bus.map(t++, RV_FB_BASE, RV_FB_MEM_BASE + RV_FB_MEM_SIZE - RV_FB_BASE, "frame");
 
     // The pipeline's links (s.4.1, Fig. 2): one transaction per batch of rays.
+    // The units whose kernels the simulator accelerates share its state.
+    vmu.attach(simulation);
+    lut.attach(simulation);
+    vcp.attach(simulation);
     raygen.out.bind(link_rays.in); // rays -> every node reads its slice
     link_rays.out.bind(vmu.rays_in);
     vmu.values_out.bind(link_values.in); // voxel values -> colour and transparency

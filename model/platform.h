@@ -12,6 +12,7 @@
 #include "bus/system_bus.h"
 #include "common/bus_config.h"
 #include "common/link_monitor.h"
+#include "common/simulation.h"
 #include "common/trace.h"
 #include "control/scu.h"
 #include "frame/frame_buffer.h"
@@ -29,11 +30,14 @@ struct platform_config {
     unsigned nodes = 512;                        // VMU nodes: the largest volume side
     bus_config host_bus{};                       // default: 32-bit, 33 MHz, 4 KiB bursts
     bus_config internal_bus{8, 66.0e6, 1, 4096}; // 64-bit, 66 MHz
+    simulation_config simulation{};              // the simulator's threads and approximations
     void validate() const;
 };
 
 class platform : public sc_core::sc_module {
 public:
+    // The simulator's own state (no part of the machine): built first, the units use it.
+    rv::simulation simulation;
     host_bridge host;
     system_bus host_bus;
     scu control;

@@ -60,6 +60,11 @@ int run_bench(const bench_options& opt)
     settings.cut_planes = rv::plain::planes_from(l.s.cut_planes.data(), l.s.cut_planes.size());
     rv::plain::set_section(settings, l.s.section);
     rv::plain::set_raytrace(settings, l.s.raytrace);
+    // The plain renderer with the same simulator options, kept across its runs as the
+    // platform keeps its own (what it learns of the volume is built once, in the first run).
+    const simulator_options& o = current_simulator_options();
+    rv::simulation plain_sim(rv::simulation_config{o.threads, o.exhaustive, o.early_termination});
+    settings.sim = &plain_sim;
     rv::plain::frame plain;
     for (unsigned i = 0; i < opt.runs; ++i) {
         // Interleaved, so that a change in the machine's load affects both alike.
@@ -72,22 +77,33 @@ int run_bench(const bench_options& opt)
     }
     const bool same = vp_frame == plain.rgba;
     const double vp_s = median(vp_times), plain_s = median(plain_times);
+    rv_vp_stats stats{};
+    rv_vp_stats_get(m.vp(), &stats);
     const nlohmann::json result = {
         {"scene", l.s.name},
         {"model", l.s.model_name},
         {"projection", l.s.projection},
+        {"image", {l.s.view.width, l.s.view.height}},
+        {"volume", l.v.dims},
         {"runs", opt.runs},
+        {"threads", stats.threads},
+        {"exhaustive", o.exhaustive},
+        {"early_termination", o.early_termination},
         {"rays", info.rays},
         {"samples", info.samples},
+        {"computed_samples", stats.computed_samples},
+        {"plain_computed_samples", plain.computed_samples},
         {"simulated_ns", info.simulated_ns},
-        {"vp_median_seconds", vp_s},
-        {"plain_median_seconds", plain_s},
+        {"vp_seconds", vp_s},
+        {"plain_seconds", plain_s},
         {"vp_over_plain", plain_s > 0 ? vp_s / plain_s : 0.0},
+        {"vp_runs_seconds", vp_times},
+        {"plain_runs_seconds", plain_times},
         {"vp_samples_per_second", vp_s > 0 ? info.samples / vp_s : 0.0},
         {"plain_samples_per_second", plain_s > 0 ? plain.samples / plain_s : 0.0},
         {"same_image", same},
     };
-    std::cout << result.dump(2) << '\n';
+    std::cout << (opt.json ? result.dump() : result.dump(2)) << '\n';
     if (!same) {
         std::cerr << "revolver: bench: the virtual platform and the plain renderer disagree\n";
         return 1;

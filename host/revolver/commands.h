@@ -18,6 +18,7 @@ struct render_options {
     scene_options scene;
     std::string exr_path = "out/default.exr";
     std::string png_path, report_path, trace_path;
+    bool trace_upload = false;
 };
 int run_render(const render_options& opt);
 
@@ -33,6 +34,7 @@ int run_orbit(const orbit_options& opt);
 struct bench_options {
     scene_options scene;
     unsigned runs = 3;
+    bool json = false; // one JSON object on one line
 };
 int run_bench(const bench_options& opt);
 

@@ -29,6 +29,30 @@ void add_scene_options(CLI::App* cmd, scene_options& o)
         ->check(CLI::Range(1u, RV_MAX_IMAGE_SIDE));
 }
 
+// The simulator's options (session.h) on a subcommand that renders.
+void add_simulator_options(CLI::App* cmd, simulator_options& o)
+{
+    cmd->add_option("--threads", o.threads,
+                    "Simulator threads for the stage kernels (default: every core)")
+        ->check(CLI::Range(1u, 1024u));
+    cmd->add_flag("--exhaustive", o.exhaustive,
+                  "Compute every sample (default: leave out what cannot change the image; the "
+                  "same bits)");
+    cmd->add_option("--early-termination", o.early_termination,
+                    "Stop computing a ray once its transparency is below T, 0 < T < 1 (a "
+                    "simulator approximation: no channel moves by more than T; default off)")
+        ->check(CLI::Validator(
+            [](std::string& s) {
+                try {
+                    const double t = std::stod(s);
+                    if (t > 0.0 && t < 1.0) return std::string();
+                } catch (...) {
+                }
+                return "must be a number with 0 < T < 1, not " + s;
+            },
+            "0 < T < 1"));
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -46,7 +70,12 @@ int main(int argc, char** argv)
     render->add_option("-o,--output", rd.exr_path, "OpenEXR output (32-bit float RGBA)");
     render->add_option("--png", rd.png_path, "Also write an 8-bit sRGB PNG preview");
     render->add_option("--report", rd.report_path, "Also write the report JSON here");
-    render->add_option("--trace", rd.trace_path, "Write the bus and link trace (Perfetto JSON)");
+    render->add_option("--trace", rd.trace_path,
+                       "Write the frame's bus and link trace (Perfetto JSON)");
+    render->add_flag("--trace-upload", rd.trace_upload,
+                     "The trace also records the volume upload and the LUT load");
+    simulator_options sim;
+    add_simulator_options(render, sim);
 
     bench_options bn;
     CLI::App* bench = app.add_subcommand("bench", "Benchmarks");
@@ -56,6 +85,8 @@ int main(int argc, char** argv)
                  "median wall times, their ratio and samples per second");
     add_scene_options(bench_frame, bn.scene);
     bench_frame->add_option("--runs", bn.runs, "Frames per renderer")->check(CLI::Range(1u, 100u));
+    bench_frame->add_flag("--json", bn.json, "Print one JSON object on one line");
+    add_simulator_options(bench_frame, sim);
 
     conflict_options cf;
     CLI::App* bench_conflicts = bench->add_subcommand(
@@ -82,6 +113,8 @@ int main(int argc, char** argv)
         ->check(CLI::Range(1e-3, 1.0));
     bench_error->add_option("--csv", se.csv_path, "Write the CSV here (default: stdout)");
     bench_error->add_flag("--append", se.append, "Add the lines to the CSV file (no header)");
+    add_simulator_options(bench_error, sim);
+    add_simulator_options(bench_conflicts, sim);
 
     upload_options up;
     CLI::App* upload = app.add_subcommand(
@@ -91,6 +124,7 @@ int main(int argc, char** argv)
         ->check(CLI::Range(1u, 512u));
     upload->add_option("--report", up.report_path, "Also write the report JSON here");
     upload->add_option("--trace", up.trace_path, "Write the bus trace (Perfetto JSON) here");
+    add_simulator_options(upload, sim);
 
     reference_options rf;
     CLI::App* reference = app.add_subcommand(
@@ -118,6 +152,7 @@ int main(int argc, char** argv)
     CLI::App* paper = app.add_subcommand(
         "paper-table", "Render the paper's configurations (512^3, 512^2, 160/80 ns) and print the "
                        "model's frame times beside the paper's (s.4.4, s.5.3)");
+    add_simulator_options(paper, sim);
 
     info_options io;
     CLI::App* info = app.add_subcommand(
@@ -147,6 +182,7 @@ int main(int argc, char** argv)
         "orbit", "Render an orbit around the scene's centre: numbered PNGs, an animated GIF and a "
                  "report per frame");
     add_scene_options(orbit, ob.scene);
+    add_simulator_options(orbit, sim);
     orbit->add_option("--frames", ob.frames, "Frames in the orbit")->check(CLI::Range(1u, 3600u));
     orbit->add_option("-o,--output", ob.dir, "Output folder");
     orbit->add_option("--delay-ms", ob.delay_ms, "GIF delay between frames")
@@ -161,6 +197,7 @@ int main(int argc, char** argv)
         const int code = app.exit(e);
         return code == 0 ? 0 : 2;
     }
+    set_simulator_options(sim);
     try {
         if (render->parsed()) return run_render(rd);
         if (bench_frame->parsed()) return run_bench(bn);

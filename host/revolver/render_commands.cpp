@@ -26,14 +26,17 @@ int run_render(const render_options& opt)
     figures.wall_start = clock_type::now();
     const loaded_scene l = load(opt.scene);
     session m;
-    if (!opt.trace_path.empty()) rv_vp_trace_start(m.vp());
+    // The trace holds the frame; with --trace-upload also the upload and the LUT load before it.
+    if (!opt.trace_path.empty() && opt.trace_upload) rv_vp_trace_start(m.vp());
     prepare(m, l, figures.upload_ns, figures.lut_ns);
+    if (!opt.trace_path.empty() && !opt.trace_upload) rv_vp_trace_start(m.vp());
     figures.counts_before = unit_counts(m.vp());
     const auto render_start = clock_type::now();
     rv_frame_info info{};
     const std::vector<float> frame = render_frame(m, l, info);
     figures.render_wall_seconds = seconds_since(render_start);
     figures.counts_after = unit_counts(m.vp());
+    rv_vp_stats_get(m.vp(), &figures.simulator);
 
     output_set out;
     const uint32_t w = l.s.view.width, h = l.s.view.height;

@@ -31,7 +31,10 @@ struct render_figures {
     transaction_counts counts_before, counts_after; // around the frame
     double render_wall_seconds = 0;
     clock_type::time_point wall_start; // of the whole run
+    rv_vp_stats simulator{};           // what the simulator did for the frame
 };
+// The simulator's part of a report: its options and what it computed (not the machine's).
+nlohmann::json simulator_report(const rv_vp_stats& stats);
 // The render report; its "wall_seconds" is the time since figures.wall_start.
 nlohmann::json render_report(const loaded_scene& l, const rv_frame_info& info,
                              const render_figures& figures);

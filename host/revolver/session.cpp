@@ -66,10 +66,29 @@ progress::~progress()
     if (m_shown) std::fprintf(stderr, "\r%*s\r", 80, "");
 }
 
+namespace {
+simulator_options g_simulator;
+} // namespace
+
+void set_simulator_options(const simulator_options& o)
+{
+    g_simulator = o;
+}
+
+const simulator_options& current_simulator_options()
+{
+    return g_simulator;
+}
+
 session::session()
 {
     char error[256] = "";
-    m_vp = rv_vp_create(nullptr, error, sizeof error);
+    rv_vp_config config;
+    rv_vp_config_default(&config);
+    config.threads = g_simulator.threads;
+    config.exhaustive = g_simulator.exhaustive ? 1 : 0;
+    config.early_termination = g_simulator.early_termination;
+    m_vp = rv_vp_create(&config, error, sizeof error);
     if (m_vp == nullptr)
         throw run_error(std::string("cannot build the virtual platform: ") + error);
     const rv_status st = rv_open(&m_dev, rv_vp_hal(m_vp));

@@ -43,6 +43,16 @@ private:
     bool m_tty, m_shown = false;
 };
 
+// The simulator's options of this run (--threads, --exhaustive, --early-termination): every
+// session the command opens uses them.
+struct simulator_options {
+    unsigned threads = 0; // 0: every core
+    bool exhaustive = false;
+    float early_termination = 0.0f; // 0: off
+};
+void set_simulator_options(const simulator_options& o);
+const simulator_options& current_simulator_options();
+
 // A platform with an opened driver handle; closes both on scope exit.
 class session {
 public:

@@ -98,6 +98,34 @@ inline Leaf tree_composite(const Leaf* samples, const slice_range& s, int n, con
     return tree_reduce(scratch);
 }
 
+// The same tree over only the leaves that are not exactly clear (docs/design.md, "Simulation
+// speed"): `pos` holds their leaf positions (ascending, distinct), `val` their values; both are
+// overwritten. When every value is finite and >= +0, a clear leaf is the identity of eq. (4) bit
+// for bit (x + alpha 0 = x, 1 x = x), so a node with one present child equals that child, and
+// passing it up unchanged computes exactly what tree_composite computes, in the same order.
+template <class Leaf, class Join>
+inline Leaf tree_reduce_sparse(uint32_t* pos, Leaf* val, size_t n, const Leaf& clear,
+                               const Join& join)
+{
+    if (n == 0) return clear;
+    while (n > 1) {
+        size_t m = 0;
+        for (size_t i = 0; i < n; ++m) {
+            const uint32_t parent = pos[i] >> 1;
+            if (i + 1 < n && (pos[i + 1] >> 1) == parent) {
+                val[m] = join(val[i], val[i + 1]);
+                i += 2;
+            } else {
+                val[m] = val[i];
+                i += 1;
+            }
+            pos[m] = parent;
+        }
+        n = m;
+    }
+    return val[0];
+}
+
 // ---------------------------------------------------------------------------------------------
 // Fixed-point datapath (docs/design.md, "Datapath precision"): the LUT's outputs and the tree's
 // arithmetic in unsigned fractions of `bits` bits, `one` = 2^bits - 1 standing for 1.0. A value
@@ -125,6 +153,30 @@ inline ka_fixed combine_fixed(const ka_fixed& f, const ka_fixed& b, uint32_t one
     return ka_fixed{add_sat(f.r, mul_fixed(f.alpha, b.r, one)),
                     add_sat(f.g, mul_fixed(f.alpha, b.g, one)),
                     add_sat(f.b, mul_fixed(f.alpha, b.b, one)), mul_fixed(f.alpha, b.alpha, one)};
+}
+
+// The same node with `one` known at compile time (the divisions become multiplications).
+template <uint32_t One>
+inline ka_fixed combine_fixed(const ka_fixed& f, const ka_fixed& b)
+{
+    auto mul = [](uint32_t x, uint32_t y) {
+        return static_cast<uint32_t>((static_cast<uint64_t>(x) * y + One / 2) / One);
+    };
+    auto add_sat = [](uint32_t x, uint32_t y) { return std::min<uint32_t>(One, x + y); };
+    return ka_fixed{add_sat(f.r, mul(f.alpha, b.r)), add_sat(f.g, mul(f.alpha, b.g)),
+                    add_sat(f.b, mul(f.alpha, b.b)), mul(f.alpha, b.alpha)};
+}
+
+// A leaf in the fixed-point datapath, and back.
+inline ka_fixed fixed_leaf(const ka& k, uint32_t one)
+{
+    return ka_fixed{to_fixed(k.r, one), to_fixed(k.g, one), to_fixed(k.b, one),
+                    to_fixed(k.alpha, one)};
+}
+inline ka from_fixed(const ka_fixed& r, uint32_t one)
+{
+    const float scale = 1.0f / static_cast<float>(one);
+    return ka{r.r * scale, r.g * scale, r.b * scale, r.alpha * scale};
 }
 
 // One ray through a fixed-point tree of `bits` bits: leaves quantised, eq. (4) pairwise.

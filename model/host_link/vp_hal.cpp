@@ -108,6 +108,9 @@ void rv_vp_config_default(rv_vp_config* config)
     config->host_bus_mhz = d.host_bus.clock_hz / 1e6;
     config->internal_bus_width = d.internal_bus.width_bytes;
     config->internal_bus_mhz = d.internal_bus.clock_hz / 1e6;
+    config->threads = d.simulation.threads;
+    config->exhaustive = d.simulation.exhaustive ? 1 : 0;
+    config->early_termination = d.simulation.early_termination;
 }
 
 rv_vp* rv_vp_create(const rv_vp_config* config, char* error, size_t error_size)
@@ -124,6 +127,9 @@ rv_vp* rv_vp_create(const rv_vp_config* config, char* error, size_t error_size)
         pc.host_bus.clock_hz = c.host_bus_mhz * 1e6;
         pc.internal_bus.width_bytes = c.internal_bus_width;
         pc.internal_bus.clock_hz = c.internal_bus_mhz * 1e6;
+        pc.simulation.threads = c.threads;
+        pc.simulation.exhaustive = c.exhaustive != 0;
+        pc.simulation.early_termination = c.early_termination;
         pc.validate();
 
         // One elaboration per SystemC kernel: every platform gets a fresh one. The previous
@@ -152,6 +158,17 @@ rv_vp* rv_vp_create(const rv_vp_config* config, char* error, size_t error_size)
 const rv_hal* rv_vp_hal(rv_vp* vp)
 {
     return vp == nullptr ? nullptr : &vp->hal;
+}
+
+int rv_vp_stats_get(const rv_vp* vp, rv_vp_stats* stats)
+{
+    if (vp == nullptr || stats == nullptr) {
+        return -1;
+    }
+    const rv::simulation& sim = vp->machine->simulation;
+    stats->threads = sim.executor().threads();
+    stats->computed_samples = sim.computed_samples;
+    return 0;
 }
 
 uint64_t rv_vp_time_ps(const rv_vp* vp)

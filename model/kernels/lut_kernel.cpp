@@ -2,47 +2,113 @@
 // The c/alpha-LUT kernel (s.4.2.3, s.5.1): leaves, opacity correction, candidates (lut_kernel.h).
 #include "kernels/lut_kernel.h"
 
+#include <cstring>
+
 namespace rv::kernel {
 
 namespace {
 
+constexpr size_t k_rays_per_task = 8;
+
 // Ray tracing: the leaves and refractive indices of the main ray's samples, and the surface
 // candidates of all 5 rays (s.5.1): |v_j - v_(j-1)| >= delta. The refractive index is the entry
 // of the sample's value.
-void mark_candidates(const lut_config& c, const lut_table& table, ray_batch& batch)
+void mark_candidates(const lut_config& c, const lut_table& table, ray_batch& batch,
+                     const ray_record& ray)
 {
-    batch.refraction.resize(batch.values.size());
-    batch.candidates.assign(batch.values.size(), 0);
-    for (const ray_record& ray : batch.rays) {
-        const float* v = batch.values.data() + ray.first_value;
-        eq::ka* leaf = batch.leaves.data() + ray.first_value;
-        float* index = batch.refraction.data() + ray.first_value;
-        uint8_t* flag = batch.candidates.data() + ray.first_value;
-        const double step = c.opacity_correct ? eq::sample_step(ray.geom, ray.slices) : 1.0;
-        for (uint32_t j = 0; j < ray.read_main; ++j) {
-            const eq::lut_entry e =
-                table.lookup(eq::lut_index(c.by_difference, v, static_cast<int>(j)));
-            leaf[j] = c.opacity_correct ? eq::leaf_of(e, step) : eq::leaf_of(e);
-            index[j] = c.by_difference ? table.lookup(v[j]).refractive_index : e.refractive_index;
-            if (rt::is_candidate(v, static_cast<int>(j), ray.candidates_from, c.rt_delta)) {
-                flag[j] |= 1u;
-            }
+    const float* v = batch.values.data() + ray.first_value;
+    eq::ka* leaf = batch.leaves.data() + ray.first_value;
+    float* index = batch.refraction.data() + ray.first_value;
+    uint8_t* flag = batch.candidates.data() + ray.first_value;
+    const double step = c.opacity_correct ? eq::sample_step(ray.geom, ray.slices) : 1.0;
+    for (uint32_t j = 0; j < ray.read_main; ++j) {
+        const eq::lut_entry e =
+            table.lookup(eq::lut_index(c.by_difference, v, static_cast<int>(j)));
+        leaf[j] = c.opacity_correct ? eq::leaf_of(e, step) : eq::leaf_of(e);
+        index[j] = c.by_difference ? table.lookup(v[j]).refractive_index : e.refractive_index;
+        if (rt::is_candidate(v, static_cast<int>(j), ray.candidates_from, c.rt_delta)) {
+            flag[j] |= 1u;
         }
-        const float* par = batch.parallel_values.data() + ray.first_parallel;
-        for (uint32_t j = 0; j < ray.read_parallel; ++j) {
-            for (unsigned p = 0; p < 4; ++p) {
-                if (rt::is_candidate(par + p, static_cast<int>(j), ray.candidates_from, c.rt_delta,
-                                     4)) {
-                    flag[j] |= static_cast<uint8_t>(2u << p);
-                }
+    }
+    const float* par = batch.parallel_values.data() + ray.first_parallel;
+    for (uint32_t j = 0; j < ray.read_parallel; ++j) {
+        for (unsigned p = 0; p < 4; ++p) {
+            if (rt::is_candidate(par + p, static_cast<int>(j), ray.candidates_from, c.rt_delta,
+                                 4)) {
+                flag[j] |= static_cast<uint8_t>(2u << p);
             }
         }
     }
 }
 
+// Every sample's leaf in depth order (what the hardware's LUT outputs).
+void classify_dense(const lut_config& c, const lut_table& table, ray_batch& batch,
+                    const ray_record& ray)
+{
+    const float* v = batch.values.data() + ray.first_value;
+    eq::ka* leaf = batch.leaves.data() + ray.first_value;
+    if (c.opacity_correct) {
+        // One exponent per ray: the step its samples stand for (s.4.2.1 sampling).
+        const double step = eq::sample_step(ray.geom, ray.slices);
+        for (int j = 0; j < ray.slices.count; ++j) {
+            leaf[j] = eq::leaf_of(table.lookup(eq::lut_index(c.by_difference, v, j)), step);
+        }
+        return;
+    }
+    for (int j = 0; j < ray.slices.count; ++j) {
+        leaf[j] = eq::leaf_of(table.lookup(eq::lut_index(c.by_difference, v, j)));
+    }
+}
+
+bool is_clear(const eq::ka& k)
+{
+    return std::memcmp(&k, &eq::clear_leaf, sizeof k) == 0;
+}
+
+// The leaves of the samples the VMU computed that are not exactly clear, with their sample
+// numbers (ray_batch::compact). A dropped leaf is (+0, +0, +0, 1) bit for bit: an entry of
+// transparency 1 gives K = c 0 = +0 for the clean table's c >= +0, and its corrected
+// transparency 1^step is 1.
+void classify_compact(const lut_config& c, const lut_table& table, ray_batch& batch,
+                      ray_record& ray)
+{
+    const float* v = batch.values.data() + ray.first_value;
+    eq::ka* leaf = batch.leaves.data() + ray.first_value;
+    uint32_t* at = batch.leaf_at.data() + ray.first_value;
+    const double step = c.opacity_correct ? eq::sample_step(ray.geom, ray.slices) : 1.0;
+    // The last transparency corrected and its power: neighbouring samples often share a value.
+    float last_alpha = 1.0f, last_power = 1.0f;
+    uint32_t kept = 0;
+    const sample_span whole{0, static_cast<uint32_t>(ray.slices.count)};
+    const sample_span* spans = batch.spans_valid ? batch.spans.data() + ray.first_value : &whole;
+    const uint32_t span_count = batch.spans_valid ? ray.span_count : 1;
+    for (uint32_t k = 0; k < span_count; ++k) {
+        const uint32_t end = spans[k].first + spans[k].count;
+        for (uint32_t j = spans[k].first; j < end; ++j) {
+            eq::lut_entry e = table.lookup(eq::lut_index(c.by_difference, v, static_cast<int>(j)));
+            if (e.alpha == 1.0f) continue;
+            if (c.opacity_correct) {
+                // eq::leaf_of(e, step), with the power of a repeated transparency reused.
+                if (e.alpha != last_alpha) {
+                    last_alpha = e.alpha;
+                    last_power = static_cast<float>(std::pow(static_cast<double>(e.alpha), step));
+                }
+                e.alpha = last_power;
+            }
+            const eq::ka l = eq::leaf_of(e);
+            if (is_clear(l)) continue;
+            leaf[kept] = l;
+            at[kept] = j;
+            ++kept;
+        }
+    }
+    ray.leaf_count = kept;
+}
+
 } // namespace
 
-void lut_classify(const lut_config& c, const lut_table& table, ray_batch& batch)
+void lut_classify(const lut_config& c, const lut_table& table, ray_batch& batch,
+                  const executor& exec)
 {
     batch.leaves.resize(batch.values.size());
     batch.section_leaves.resize(batch.section_values.size());
@@ -51,25 +117,23 @@ void lut_classify(const lut_config& c, const lut_table& table, ray_batch& batch)
         batch.section_leaves[r] =
             eq::section_leaf(table.lookup(batch.section_values[r]), c.section_over);
     }
+    batch.compact = c.compact && !c.raytrace;
     if (c.raytrace) {
-        mark_candidates(c, table, batch);
-        return;
+        batch.refraction.resize(batch.values.size());
+        batch.candidates.assign(batch.values.size(), 0);
     }
-    for (const ray_record& ray : batch.rays) {
-        const float* v = batch.values.data() + ray.first_value;
-        eq::ka* leaf = batch.leaves.data() + ray.first_value;
-        if (c.opacity_correct) {
-            // One exponent per ray: the step its samples stand for (s.4.2.1 sampling).
-            const double step = eq::sample_step(ray.geom, ray.slices);
-            for (int j = 0; j < ray.slices.count; ++j) {
-                leaf[j] = eq::leaf_of(table.lookup(eq::lut_index(c.by_difference, v, j)), step);
-            }
-            continue;
+    if (batch.compact) batch.leaf_at.resize(batch.values.size());
+    exec.for_each(batch.rays.size(), k_rays_per_task, [&](size_t r0, size_t r1) {
+        for (size_t r = r0; r < r1; ++r) {
+            ray_record& ray = batch.rays[r];
+            if (c.raytrace)
+                mark_candidates(c, table, batch, ray);
+            else if (batch.compact)
+                classify_compact(c, table, batch, ray);
+            else
+                classify_dense(c, table, batch, ray);
         }
-        for (int j = 0; j < ray.slices.count; ++j) {
-            leaf[j] = eq::leaf_of(table.lookup(eq::lut_index(c.by_difference, v, j)));
-        }
-    }
+    });
 }
 
 } // namespace rv::kernel

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 
+#include "kernels/executor.h"
 #include "kernels/ray_batch.h"
 
 namespace rv::kernel {
@@ -19,6 +20,10 @@ struct lut_config {
     bool section_over = false;    // the section's leaf keeps the table's opacity
     bool raytrace = false;
     float rt_delta = 0.0f; // ray tracing: the surface-candidate threshold
+    // The simulator's acceleration (docs/design.md, "Simulation speed"): keep only the leaves
+    // that are not exactly clear (ray_batch::compact). Exact only for a clean table
+    // (kernel::table_summary::clean); never with ray tracing, whose tree reads leaves by sample.
+    bool compact = false;
 };
 
 // The table as the LUT's memory holds it.
@@ -29,8 +34,9 @@ struct lut_table {
 };
 
 // Leaves (and, with ray tracing, refractive indices and candidate flags) of every sample of the
-// batch, and the section's leaf of every ray that has one.
-void lut_classify(const lut_config& c, const lut_table& table, ray_batch& batch);
+// batch, and the section's leaf of every ray that has one; the rays spread over `exec`.
+void lut_classify(const lut_config& c, const lut_table& table, ray_batch& batch,
+                  const executor& exec = serial_executor());
 
 } // namespace rv::kernel
 

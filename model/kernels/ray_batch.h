@@ -35,6 +35,15 @@ struct ray_record {
     // Set by the VMU: the samples it read of the main ray (from first_value) and of each
     // parallel ray (4 per sample, from first_parallel in ray_batch::parallel_values).
     uint32_t read_main = 0, read_parallel = 0, first_parallel = 0;
+    // The simulator's own figures (docs/design.md, "Simulation speed"), not the machine's: the
+    // runs of samples the VMU computed (at ray_batch::spans[first_value ..]), the samples it
+    // computed, and the leaves the LUT kept (at ray_batch::leaves[first_value ..]).
+    uint32_t span_count = 0, computed = 0, leaf_count = 0;
+};
+
+// Samples first .. first + count - 1 of a ray, in depth order.
+struct sample_span {
+    uint32_t first, count;
 };
 
 struct ray_batch {
@@ -47,12 +56,20 @@ struct ray_batch {
     std::vector<float> values;
     std::vector<float> parallel_values;
     std::vector<float> section_values;
+    // The simulator's acceleration (not the machine's): with `spans` the VMU computed only the
+    // samples of each ray's spans; the others cannot change the image (their leaves are clear).
+    bool spans_valid = false;
+    std::vector<sample_span> spans;
     // LUT: (K, alpha) per sample; ray tracing: per main-ray sample, the refractive index and the
     // surface-candidate flags (bit 0 the main ray, bit 1 + p parallel ray p); the section's leaf.
     std::vector<eq::ka> leaves;
     std::vector<float> refraction;
     std::vector<uint8_t> candidates;
     std::vector<eq::ka> section_leaves;
+    // With `compact` the LUT kept only the leaves that are not exactly clear: ray r's leaf i is
+    // sample leaf_at[first_value + i] (ascending), at leaves[first_value + i].
+    bool compact = false;
+    std::vector<uint32_t> leaf_at;
     // VCP tree: the composited (K, alpha) of each ray; its opacity-weighted depth D (when the
     // tree composites depth); ray tracing: each ray's hits.
     std::vector<eq::ka> composited;

@@ -9,6 +9,7 @@
 
 #include <vector>
 
+#include "kernels/executor.h"
 #include "kernels/ray_batch.h"
 
 namespace rv::kernel {
@@ -20,15 +21,18 @@ struct vcp_config {
     bool raytrace = false;
 };
 
-// The tree's working storage (one ray's leaves at a time), kept between batches.
+// The tree's working storage (one ray's leaves at a time).
 struct vcp_scratch {
     std::vector<eq::ka> level;
     std::vector<eq::kad> depth_level, depth_leaves;
     std::vector<eq::ka_fixed> fixed_level;
+    std::vector<uint32_t> positions; // the present leaves of a compact batch
 };
 
-// batch.composited (and batch.depth, batch.hits) for every ray of the batch.
-void vcp_composite(const vcp_config& c, vcp_scratch& scratch, ray_batch& batch);
+// batch.composited (and batch.depth, batch.hits) for every ray of the batch; the rays spread
+// over `exec`. A compact batch (ray_batch::compact) goes through eq::tree_reduce_sparse, which
+// gives the full tree's bits.
+void vcp_composite(const vcp_config& c, ray_batch& batch, const executor& exec = serial_executor());
 
 } // namespace rv::kernel
 

@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "kernels/executor.h"
+#include "kernels/occupancy.h"
 #include "kernels/ray_batch.h"
 #include "revolver/revolver_regs.h"
 #include "voxel/bank_map.h"
@@ -28,6 +30,16 @@ struct vmu_config {
     // Ray tracing: read every sample of all 5 rays (the plain renderer's oracle reading) instead
     // of only what can change the result.
     bool read_everything = false;
+    // The simulator's acceleration (docs/design.md, "Simulation speed"), none of it the
+    // machine's: `fast` reads each ray's samples as spans (ray_batch::spans), skipping, with
+    // `skip`, the slabs whose bricks cannot give a leaf that is not clear; with
+    // `early_termination` > 0 (and `table`, the LUT's transparencies, indexed as `by_difference`
+    // says) a ray's reads stop once its transparency is below it.
+    bool fast = false;
+    const visibility* skip = nullptr;
+    const table_summary* table = nullptr;
+    bool by_difference = false;
+    float early_termination = 0.0f;
 };
 
 namespace detail {
@@ -141,16 +153,115 @@ void vmu_read_traced(const vmu_config& c, const Banks& banks, ray_batch& batch)
     }
 }
 
+namespace detail {
+
+// The fast path (vmu_config::fast): each ray's samples as spans; with `skip`, the runs of a
+// ray in one slab of k_brick_side slices whose bricks cannot hold a visible value are left out
+// (their leaves would be exactly clear); with early termination the reads stop once the ray's
+// transparency (the uncorrected product, never below the corrected one: it stops no earlier)
+// is below the threshold.
+template <class Banks>
+void read_spans(const vmu_config& c, const Banks& banks, ray_batch& batch, ray_record& ray)
+{
+    const eq::slice_range& s = ray.slices;
+    float* out = batch.values.data() + ray.first_value;
+    sample_span* spans = batch.spans.data() + ray.first_value;
+    uint32_t span_count = 0, computed = 0;
+    const bool stop_early = c.early_termination > 0.0f && c.table != nullptr;
+    float transparency = 1.0f;
+    bool open = false; // the last span ends at the last sample read
+    const int count = s.count;
+    // The ray's crossing of slice k, linear in k (slice_point up to rounding, which the
+    // half-voxel margin of the tests covers).
+    const double du = ray.geom.direction[s.u] / ray.geom.direction[s.axis];
+    const double dv = ray.geom.direction[s.v] / ray.geom.direction[s.axis];
+    const double cu = ray.geom.origin[s.u] + (0.5 - ray.geom.origin[s.axis]) * du;
+    const double cv = ray.geom.origin[s.v] + (0.5 - ray.geom.origin[s.axis]) * dv;
+    // Whether the bricks of `layer` (slabs of `side` slices) crossed by samples j .. end - 1
+    // can hold a visible value.
+    auto visible = [&](bool group, int layer, int j, int end) {
+        const double k0 = s.first + j * s.step, k1 = s.first + (end - 1) * s.step;
+        const double u0 = cu + k0 * du, u1 = cu + k1 * du, v0 = cv + k0 * dv, v1 = cv + k1 * dv;
+        const double ulo = std::min(u0, u1) - 0.5, uhi = std::max(u0, u1) + 0.5;
+        const double vlo = std::min(v0, v1) - 0.5, vhi = std::max(v0, v1) + 0.5;
+        const uint32_t l = static_cast<uint32_t>(layer);
+        return group ? c.skip->any_in_group(s.axis, l, ulo, uhi, vlo, vhi)
+                     : c.skip->any(s.axis, l, ulo, uhi, vlo, vhi);
+    };
+    // The samples from j in the layer of `side` slices that holds sample j's slice.
+    auto layer_end = [&](int j, int side, int& layer) {
+        const int k = s.first + j * s.step;
+        layer = k / side;
+        const int in_layer = s.step > 0 ? (layer + 1) * side - k : k - layer * side + 1;
+        return std::min(count, j + in_layer);
+    };
+    constexpr int slab_side = static_cast<int>(k_brick_side);
+    constexpr int group_side = slab_side * static_cast<int>(k_slab_group);
+    int group_end = 0; // samples before it lie in a group found visible
+    for (int j = 0; j < count;) {
+        int end = count;
+        if (c.skip != nullptr) {
+            int layer;
+            if (j >= group_end) {
+                const int e = layer_end(j, group_side, layer);
+                if (!visible(true, layer, j, e)) {
+                    open = false;
+                    j = e;
+                    continue;
+                }
+                group_end = e;
+            }
+            end = layer_end(j, slab_side, layer);
+            if (!visible(false, layer, j, end)) {
+                open = false;
+                j = end;
+                continue;
+            }
+        }
+        if (!open) spans[span_count++] = sample_span{static_cast<uint32_t>(j), 0};
+        open = true;
+        for (; j < end; ++j) {
+            out[j] =
+                detail::slice_read(banks, ray, s.first + j * s.step, c.continuous, detail::no_log);
+            ++spans[span_count - 1].count;
+            ++computed;
+            if (stop_early) {
+                transparency *= c.table->alpha(eq::lut_index(c.by_difference, out, j));
+                if (transparency < c.early_termination) {
+                    ray.span_count = span_count;
+                    ray.computed = computed;
+                    return;
+                }
+            }
+        }
+    }
+    ray.span_count = span_count;
+    ray.computed = computed;
+}
+
+} // namespace detail
+
+// The samples the simulator computed for the batch (the section's one per ray that has it
+// included): what the acceleration left to compute, against the machine's count_batch.
+inline uint64_t computed_samples(const ray_batch& batch)
+{
+    uint64_t n = 0;
+    for (const ray_record& ray : batch.rays) n += ray.computed + (ray.section ? 1 : 0);
+    return n;
+}
+
 // Every ray's samples into batch.values, the section's sample into batch.section_values, and
 // the bank accounting of the what-ifs into batch.conflicts and batch.stall_cycles. `load` has
-// one counter per bank (node).
+// one counter per bank (node). The rays spread over `exec` except where the banks are counted.
 template <class Banks>
 void vmu_read(const vmu_config& c, const Banks& banks, bank_load& load, unsigned bank_count,
-              ray_batch& batch)
+              ray_batch& batch, const executor& exec = serial_executor())
 {
     batch.conflicts = batch.stall_cycles = 0;
+    batch.spans_valid = false;
     if (c.raytrace) {
         vmu_read_traced(c, banks, batch);
+        for (ray_record& ray : batch.rays) ray.computed = ray.read_main;
         return;
     }
     // Reads a triple-storage node makes in one machine cycle: the bank capacity per cycle.
@@ -163,20 +274,38 @@ void vmu_read(const vmu_config& c, const Banks& banks, bank_load& load, unsigned
         batch.section_values[r] =
             detail::point_read(banks, ray, ray.section_point, c.continuous, detail::no_log);
     }
-    for (const ray_record& ray : batch.rays) {
+    // The machine itself (triple banks, principal-axis sampling) cannot conflict: every sample
+    // is on another slice, so in another node. Only the what-ifs are accounted, unless ACCOUNT
+    // asks to count (and so show) it.
+    const bool accounted = c.memory != RV_MODE_MEMORY_TRIPLE || c.account;
+    bool any_equal_step = false;
+    for (const ray_record& ray : batch.rays) any_equal_step |= ray.slices.equal_step;
+    if (!accounted && !any_equal_step) {
+        batch.spans_valid = c.fast;
+        if (c.fast) batch.spans.resize(batch.values.size());
+        exec.for_each(batch.rays.size(), 8, [&](size_t r0, size_t r1) {
+            for (size_t r = r0; r < r1; ++r) {
+                ray_record& ray = batch.rays[r];
+                if (c.fast) {
+                    detail::read_spans(c, banks, batch, ray);
+                    continue;
+                }
+                const eq::slice_range& s = ray.slices;
+                float* out = batch.values.data() + ray.first_value;
+                for (int j = 0; j < s.count; ++j) {
+                    // depth order: reversed for a negative direction
+                    out[j] = detail::slice_read(banks, ray, s.first + j * s.step, c.continuous,
+                                                detail::no_log);
+                }
+                ray.computed = static_cast<uint32_t>(s.count);
+            }
+        });
+        return;
+    }
+    for (ray_record& ray : batch.rays) {
         const eq::slice_range& s = ray.slices;
         float* out = batch.values.data() + ray.first_value;
-        // The machine itself (triple banks, principal-axis sampling) cannot conflict: every
-        // sample is on another slice, so in another node. Only the what-ifs are accounted,
-        // unless ACCOUNT asks to count (and so show) it.
-        if (!s.equal_step && c.memory == RV_MODE_MEMORY_TRIPLE && !c.account) {
-            for (int j = 0; j < s.count; ++j) {
-                // depth order: reversed for a negative direction
-                out[j] = detail::slice_read(banks, ray, s.first + j * s.step, c.continuous,
-                                            detail::no_log);
-            }
-            continue;
-        }
+        ray.computed = static_cast<uint32_t>(s.count);
         auto log = [&](const uint32_t voxel[3]) {
             load.add(bank_of(c.memory, s.axis, voxel, bank_count));
         };

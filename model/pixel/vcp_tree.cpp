@@ -33,7 +33,7 @@ void vcp_tree::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& de
         gp.set_response_status(tlm::TLM_COMMAND_ERROR_RESPONSE);
         return;
     }
-    kernel::vcp_composite(config(), m_scratch, *batch);
+    kernel::vcp_composite(config(), *batch, m_sim->executor());
     // The tree is pipelined, one level a cycle: a ray leaves LATENCY (= LEVELS) cycles later.
     delay += cycles(m_latency, m_cycle_ps);
     gp.set_response_status(send_batch(pixels_out, *batch, delay));

@@ -9,6 +9,7 @@
 
 #include "common/mmio_unit.h"
 #include "common/reg_field.h"
+#include "common/simulation.h"
 #include "kernels/vcp_kernel.h"
 
 namespace rv {
@@ -22,6 +23,8 @@ public:
 
     // The modes as the registers hold them.
     kernel::vcp_config config() const;
+    // The simulator state to use (the platform's; by default the unit's own).
+    void attach(simulation& sim) { m_sim = &sim; }
 
 private:
     void link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
@@ -29,7 +32,8 @@ private:
     const reg_value<uint32_t> m_ctrl, m_cycle_ps, m_latency;
     const reg_field<uint32_t> m_precision;
     const reg_field<bool> m_raytrace;
-    kernel::vcp_scratch m_scratch;
+    simulation m_own_sim;
+    simulation* m_sim = &m_own_sim;
 };
 
 } // namespace rv

@@ -3,6 +3,7 @@
 #include "plain/plain_renderer.h"
 
 #include <algorithm>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -86,6 +87,7 @@ struct volume_banks {
         return voxel_at(volume, at[0], at[1], at[2]);
     }
     uint32_t dim(unsigned a) const { return volume.dims[a]; }
+    const volume_view& host_volume() const { return volume; } // kernel::occupancy builds from it
 };
 
 // The units' configurations for these settings, as the SCU would write their registers.
@@ -162,7 +164,31 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
     const unsigned bank_count = std::max({volume.dims[0], volume.dims[1], volume.dims[2], 1u});
     bank_load load(bank_count);
     const kernel::lut_table lut{table.data(), table.size()};
-    kernel::vcp_scratch scratch;
+    // The simulator's acceleration, exactly as the units use it (vmu_array, c_alpha_lut).
+    std::unique_ptr<simulation> own;
+    if (s.sim == nullptr) own = std::make_unique<simulation>();
+    simulation& sim = s.sim != nullptr ? *s.sim : *own;
+    const kernel::executor& exec = sim.executor();
+    kernel::vmu_config vmu = c.vmu;
+    kernel::lut_config lut_c = c.lut;
+    if (!sim.config().exhaustive) {
+        kernel::occupancy& occ = sim.occupancy();
+        occ.set_table(table.data(), table.size(), 0, s.by_difference);
+        occ.invalidate_table();
+        // The volume's identity: its address and shape (settings::sim).
+        const uint64_t volume_id = reinterpret_cast<uintptr_t>(volume.data) ^
+                                   (uint64_t{volume.dims[0]} << 1) ^
+                                   (uint64_t{volume.dims[1]} << 21) ^
+                                   (uint64_t{volume.dims[2]} << 41) ^ volume.voxel_bytes;
+        vmu.fast = true;
+        vmu.skip = occ.prepare(banks, volume_id, exec);
+        vmu.early_termination = sim.config().early_termination;
+        if (vmu.early_termination > 0.0f) {
+            vmu.table = &occ.table();
+            vmu.by_difference = s.by_difference;
+        }
+        lut_c.compact = occ.table().clean();
+    }
     kernel::line_buffer lines;
     kernel::trace_sums sums;
     std::vector<float> rgba;
@@ -178,9 +204,10 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
         // The row, then (ray tracing) each generation the shading kernel returned children for.
         for (;;) {
             kernel::count_batch(batch, out.rays, out.samples);
-            kernel::vmu_read(c.vmu, banks, load, bank_count, batch);
-            kernel::lut_classify(c.lut, lut, batch);
-            kernel::vcp_composite(c.vcp, scratch, batch);
+            kernel::vmu_read(vmu, banks, load, bank_count, batch, exec);
+            out.computed_samples += kernel::computed_samples(batch);
+            kernel::lut_classify(lut_c, lut, batch, exec);
+            kernel::vcp_composite(c.vcp, batch, exec);
             if (!s.raytrace) {
                 lines.push(c.shading, batch, write);
                 break;

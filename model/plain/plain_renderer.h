@@ -11,6 +11,7 @@
 
 #include "common/equations.h"
 #include "common/raytrace.h"
+#include "common/simulation.h"
 #include "common/volume_view.h"
 #include "revolver/revolver.h"
 
@@ -35,6 +36,11 @@ struct settings {
     bool raytrace = false; // as rv_mode.raytrace, with the parameters of rv_set_raytrace
     rt::params rt;
     bool record_surfaces = false; // keep each pixel's primary hit (frame::surfaces), for tests
+    // The simulator's threads, acceleration and approximations (docs/design.md, "Simulation
+    // speed"); null: a fresh one with the defaults (every core, exact). One that is reused keeps
+    // what it learnt of the volume between renders: give it only renders of the same volume
+    // (the same data at the same address, unchanged).
+    simulation* sim = nullptr;
 };
 
 // A pixel's primary ray's surface, when it had one.
@@ -47,6 +53,7 @@ struct frame {
     uint32_t width = 0, height = 0;
     std::vector<float> rgba; // row 0 at the top
     uint64_t rays = 0, samples = 0;
+    uint64_t computed_samples = 0; // what the simulator computed of them (and the sections')
     std::vector<primary_surface> surfaces; // with settings::record_surfaces
 };
 

@@ -20,12 +20,21 @@ c_alpha_lut::c_alpha_lut(sc_core::sc_module_name name)
     values_in.register_b_transport(this, &c_alpha_lut::link_transport);
     m_regs.on_write(RV_LUT_ENTRIES, [this](uint32_t entries) {
         m_table.assign(entries <= RV_LUT_ENTRIES_16BIT ? entries : 0, lut_entry{});
+        ++m_table_version;
+        publish();
     });
+    m_regs.on_write(RV_LUT_MODE, [this](uint32_t) { publish(); });
 }
 
 lut_entry c_alpha_lut::lookup(float index) const
 {
     return eq::lut_lookup(m_table.data(), m_table.size(), index);
+}
+
+void c_alpha_lut::publish()
+{
+    m_sim->occupancy().set_table(m_table.data(), m_table.size(), m_table_version,
+                                 m_index == RV_MODE_INDEX_DIFFERENCE);
 }
 
 kernel::lut_config c_alpha_lut::config() const
@@ -47,7 +56,11 @@ void c_alpha_lut::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&
         gp.set_response_status(tlm::TLM_COMMAND_ERROR_RESPONSE);
         return;
     }
-    kernel::lut_classify(config(), kernel::lut_table{m_table.data(), m_table.size()}, *batch);
+    kernel::lut_config c = config();
+    // Dropping exactly clear leaves is exact for a clean table (kernel::table_summary).
+    c.compact = !m_sim->config().exhaustive && m_sim->occupancy().table().clean();
+    kernel::lut_classify(c, kernel::lut_table{m_table.data(), m_table.size()}, *batch,
+                         m_sim->executor());
     delay += cycles(m_latency, m_cycle_ps);
     gp.set_response_status(send_batch(leaves_out, *batch, delay));
 }
@@ -72,10 +85,12 @@ tlm::tlm_response_status c_alpha_lut::serve_memory(bool is_write, uint64_t addr,
         float* field = &m_table[w / words_per_entry].r + w % words_per_entry;
         if (is_write) {
             *field = bits_to_float(load_le32(data + 4 * i));
+            ++m_table_version;
         } else {
             store_le32(data + 4 * i, float_to_bits(*field));
         }
     }
+    if (is_write) publish();
     return tlm::TLM_OK_RESPONSE;
 }
 

@@ -12,6 +12,7 @@
 
 #include "common/mmio_unit.h"
 #include "common/reg_field.h"
+#include "common/simulation.h"
 #include "kernels/lut_kernel.h"
 
 namespace rv {
@@ -29,6 +30,12 @@ public:
     lut_entry lookup(float index) const;
     // The modes as the registers hold them.
     kernel::lut_config config() const;
+    // The simulator state to use (the platform's; by default the unit's own).
+    void attach(simulation& sim)
+    {
+        m_sim = &sim;
+        publish();
+    }
 
 private:
     void link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
@@ -39,7 +46,14 @@ private:
     const reg_field<bool> m_opacity_correct, m_raytrace;
     const reg_value<uint32_t> m_mode, m_cycle_ps, m_latency;
     const reg_value<float> m_rt_delta;
+    // Tells the simulator's acceleration the table and its index mode (it is no part of the
+    // machine: docs/design.md, "Simulation speed").
+    void publish();
+
     std::vector<lut_entry> m_table; // ENTRIES entries, allocated when ENTRIES is written
+    uint64_t m_table_version = 0;   // changes with every write to the table
+    simulation m_own_sim;
+    simulation* m_sim = &m_own_sim;
 };
 
 } // namespace rv

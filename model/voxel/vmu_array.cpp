@@ -20,7 +20,10 @@ vmu_array::vmu_array(sc_core::sc_module_name name, sc_core::sc_vector<vmu_node>&
     for (const vmu_node& n : nodes) m_node_ptrs.push_back(&n);
     // The SCU writes MODE when a frame starts: no stall of an earlier (perhaps aborted) frame
     // carries over.
-    m_regs.on_write(RV_BEAM_MODE, [this](uint32_t) { m_frame_stalls = 0; });
+    m_regs.on_write(RV_BEAM_MODE, [this](uint32_t) {
+        m_frame_stalls = 0;
+        m_sim->computed_samples = 0;
+    });
 }
 
 kernel::vmu_config vmu_array::config() const
@@ -41,9 +44,26 @@ void vmu_array::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& dela
         gp.set_response_status(tlm::TLM_COMMAND_ERROR_RESPONSE);
         return;
     }
-    const kernel::vmu_config c = config();
-    kernel::vmu_read(c, node_banks{m_node_ptrs.data()}, m_load,
-                     static_cast<unsigned>(m_nodes.size()), *batch);
+    kernel::vmu_config c = config();
+    const node_banks banks{m_node_ptrs.data()};
+    // The simulator's acceleration (docs/design.md, "Simulation speed"): what the LUT's table
+    // and the banks allow the functional model to leave out; nothing here changes the timing.
+    const simulation_config& sim = m_sim->config();
+    if (!sim.exhaustive) {
+        c.fast = true;
+        kernel::occupancy& occ = m_sim->occupancy();
+        uint64_t volume = 0;
+        for (const vmu_node* n : m_node_ptrs) volume += n->writes();
+        c.skip = occ.prepare(banks, volume, m_sim->executor());
+        c.early_termination = sim.early_termination;
+        if (c.early_termination > 0.0f && occ.table().entries() != 0) {
+            c.table = &occ.table();
+            c.by_difference = occ.by_difference();
+        }
+    }
+    kernel::vmu_read(c, banks, m_load, static_cast<unsigned>(m_nodes.size()), *batch,
+                     m_sim->executor());
+    m_sim->computed_samples += kernel::computed_samples(*batch);
     // The row's last ray leaves the nodes LATENCY cycles after it entered, later by every stall
     // of this frame so far (the pipeline waited for the busy banks).
     m_frame_stalls += batch->stall_cycles;

@@ -17,6 +17,7 @@
 
 #include "common/mmio_unit.h"
 #include "common/reg_field.h"
+#include "common/simulation.h"
 #include "kernels/vmu_kernel.h"
 #include "voxel/bank_map.h"
 #include "voxel/vmu_node.h"
@@ -32,6 +33,8 @@ public:
 
     // The beam's modes as its registers hold them.
     kernel::vmu_config config() const;
+    // The simulator state to use (the platform's; by default the unit's own).
+    void attach(simulation& sim) { m_sim = &sim; }
 
 private:
     // The nodes' banks as the kernel reads them: node k's bank of axis a.
@@ -45,6 +48,12 @@ private:
             return nodes[k]->voxel(static_cast<axis>(a), u, v);
         }
         uint32_t dim(unsigned a) const { return nodes[0]->dim(static_cast<axis>(a)); }
+        // Node k's slice of axis a as stored, for kernel::brick_grid.
+        const uint8_t* slice_data(unsigned a, unsigned k) const
+        {
+            return nodes[k]->bank_data(static_cast<axis>(a));
+        }
+        unsigned voxel_bytes() const { return nodes[0]->voxel_bytes(); }
     };
 
     void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
@@ -55,6 +64,8 @@ private:
     const reg_field<uint32_t> m_memory;
     const reg_value<float> m_rt_delta;
     const reg_value<uint32_t> m_cycle_ps;
+    simulation m_own_sim;
+    simulation* m_sim = &m_own_sim;
     bank_load m_load;
     uint64_t m_frame_stalls = 0; // stall cycles so far in this frame: they delay every later row
 };

@@ -29,6 +29,7 @@ void vmu_node::configure()
 {
     m_dims = {m_regs.get(RV_VMU_DIM_X), m_regs.get(RV_VMU_DIM_Y), m_regs.get(RV_VMU_DIM_Z)};
     m_voxel_bytes = m_regs.get(RV_VMU_FORMAT) == RV_VOL_FORMAT_U16 ? 2u : 1u;
+    ++m_writes;
     for (unsigned a = 0; a < 3; ++a) {
         size_t slice_voxels = static_cast<size_t>(m_dims[(a + 1) % 3]) * m_dims[(a + 2) % 3];
         std::vector<uint8_t> bank;
@@ -54,6 +55,7 @@ tlm::tlm_response_status vmu_node::serve_memory(bool is_write, uint64_t addr, un
                 return tlm::TLM_ADDRESS_ERROR_RESPONSE; // beyond what this volume allocated
             }
             if (is_write) {
+                ++m_writes;
                 std::memcpy(bank.data() + off, data, len);
             } else {
                 std::memcpy(data, bank.data() + off, len);

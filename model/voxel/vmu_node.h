@@ -32,7 +32,12 @@ public:
         return decode_voxel(m_banks[a].data() + offset, m_voxel_bytes);
     }
     uint32_t dim(axis a) const { return m_dims[a]; }
+    // The bank of axis a as stored (voxel (u, v) at u + n_u v), empty if this node holds none.
+    const uint8_t* bank_data(axis a) const { return m_banks[a].data(); }
     unsigned voxel_bytes() const { return m_voxel_bytes; }
+    // Writes to the banks (and reconfigurations) so far: the simulator's acceleration rebuilds
+    // what it knows of the volume when they change (docs/design.md, "Simulation speed").
+    uint64_t writes() const { return m_writes; }
 
 private:
     tlm::tlm_response_status serve_memory(bool is_write, uint64_t offset, unsigned char* data,
@@ -42,6 +47,7 @@ private:
     const unsigned m_index;
     std::array<uint32_t, 3> m_dims{};
     unsigned m_voxel_bytes = 1;
+    uint64_t m_writes = 0;
     std::array<std::vector<uint8_t>, 3> m_banks; // allocated only for the slices this node holds
 };
 

@@ -51,6 +51,9 @@ protected:
         bus->socket.bind(lut->in);
         vmu->socket.bind(lut->values_in);
         lut->leaves_out.bind(vcp->socket);
+        // The hardware's output, every sample's leaf (the simulator's compact output has its
+        // own test).
+        lut->attach(exact);
         elaborate();
         ASSERT_EQ(bus->write32(RV_LUT_ENTRIES, RV_LUT_ENTRIES_8BIT), tlm::TLM_OK_RESPONSE);
         // Entry 10: orange, 3/4 opaque; entry 11: green, 1/4 opaque; 0 clear; 1 white, opaque.
@@ -79,6 +82,8 @@ protected:
         return vcp->batches().back()->batch;
     }
 
+    rv::simulation exact{rv::simulation_config{1, true, 0.0f}};
+    rv::simulation fast{rv::simulation_config{1, false, 0.0f}};
     rv::c_alpha_lut* lut = nullptr;
     test_initiator* bus = nullptr;
     test_initiator* vmu = nullptr;
@@ -145,6 +150,29 @@ TEST_F(CAlphaLut, ValueIndexGivesEachSampleItsLeafLinearBetweenEntries)
     expect_leaf(out.leaves[4], {0.0f, 0.0f, 0.0f, 1.0f}, "clamped to entry 0, clear");
     EXPECT_EQ(out.values, (std::vector<float>{10.0f, 11.0f, 10.5f, 300.0f, -3.0f}))
         << "the values travel on unchanged";
+}
+
+TEST_F(CAlphaLut, CompactOutputKeepsExactlyTheLeavesThatAreNotClear)
+{
+    // The simulator's acceleration (docs/design.md, "Simulation speed"): with a clean table the
+    // LUT hands on only the leaves that are not exactly (0, 0, 0, 1), with their sample numbers.
+    set_mode(0);
+    const std::vector<float> values{10.0f, -3.0f, 11.0f, 0.0f, 0.25f};
+    const rv::ray_batch dense = classify(samples(values));
+    lut->attach(fast);
+    const rv::ray_batch& out = classify(samples(values));
+    ASSERT_TRUE(out.compact);
+    ASSERT_FALSE(dense.compact);
+    ASSERT_EQ(out.rays[0].leaf_count, 3u) << "samples 1 and 3 read entry 0, which is clear";
+    const uint32_t kept[] = {0, 2, 4};
+    for (unsigned i = 0; i < 3; ++i) {
+        EXPECT_EQ(out.leaf_at[i], kept[i]);
+        expect_leaf(out.leaves[i], dense.leaves[kept[i]], "the same leaf as the dense output");
+    }
+    // A table with a sign bit set (-0 green in entry 11) is not clean: nothing is dropped.
+    entry(11, 0.0f, -0.0f, 0.0f, 0.75f, 1.5f);
+    set_mode(0);
+    EXPECT_FALSE(classify(samples(values)).compact);
 }
 
 TEST_F(CAlphaLut, DifferenceIndexUsesAdjacentSamples)

@@ -212,8 +212,7 @@ TEST(VcpKernel, FixedPointColourWithAFloatDepthChannel)
     rv::kernel::vcp_config c;
     c.fixed_bits = 8;
     c.depth = true;
-    rv::kernel::vcp_scratch scratch;
-    rv::kernel::vcp_composite(c, scratch, b);
+    rv::kernel::vcp_composite(c, b);
     EXPECT_FLOAT_EQ(b.composited[0].r, 128.0f / 255.0f);
     EXPECT_FLOAT_EQ(b.composited[0].alpha, 128.0f / 255.0f);
     EXPECT_FLOAT_EQ(b.depth[0], 0.75f);

@@ -21,7 +21,21 @@ typedef struct rv_vp_config {
     double host_bus_mhz;         /**< host bus clock (default 33) */
     uint32_t internal_bus_width; /**< internal bus width in bytes (default 8) */
     double internal_bus_mhz;     /**< internal bus clock (default 66) */
+    /* The simulator, not the machine (docs/design.md, "Simulation speed"): none of these
+     * changes the simulated time, the transaction counts or the trace. */
+    uint32_t threads;        /**< threads for the stage kernels, 0 = every core (default 0) */
+    int exhaustive;          /**< nonzero: compute every sample (default 0: leave out only
+                                  what cannot change the image; the same bits) */
+    float early_termination; /**< 0 = off (default); else in (0, 1): stop computing a ray once
+                                  its transparency is below it (an approximation: no channel
+                                  moves by more than it) */
 } rv_vp_config;
+
+/** What the simulator did (not the machine's figures, which rv_frame_info gives). */
+typedef struct rv_vp_stats {
+    uint32_t threads;          /**< threads the stage kernels use */
+    uint64_t computed_samples; /**< samples the last (or running) frame computed */
+} rv_vp_stats;
 
 /** Fill a configuration with the defaults. */
 void rv_vp_config_default(rv_vp_config *config);
@@ -30,6 +44,8 @@ void rv_vp_config_default(rv_vp_config *config);
 rv_vp *rv_vp_create(const rv_vp_config *config, char *error, size_t error_size);
 /** The HAL port of this platform, valid until rv_vp_destroy. */
 const rv_hal *rv_vp_hal(rv_vp *vp);
+/** What the simulator did; 0 on success, -1 on a NULL argument. */
+int rv_vp_stats_get(const rv_vp *vp, rv_vp_stats *stats);
 /** Simulated time now, in picoseconds. */
 uint64_t rv_vp_time_ps(const rv_vp *vp);
 /** Start recording every bus and link transaction (clears an earlier recording). */

@@ -1,0 +1,159 @@
+// SPDX-License-Identifier: MIT
+// The simulator's acceleration structure: brick bounds, clear LUT entries, visible bricks per
+// slab (occupancy.h).
+#include "kernels/occupancy.h"
+
+#include <cmath>
+
+#include "common/sampling.h"
+
+namespace rv::kernel {
+
+void brick_grid::dilate(const executor& exec)
+{
+    const std::vector<uint32_t> lo = m_lo, hi = m_hi;
+    const uint32_t* b = m_bricks;
+    exec.for_each(b[2], 1, [&](size_t z0, size_t z1) {
+        for (uint32_t z = static_cast<uint32_t>(z0); z < z1; ++z) {
+            for (uint32_t y = 0; y < b[1]; ++y) {
+                for (uint32_t x = 0; x < b[0]; ++x) {
+                    uint32_t l = UINT32_MAX, h = 0;
+                    for (uint32_t k = z > 0 ? z - 1 : 0; k <= std::min(z + 1, b[2] - 1); ++k) {
+                        for (uint32_t j = y > 0 ? y - 1 : 0; j <= std::min(y + 1, b[1] - 1); ++j) {
+                            for (uint32_t i = x > 0 ? x - 1 : 0; i <= std::min(x + 1, b[0] - 1);
+                                 ++i) {
+                                l = std::min(l, lo[index(i, j, k)]);
+                                h = std::max(h, hi[index(i, j, k)]);
+                            }
+                        }
+                    }
+                    m_lo[index(x, y, z)] = l;
+                    m_hi[index(x, y, z)] = h;
+                }
+            }
+        }
+    });
+}
+
+void brick_grid::build(const volume_view& volume, const executor& exec)
+{
+    const uint32_t* n = volume.dims;
+    for (unsigned a = 0; a < 3; ++a) m_bricks[a] = (n[a] + k_brick_side - 1) / k_brick_side;
+    const size_t count = static_cast<size_t>(m_bricks[0]) * m_bricks[1] * m_bricks[2];
+    m_lo.assign(count, UINT32_MAX);
+    m_hi.assign(count, 0);
+    // One layer of bricks along z per task.
+    exec.for_each(m_bricks[2], 1, [&](size_t b0, size_t b1) {
+        for (size_t layer = b0; layer < b1; ++layer) {
+            const uint32_t z_end = std::min<uint32_t>(n[2], (layer + 1) * k_brick_side);
+            for (uint32_t z = static_cast<uint32_t>(layer) * k_brick_side; z < z_end; ++z) {
+                for (uint32_t y = 0; y < n[1]; ++y) {
+                    const size_t row = static_cast<size_t>(n[0]) * (y + static_cast<size_t>(n[1]) * z);
+                    const size_t b_row = index(0, y / k_brick_side, static_cast<uint32_t>(layer));
+                    for (uint32_t x = 0; x < n[0]; ++x) {
+                        const uint32_t v =
+                            decode_voxel(volume.data + (row + x) * volume.voxel_bytes, volume.voxel_bytes);
+                        const size_t b = b_row + x / k_brick_side;
+                        m_lo[b] = std::min(m_lo[b], v);
+                        m_hi[b] = std::max(m_hi[b], v);
+                    }
+                }
+            }
+        }
+    });
+    dilate(exec);
+}
+
+namespace {
+
+bool no_sign_and_finite(float x)
+{
+    return std::isfinite(x) && !std::signbit(x);
+}
+
+} // namespace
+
+void table_summary::build(const eq::lut_entry* entries, size_t count)
+{
+    m_alpha.resize(count);
+    m_not_clear_before.assign(count + 1, 0);
+    m_clean = count != 0;
+    for (size_t i = 0; i < count; ++i) {
+        const eq::lut_entry& e = entries[i];
+        m_alpha[i] = e.alpha;
+        // Clean: K = c (1 - alpha) and every node of eq. (4) stay >= +0, so joining an exact
+        // (+0, +0, +0, 1) leaf gives the other operand bit for bit.
+        m_clean = m_clean && no_sign_and_finite(e.r) && no_sign_and_finite(e.g) &&
+                  no_sign_and_finite(e.b) && no_sign_and_finite(e.alpha) && e.alpha <= 1.0f;
+        m_not_clear_before[i + 1] = m_not_clear_before[i] + (e.alpha == 1.0f ? 0 : 1);
+    }
+}
+
+bool table_summary::range_clear(uint32_t lo, uint32_t hi) const
+{
+    if (m_alpha.empty() || lo > hi) return false;
+    const uint32_t top = static_cast<uint32_t>(m_alpha.size() - 1);
+    // Indices past the table clamp to its last entry.
+    const uint32_t a = std::min(lo, top) > 0 ? std::min(lo, top) - 1 : 0;
+    const uint32_t b = std::min(std::min(hi, top) + 1, top);
+    return m_not_clear_before[b + 1] == m_not_clear_before[a];
+}
+
+void visibility::build(const brick_grid (&grid)[3], const table_summary& table,
+                       const executor& exec)
+{
+    for (unsigned a = 0; a < 3; ++a) m_bricks[a] = grid[0].bricks(a);
+    exec.for_each(3, 1, [&](size_t a0, size_t a1) {
+        for (size_t a = a0; a < a1; ++a) {
+            const brick_grid& g = grid[a];
+            const unsigned u = eq::slice_u(static_cast<unsigned>(a));
+            const unsigned v = eq::slice_v(static_cast<unsigned>(a));
+            const uint32_t nu = m_bricks[u], nv = m_bricks[v], w = nu + 1;
+            std::vector<uint32_t>& sat = m_sat[a];
+            sat.assign(static_cast<size_t>(m_bricks[a]) * w * (nv + 1), 0);
+            for (uint32_t c = 0; c < m_bricks[a]; ++c) {
+                uint32_t* s = sat.data() + static_cast<size_t>(c) * w * (nv + 1);
+                for (uint32_t j = 0; j < nv; ++j) {
+                    for (uint32_t i = 0; i < nu; ++i) {
+                        uint32_t at[3];
+                        at[a] = c;
+                        at[u] = i;
+                        at[v] = j;
+                        const size_t b = g.index(at[0], at[1], at[2]);
+                        const uint32_t here = table.range_clear(g.lo(b), g.hi(b)) ? 0 : 1;
+                        s[(i + 1) + w * (j + 1)] =
+                            here + s[i + w * (j + 1)] + s[(i + 1) + w * j] - s[i + w * j];
+                    }
+                }
+            }
+            // A group's table is the sum of its slabs' tables (counts of visible bricks).
+            const size_t plane = static_cast<size_t>(w) * (nv + 1);
+            const uint32_t groups = (m_bricks[a] + k_slab_group - 1) / k_slab_group;
+            std::vector<uint32_t>& gs = m_group_sat[a];
+            gs.assign(groups * plane, 0);
+            for (uint32_t c = 0; c < m_bricks[a]; ++c) {
+                const uint32_t* s = sat.data() + c * plane;
+                uint32_t* g = gs.data() + (c / k_slab_group) * plane;
+                for (size_t i = 0; i < plane; ++i) g[i] += s[i];
+            }
+        }
+    });
+    m_built = true;
+}
+
+bool visibility::query(const std::vector<uint32_t>& sat, unsigned axis, uint32_t layer, double u0,
+                       double u1, double v0, double v1) const
+{
+    const unsigned u = eq::slice_u(axis), v = eq::slice_v(axis);
+    const uint32_t nu = m_bricks[u], nv = m_bricks[v], w = nu + 1;
+    auto brick = [](double p, uint32_t n) {
+        const double b = std::floor(p * (1.0 / k_brick_side));
+        return !(b >= 0) ? 0u : b >= n ? n - 1 : static_cast<uint32_t>(b);
+    };
+    const uint32_t i0 = brick(u0, nu), i1 = brick(u1, nu) + 1;
+    const uint32_t j0 = brick(v0, nv), j1 = brick(v1, nv) + 1;
+    const uint32_t* s = sat.data() + static_cast<size_t>(layer) * w * (nv + 1);
+    return s[i1 + w * j1] - s[i0 + w * j1] - s[i1 + w * j0] + s[i0 + w * j0] != 0;
+}
+
+} // namespace rv::kernel

@@ -1,0 +1,240 @@
+// SPDX-License-Identifier: MIT
+// The simulator's acceleration structure (docs/design.md, "Simulation speed"): what the
+// functional model may leave uncomputed because it cannot change the image. Not a part of the
+// machine: every node still reads every cycle in the timing, the counts and the trace.
+// - brick_grid: the volume's smallest and largest value in each brick of 8^3 voxels and its 26
+//   neighbours (so a sample whose point lies in a brick reads only voxels the bounds cover, the
+//   4 of a bilinear read included), from the banks of one axis (each principal axis reads its
+//   own banks, so each gets its own grid: nothing assumes the three copies agree);
+// - table_summary: which c/alpha-LUT entries are clear (transparency exactly 1: their leaf is
+//   exactly (0, 0, 0, 1), the identity of eq. (4)), and whether the table is "clean" (every
+//   component finite and without a sign bit), which makes dropping clear leaves exact;
+// - visibility: per principal axis, per slab of 8 slices, a summed-area table of the bricks
+//   that hold a value whose entry is not clear.
+// SystemC-free: the VMU beam and the plain renderer use it.
+#ifndef RV_MODEL_KERNELS_OCCUPANCY_H
+#define RV_MODEL_KERNELS_OCCUPANCY_H
+
+#include <algorithm>
+#include <cstdint>
+#include <type_traits>
+#include <vector>
+
+#include "common/lut.h"
+#include "common/sampling.h"
+#include "common/volume_view.h"
+#include "kernels/executor.h"
+
+namespace rv::kernel {
+
+constexpr unsigned k_brick_side = 8;
+// Slabs are also tested in groups (a coarser level): a ray skips a group's 32 slices at once.
+constexpr unsigned k_slab_group = 4;
+
+class brick_grid {
+public:
+    // From the banks of `axis` (banks.voxel(axis, k, u, v), the layout of vmu_kernel.h).
+    template <class Banks>
+    void build(const Banks& banks, unsigned axis, const executor& exec);
+    // From a host-order volume (x fastest): the grid of every axis when all read one copy.
+    void build(const volume_view& volume, const executor& exec);
+    bool built() const { return !m_lo.empty(); }
+    uint32_t bricks(unsigned a) const { return m_bricks[a]; }
+    // Bounds of brick (bx, by, bz) with its neighbours.
+    uint32_t lo(size_t brick) const { return m_lo[brick]; }
+    uint32_t hi(size_t brick) const { return m_hi[brick]; }
+    size_t index(uint32_t bx, uint32_t by, uint32_t bz) const
+    {
+        return bx + static_cast<size_t>(m_bricks[0]) * (by + static_cast<size_t>(m_bricks[1]) * bz);
+    }
+
+private:
+    void dilate(const executor& exec); // each brick's bounds over it and its 26 neighbours
+    uint32_t m_bricks[3] = {0, 0, 0};
+    std::vector<uint32_t> m_lo, m_hi;
+};
+
+class table_summary {
+public:
+    void build(const eq::lut_entry* entries, size_t count);
+    size_t entries() const { return m_alpha.size(); }
+    bool clean() const { return m_clean; }
+    // Every entry a value in [lo, hi] can interpolate from (one more on each side, against the
+    // reads' rounding) is clear.
+    bool range_clear(uint32_t lo, uint32_t hi) const;
+    // The transparency at a fractional index, exactly as eq::lut_lookup interpolates it.
+    float alpha(float index) const
+    {
+        const float top = static_cast<float>(m_alpha.size() - 1);
+        const float x = std::clamp(index, 0.0f, top);
+        const size_t i0 = static_cast<size_t>(x);
+        const size_t i1 = std::min(i0 + 1, m_alpha.size() - 1);
+        const float f = x - static_cast<float>(i0);
+        if (f == 0.0f) return m_alpha[i0];
+        return m_alpha[i0] + f * (m_alpha[i1] - m_alpha[i0]);
+    }
+
+private:
+    bool m_clean = false;
+    std::vector<float> m_alpha;
+    std::vector<uint32_t> m_not_clear_before; // entries not clear in [0, i)
+};
+
+class visibility {
+public:
+    // Axis a's slabs from grid[a].
+    void build(const brick_grid (&grid)[3], const table_summary& table, const executor& exec);
+    bool built() const { return m_built; }
+    // Whether a brick of slab `slab` along `axis`, with u in [u0, u1] and v in [v0, v1] (voxel
+    // coordinates, clamped to the volume), can hold a sample whose leaf is not clear.
+    bool any(unsigned axis, uint32_t slab, double u0, double u1, double v0, double v1) const
+    {
+        return query(m_sat[axis], axis, slab, u0, u1, v0, v1);
+    }
+    // The same for the group of k_slab_group slabs `group`.
+    bool any_in_group(unsigned axis, uint32_t group, double u0, double u1, double v0,
+                      double v1) const
+    {
+        return query(m_group_sat[axis], axis, group, u0, u1, v0, v1);
+    }
+    uint32_t slabs(unsigned axis) const { return m_bricks[axis]; }
+
+private:
+    bool m_built = false;
+    uint32_t m_bricks[3] = {0, 0, 0};
+    // Per axis a: for each slab, the summed-area table over (bu, bv) (u, v the other two axes,
+    // lower first) of visible bricks, (nu + 1) x (nv + 1) entries.
+    std::vector<uint32_t> m_sat[3];
+    std::vector<uint32_t> m_group_sat[3]; // the same, per group of slabs
+    bool query(const std::vector<uint32_t>& sat, unsigned axis, uint32_t layer, double u0,
+               double u1, double v0, double v1) const;
+};
+
+// The three above, kept up to date with the volume and the table they were made for: the VMU
+// beam asks it which slabs to read, the LUT whether it may drop clear leaves. `volume` and
+// `table` are versions (any change of the data must change them).
+// Whether banks of type B give a slice as stored (B::slice_data(axis, k), B::voxel_bytes()).
+template <class B, class = void>
+struct has_slice_data : std::false_type {};
+template <class B>
+struct has_slice_data<B, std::void_t<decltype(std::declval<const B&>().slice_data(0u, 0u))>>
+    : std::true_type {};
+
+// Whether banks of type B are one host-order volume (B::host_volume()).
+template <class B, class = void>
+struct has_host_volume : std::false_type {};
+template <class B>
+struct has_host_volume<B, std::void_t<decltype(std::declval<const B&>().host_volume())>>
+    : std::true_type {};
+
+class occupancy {
+public:
+    // The LUT's table as its unit holds it now (not copied; valid until the next call).
+    void set_table(const eq::lut_entry* entries, size_t count, uint64_t version, bool by_difference)
+    {
+        m_entries = entries;
+        m_count = count;
+        m_by_difference = by_difference;
+        if (version != m_table_version || !m_table_built) {
+            m_table_version = version;
+            m_table_built = false;
+        }
+    }
+    bool by_difference() const { return m_by_difference; }
+    // Forget the table's summary (its contents may have changed under the same version).
+    void invalidate_table() { m_table_built = false; }
+    // The table's summary (rebuilt if the table changed).
+    const table_summary& table()
+    {
+        if (!m_table_built) {
+            m_table.build(m_entries, m_count);
+            m_table_built = true;
+            m_vis_stale = true;
+        }
+        return m_table;
+    }
+    // The visible slabs for the volume `banks` hold, or null where skipping is not exact (a
+    // table that is not clean, or indexed by differences).
+    template <class Banks>
+    const visibility* prepare(const Banks& banks, uint64_t volume, const executor& exec)
+    {
+        const table_summary& t = table();
+        if (!t.clean() || m_by_difference) return nullptr;
+        if (!m_grid[0].built() || volume != m_volume_version) {
+            if constexpr (has_host_volume<Banks>::value) {
+                // One copy of the volume read by every axis: one grid, built in host order.
+                m_grid[0].build(banks.host_volume(), exec);
+                m_grid[1] = m_grid[2] = m_grid[0];
+            } else {
+                for (unsigned a = 0; a < 3; ++a) m_grid[a].build(banks, a, exec);
+            }
+            m_volume_version = volume;
+            m_vis_stale = true;
+        }
+        if (m_vis_stale) {
+            m_vis.build(m_grid, t, exec);
+            m_vis_stale = false;
+        }
+        return &m_vis;
+    }
+
+private:
+    const eq::lut_entry* m_entries = nullptr;
+    size_t m_count = 0;
+    bool m_by_difference = false;
+    uint64_t m_table_version = 0, m_volume_version = 0;
+    bool m_table_built = false, m_vis_stale = true;
+    table_summary m_table;
+    brick_grid m_grid[3]; // from each axis's banks
+    visibility m_vis;
+};
+
+template <class Banks>
+void brick_grid::build(const Banks& banks, unsigned axis, const executor& exec)
+{
+    const uint32_t n[3] = {banks.dim(0), banks.dim(1), banks.dim(2)};
+    for (unsigned a = 0; a < 3; ++a) m_bricks[a] = (n[a] + k_brick_side - 1) / k_brick_side;
+    const size_t count = static_cast<size_t>(m_bricks[0]) * m_bricks[1] * m_bricks[2];
+    m_lo.assign(count, UINT32_MAX);
+    m_hi.assign(count, 0);
+    const unsigned u = eq::slice_u(axis), v = eq::slice_v(axis);
+    // One layer of bricks along the axis per task: its bricks are written by that task alone.
+    exec.for_each(m_bricks[axis], 1, [&](size_t b0, size_t b1) {
+        for (size_t layer = b0; layer < b1; ++layer) {
+            const uint32_t k_end = std::min<uint32_t>(n[axis], (layer + 1) * k_brick_side);
+            for (uint32_t k = static_cast<uint32_t>(layer) * k_brick_side; k < k_end; ++k) {
+                // The bricks along u of one row are `step` apart in the index.
+                uint32_t unit[3] = {0, 0, 0};
+                unit[u] = 1;
+                const size_t step = index(unit[0], unit[1], unit[2]);
+                for (uint32_t iv = 0; iv < n[v]; ++iv) {
+                    uint32_t at[3];
+                    at[axis] = static_cast<uint32_t>(layer);
+                    at[u] = 0;
+                    at[v] = iv / k_brick_side;
+                    const size_t row = index(at[0], at[1], at[2]);
+                    auto add = [&](uint32_t iu, uint32_t value) {
+                        const size_t b = row + (iu / k_brick_side) * step;
+                        m_lo[b] = std::min(m_lo[b], value);
+                        m_hi[b] = std::max(m_hi[b], value);
+                    };
+                    if constexpr (has_slice_data<Banks>::value) {
+                        // The slice as stored: one row of u is contiguous.
+                        const unsigned bytes = banks.voxel_bytes();
+                        const uint8_t* p =
+                            banks.slice_data(axis, k) + static_cast<size_t>(iv) * n[u] * bytes;
+                        for (uint32_t iu = 0; iu < n[u]; ++iu)
+                            add(iu, decode_voxel(p + static_cast<size_t>(iu) * bytes, bytes));
+                    } else {
+                        for (uint32_t iu = 0; iu < n[u]; ++iu) add(iu, banks.voxel(axis, k, iu, iv));
+                    }
+                }
+            }
+        }
+    });
+    dilate(exec);
+}
+
+} // namespace rv::kernel
+
+#endif
