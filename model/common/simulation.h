@@ -37,9 +37,7 @@ struct simulation_config {
 
 class simulation {
 public:
-    explicit simulation(const simulation_config& c = {}) : m_config(checked(c)), exec(c.threads)
-    {
-    }
+    explicit simulation(const simulation_config& c = {}) : m_config(checked(c)), exec(c.threads) {}
     const simulation_config& config() const { return m_config; }
     const kernel::executor& executor() const { return exec; }
     kernel::occupancy& occupancy() { return m_occupancy; }

@@ -35,8 +35,9 @@ executor::~executor() = default;
 void executor::run(size_t n, size_t grain, chunk_fn fn, const void* body) const
 {
     m_arena->a.execute([&] {
-        tbb::parallel_for(tbb::blocked_range<size_t>(0, n, grain),
-                          [&](const tbb::blocked_range<size_t>& r) { fn(body, r.begin(), r.end()); });
+        tbb::parallel_for(
+            tbb::blocked_range<size_t>(0, n, grain),
+            [&](const tbb::blocked_range<size_t>& r) { fn(body, r.begin(), r.end()); });
     });
 }
 

@@ -32,9 +32,10 @@ public:
             if (n != 0) body(size_t{0}, n);
             return;
         }
-        run(n, grain, [](const void* b, size_t lo, size_t hi) {
-            (*static_cast<const Body*>(b))(lo, hi);
-        }, &body);
+        run(
+            n, grain,
+            [](const void* b, size_t lo, size_t hi) { (*static_cast<const Body*>(b))(lo, hi); },
+            &body);
     }
 
 private:

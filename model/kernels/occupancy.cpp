@@ -9,32 +9,6 @@
 
 namespace rv::kernel {
 
-void brick_grid::dilate(const executor& exec)
-{
-    const std::vector<uint32_t> lo = m_lo, hi = m_hi;
-    const uint32_t* b = m_bricks;
-    exec.for_each(b[2], 1, [&](size_t z0, size_t z1) {
-        for (uint32_t z = static_cast<uint32_t>(z0); z < z1; ++z) {
-            for (uint32_t y = 0; y < b[1]; ++y) {
-                for (uint32_t x = 0; x < b[0]; ++x) {
-                    uint32_t l = UINT32_MAX, h = 0;
-                    for (uint32_t k = z > 0 ? z - 1 : 0; k <= std::min(z + 1, b[2] - 1); ++k) {
-                        for (uint32_t j = y > 0 ? y - 1 : 0; j <= std::min(y + 1, b[1] - 1); ++j) {
-                            for (uint32_t i = x > 0 ? x - 1 : 0; i <= std::min(x + 1, b[0] - 1);
-                                 ++i) {
-                                l = std::min(l, lo[index(i, j, k)]);
-                                h = std::max(h, hi[index(i, j, k)]);
-                            }
-                        }
-                    }
-                    m_lo[index(x, y, z)] = l;
-                    m_hi[index(x, y, z)] = h;
-                }
-            }
-        }
-    });
-}
-
 void brick_grid::build(const volume_view& volume, const executor& exec)
 {
     const uint32_t* n = volume.dims;
@@ -48,11 +22,12 @@ void brick_grid::build(const volume_view& volume, const executor& exec)
             const uint32_t z_end = std::min<uint32_t>(n[2], (layer + 1) * k_brick_side);
             for (uint32_t z = static_cast<uint32_t>(layer) * k_brick_side; z < z_end; ++z) {
                 for (uint32_t y = 0; y < n[1]; ++y) {
-                    const size_t row = static_cast<size_t>(n[0]) * (y + static_cast<size_t>(n[1]) * z);
+                    const size_t row =
+                        static_cast<size_t>(n[0]) * (y + static_cast<size_t>(n[1]) * z);
                     const size_t b_row = index(0, y / k_brick_side, static_cast<uint32_t>(layer));
                     for (uint32_t x = 0; x < n[0]; ++x) {
-                        const uint32_t v =
-                            decode_voxel(volume.data + (row + x) * volume.voxel_bytes, volume.voxel_bytes);
+                        const uint32_t v = decode_voxel(
+                            volume.data + (row + x) * volume.voxel_bytes, volume.voxel_bytes);
                         const size_t b = b_row + x / k_brick_side;
                         m_lo[b] = std::min(m_lo[b], v);
                         m_hi[b] = std::max(m_hi[b], v);
@@ -61,7 +36,6 @@ void brick_grid::build(const volume_view& volume, const executor& exec)
             }
         }
     });
-    dilate(exec);
 }
 
 namespace {
@@ -93,9 +67,13 @@ bool table_summary::range_clear(uint32_t lo, uint32_t hi) const
 {
     if (m_alpha.empty() || lo > hi) return false;
     const uint32_t top = static_cast<uint32_t>(m_alpha.size() - 1);
-    // Indices past the table clamp to its last entry.
-    const uint32_t a = std::min(lo, top) > 0 ? std::min(lo, top) - 1 : 0;
-    const uint32_t b = std::min(std::min(hi, top) + 1, top);
+    // Indices past the table clamp to its last entry. A bilinear read of values in [lo, hi] can
+    // round an ulp past either end, into the neighbouring entry; but a read of zeros is exactly
+    // 0 (so empty space needs no margin).
+    lo = std::min(lo, top);
+    hi = std::min(hi, top);
+    const uint32_t a = lo > 0 ? lo - 1 : 0;
+    const uint32_t b = hi > 0 ? std::min(hi + 1, top) : 0;
     return m_not_clear_before[b + 1] == m_not_clear_before[a];
 }
 

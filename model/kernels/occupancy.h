@@ -2,10 +2,11 @@
 // The simulator's acceleration structure (docs/design.md, "Simulation speed"): what the
 // functional model may leave uncomputed because it cannot change the image. Not a part of the
 // machine: every node still reads every cycle in the timing, the counts and the trace.
-// - brick_grid: the volume's smallest and largest value in each brick of 8^3 voxels and its 26
-//   neighbours (so a sample whose point lies in a brick reads only voxels the bounds cover, the
-//   4 of a bilinear read included), from the banks of one axis (each principal axis reads its
-//   own banks, so each gets its own grid: nothing assumes the three copies agree);
+// - brick_grid: the volume's smallest and largest value in each brick of 8^3 voxels, from the
+//   banks of one axis (each principal axis reads its own banks, so each gets its own grid:
+//   nothing assumes the three copies agree). A sample on slice k reads only slice k, the voxels
+//   within half a voxel of its point in u and v (the 4 of a bilinear read), so the bricks of
+//   its slab within that margin bound everything it reads;
 // - table_summary: which c/alpha-LUT entries are clear (transparency exactly 1: their leaf is
 //   exactly (0, 0, 0, 1), the identity of eq. (4)), and whether the table is "clean" (every
 //   component finite and without a sign bit), which makes dropping clear leaves exact;
@@ -40,7 +41,7 @@ public:
     void build(const volume_view& volume, const executor& exec);
     bool built() const { return !m_lo.empty(); }
     uint32_t bricks(unsigned a) const { return m_bricks[a]; }
-    // Bounds of brick (bx, by, bz) with its neighbours.
+    // Bounds of brick (bx, by, bz).
     uint32_t lo(size_t brick) const { return m_lo[brick]; }
     uint32_t hi(size_t brick) const { return m_hi[brick]; }
     size_t index(uint32_t bx, uint32_t by, uint32_t bz) const
@@ -49,7 +50,6 @@ public:
     }
 
 private:
-    void dilate(const executor& exec); // each brick's bounds over it and its 26 neighbours
     uint32_t m_bricks[3] = {0, 0, 0};
     std::vector<uint32_t> m_lo, m_hi;
 };
@@ -60,7 +60,7 @@ public:
     size_t entries() const { return m_alpha.size(); }
     bool clean() const { return m_clean; }
     // Every entry a value in [lo, hi] can interpolate from (one more on each side, against the
-    // reads' rounding) is clear.
+    // reads' rounding, except at 0, which a read of zeros gives exactly) is clear.
     bool range_clear(uint32_t lo, uint32_t hi) const;
     // The transparency at a fractional index, exactly as eq::lut_lookup interpolates it.
     float alpha(float index) const
@@ -115,17 +115,21 @@ private:
 // `table` are versions (any change of the data must change them).
 // Whether banks of type B give a slice as stored (B::slice_data(axis, k), B::voxel_bytes()).
 template <class B, class = void>
-struct has_slice_data : std::false_type {};
+struct has_slice_data : std::false_type {
+};
 template <class B>
 struct has_slice_data<B, std::void_t<decltype(std::declval<const B&>().slice_data(0u, 0u))>>
-    : std::true_type {};
+    : std::true_type {
+};
 
 // Whether banks of type B are one host-order volume (B::host_volume()).
 template <class B, class = void>
-struct has_host_volume : std::false_type {};
+struct has_host_volume : std::false_type {
+};
 template <class B>
 struct has_host_volume<B, std::void_t<decltype(std::declval<const B&>().host_volume())>>
-    : std::true_type {};
+    : std::true_type {
+};
 
 class occupancy {
 public:
@@ -226,13 +230,13 @@ void brick_grid::build(const Banks& banks, unsigned axis, const executor& exec)
                         for (uint32_t iu = 0; iu < n[u]; ++iu)
                             add(iu, decode_voxel(p + static_cast<size_t>(iu) * bytes, bytes));
                     } else {
-                        for (uint32_t iu = 0; iu < n[u]; ++iu) add(iu, banks.voxel(axis, k, iu, iv));
+                        for (uint32_t iu = 0; iu < n[u]; ++iu)
+                            add(iu, banks.voxel(axis, k, iu, iv));
                     }
                 }
             }
         }
     });
-    dilate(exec);
 }
 
 } // namespace rv::kernel

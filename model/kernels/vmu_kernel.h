@@ -171,8 +171,9 @@ void read_spans(const vmu_config& c, const Banks& banks, ray_batch& batch, ray_r
     float transparency = 1.0f;
     bool open = false; // the last span ends at the last sample read
     const int count = s.count;
-    // The ray's crossing of slice k, linear in k (slice_point up to rounding, which the
-    // half-voxel margin of the tests covers).
+    // The ray's crossing of slice k, linear in k (slice_point up to rounding). A read reaches
+    // half a voxel from the crossing in u and v (bilinear: floor(p - 0.5) and the next); the
+    // margin is a little wider, for that rounding.
     const double du = ray.geom.direction[s.u] / ray.geom.direction[s.axis];
     const double dv = ray.geom.direction[s.v] / ray.geom.direction[s.axis];
     const double cu = ray.geom.origin[s.u] + (0.5 - ray.geom.origin[s.axis]) * du;
@@ -182,8 +183,9 @@ void read_spans(const vmu_config& c, const Banks& banks, ray_batch& batch, ray_r
     auto visible = [&](bool group, int layer, int j, int end) {
         const double k0 = s.first + j * s.step, k1 = s.first + (end - 1) * s.step;
         const double u0 = cu + k0 * du, u1 = cu + k1 * du, v0 = cv + k0 * dv, v1 = cv + k1 * dv;
-        const double ulo = std::min(u0, u1) - 0.5, uhi = std::max(u0, u1) + 0.5;
-        const double vlo = std::min(v0, v1) - 0.5, vhi = std::max(v0, v1) + 0.5;
+        constexpr double margin = 0.51;
+        const double ulo = std::min(u0, u1) - margin, uhi = std::max(u0, u1) + margin;
+        const double vlo = std::min(v0, v1) - margin, vhi = std::max(v0, v1) + margin;
         const uint32_t l = static_cast<uint32_t>(layer);
         return group ? c.skip->any_in_group(s.axis, l, ulo, uhi, vlo, vhi)
                      : c.skip->any(s.axis, l, ulo, uhi, vlo, vhi);

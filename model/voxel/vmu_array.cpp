@@ -49,6 +49,9 @@ void vmu_array::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& dela
     // The simulator's acceleration (docs/design.md, "Simulation speed"): what the LUT's table
     // and the banks allow the functional model to leave out; nothing here changes the timing.
     const simulation_config& sim = m_sim->config();
+    // Exhaustive: ray tracing, too, reads every sample of all 5 rays (the plain renderer's
+    // oracle reading), not only what can change the result.
+    if (sim.exhaustive) c.read_everything = true;
     if (!sim.exhaustive) {
         c.fast = true;
         kernel::occupancy& occ = m_sim->occupancy();

@@ -1,0 +1,228 @@
+// SPDX-License-Identifier: MIT
+// The simulator's acceleration at the kernel level (docs/design.md, "Simulation speed"): the
+// sparse tree gives the full tree's bits whatever leaves are clear; the clear-entry ranges and
+// the visible slabs are conservative; the executor splits work without changing results.
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "common/equations.h"
+#include "kernels/executor.h"
+#include "kernels/occupancy.h"
+
+namespace {
+
+using rv::eq::ka;
+using rv::eq::kad;
+
+// n leaves of which a `clear_share` are exactly clear; the others with transparencies in
+// [alpha_lo, alpha_hi] (near 0: nearly opaque, near 1: nearly clear) and colours in [0, 1].
+std::vector<ka> leaves_with_holes(size_t n, double clear_share, double alpha_lo, double alpha_hi,
+                                  uint32_t seed)
+{
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0), alpha(alpha_lo, alpha_hi);
+    std::vector<ka> out(n);
+    for (ka& k : out) {
+        if (u(rng) < clear_share) {
+            k = rv::eq::clear_leaf;
+            continue;
+        }
+        const float a = static_cast<float>(alpha(rng));
+        k = ka{static_cast<float>(u(rng)) * (1 - a), static_cast<float>(u(rng)) * (1 - a),
+               static_cast<float>(u(rng)) * (1 - a), a};
+    }
+    return out;
+}
+
+bool same_bits(const void* a, const void* b, size_t n)
+{
+    return std::memcmp(a, b, n) == 0;
+}
+
+// The tree over the samples of a ray `count` long starting at `first` (of `span` leaves),
+// dense as the hardware computes it and sparse as the simulator does.
+struct ray_case {
+    int span, first, count;
+};
+
+TEST(SparseTree, GivesTheFullTreesBitsForFloatDepthAndFixedPoint)
+{
+    const ray_case cases[] = {{512, 0, 512}, {512, 37, 300}, {256, 255, 1},
+                              {100, 3, 90},  {8, 0, 8},      {512, 500, 12}};
+    const double shares[] = {0.0, 0.3, 0.9, 0.995, 1.0};
+    const double alphas[][2] = {{0.0, 1e-3}, {0.999, 1.0}, {0.0, 1.0}};
+    uint32_t seed = 1;
+    for (const ray_case& rc : cases) {
+        for (double share : shares) {
+            for (const auto& range : alphas) {
+                const std::vector<ka> leaves =
+                    leaves_with_holes(static_cast<size_t>(rc.count), share, range[0], range[1], seed++);
+                rv::eq::slice_range s{};
+                s.first = rc.first;
+                s.step = 1;
+                s.count = rc.count;
+                std::vector<uint32_t> pos;
+                std::vector<ka> kept;
+                std::vector<kad> kept_depth, dense_depth;
+                for (int j = 0; j < rc.count; ++j) {
+                    const kad d{leaves[j], 0.25f * j * (1.0f - leaves[j].alpha)};
+                    dense_depth.push_back(d);
+                    if (same_bits(&leaves[j], &rv::eq::clear_leaf, sizeof(ka))) continue;
+                    pos.push_back(static_cast<uint32_t>(rc.first + j));
+                    kept.push_back(leaves[j]);
+                    kept_depth.push_back(d);
+                }
+                auto join = [](const auto& f, const auto& b) { return rv::eq::combine(f, b); };
+                std::vector<ka> scratch;
+                const ka dense = rv::eq::tree_composite(leaves.data(), s, rc.span,
+                                                        rv::eq::clear_leaf, scratch);
+                std::vector<uint32_t> p = pos;
+                std::vector<ka> k = kept;
+                const ka sparse = rv::eq::tree_reduce_sparse(p.data(), k.data(), k.size(),
+                                                             rv::eq::clear_leaf, join);
+                EXPECT_TRUE(same_bits(&dense, &sparse, sizeof(ka)))
+                    << "float, span " << rc.span << " first " << rc.first << " clear " << share;
+                std::vector<kad> dscratch;
+                const kad dd = rv::eq::tree_composite(dense_depth.data(), s, rc.span,
+                                                      rv::eq::clear_depth_leaf, dscratch);
+                p = pos;
+                std::vector<kad> kd = kept_depth;
+                const kad sd = rv::eq::tree_reduce_sparse(p.data(), kd.data(), kd.size(),
+                                                          rv::eq::clear_depth_leaf, join);
+                EXPECT_TRUE(same_bits(&dd, &sd, sizeof(kad))) << "depth, clear share " << share;
+                for (unsigned bits : {8u, 12u, 16u}) {
+                    const uint32_t one = (1u << bits) - 1;
+                    std::vector<rv::eq::ka_fixed> fscratch;
+                    const ka fd =
+                        rv::eq::tree_composite_fixed(leaves.data(), s, rc.span, bits, fscratch);
+                    p = pos;
+                    std::vector<rv::eq::ka_fixed> kf;
+                    for (const ka& x : kept) kf.push_back(rv::eq::fixed_leaf(x, one));
+                    auto join_fixed = [one](const rv::eq::ka_fixed& f, const rv::eq::ka_fixed& b) {
+                        return rv::eq::combine_fixed(f, b, one);
+                    };
+                    const ka fs = rv::eq::from_fixed(
+                        rv::eq::tree_reduce_sparse(p.data(), kf.data(), kf.size(),
+                                                   rv::eq::ka_fixed{0, 0, 0, one}, join_fixed),
+                        one);
+                    EXPECT_TRUE(same_bits(&fd, &fs, sizeof(ka))) << bits << " bits";
+                }
+            }
+        }
+    }
+}
+
+TEST(SparseTree, TheCompileTimeFixedNodeIsTheRuntimeOne)
+{
+    std::mt19937 rng(7);
+    for (unsigned bits : {8u, 12u, 16u}) {
+        const uint32_t one = (1u << bits) - 1;
+        std::uniform_int_distribution<uint32_t> d(0, one);
+        for (int i = 0; i < 20000; ++i) {
+            const rv::eq::ka_fixed f{d(rng), d(rng), d(rng), d(rng)}, b{d(rng), d(rng), d(rng), d(rng)};
+            const rv::eq::ka_fixed r = rv::eq::combine_fixed(f, b, one);
+            const rv::eq::ka_fixed c = bits == 8    ? rv::eq::combine_fixed<255u>(f, b)
+                                       : bits == 12 ? rv::eq::combine_fixed<4095u>(f, b)
+                                                    : rv::eq::combine_fixed<65535u>(f, b);
+            ASSERT_TRUE(same_bits(&r, &c, sizeof r)) << bits << " bits";
+        }
+    }
+}
+
+std::vector<rv::eq::lut_entry> table_clear_except(size_t n, std::vector<size_t> visible)
+{
+    std::vector<rv::eq::lut_entry> t(n, rv::eq::lut_entry{0.5f, 0.5f, 0.5f, 1.0f, 1.0f});
+    for (size_t i : visible) t[i].alpha = 0.5f;
+    return t;
+}
+
+TEST(TableSummary, ARangeIsClearOnlyWithAMarginOfOneEntry)
+{
+    const auto t = table_clear_except(256, {100});
+    rv::kernel::table_summary s;
+    s.build(t.data(), t.size());
+    EXPECT_TRUE(s.clean());
+    EXPECT_TRUE(s.range_clear(0, 98));
+    EXPECT_FALSE(s.range_clear(0, 99)) << "99 + a rounding error interpolates toward 100";
+    EXPECT_FALSE(s.range_clear(101, 200)) << "101 - a rounding error reads 100";
+    EXPECT_TRUE(s.range_clear(102, 1000)) << "past the table: its last entry";
+    EXPECT_FALSE(s.range_clear(5, 4));
+    const auto low = table_clear_except(256, {1});
+    s.build(low.data(), low.size());
+    EXPECT_TRUE(s.range_clear(0, 0)) << "zeros interpolate to exactly 0: no margin";
+    EXPECT_FALSE(s.range_clear(0, 1));
+    EXPECT_FALSE(s.range_clear(2, 9)) << "2 - a rounding error reads 1";
+    s.build(t.data(), t.size());
+    EXPECT_EQ(s.alpha(100.0f), 0.5f);
+    EXPECT_EQ(s.alpha(99.5f), 0.75f) << "interpolated as eq::lut_lookup does";
+    auto unclean = t;
+    unclean[3].g = -0.0f;
+    s.build(unclean.data(), unclean.size());
+    EXPECT_FALSE(s.clean()) << "a sign bit makes dropping clear leaves inexact";
+    unclean = t;
+    unclean[7].alpha = 1.5f;
+    s.build(unclean.data(), unclean.size());
+    EXPECT_FALSE(s.clean());
+}
+
+// A 40 x 24 x 17 volume, zero but for one voxel: only its bricks are visible, on every
+// principal axis.
+struct one_voxel_banks {
+    uint32_t at[3] = {21, 20, 13};
+    uint32_t voxel(unsigned a, unsigned k, uint32_t u, uint32_t v) const
+    {
+        uint32_t p[3];
+        p[a] = k;
+        p[rv::eq::slice_u(a)] = u;
+        p[rv::eq::slice_v(a)] = v;
+        return p[0] == at[0] && p[1] == at[1] && p[2] == at[2] ? 200u : 0u;
+    }
+    uint32_t dim(unsigned a) const { return a == 0 ? 40u : a == 1 ? 24u : 17u; }
+};
+
+TEST(Visibility, OnlyTheBricksNearAVisibleVoxelAreVisible)
+{
+    const auto t = table_clear_except(256, {200});
+    rv::kernel::occupancy occ;
+    occ.set_table(t.data(), t.size(), 1, false);
+    const rv::kernel::executor exec(2);
+    const rv::kernel::visibility* vis = occ.prepare(one_voxel_banks{}, 1, exec);
+    ASSERT_NE(vis, nullptr);
+    // x axis: the voxel's slab is 21 / 8 = 2, its brick y 16..23, z 8..15.
+    EXPECT_TRUE(vis->any(0, 2, 20.5, 20.5, 13.5, 13.5));
+    EXPECT_TRUE(vis->any(0, 2, 16.0, 16.0, 8.0, 8.0)) << "the brick's corner";
+    EXPECT_FALSE(vis->any(0, 2, 15.9, 15.9, 13.5, 13.5)) << "the brick before in y";
+    EXPECT_FALSE(vis->any(0, 1, 0, 40, 0, 40)) << "a sample reads only its own slice";
+    EXPECT_FALSE(vis->any(0, 3, 0, 40, 0, 40));
+    EXPECT_TRUE(vis->any(0, 2, 0, 40, 0, 40));
+    EXPECT_FALSE(vis->any(0, 2, 0.0, 15.0, 0.0, 40.0)) << "the bricks before in y";
+    EXPECT_TRUE(vis->any(2, 1, 21.0, 21.0, 20.0, 20.0)) << "z axis: slab 13 / 8";
+    EXPECT_FALSE(vis->any(2, 1, 0.0, 15.0, 20.0, 20.0)) << "z axis: the bricks before in x";
+    EXPECT_TRUE(vis->any_in_group(1, 0, 0, 40, 0, 40));
+    // Indexed by differences, or with a table that is not clean, nothing may be skipped.
+    occ.set_table(t.data(), t.size(), 1, true);
+    EXPECT_EQ(occ.prepare(one_voxel_banks{}, 1, exec), nullptr);
+    auto unclean = t;
+    unclean[0].r = -0.0f;
+    occ.set_table(unclean.data(), unclean.size(), 2, false);
+    EXPECT_EQ(occ.prepare(one_voxel_banks{}, 1, exec), nullptr);
+}
+
+TEST(Executor, EveryItemOnceInAnyThreadCount)
+{
+    for (unsigned threads : {1u, 2u, 3u}) {
+        const rv::kernel::executor exec(threads);
+        EXPECT_EQ(exec.threads(), threads);
+        std::vector<int> seen(1000, 0);
+        exec.for_each(seen.size(), 7, [&](size_t a, size_t b) {
+            for (size_t i = a; i < b; ++i) ++seen[i];
+        });
+        for (int s : seen) ASSERT_EQ(s, 1);
+    }
+    EXPECT_GE(rv::kernel::executor(0).threads(), 1u) << "0: every core";
+}
+
+} // namespace
