@@ -9,6 +9,42 @@
 
 namespace rv::kernel {
 
+namespace {
+
+// The bounds of `n` stored voxels of type T (little-endian, as decode_voxel reads them).
+template <class T>
+void bounds(const uint8_t* p, uint32_t n, uint32_t& lo, uint32_t& hi)
+{
+    T l = static_cast<T>(~T{0}), h = 0;
+    for (uint32_t i = 0; i < n; ++i) {
+        T v;
+        if constexpr (sizeof(T) == 1) {
+            v = p[i];
+        } else {
+            v = static_cast<T>(p[2 * i] | (p[2 * i + 1] << 8));
+        }
+        l = std::min(l, v);
+        h = std::max(h, v);
+    }
+    lo = std::min<uint32_t>(lo, l);
+    hi = std::max<uint32_t>(hi, h);
+}
+
+} // namespace
+
+void brick_grid::add_row(const uint8_t* row, uint32_t n, unsigned bytes, size_t first_brick,
+                         size_t brick_step)
+{
+    for (uint32_t i = 0, b = 0; i < n; i += k_brick_side, ++b) {
+        const uint32_t len = std::min(k_brick_side, n - i);
+        const size_t at = first_brick + b * brick_step;
+        if (bytes == 2)
+            bounds<uint16_t>(row + 2 * static_cast<size_t>(i), len, m_lo[at], m_hi[at]);
+        else
+            bounds<uint8_t>(row + i, len, m_lo[at], m_hi[at]);
+    }
+}
+
 void brick_grid::build(const volume_view& volume, const executor& exec)
 {
     const uint32_t* n = volume.dims;
@@ -24,14 +60,8 @@ void brick_grid::build(const volume_view& volume, const executor& exec)
                 for (uint32_t y = 0; y < n[1]; ++y) {
                     const size_t row =
                         static_cast<size_t>(n[0]) * (y + static_cast<size_t>(n[1]) * z);
-                    const size_t b_row = index(0, y / k_brick_side, static_cast<uint32_t>(layer));
-                    for (uint32_t x = 0; x < n[0]; ++x) {
-                        const uint32_t v = decode_voxel(
-                            volume.data + (row + x) * volume.voxel_bytes, volume.voxel_bytes);
-                        const size_t b = b_row + x / k_brick_side;
-                        m_lo[b] = std::min(m_lo[b], v);
-                        m_hi[b] = std::max(m_hi[b], v);
-                    }
+                    add_row(volume.data + row * volume.voxel_bytes, n[0], volume.voxel_bytes,
+                            index(0, y / k_brick_side, static_cast<uint32_t>(layer)), 1);
                 }
             }
         }

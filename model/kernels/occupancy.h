@@ -50,6 +50,9 @@ public:
     }
 
 private:
+    // A row of n stored voxels along one axis into its bricks (first_brick, + brick_step, ...).
+    void add_row(const uint8_t* row, uint32_t n, unsigned bytes, size_t first_brick,
+                 size_t brick_step);
     uint32_t m_bricks[3] = {0, 0, 0};
     std::vector<uint32_t> m_lo, m_hi;
 };
@@ -217,21 +220,18 @@ void brick_grid::build(const Banks& banks, unsigned axis, const executor& exec)
                     at[u] = 0;
                     at[v] = iv / k_brick_side;
                     const size_t row = index(at[0], at[1], at[2]);
-                    auto add = [&](uint32_t iu, uint32_t value) {
-                        const size_t b = row + (iu / k_brick_side) * step;
-                        m_lo[b] = std::min(m_lo[b], value);
-                        m_hi[b] = std::max(m_hi[b], value);
-                    };
                     if constexpr (has_slice_data<Banks>::value) {
                         // The slice as stored: one row of u is contiguous.
                         const unsigned bytes = banks.voxel_bytes();
-                        const uint8_t* p =
-                            banks.slice_data(axis, k) + static_cast<size_t>(iv) * n[u] * bytes;
-                        for (uint32_t iu = 0; iu < n[u]; ++iu)
-                            add(iu, decode_voxel(p + static_cast<size_t>(iu) * bytes, bytes));
+                        add_row(banks.slice_data(axis, k) + static_cast<size_t>(iv) * n[u] * bytes,
+                                n[u], bytes, row, step);
                     } else {
-                        for (uint32_t iu = 0; iu < n[u]; ++iu)
-                            add(iu, banks.voxel(axis, k, iu, iv));
+                        for (uint32_t iu = 0; iu < n[u]; ++iu) {
+                            const uint32_t value = banks.voxel(axis, k, iu, iv);
+                            const size_t b = row + (iu / k_brick_side) * step;
+                            m_lo[b] = std::min(m_lo[b], value);
+                            m_hi[b] = std::max(m_hi[b], value);
+                        }
                     }
                 }
             }

@@ -32,7 +32,7 @@ private:
     const reg_value<uint32_t> m_ctrl, m_cycle_ps, m_latency;
     const reg_field<uint32_t> m_precision;
     const reg_field<bool> m_raytrace;
-    simulation m_own_sim;
+    simulation m_own_sim{simulation_config{1}}; // alone (a unit test): serial
     simulation* m_sim = &m_own_sim;
 };
 

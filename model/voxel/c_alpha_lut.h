@@ -52,7 +52,7 @@ private:
 
     std::vector<lut_entry> m_table; // ENTRIES entries, allocated when ENTRIES is written
     uint64_t m_table_version = 0;   // changes with every write to the table
-    simulation m_own_sim;
+    simulation m_own_sim{simulation_config{1}}; // alone (a unit test): serial
     simulation* m_sim = &m_own_sim;
 };
 

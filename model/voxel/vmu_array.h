@@ -64,7 +64,7 @@ private:
     const reg_field<uint32_t> m_memory;
     const reg_value<float> m_rt_delta;
     const reg_value<uint32_t> m_cycle_ps;
-    simulation m_own_sim;
+    simulation m_own_sim{simulation_config{1}}; // alone (a unit test): serial
     simulation* m_sim = &m_own_sim;
     bank_load m_load;
     uint64_t m_frame_stalls = 0; // stall cycles so far in this frame: they delay every later row

@@ -24,8 +24,8 @@ std::vector<uint8_t> sparse_volume(uint32_t nx, uint32_t ny, uint32_t nz, unsign
     struct ball {
         double x, y, z, r, peak;
     };
-    const ball balls[] = {{0.3, 0.35, 0.4, 0.14, 0.9}, {0.7, 0.6, 0.55, 0.11, 0.6},
-                          {0.45, 0.75, 0.2, 0.09, 1.0}};
+    const ball balls[] = {
+        {0.3, 0.35, 0.4, 0.14, 0.9}, {0.7, 0.6, 0.55, 0.11, 0.6}, {0.45, 0.75, 0.2, 0.09, 1.0}};
     const double top = bytes == 2 ? 65535.0 : 255.0;
     std::vector<uint8_t> v(static_cast<size_t>(nx) * ny * nz * bytes, 0);
     for (uint32_t z = 0; z < nz; ++z)
@@ -39,7 +39,8 @@ std::vector<uint8_t> sparse_volume(uint32_t nx, uint32_t ny, uint32_t nz, unsign
                     if (d < 1) f = std::max(f, b.peak * (1 - d * d));
                 }
                 const uint32_t q = static_cast<uint32_t>(std::lround(f * top));
-                const size_t i = (x + static_cast<size_t>(nx) * (y + static_cast<size_t>(ny) * z)) * bytes;
+                const size_t i =
+                    (x + static_cast<size_t>(nx) * (y + static_cast<size_t>(ny) * z)) * bytes;
                 v[i] = static_cast<uint8_t>(q);
                 if (bytes == 2) v[i + 1] = static_cast<uint8_t>(q >> 8);
             }
@@ -58,7 +59,7 @@ struct config {
     std::string name;
     scene s;
     extras x;
-    bool skips; // value-indexed volume rendering: empty bricks are left out
+    bool skips;             // value-indexed volume rendering: empty bricks are left out
     double max_share = 0.5; // then at most this share of the samples is computed
 };
 
@@ -176,7 +177,8 @@ result on_vp(const config& c, uint32_t threads, bool exhaustive, float early = 0
 result on_plain(const config& c, unsigned threads, bool exhaustive)
 {
     const rv::plain::volume_view v{{c.s.desc.nx, c.s.desc.ny, c.s.desc.nz},
-                                   c.s.desc.format == RV_VOXEL_U16 ? 2u : 1u, c.s.voxels.data()};
+                                   c.s.desc.format == RV_VOXEL_U16 ? 2u : 1u,
+                                   c.s.voxels.data()};
     auto settings = rv::plain::settings_from(c.s.view, c.s.mode);
     settings.cut_planes = rv::plain::planes_from(c.x.cuts.data(), c.x.cuts.size());
     rv::plain::set_section(settings, c.x.section);
@@ -232,7 +234,8 @@ TEST(AccelerationState, FollowsANewVolumeAndANewTable)
     // Another volume (the balls moved: bricks that were empty are not) and then another table
     // (the empty space no longer clear).
     config moved = c;
-    for (size_t i = 0; i + 997 < moved.s.voxels.size(); ++i) moved.s.voxels[i] = c.s.voxels[i + 997];
+    for (size_t i = 0; i + 997 < moved.s.voxels.size(); ++i)
+        moved.s.voxels[i] = c.s.voxels[i + 997];
     config retabled = moved;
     retabled.s.lut = ramp_lut(RV_LUT_ENTRIES_8BIT, 0.9f);
     retabled.s.lut[0].opacity = 0.01f;

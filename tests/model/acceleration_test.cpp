@@ -58,8 +58,8 @@ TEST(SparseTree, GivesTheFullTreesBitsForFloatDepthAndFixedPoint)
     for (const ray_case& rc : cases) {
         for (double share : shares) {
             for (const auto& range : alphas) {
-                const std::vector<ka> leaves =
-                    leaves_with_holes(static_cast<size_t>(rc.count), share, range[0], range[1], seed++);
+                const std::vector<ka> leaves = leaves_with_holes(static_cast<size_t>(rc.count),
+                                                                 share, range[0], range[1], seed++);
                 rv::eq::slice_range s{};
                 s.first = rc.first;
                 s.step = 1;
@@ -77,8 +77,8 @@ TEST(SparseTree, GivesTheFullTreesBitsForFloatDepthAndFixedPoint)
                 }
                 auto join = [](const auto& f, const auto& b) { return rv::eq::combine(f, b); };
                 std::vector<ka> scratch;
-                const ka dense = rv::eq::tree_composite(leaves.data(), s, rc.span,
-                                                        rv::eq::clear_leaf, scratch);
+                const ka dense =
+                    rv::eq::tree_composite(leaves.data(), s, rc.span, rv::eq::clear_leaf, scratch);
                 std::vector<uint32_t> p = pos;
                 std::vector<ka> k = kept;
                 const ka sparse = rv::eq::tree_reduce_sparse(p.data(), k.data(), k.size(),
@@ -122,7 +122,8 @@ TEST(SparseTree, TheCompileTimeFixedNodeIsTheRuntimeOne)
         const uint32_t one = (1u << bits) - 1;
         std::uniform_int_distribution<uint32_t> d(0, one);
         for (int i = 0; i < 20000; ++i) {
-            const rv::eq::ka_fixed f{d(rng), d(rng), d(rng), d(rng)}, b{d(rng), d(rng), d(rng), d(rng)};
+            const rv::eq::ka_fixed f{d(rng), d(rng), d(rng), d(rng)},
+                b{d(rng), d(rng), d(rng), d(rng)};
             const rv::eq::ka_fixed r = rv::eq::combine_fixed(f, b, one);
             const rv::eq::ka_fixed c = bits == 8    ? rv::eq::combine_fixed<255u>(f, b)
                                        : bits == 12 ? rv::eq::combine_fixed<4095u>(f, b)
