@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <iostream>
 #include <string>
 #include <utility>
@@ -41,6 +42,15 @@ double median(std::vector<double> v)
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// CPU time of the whole process (every thread), in seconds: on a shared machine it shows what a
+// frame cost even when other jobs took the cores from it.
+double process_cpu_seconds()
+{
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 } // namespace
 
 // The same frame through the virtual platform and through the plain renderer, several times.
@@ -50,7 +60,7 @@ int run_bench(const bench_options& opt)
     session m;
     double upload_ns = 0, lut_ns = 0;
     prepare(m, l, upload_ns, lut_ns);
-    std::vector<double> vp_times, plain_times;
+    std::vector<double> vp_times, plain_times, vp_cpu, plain_cpu;
     rv_frame_info info{};
     std::vector<float> vp_frame;
     const rv::plain::volume_view view{
@@ -69,11 +79,15 @@ int run_bench(const bench_options& opt)
     for (unsigned i = 0; i < opt.runs; ++i) {
         // Interleaved, so that a change in the machine's load affects both alike.
         auto t = clock_type::now();
+        double cpu = process_cpu_seconds();
         vp_frame = render_frame(m, l, info);
         vp_times.push_back(seconds_since(t));
+        vp_cpu.push_back(process_cpu_seconds() - cpu);
         t = clock_type::now();
+        cpu = process_cpu_seconds();
         plain = rv::plain::render(view, table, settings);
         plain_times.push_back(seconds_since(t));
+        plain_cpu.push_back(process_cpu_seconds() - cpu);
     }
     const bool same = vp_frame == plain.rgba;
     const double vp_s = median(vp_times), plain_s = median(plain_times);
@@ -97,6 +111,8 @@ int run_bench(const bench_options& opt)
         {"vp_seconds", vp_s},
         {"plain_seconds", plain_s},
         {"vp_over_plain", plain_s > 0 ? vp_s / plain_s : 0.0},
+        {"vp_cpu_seconds", median(vp_cpu)},
+        {"plain_cpu_seconds", median(plain_cpu)},
         {"vp_runs_seconds", vp_times},
         {"plain_runs_seconds", plain_times},
         {"vp_samples_per_second", vp_s > 0 ? info.samples / vp_s : 0.0},

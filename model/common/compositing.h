@@ -139,7 +139,9 @@ struct ka_fixed {
 inline uint32_t to_fixed(float x, uint32_t one)
 {
     const double v = std::clamp(static_cast<double>(x), 0.0, 1.0) * one;
-    return static_cast<uint32_t>(std::lround(v));
+    // Round half away from zero, as std::lround, without its call: v >= 0 is a float times a
+    // 16-bit integer, exact in a double's 53 bits, and so is v + 0.5; truncating it is lround.
+    return static_cast<uint32_t>(v + 0.5);
 }
 
 inline uint32_t mul_fixed(uint32_t a, uint32_t b, uint32_t one)

@@ -26,7 +26,9 @@ inline float bilinear(float v0, float v1, float v2, float v3, float fx, float fy
 // `voxel(iu, iv)` returns the slice's value at (iu, iv); nu, nv are the slice's sides.
 // ---------------------------------------------------------------------------------------------
 template <class Fetch>
-inline float slice_sample(const Fetch& voxel, double pu, double pv, int nu, int nv, bool continuous)
+// Forced inline: the beam's inner loop calls it for every sample.
+[[gnu::always_inline]] inline float slice_sample(const Fetch& voxel, double pu, double pv, int nu,
+                                                 int nv, bool continuous)
 {
     if (!continuous) {
         // The voxel whose cell [i, i+1) holds the point; the far face belongs to the last cell.

@@ -60,6 +60,30 @@ void classify_dense(const lut_config& c, const lut_table& table, ray_batch& batc
     }
 }
 
+// eq::lut_lookup's colour and transparency (not the refractive index), the transparency first:
+// false, with nothing else computed, when it is exactly 1.
+inline bool lookup_visible(const lut_table& t, float index, eq::lut_entry& e)
+{
+    const float top = static_cast<float>(t.count - 1);
+    const float x = std::clamp(index, 0.0f, top);
+    const size_t i0 = static_cast<size_t>(std::floor(x));
+    const size_t i1 = std::min(i0 + 1, t.count - 1);
+    const float f = x - static_cast<float>(i0);
+    const eq::lut_entry& a = t.entries[i0];
+    if (f == 0.0f) {
+        e = a;
+        return a.alpha != 1.0f;
+    }
+    const eq::lut_entry& b = t.entries[i1];
+    auto mix = [f](float p, float q) { return p + f * (q - p); };
+    e.alpha = mix(a.alpha, b.alpha);
+    if (e.alpha == 1.0f) return false;
+    e.r = mix(a.r, b.r);
+    e.g = mix(a.g, b.g);
+    e.b = mix(a.b, b.b);
+    return true;
+}
+
 bool is_clear(const eq::ka& k)
 {
     return std::memcmp(&k, &eq::clear_leaf, sizeof k) == 0;
@@ -85,8 +109,9 @@ void classify_compact(const lut_config& c, const lut_table& table, ray_batch& ba
     for (uint32_t k = 0; k < span_count; ++k) {
         const uint32_t end = spans[k].first + spans[k].count;
         for (uint32_t j = spans[k].first; j < end; ++j) {
-            eq::lut_entry e = table.lookup(eq::lut_index(c.by_difference, v, static_cast<int>(j)));
-            if (e.alpha == 1.0f) continue;
+            eq::lut_entry e;
+            if (!lookup_visible(table, eq::lut_index(c.by_difference, v, static_cast<int>(j)), e))
+                continue;
             if (c.opacity_correct) {
                 // eq::leaf_of(e, step), with the power of a repeated transparency reused.
                 if (e.alpha != last_alpha) {

@@ -149,19 +149,4 @@ void visibility::build(const brick_grid (&grid)[3], const table_summary& table,
     m_built = true;
 }
 
-bool visibility::query(const std::vector<uint32_t>& sat, unsigned axis, uint32_t layer, double u0,
-                       double u1, double v0, double v1) const
-{
-    const unsigned u = eq::slice_u(axis), v = eq::slice_v(axis);
-    const uint32_t nu = m_bricks[u], nv = m_bricks[v], w = nu + 1;
-    auto brick = [](double p, uint32_t n) {
-        const double b = std::floor(p * (1.0 / k_brick_side));
-        return !(b >= 0) ? 0u : b >= n ? n - 1 : static_cast<uint32_t>(b);
-    };
-    const uint32_t i0 = brick(u0, nu), i1 = brick(u1, nu) + 1;
-    const uint32_t j0 = brick(v0, nv), j1 = brick(v1, nv) + 1;
-    const uint32_t* s = sat.data() + static_cast<size_t>(layer) * w * (nv + 1);
-    return s[i1 + w * j1] - s[i0 + w * j1] - s[i1 + w * j0] + s[i0 + w * j0] != 0;
-}
-
 } // namespace rv::kernel

@@ -17,6 +17,7 @@
 #define RV_MODEL_KERNELS_OCCUPANCY_H
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <type_traits>
 #include <vector>
@@ -195,6 +196,21 @@ private:
     brick_grid m_grid[3]; // from each axis's banks
     visibility m_vis;
 };
+
+inline bool visibility::query(const std::vector<uint32_t>& sat, unsigned axis, uint32_t layer,
+                              double u0, double u1, double v0, double v1) const
+{
+    const unsigned u = eq::slice_u(axis), v = eq::slice_v(axis);
+    const uint32_t nu = m_bricks[u], nv = m_bricks[v], w = nu + 1;
+    auto brick = [](double p, uint32_t n) {
+        const double b = std::floor(p * (1.0 / k_brick_side));
+        return !(b >= 0) ? 0u : b >= n ? n - 1 : static_cast<uint32_t>(b);
+    };
+    const uint32_t i0 = brick(u0, nu), i1 = brick(u1, nu) + 1;
+    const uint32_t j0 = brick(v0, nv), j1 = brick(v1, nv) + 1;
+    const uint32_t* s = sat.data() + static_cast<size_t>(layer) * w * (nv + 1);
+    return s[i1 + w * j1] - s[i0 + w * j1] - s[i1 + w * j0] + s[i0 + w * j0] != 0;
+}
 
 template <class Banks>
 void brick_grid::build(const Banks& banks, unsigned axis, const executor& exec)

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <type_traits>
 
 #include "kernels/executor.h"
 #include "kernels/occupancy.h"
@@ -57,6 +58,47 @@ auto logged_fetch(const Banks& banks, const eq::slice_range& s, const Log& log)
         return banks.voxel(s.axis, static_cast<unsigned>(k), static_cast<uint32_t>(u),
                            static_cast<uint32_t>(v));
     };
+}
+
+// One slice of the banks as stored: voxel (u, v) at base + u su + v sv bytes. Banks that can
+// give it (Banks::slice(axis, k)) let the unlogged reads skip the per-voxel lookups.
+struct slice_ref {
+    const uint8_t* base;
+    size_t su, sv;
+    unsigned bytes;
+    uint32_t operator()(int u, int v) const
+    {
+        return decode_voxel(base + static_cast<size_t>(u) * su + static_cast<size_t>(v) * sv,
+                            bytes);
+    }
+};
+
+template <class B, class = void>
+struct has_slice : std::false_type {
+};
+template <class B>
+struct has_slice<B, std::void_t<decltype(std::declval<const B&>().slice(0u, 0u))>>
+    : std::true_type {
+};
+
+// Node k's sample of `ray` on its slice k, nothing logged: the beam's inner loop.
+template <class Banks>
+float slice_read(const Banks& banks, const ray_record& ray, int k, bool continuous)
+{
+    const eq::slice_range& s = ray.slices;
+    double pu, pv;
+    eq::slice_point(ray.geom, s, k, pu, pv);
+    const int nu = static_cast<int>(banks.dim(s.u)), nv = static_cast<int>(banks.dim(s.v));
+    if constexpr (has_slice<Banks>::value) {
+        return eq::slice_sample(banks.slice(s.axis, static_cast<unsigned>(k)), pu, pv, nu, nv,
+                                continuous);
+    } else {
+        const auto fetch = [&](int u, int v) {
+            return banks.voxel(s.axis, static_cast<unsigned>(k), static_cast<uint32_t>(u),
+                               static_cast<uint32_t>(v));
+        };
+        return eq::slice_sample(fetch, pu, pv, nu, nv, continuous);
+    }
 }
 
 // Node k's sample of `ray` (on its slice k), telling `log` the (x, y, z) of every voxel it reads.
@@ -132,12 +174,12 @@ void vmu_read_traced(const vmu_config& c, const Banks& banks, ray_batch& batch)
         int hit = -1;
         int j = 0;
         for (; j < s.count && hit < 0; ++j) {
-            main[j] = detail::slice_read(banks, ray, s.first + j * s.step, false, detail::no_log);
+            main[j] = detail::slice_read(banks, ray, s.first + j * s.step, false);
             if (rt::is_candidate(main, j, ray.candidates_from, c.rt_delta)) hit = j;
         }
         // One sample past the hit locates the surface between its two samples (rt::crossing).
         if (hit >= 0 && j < s.count) {
-            main[j] = detail::slice_read(banks, ray, s.first + j * s.step, false, detail::no_log);
+            main[j] = detail::slice_read(banks, ray, s.first + j * s.step, false);
             ++j;
         }
         ray.read_main = static_cast<uint32_t>(j);
@@ -223,8 +265,7 @@ void read_spans(const vmu_config& c, const Banks& banks, ray_batch& batch, ray_r
         if (!open) spans[span_count++] = sample_span{static_cast<uint32_t>(j), 0};
         open = true;
         for (; j < end; ++j) {
-            out[j] =
-                detail::slice_read(banks, ray, s.first + j * s.step, c.continuous, detail::no_log);
+            out[j] = detail::slice_read(banks, ray, s.first + j * s.step, c.continuous);
             ++spans[span_count - 1].count;
             ++computed;
             if (stop_early) {
@@ -296,8 +337,7 @@ void vmu_read(const vmu_config& c, const Banks& banks, bank_load& load, unsigned
                 float* out = batch.values.data() + ray.first_value;
                 for (int j = 0; j < s.count; ++j) {
                     // depth order: reversed for a negative direction
-                    out[j] = detail::slice_read(banks, ray, s.first + j * s.step, c.continuous,
-                                                detail::no_log);
+                    out[j] = detail::slice_read(banks, ray, s.first + j * s.step, c.continuous);
                 }
                 ray.computed = static_cast<uint32_t>(s.count);
             }

@@ -88,6 +88,14 @@ struct volume_banks {
     }
     uint32_t dim(unsigned a) const { return volume.dims[a]; }
     const volume_view& host_volume() const { return volume; } // kernel::occupancy builds from it
+    // Slice k of axis a, for the kernel's reads: the host order's strides.
+    kernel::detail::slice_ref slice(unsigned a, unsigned k) const
+    {
+        const size_t b = volume.voxel_bytes;
+        const size_t stride[3] = {b, b * volume.dims[0], b * volume.dims[0] * volume.dims[1]};
+        return {volume.data + k * stride[a], stride[eq::slice_u(a)], stride[eq::slice_v(a)],
+                volume.voxel_bytes};
+    }
 };
 
 // The units' configurations for these settings, as the SCU would write their registers.

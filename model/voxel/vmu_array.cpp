@@ -37,6 +37,23 @@ kernel::vmu_config vmu_array::config() const
     return c;
 }
 
+void vmu_array::refresh_slices(uint64_t volume)
+{
+    if (volume == m_slices_volume) return;
+    const size_t n = m_node_ptrs.size();
+    m_slices.resize(3 * n);
+    for (unsigned a = 0; a < 3; ++a) {
+        for (size_t k = 0; k < n; ++k) {
+            const vmu_node& node = *m_node_ptrs[k];
+            const unsigned bytes = node.voxel_bytes();
+            m_slices[a * n + k] = kernel::detail::slice_ref{
+                node.bank_data(static_cast<axis>(a)), bytes,
+                static_cast<size_t>(node.dim(static_cast<axis>(eq::slice_u(a)))) * bytes, bytes};
+        }
+    }
+    m_slices_volume = volume;
+}
+
 void vmu_array::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay)
 {
     ray_batch* batch = batch_of(gp);
@@ -45,7 +62,14 @@ void vmu_array::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& dela
         return;
     }
     kernel::vmu_config c = config();
-    const node_banks banks{m_node_ptrs.data()};
+    uint64_t volume = 0;
+    for (const vmu_node* n : m_node_ptrs) volume += n->writes();
+    refresh_slices(volume);
+    const vmu_node& first = *m_node_ptrs[0];
+    const node_banks banks{m_node_ptrs.data(),
+                           m_slices.data(),
+                           m_node_ptrs.size(),
+                           {first.dim(axis_x), first.dim(axis_y), first.dim(axis_z)}};
     // The simulator's acceleration (docs/design.md, "Simulation speed"): what the LUT's table
     // and the banks allow the functional model to leave out; nothing here changes the timing.
     const simulation_config& sim = m_sim->config();
@@ -55,8 +79,6 @@ void vmu_array::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& dela
     if (!sim.exhaustive) {
         c.fast = true;
         kernel::occupancy& occ = m_sim->occupancy();
-        uint64_t volume = 0;
-        for (const vmu_node* n : m_node_ptrs) volume += n->writes();
         c.skip = occ.prepare(banks, volume, m_sim->executor());
         c.early_termination = sim.early_termination;
         if (c.early_termination > 0.0f && occ.table().entries() != 0) {

@@ -42,24 +42,38 @@ private:
     // checked lookup.)
     struct node_banks {
         const vmu_node* const* nodes;
+        // Every node's slice of each axis (axis a, node k at a * node_count + k), in one array
+        // so that a read costs one lookup (see refresh_slices).
+        const kernel::detail::slice_ref* slices;
+        size_t node_count;
+        uint32_t dims[3]; // the volume's sides, as node 0 holds them
         // Forced inline: GCC keeps it out of line inside the large vmu_read, one call per voxel.
         [[gnu::always_inline]] uint32_t voxel(unsigned a, unsigned k, uint32_t u, uint32_t v) const
         {
             return nodes[k]->voxel(static_cast<axis>(a), u, v);
         }
-        uint32_t dim(unsigned a) const { return nodes[0]->dim(static_cast<axis>(a)); }
+        uint32_t dim(unsigned a) const { return dims[a]; }
         // Node k's slice of axis a as stored, for kernel::brick_grid.
         const uint8_t* slice_data(unsigned a, unsigned k) const
         {
             return nodes[k]->bank_data(static_cast<axis>(a));
         }
         unsigned voxel_bytes() const { return nodes[0]->voxel_bytes(); }
+        // Node k's slice of axis a for the kernel's reads (voxel (u, v) at u + n_u v).
+        const kernel::detail::slice_ref& slice(unsigned a, unsigned k) const
+        {
+            return slices[a * node_count + k];
+        }
     };
+    // The slices' table for the banks as they are now (after a new volume's configuration).
+    void refresh_slices(uint64_t volume);
 
     void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
 
     sc_core::sc_vector<vmu_node>& m_nodes;
     std::vector<const vmu_node*> m_node_ptrs; // the same nodes, for the kernel's reads
+    std::vector<kernel::detail::slice_ref> m_slices;
+    uint64_t m_slices_volume = UINT64_MAX; // the node writes the table was made after
     const reg_field<bool> m_continuous, m_account, m_raytrace;
     const reg_field<uint32_t> m_memory;
     const reg_value<float> m_rt_delta;

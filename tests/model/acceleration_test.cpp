@@ -2,6 +2,8 @@
 // The simulator's acceleration at the kernel level (docs/design.md, "Simulation speed"): the
 // sparse tree gives the full tree's bits whatever leaves are clear; the clear-entry ranges and
 // the visible slabs are conservative; the executor splits work without changing results.
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <random>
 #include <vector>
@@ -130,6 +132,32 @@ TEST(SparseTree, TheCompileTimeFixedNodeIsTheRuntimeOne)
                                                     : rv::eq::combine_fixed<65535u>(f, b);
             ASSERT_TRUE(same_bits(&r, &c, sizeof r)) << bits << " bits";
         }
+    }
+}
+
+TEST(FixedPoint, QuantisingWithoutLroundGivesLroundsSteps)
+{
+    // Every float in [0, 1] whose step is near a rounding tie, and a spread of the others.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> any(0.0f, 1.0f);
+    for (unsigned bits : {8u, 12u, 16u}) {
+        const uint32_t one = (1u << bits) - 1;
+        for (uint32_t q = 0; q <= one; ++q) {
+            const float tie = (static_cast<float>(q) + 0.5f) / static_cast<float>(one);
+            float x = tie;
+            for (int i = 0; i < 8; ++i) x = std::nextafter(x, 0.0f);
+            for (int i = 0; i < 16; ++i, x = std::nextafter(x, 2.0f)) {
+                const long want = std::lround(std::clamp(static_cast<double>(x), 0.0, 1.0) * one);
+                ASSERT_EQ(rv::eq::to_fixed(x, one), static_cast<uint32_t>(want)) << x;
+            }
+        }
+        for (int i = 0; i < 100000; ++i) {
+            const float x = any(rng);
+            ASSERT_EQ(rv::eq::to_fixed(x, one),
+                      static_cast<uint32_t>(std::lround(static_cast<double>(x) * one)));
+        }
+        EXPECT_EQ(rv::eq::to_fixed(-0.5f, one), 0u);
+        EXPECT_EQ(rv::eq::to_fixed(3.0f, one), one);
     }
 }
 
