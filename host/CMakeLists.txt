@@ -15,7 +15,7 @@ target_link_libraries(revolver_host
 add_executable(revolver revolver/main.cpp revolver/session.cpp revolver/atomic_outputs.cpp
     revolver/report.cpp revolver/scene_frames.cpp revolver/render_commands.cpp
     revolver/bench_commands.cpp revolver/paper_table_command.cpp revolver/reference_commands.cpp
-    revolver/data_commands.cpp)
+    revolver/data_commands.cpp revolver/export_command.cpp)
 target_link_libraries(revolver PRIVATE revolver_host revolver_driver revolver_vp
     revolver_plain revolver_reference revolver_warnings CLI11::CLI11 nlohmann_json::nlohmann_json
     glm::glm)

@@ -95,6 +95,13 @@ struct upload_options {
 };
 int run_upload(const upload_options& opt);
 
+// export_command.cpp: a scene's volume and settings as the driver takes them, for other renderers.
+struct export_options {
+    scene_options scene;
+    std::string volume_path, setup_path;
+};
+int run_export(const export_options& opt);
+
 } // namespace rv::cli
 
 #endif

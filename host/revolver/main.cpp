@@ -152,6 +152,14 @@ int main(int argc, char** argv)
     orbit->add_option("--delay-ms", ob.delay_ms, "GIF delay between frames")
         ->check(CLI::Range(10u, 10000u));
 
+    export_options ex;
+    CLI::App* exporter = app.add_subcommand(
+        "export", "Write a scene's volume (NRRD, as the machine receives it) and what the driver "
+                  "is given for it (view, mode, sampled LUT: JSON), for other renderers");
+    add_scene_options(exporter, ex.scene);
+    exporter->add_option("--volume", ex.volume_path, "Write the volume here (NRRD)");
+    exporter->add_option("--setup", ex.setup_path, "Write the driver's settings here (JSON)");
+
     CLI::App* default_scene = app.add_subcommand(
         "default-scene", "Print the built-in default scene as a scene file to start from");
 
@@ -174,6 +182,7 @@ int main(int argc, char** argv)
         if (orbit->parsed()) return run_orbit(ob);
         if (resample->parsed()) return run_resample(rs);
         if (default_scene->parsed()) return run_default_scene();
+        if (exporter->parsed()) return run_export(ex);
     } catch (const std::exception& e) {
         std::cerr << "revolver: " << e.what() << '\n';
         return 1;

@@ -196,10 +196,9 @@ void write_nrrd(const std::string& path, const volume& v)
     const char* type = v.file_type == voxel_type::u8    ? "uchar"
                        : v.file_type == voxel_type::u16 ? "ushort"
                                                         : "short";
-    f << "NRRD0004\n# written by revolver resample\ntype: " << type
-      << "\ndimension: 3\nsizes: " << v.dims[0] << ' ' << v.dims[1] << ' ' << v.dims[2]
-      << "\nspacings: " << v.spacing[0] << ' ' << v.spacing[1] << ' ' << v.spacing[2]
-      << "\nencoding: raw\nendian: little\n\n";
+    f << "NRRD0004\n# written by revolver\ntype: " << type << "\ndimension: 3\nsizes: " << v.dims[0]
+      << ' ' << v.dims[1] << ' ' << v.dims[2] << "\nspacings: " << v.spacing[0] << ' '
+      << v.spacing[1] << ' ' << v.spacing[2] << "\nencoding: raw\nendian: little\n\n";
     if (v.file_type == voxel_type::i16) {
         // Back from the machine's offset storage to the file's signed values.
         std::vector<uint8_t> raw(v.voxels);

@@ -18,67 +18,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "host/cli_fixture.h"
+
 namespace {
 
-namespace fs = std::filesystem;
-using nlohmann::json;
-
-class Cli : public testing::Test {
-protected:
-    void SetUp() override
-    {
-        m_dir = fs::temp_directory_path() /
-                ("rv_cli_" + std::to_string(::getpid()) + "_" +
-                 testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(m_dir);
-    }
-    void TearDown() override { fs::remove_all(m_dir); }
-
-    static json small_scene()
-    {
-        return json::parse(R"({
-            "volume": {"phantom": "shepp-logan", "dims": [24, 20, 16]},
-            "model": "continuous",
-            "lut": {"points": [[0, 0, 0, 0, 0], [255, 1, 0.9, 0.8, 0.2]]},
-            "camera": {"eye": [36, -16, 22], "center": [12, 10, 8], "up": [0, 0, 1],
-                       "fov_deg": 40, "width": 20, "height": 16}
-        })");
-    }
-    std::string path(const std::string& name) const { return (m_dir / name).string(); }
-    std::string write_scene(const std::string& name, const std::string& text)
-    {
-        std::ofstream(path(name)) << text;
-        return path(name);
-    }
-    // Runs revolver with `args`; returns the exit code, stderr in m_err.
-    int run(const std::string& args)
-    {
-        const std::string cmd = std::string(RV_REVOLVER_EXE) + " " + args + " > " +
-                                path("stdout.txt") + " 2> " + path("stderr.txt");
-        const int status = std::system(cmd.c_str());
-        std::ifstream e(path("stderr.txt"));
-        std::stringstream s;
-        s << e.rdbuf();
-        m_err = s.str();
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    }
-    // A failing render: exit 1, the message names `needle`, no output (not even partial).
-    void expect_failure(const std::string& scene_path, const std::string& needle)
-    {
-        const std::string out = path("out.exr"), png = path("out.png"), rep = path("r.json");
-        EXPECT_EQ(run("render " + scene_path + " -o " + out + " --png " + png + " --report " + rep),
-                  1)
-            << m_err;
-        EXPECT_NE(m_err.find(needle), std::string::npos) << "stderr: " << m_err;
-        for (const auto& entry : fs::directory_iterator(m_dir)) {
-            const std::string name = entry.path().filename().string();
-            EXPECT_TRUE(name.find("out.") != 0 && name.find("r.json") != 0)
-                << "left behind: " << name;
-        }
-    }
-    fs::path m_dir;
-    std::string m_err;
-};
+using namespace rv_test_cli;
 
 TEST_F(Cli, RendersASceneWithEveryOutput)
 {
