@@ -27,9 +27,9 @@ TEST_F(Cli, ExportWritesTheVolumeAndTheDriversSetup)
     json d = small_scene();
     d["datapath"] = {{"opacity_correction", true}};
     const std::string scene = write_scene("s.json", d.dump());
-    ASSERT_EQ(run("export " + scene + " --volume " + path("v.nrrd") + " --setup " +
-                  path("setup.json")),
-              0)
+    ASSERT_EQ(
+        run("export " + scene + " --volume " + path("v.nrrd") + " --setup " + path("setup.json")),
+        0)
         << m_err;
 
     // The same scene reading the exported file renders the same pixels.
