@@ -1,6 +1,7 @@
 # The host library: scenes (the top level; the volume and LUT; the camera and mode), volume
 # files (one source per format), phantoms, images.
-add_library(revolver_host STATIC revolver/phantom.cpp revolver/image_writer.cpp
+add_library(revolver_host STATIC revolver/phantom.cpp revolver/phantom_shepp_logan.cpp
+    revolver/image_writer.cpp
     revolver/volume_io.cpp revolver/volume_file_support.cpp revolver/volume_raw.cpp
     revolver/volume_nrrd.cpp revolver/volume_nifti.cpp revolver/volume_metaimage.cpp
     revolver/volume_transforms.cpp revolver/scene.cpp revolver/scene_volume.cpp
