@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Generated test volumes but Shepp-Logan (phantom_shepp_logan.cpp): balls, shells, the glass
-// ball (phantom.h).
+// ball, blobs in a shell, the empty volume (phantom.h).
 #include "phantom.h"
 
 #include <algorithm>
@@ -106,6 +106,79 @@ std::vector<uint8_t> glass_ball(uint32_t nx, uint32_t ny, uint32_t nz)
         const double pattern = wave_x[i] * wave_z[k];
         return fade * (60.0 + 40.0 * pattern);
     });
+}
+
+namespace {
+
+// The voxel indices [lo, hi) of a row whose centres (i + 0.5) lie within `radius` of a point at
+// x = cx, rho2 being the squared distance of the row from the point: the chord.
+void chord(double cx, double radius, double rho2, uint32_t nx, uint32_t& lo, uint32_t& hi)
+{
+    lo = hi = 0;
+    if (rho2 >= radius * radius) return;
+    const double h = std::sqrt(radius * radius - rho2);
+    lo = static_cast<uint32_t>(std::clamp(std::ceil(cx - h - 0.5), 0.0, double(nx)));
+    hi = static_cast<uint32_t>(std::clamp(std::floor(cx + h - 0.5) + 1, double(lo), double(nx)));
+}
+
+struct blob {
+    double x, y, z; // centre, from the volume's centre, in units of the smallest side n
+    double radius;  // in units of n
+    double value;
+};
+
+// Six balls inside the shell (each within 0.39 n of the centre; no two overlap), one value each.
+constexpr blob k_blobs[] = {
+    {-0.17, -0.09, 0.06, 0.14, 200}, {0.17, -0.11, -0.07, 0.13, 160},
+    {0.03, 0.19, 0.10, 0.12, 120},   {-0.09, 0.13, -0.19, 0.11, 90},
+    {0.16, 0.05, 0.24, 0.09, 180},   {0.02, -0.06, -0.27, 0.10, 60},
+};
+
+} // namespace
+
+std::vector<uint8_t> blobs_in_shell(uint32_t nx, uint32_t ny, uint32_t nz)
+{
+    const double n = std::min({nx, ny, nz});
+    const double cx = nx / 2.0, cy = ny / 2.0, cz = nz / 2.0;
+    const double shell_radius = 0.42 * n, half_thickness = n / 80.0, shell_value = 140.0;
+    const double soft = std::max(2.0, n / 16.0);
+    std::vector<uint8_t> v(static_cast<size_t>(nx) * ny * nz, 0);
+    // Row by row, each object only over its chord of the row: 90 % of the volume stays 0.
+    for (uint32_t k = 0; k < nz; ++k) {
+        for (uint32_t j = 0; j < ny; ++j) {
+            uint8_t* row = &v[static_cast<size_t>(nx) * (j + static_cast<size_t>(ny) * k)];
+            const double dy = j + 0.5 - cy, dz = k + 0.5 - cz;
+            uint32_t lo = 0, hi = 0;
+            // The shell's edge voxels hold their share inside it (a one-voxel partial-volume
+            // ramp), so it has no terraces.
+            chord(cx, shell_radius + half_thickness + 0.5, dy * dy + dz * dz, nx, lo, hi);
+            for (uint32_t i = lo; i < hi; ++i) {
+                const double dx = i + 0.5 - cx;
+                const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+                const double share =
+                    std::clamp(half_thickness + 0.5 - std::abs(d - shell_radius), 0.0, 1.0);
+                row[i] = round_byte(shell_value * share);
+            }
+            // The blobs: full value inside, falling linearly to 0 over `soft` voxels at the rim.
+            for (const blob& b : k_blobs) {
+                const double bx = cx + b.x * n, by = dy - b.y * n, bz = dz - b.z * n;
+                const double radius = b.radius * n;
+                chord(bx, radius, by * by + bz * bz, nx, lo, hi);
+                for (uint32_t i = lo; i < hi; ++i) {
+                    const double dx = i + 0.5 - bx;
+                    const double d = std::sqrt(dx * dx + by * by + bz * bz);
+                    const double f = std::clamp((radius - d) / soft, 0.0, 1.0);
+                    row[i] = std::max(row[i], round_byte(b.value * f));
+                }
+            }
+        }
+    }
+    return v;
+}
+
+std::vector<uint8_t> empty_volume(uint32_t nx, uint32_t ny, uint32_t nz)
+{
+    return std::vector<uint8_t>(static_cast<size_t>(nx) * ny * nz, 0);
 }
 
 } // namespace rv::host

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The 3D Shepp-Logan head phantom, generated in code.
+// Generated test volumes: the 3D Shepp-Logan head phantom, balls, shells, blobs, the empty volume.
 #ifndef RV_HOST_PHANTOM_H
 #define RV_HOST_PHANTOM_H
 
@@ -11,7 +11,6 @@ namespace rv::host {
 // nx x ny x nz uint8 voxels, x fastest. The ten ellipsoids of the 3D Shepp-Logan table (Kak &
 // Slaney's geometry) with the higher-contrast "modified" intensities of Toft, mapped 0..1 ->
 // 0..255: skull 255, brain 51, ventricles 0, small features 76.
-// The 3D Shepp-Logan head phantom (modified intensities), scaled to 0..255.
 std::vector<uint8_t> shepp_logan(uint32_t nx, uint32_t ny, uint32_t nz);
 // A ball of linearly falling value: 255 at the centre, 128 at 0.4 of the smallest side.
 std::vector<uint8_t> radial_ball(uint32_t nx, uint32_t ny, uint32_t nz);
@@ -25,6 +24,14 @@ std::vector<uint8_t> nested_shells(uint32_t nx, uint32_t ny, uint32_t nz);
 // cloud's values change by less than 50 per voxel for n >= 64, so a delta of 100 finds only the
 // glass.
 std::vector<uint8_t> glass_ball(uint32_t nx, uint32_t ny, uint32_t nz);
+// Translucent blobs in a thin shell, for benchmarks against other renderers: a spherical shell
+// about the volume's centre (mid radius 0.42 n, n the smallest side, thickness n / 40, value 140,
+// its edge voxels holding their share) around six balls of values 60, 90, 120, 160, 180 and 200
+// (radii 0.09 n .. 0.14 n, each falling linearly to 0 over its outer max(2, n / 16) voxels); 0
+// everywhere else. About 10 % of the voxels are not 0.
+std::vector<uint8_t> blobs_in_shell(uint32_t nx, uint32_t ny, uint32_t nz);
+// Every voxel 0: the renderer's fixed cost, with nothing to composite.
+std::vector<uint8_t> empty_volume(uint32_t nx, uint32_t ny, uint32_t nz);
 
 } // namespace rv::host
 

@@ -39,8 +39,8 @@ void read_volume(const reader& r, const std::string& base_dir, scene& s)
     if (r.has("phantom") == r.has("file")) r.fail("give either \"file\" or \"phantom\"");
     if (r.has("phantom")) {
         s.volume_source = scene::source::phantom;
-        s.phantom =
-            r.text("phantom", {"shepp-logan", "radial-ball", "nested-shells", "glass-ball"});
+        s.phantom = r.text("phantom", {"shepp-logan", "radial-ball", "nested-shells", "glass-ball",
+                                       "blobs-in-shell", "empty"});
         s.dims = r.dims("dims");
         if (r.has("type") && r.text("type") != "uint8") r.fail("a phantom is uint8", "type");
         return;
@@ -105,10 +105,12 @@ static volume load_unwindowed(const scene& s)
     }
     volume v;
     v.dims = s.dims;
-    v.voxels = s.phantom == "radial-ball"     ? radial_ball(s.dims[0], s.dims[1], s.dims[2])
-               : s.phantom == "nested-shells" ? nested_shells(s.dims[0], s.dims[1], s.dims[2])
-               : s.phantom == "glass-ball"    ? glass_ball(s.dims[0], s.dims[1], s.dims[2])
-                                              : shepp_logan(s.dims[0], s.dims[1], s.dims[2]);
+    v.voxels = s.phantom == "radial-ball"      ? radial_ball(s.dims[0], s.dims[1], s.dims[2])
+               : s.phantom == "nested-shells"  ? nested_shells(s.dims[0], s.dims[1], s.dims[2])
+               : s.phantom == "glass-ball"     ? glass_ball(s.dims[0], s.dims[1], s.dims[2])
+               : s.phantom == "blobs-in-shell" ? blobs_in_shell(s.dims[0], s.dims[1], s.dims[2])
+               : s.phantom == "empty"          ? empty_volume(s.dims[0], s.dims[1], s.dims[2])
+                                               : shepp_logan(s.dims[0], s.dims[1], s.dims[2]);
     v.format = "phantom";
     return v;
 }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The generated phantoms: pinned checksums (the generators were rewritten for speed and must stay
 // byte-identical), and blobs-in-shell's share of non-zero voxels, symmetry and determinism.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -12,7 +14,8 @@
 
 namespace {
 
-
+using rv::host::blobs_in_shell;
+using rv::host::empty_volume;
 using rv::host::glass_ball;
 using rv::host::nested_shells;
 using rv::host::radial_ball;
@@ -64,6 +67,57 @@ TEST(Phantom, GeneratorsStayByteIdenticalToTheOriginalCode)
         ASSERT_EQ(v.size(), size_t{c.nx} * c.ny * c.nz);
         EXPECT_EQ(hex(fnv1a(v)), c.checksum) << c.name << " " << c.nx << "x" << c.ny << "x" << c.nz;
     }
+}
+
+// Pinned when the phantom was made: the benchmark scenes and their figures depend on it.
+TEST(Phantom, BlobsInShellStaysAsPinned)
+{
+    EXPECT_EQ(hex(fnv1a(blobs_in_shell(37, 41, 29))), "63b0a4ed0f60db2b");
+    EXPECT_EQ(hex(fnv1a(blobs_in_shell(100, 64, 130))), "af43d1c5ee0d7854");
+}
+
+TEST(Phantom, BlobsInShellIsATenthNonZeroSymmetricAndDeterministic)
+{
+    const uint32_t n = 128;
+    const std::vector<uint8_t> v = blobs_in_shell(n, n, n);
+    EXPECT_EQ(v, blobs_in_shell(n, n, n));
+    auto at = [&](uint32_t i, uint32_t j, uint32_t k) { return v[i + n * (j + size_t{n} * k)]; };
+    size_t non_zero = 0;
+    uint8_t largest = 0;
+    for (uint8_t x : v) {
+        non_zero += x != 0;
+        largest = std::max(largest, x);
+    }
+    const double share = static_cast<double>(non_zero) / v.size();
+    EXPECT_GT(share, 0.08);
+    EXPECT_LT(share, 0.13);
+    EXPECT_EQ(largest, 200) << "the brightest blob's core";
+    EXPECT_EQ(at(0, 0, 0), 0) << "empty outside the shell";
+    // The shell alone beyond 0.40 n from the centre (no blob reaches past 0.39 n): mirror
+    // symmetric about the three centre planes, and 140 on its mid radius along each axis.
+    for (uint32_t k = 0; k < n; ++k) {
+        for (uint32_t j = 0; j < n; ++j) {
+            for (uint32_t i = 0; i < n; ++i) {
+                const double dx = i + 0.5 - n / 2.0, dy = j + 0.5 - n / 2.0, dz = k + 0.5 - n / 2.0;
+                if (std::sqrt(dx * dx + dy * dy + dz * dz) <= 0.40 * n) continue;
+                const uint8_t x = at(i, j, k);
+                ASSERT_EQ(x, at(n - 1 - i, j, k)) << i << " " << j << " " << k;
+                ASSERT_EQ(x, at(i, n - 1 - j, k)) << i << " " << j << " " << k;
+                ASSERT_EQ(x, at(i, j, n - 1 - k)) << i << " " << j << " " << k;
+                ASSERT_TRUE(x == 0 || (x <= 140)) << "only the shell out here";
+            }
+        }
+    }
+    const uint32_t mid = static_cast<uint32_t>(n / 2 + 0.42 * n); // the voxel on the mid radius
+    EXPECT_EQ(at(mid, n / 2, n / 2), 140);
+    EXPECT_EQ(at(n / 2, mid, n / 2), 140);
+    EXPECT_EQ(at(n / 2, n / 2, mid), 140);
+}
+
+TEST(Phantom, EmptyIsAllZero)
+{
+    const std::vector<uint8_t> v = empty_volume(7, 5, 3);
+    EXPECT_EQ(v, std::vector<uint8_t>(7 * 5 * 3, 0));
 }
 
 } // namespace
