@@ -25,9 +25,14 @@ int run_render(const render_options& opt)
     render_figures figures;
     figures.wall_start = clock_type::now();
     const loaded_scene l = load(opt.scene);
+    figures.load_wall_seconds = seconds_since(figures.wall_start);
+    auto phase_start = clock_type::now();
     session m;
+    figures.platform_wall_seconds = seconds_since(phase_start);
     if (!opt.trace_path.empty()) rv_vp_trace_start(m.vp());
+    phase_start = clock_type::now();
     prepare(m, l, figures.upload_ns, figures.lut_ns);
+    figures.upload_wall_seconds = seconds_since(phase_start);
     figures.counts_before = unit_counts(m.vp());
     const auto render_start = clock_type::now();
     rv_frame_info info{};
@@ -35,6 +40,7 @@ int run_render(const render_options& opt)
     figures.render_wall_seconds = seconds_since(render_start);
     figures.counts_after = unit_counts(m.vp());
 
+    phase_start = clock_type::now();
     output_set out;
     const uint32_t w = l.s.view.width, h = l.s.view.height;
     rv::host::write_exr(out.temp_for(opt.exr_path), frame, w, h,
@@ -47,6 +53,7 @@ int run_render(const render_options& opt)
         rv_vp_trace_write(m.vp(), out.temp_for(opt.trace_path).c_str()) != 0) {
         throw run_error("cannot write the trace " + opt.trace_path);
     }
+    figures.output_wall_seconds = seconds_since(phase_start);
     write_report(out, render_report(l, info, figures), opt.report_path);
     return 0;
 }

@@ -81,6 +81,12 @@ nlohmann::json render_report(const loaded_scene& l, const rv_frame_info& info,
         {"transactions", count_difference(figures.counts_before, figures.counts_after)},
         {"transactions_total", count_difference({}, figures.counts_after)},
         {"render_wall_seconds", figures.render_wall_seconds},
+        {"wall_phases_seconds",
+         {{"load", figures.load_wall_seconds},
+          {"platform", figures.platform_wall_seconds},
+          {"upload", figures.upload_wall_seconds},
+          {"render", figures.render_wall_seconds},
+          {"outputs", figures.output_wall_seconds}}},
         {"wall_seconds", seconds_since(figures.wall_start)},
     };
     if (l.s.mode.raytrace) {

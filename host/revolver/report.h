@@ -30,6 +30,11 @@ struct render_figures {
     double upload_ns = 0, lut_ns = 0;
     transaction_counts counts_before, counts_after; // around the frame
     double render_wall_seconds = 0;
+    // The rest of the run's wall time, phase by phase (where a whole command's time goes): the
+    // scene and its volume read or generated, the platform built, the volume, LUT and settings
+    // sent through the driver, the image files written.
+    double load_wall_seconds = 0, platform_wall_seconds = 0, upload_wall_seconds = 0,
+           output_wall_seconds = 0;
     clock_type::time_point wall_start; // of the whole run
 };
 // The render report; its "wall_seconds" is the time since figures.wall_start.

@@ -38,9 +38,13 @@ TEST_F(Cli, RendersASceneWithEveryOutput)
     const json report = json::parse(std::ifstream(path("r.json")));
     for (const char* key :
          {"mode", "model", "simulated_ns", "upload_ns", "lut_load_ns", "wall_seconds", "rays",
-          "samples", "machine_cycle_ns", "transactions"}) {
+          "samples", "machine_cycle_ns", "transactions", "wall_phases_seconds"}) {
         EXPECT_TRUE(report.contains(key)) << key;
     }
+    double phases = 0;
+    for (const char* phase : {"load", "platform", "upload", "render", "outputs"})
+        phases += report["wall_phases_seconds"][phase].get<double>();
+    EXPECT_LE(phases, report["wall_seconds"].get<double>()) << "the phases are parts of the run";
     EXPECT_EQ(report["mode"], "volume");
     EXPECT_EQ(report["model"], "continuous");
     EXPECT_EQ(report["rays"], 20 * 16);
