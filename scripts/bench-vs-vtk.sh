@@ -11,21 +11,28 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -x build/host/revolver ] || { echo "bench-vs-vtk: build first (scripts/run-main.sh)" >&2; exit 1; }
 
-missing=()
-for p in libegl1 libegl-mesa0 libgl1-mesa-dri libgbm1; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]} > 0)); then
-    SUDO=""
-    if [ "$(id -u)" != 0 ]; then SUDO=sudo; fi
-    $SUDO apt-get update -q
-    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
-fi
+# Debian packages, installed only when missing.
+apt_install() {
+    local missing=() p
+    for p in "$@"; do
+        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+    done
+    ((${#missing[@]} > 0)) || return 0
+    local sudo_cmd=()
+    if [ "$(id -u)" != 0 ]; then sudo_cmd=(sudo); fi
+    "${sudo_cmd[@]}" apt-get update -q
+    DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+# EGL on Mesa's software rasteriser, for VTK's offscreen window.
+apt_install libegl1 libegl-mesa0 libgl1-mesa-dri libgbm1
 bash scripts/ensure-matplotlib.sh
 
 venv=build/venv-vtk
 if ! "$venv/bin/python" -c "import vtk, numpy" 2>/dev/null; then
     python=$(command -v python3.11 || command -v python3)
+    # Debian's own Python makes virtual environments only with its venv package.
+    "$python" -c "import ensurepip" 2>/dev/null || apt_install python3-venv
+    rm -rf "$venv"
     "$python" -m venv "$venv"
     "$venv/bin/pip" install -q --upgrade pip
     "$venv/bin/pip" install -q vtk numpy

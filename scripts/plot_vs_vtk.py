@@ -53,16 +53,19 @@ def views(work, png, scene="blobs-in-shell-256"):
     return True
 
 
+def error(rmse, psnr):
+    return "0 (identical)" if float(rmse) == 0 else f"{float(rmse):.4f} ({float(psnr):.1f} dB)"
+
+
 def markdown(rows):
     out = ["| scene | volume | pair (VP model / VTK interpolation) | VTK s/frame | VP s/frame | VP / VTK | "
-           "VTK RMSE (PSNR) | VP RMSE (PSNR) | VP vs VTK RMSE |",
-           "|---|---|---|---|---|---|---|---|---|"]
+           "VTK RMSE (PSNR) | VP RMSE (PSNR) | VP vs VTK RMSE | VP threads |",
+           "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         out.append(f'| {r["scene"]} | {r["dims"]} | {r["pair"]} | {float(r["vtk_seconds"]):.3f} | '
                    f'{float(r["vp_seconds"]):.3f} | {float(r["vp_over_vtk"]):.1f} | '
-                   f'{float(r["vtk_rmse"]):.4f} ({float(r["vtk_psnr_db"]):.1f} dB) | '
-                   f'{float(r["vp_rmse"]):.4f} ({float(r["vp_psnr_db"]):.1f} dB) | '
-                   f'{float(r["vp_vs_vtk_rmse"]):.4f} |')
+                   f'{error(r["vtk_rmse"], r["vtk_psnr_db"])} | {error(r["vp_rmse"], r["vp_psnr_db"])} | '
+                   f'{float(r["vp_vs_vtk_rmse"]):.4f} | {r["vp_threads"]} |')
     return "\n".join(out)
 
 
