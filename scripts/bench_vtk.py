@@ -34,7 +34,7 @@ CATALOGUE = [
 ]
 PAIRS = [("discrete", "nearest"), ("continuous", "linear")]
 COLUMNS = ["scene", "dims", "image", "pair", "vtk_seconds", "vp_seconds", "plain_seconds",
-           "vp_over_vtk", "vtk_threads", "vp_threads", "samples", "vtk_rmse", "vtk_psnr_db",
+           "vp_over_vtk", "vtk_threads", "vp_threads", "samples", "vp_computed_samples", "vtk_rmse", "vtk_psnr_db",
            "vp_rmse", "vp_psnr_db", "vp_vs_vtk_rmse", "reference_step"]
 
 
@@ -65,6 +65,8 @@ class Revolver:
         return {"vp": d.get("vp_seconds", d.get("vp_median_seconds")),
                 "plain": d.get("plain_seconds", d.get("plain_median_seconds")),
                 "threads": d.get("threads", 1), "samples": d.get("samples"),
+                # the samples the simulator computed, where it skips what cannot change the image
+                "computed": d.get("computed_samples", ""),
                 "same": d.get("same_image")}
 
     def rmse(self, a, b):
@@ -132,6 +134,7 @@ def measure(rv, name, scene, args, work):
             "vtk_seconds": f"{vtk_s:.4f}", "vp_seconds": f"{vp['vp']:.4f}",
             "plain_seconds": f"{vp['plain']:.4f}", "vp_over_vtk": f"{vp['vp'] / vtk_s:.2f}",
             "vtk_threads": args.threads, "vp_threads": vp["threads"], "samples": vp["samples"],
+            "vp_computed_samples": vp["computed"],
             "vtk_rmse": f"{vtk_e:.5f}", "vtk_psnr_db": f"{vtk_render.psnr(vtk_e):.2f}",
             "vp_rmse": f"{vp_e:.5f}", "vp_psnr_db": f"{vtk_render.psnr(vp_e):.2f}",
             "vp_vs_vtk_rmse": f"{rv.rmse(f'{stem}-vp.exr', f'{stem}-vtk.exr'):.5f}",
