@@ -1,6 +1,7 @@
 # The host library: scenes (the top level; the volume and LUT; the camera and mode), volume
 # files (one source per format), phantoms, images.
-add_library(revolver_host STATIC revolver/phantom.cpp revolver/image_writer.cpp
+add_library(revolver_host STATIC revolver/phantom.cpp revolver/phantom_shepp_logan.cpp
+    revolver/image_writer.cpp
     revolver/volume_io.cpp revolver/volume_file_support.cpp revolver/volume_raw.cpp
     revolver/volume_nrrd.cpp revolver/volume_nifti.cpp revolver/volume_metaimage.cpp
     revolver/volume_transforms.cpp revolver/scene.cpp revolver/scene_volume.cpp
@@ -15,7 +16,7 @@ target_link_libraries(revolver_host
 add_executable(revolver revolver/main.cpp revolver/session.cpp revolver/atomic_outputs.cpp
     revolver/report.cpp revolver/scene_frames.cpp revolver/render_commands.cpp
     revolver/bench_commands.cpp revolver/paper_table_command.cpp revolver/reference_commands.cpp
-    revolver/data_commands.cpp)
+    revolver/data_commands.cpp revolver/export_command.cpp)
 target_link_libraries(revolver PRIVATE revolver_host revolver_driver revolver_vp
     revolver_plain revolver_reference revolver_warnings CLI11::CLI11 nlohmann_json::nlohmann_json
     glm::glm)
