@@ -35,7 +35,8 @@ CATALOGUE = [
 PAIRS = [("discrete", "nearest"), ("continuous", "linear")]
 COLUMNS = ["scene", "dims", "image", "pair", "vtk_seconds", "vp_seconds", "plain_seconds",
            "vp_over_vtk", "vtk_threads", "vp_threads", "samples", "vp_computed_samples", "vtk_rmse", "vtk_psnr_db",
-           "vp_rmse", "vp_psnr_db", "vp_vs_vtk_rmse", "reference_step"]
+           "vp_rmse", "vp_psnr_db", "vp_vs_vtk_rmse", "reference_step", "early_termination",
+           "vp_et_seconds", "vp_et_rmse"]
 
 
 def log(text):
@@ -46,7 +47,8 @@ class Revolver:
     def __init__(self, exe):
         self.exe = str(exe)
         help_text = self.run("bench", "frame", "--help")
-        self.bench_flags = [f for f in ("--json", "--threads") if f in help_text]
+        self.bench_flags = [f for f in ("--json", "--threads", "--early-termination")
+                            if f in help_text]
 
     def run(self, *args):
         done = subprocess.run([self.exe, *map(str, args)], capture_output=True, text=True)
@@ -54,8 +56,8 @@ class Revolver:
             raise RuntimeError(f"revolver {' '.join(map(str, args))}: {done.stderr.strip()}")
         return done.stdout
 
-    def bench(self, scene, model, runs, threads):
-        args = ["bench", "frame", scene, "--model", model, "--runs", runs]
+    def bench(self, scene, model, runs, threads, extra=()):
+        args = ["bench", "frame", scene, "--model", model, "--runs", runs, *extra]
         if "--json" in self.bench_flags:
             args.append("--json")
         if "--threads" in self.bench_flags:
@@ -126,6 +128,15 @@ def measure(rv, name, scene, args, work):
         vp = rv.bench(scene, model, args.runs, args.threads)
         rv.run("render", scene, "--model", model, "-o", f"{stem}-vp.exr", "--png", f"{stem}-vp.png")
         ref = reference(rv, scene, model, args.step, setup_path, volume_path, work / "references")
+        # Early termination (an opt-in approximation of the simulator, not the machine's):
+        # its time and error beside the exact frame's.
+        et = {"seconds": "", "rmse": ""}
+        if "--early-termination" in rv.bench_flags:
+            flag = ["--early-termination", str(args.early_termination)]
+            et_vp = rv.bench(scene, model, args.runs, args.threads, flag)
+            rv.run("render", scene, "--model", model, *flag, "-o", f"{stem}-vp-et.exr")
+            et = {"seconds": f"{et_vp['vp']:.4f}",
+                  "rmse": f"{rv.rmse(ref, f'{stem}-vp-et.exr'):.5f}"}
         shutil.copyfile(ref.with_suffix(".png"), f"{stem}-ref.png")
         vtk_e, vp_e = rv.rmse(ref, f"{stem}-vtk.exr"), rv.rmse(ref, f"{stem}-vp.exr")
         rows.append({
@@ -139,6 +150,8 @@ def measure(rv, name, scene, args, work):
             "vp_rmse": f"{vp_e:.5f}", "vp_psnr_db": f"{vtk_render.psnr(vp_e):.2f}",
             "vp_vs_vtk_rmse": f"{rv.rmse(f'{stem}-vp.exr', f'{stem}-vtk.exr'):.5f}",
             "reference_step": args.step,
+            "early_termination": args.early_termination, "vp_et_seconds": et["seconds"],
+            "vp_et_rmse": et["rmse"],
         })
         if vp["same"] is False:
             log(f"  warning: {name} {model}: the VP and the plain renderer disagree")
@@ -147,10 +160,10 @@ def measure(rv, name, scene, args, work):
 
 def table(rows):
     head = ["scene", "pair", "VTK s/frame", "VP s/frame", "VP/VTK", "VTK RMSE (PSNR)",
-            "VP RMSE (PSNR)", "VP vs VTK RMSE"]
+            "VP RMSE (PSNR)", "VP vs VTK RMSE", "VP early-term. s (RMSE)"]
     lines = [[r["scene"], r["pair"], r["vtk_seconds"], r["vp_seconds"], r["vp_over_vtk"],
               f"{r['vtk_rmse']} ({r['vtk_psnr_db']} dB)", f"{r['vp_rmse']} ({r['vp_psnr_db']} dB)",
-              r["vp_vs_vtk_rmse"]] for r in rows]
+              r["vp_vs_vtk_rmse"], f"{r['vp_et_seconds']} ({r['vp_et_rmse']})"] for r in rows]
     widths = [max(len(str(x)) for x in col) for col in zip(head, *lines)]
     fmt = "  ".join(f"{{:<{w}}}" for w in widths)
     return "\n".join([fmt.format(*head), fmt.format(*("-" * w for w in widths))]
@@ -166,6 +179,8 @@ def main():
                    ", ".join(n for n, _, _ in CATALOGUE))
     p.add_argument("--runs", type=int, default=5, help="timed frames per renderer (median)")
     p.add_argument("--warmup", type=int, default=2, help="VTK frames before timing")
+    p.add_argument("--early-termination", type=float, default=0.01,
+                   help="the VP's early-termination threshold for the figures beside the exact ones")
     p.add_argument("--threads", type=int, default=2, help="VTK's threads (and the VP's if it has them)")
     p.add_argument("--step", type=float, default=0.25, help="the reference's step in voxels")
     args = p.parse_args()

@@ -3,6 +3,7 @@
 // any error.
 #include <sys/wait.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -90,6 +91,39 @@ TEST_F(Cli, RendersASceneWithEveryOutput)
 
 // A ray-traced scene: the report says so and gives its figures; the EXR header names the mode;
 // the reference renderer refuses it; a raytrace scene with the continuous model fails naming it.
+// The trace records the frame; with --trace-upload also the upload (its VMU bank writes).
+TEST_F(Cli, TheTraceHoldsTheFrameAndOnRequestTheUpload)
+{
+    const std::string scene = write_scene("s.json", small_scene().dump());
+    ASSERT_EQ(run("render " + scene + " -o " + path("o.exr") + " --trace " + path("f.json")), 0)
+        << m_err;
+    ASSERT_EQ(run("render " + scene + " -o " + path("o.exr") + " --trace " + path("u.json") +
+                  " --trace-upload"),
+              0)
+        << m_err;
+    // Events (complete, "X") served by the VMU nodes: only the upload writes the nodes' banks.
+    auto node_events = [](const json& trace, size_t& all) {
+        std::map<int, std::string> names;
+        for (const json& e : trace["traceEvents"])
+            if (e["ph"] == "M" && e["name"] == "thread_name") names[e["tid"]] = e["args"]["name"];
+        size_t nodes = 0;
+        all = 0;
+        for (const json& e : trace["traceEvents"]) {
+            if (e["ph"] != "X") continue;
+            ++all;
+            const std::string unit = names[e["tid"].get<int>()];
+            nodes += unit.size() > 3 && unit.rfind("vmu", 0) == 0 && std::isdigit(unit[3]);
+        }
+        return nodes;
+    };
+    size_t frame_all = 0, upload_all = 0;
+    const size_t frame_nodes = node_events(json::parse(std::ifstream(path("f.json"))), frame_all);
+    const size_t upload_nodes = node_events(json::parse(std::ifstream(path("u.json"))), upload_all);
+    EXPECT_GT(frame_all, 0u) << "the frame's transactions";
+    EXPECT_GT(upload_nodes, frame_nodes) << "the upload's bank writes only with --trace-upload";
+    EXPECT_GT(upload_all, frame_all + 100);
+}
+
 TEST_F(Cli, RendersARayTracedScene)
 {
     json d = json::parse(R"({
