@@ -79,6 +79,7 @@ platform::platform(sc_core::sc_module_name name, const platform_config& config)
 
     // The pipeline's links (s.4.1, Fig. 2): one transaction per batch of rays.
     // The units whose kernels the simulator accelerates share its state.
+    raygen.attach(simulation);
     vmu.attach(simulation);
     lut.attach(simulation);
     vcp.attach(simulation);

@@ -146,6 +146,12 @@ void visibility::build(const brick_grid (&grid)[3], const table_summary& table,
             }
         }
     });
+    // The whole volume's count of visible bricks: the last entry of axis 0's group tables.
+    uint32_t total = 0;
+    const size_t plane = static_cast<size_t>(m_bricks[1] + 1) * (m_bricks[2] + 1);
+    for (size_t g = 0; g < m_group_sat[0].size() / std::max<size_t>(plane, 1); ++g)
+        total += m_group_sat[0][(g + 1) * plane - 1];
+    m_none = total == 0;
     m_built = true;
 }
 

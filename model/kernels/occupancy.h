@@ -102,6 +102,8 @@ public:
         return query(m_group_sat[axis], axis, group, u0, u1, v0, v1);
     }
     uint32_t slabs(unsigned axis) const { return m_bricks[axis]; }
+    // No brick is visible: no sample of the frame can give a leaf that is not clear.
+    bool none() const { return m_none; }
 
 private:
     bool m_built = false;
@@ -110,6 +112,7 @@ private:
     // lower first) of visible bricks, (nu + 1) x (nv + 1) entries.
     std::vector<uint32_t> m_sat[3];
     std::vector<uint32_t> m_group_sat[3]; // the same, per group of slabs
+    bool m_none = false;
     bool query(const std::vector<uint32_t>& sat, unsigned axis, uint32_t layer, double u0,
                double u1, double v0, double v1) const;
 };

@@ -6,16 +6,14 @@ namespace rv::kernel {
 
 namespace {
 
-// A ray's samples and its place in the batch's value memory.
-void place(const raygen_config& c, ray_record& r, uint32_t& samples)
+// A ray's samples (its place in the batch's value memory comes after, in order).
+void sample(const raygen_config& c, ray_record& r)
 {
     r.slices =
         c.equal_step ? eq::equal_step_samples(r.geom, c.dims) : eq::sample_slices(r.geom, c.dims);
     eq::clip_samples(r.slices, r.geom, c.spacing, c.cuts, c.cut_count);
     r.spawns = c.raytrace && r.generation < c.max_bounces;
     r.candidates_from = rt::first_candidate(r.generation, c.skip);
-    r.first_value = samples;
-    samples += static_cast<uint32_t>(r.slices.count);
 }
 
 // The VCP tree's leaves for the ray: the slices of its principal axis (s.4.3).
@@ -24,31 +22,42 @@ void set_tree_span(const raygen_config& c, ray_record& r)
     r.tree_span = eq::tree_span(r.slices, static_cast<int>(c.dims[r.slices.axis]));
 }
 
+// Each ray's first value slot, in ray order; the batch's value memory sized for them all.
+void place_all(ray_batch& batch)
+{
+    uint32_t samples = 0;
+    for (ray_record& r : batch.rays) {
+        r.first_value = samples;
+        samples += static_cast<uint32_t>(r.slices.count);
+    }
+    batch.values.resize(samples);
+}
+
 } // namespace
 
-void generate_row(const raygen_config& c, uint32_t row, ray_batch& batch)
+void generate_row(const raygen_config& c, uint32_t row, ray_batch& batch, const executor& exec)
 {
     const eq::camera& cam = c.camera;
-    batch.rays.clear();
     batch.children.clear();
-    uint32_t samples = 0;
-    for (uint32_t col = 0; col < cam.width; ++col) {
-        ray_record r;
-        r.pixel = col + cam.width * row;
-        r.geom = eq::index_ray(eq::camera_ray(cam, col, row), c.spacing);
-        place(c, r, samples);
-        if (c.section_on) {
-            r.section =
-                eq::section_hit(r.geom, c.spacing, c.section, c.dims, r.section_t, r.section_point);
-            if (!c.section_over)
-                r.slices.count = 0; // the section alone
-            else
-                eq::clip_to_behind(r.slices, r.geom, c.spacing, c.section);
+    batch.rays.assign(cam.width, ray_record{});
+    exec.for_each(cam.width, 32, [&](size_t c0, size_t c1) {
+        for (size_t col = c0; col < c1; ++col) {
+            ray_record& r = batch.rays[col];
+            r.pixel = static_cast<uint32_t>(col) + cam.width * row;
+            r.geom = eq::index_ray(eq::camera_ray(cam, static_cast<uint32_t>(col), row), c.spacing);
+            sample(c, r);
+            if (c.section_on) {
+                r.section = eq::section_hit(r.geom, c.spacing, c.section, c.dims, r.section_t,
+                                            r.section_point);
+                if (!c.section_over)
+                    r.slices.count = 0; // the section alone
+                else
+                    eq::clip_to_behind(r.slices, r.geom, c.spacing, c.section);
+            }
+            set_tree_span(c, r);
         }
-        set_tree_span(c, r);
-        batch.rays.push_back(r);
-    }
-    batch.values.assign(samples, 0.0f);
+    });
+    place_all(batch);
     batch.last = row + 1 == cam.height;
 }
 
@@ -57,12 +66,11 @@ bool next_generation(const raygen_config& c, ray_batch& batch)
     if (batch.children.empty()) return false;
     batch.rays.swap(batch.children);
     batch.children.clear();
-    uint32_t samples = 0;
     for (ray_record& r : batch.rays) {
-        place(c, r, samples);
+        sample(c, r);
         set_tree_span(c, r);
     }
-    batch.values.assign(samples, 0.0f);
+    place_all(batch);
     return true;
 }
 

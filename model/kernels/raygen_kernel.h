@@ -7,6 +7,7 @@
 
 #include <cstdint>
 
+#include "kernels/executor.h"
 #include "kernels/ray_batch.h"
 #include "revolver/revolver_regs.h"
 
@@ -26,9 +27,11 @@ struct raygen_config {
     eq::plane section{{0, 0, 0}, {0, 0, 1}};
 };
 
-// The rays of image row `row` into `batch.rays` (replacing what was there), their value slots
-// zeroed; `batch.last` marks the frame's last row.
-void generate_row(const raygen_config& c, uint32_t row, ray_batch& batch);
+// The rays of image row `row` into `batch.rays` (replacing what was there), with their value
+// slots (not cleared: every stage writes what it reads); `batch.last` marks the frame's last
+// row. The rays spread over `exec`.
+void generate_row(const raygen_config& c, uint32_t row, ray_batch& batch,
+                  const executor& exec = serial_executor());
 
 // The higher-order rays the shading stage returned in `batch.children` become the batch's rays
 // (s.4.1): sampled, clipped and given their value slots. False when there were none.

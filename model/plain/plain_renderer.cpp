@@ -208,7 +208,7 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
                   out.rgba.begin() + 4 * static_cast<size_t>(cur.first_pixel));
     };
     for (uint32_t row = 0; row < cam.height; ++row) {
-        kernel::generate_row(c.raygen, row, batch);
+        kernel::generate_row(c.raygen, row, batch, exec);
         // The row, then (ray tracing) each generation the shading kernel returned children for.
         for (;;) {
             kernel::count_batch(batch, out.rays, out.samples);

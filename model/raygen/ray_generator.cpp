@@ -95,7 +95,7 @@ void ray_generator::generate_frame()
     ray_batch batch;
     m_failed = false;
     for (uint32_t row = 0; row < c.camera.height; ++row) {
-        kernel::generate_row(c, row, batch);
+        kernel::generate_row(c, row, batch, m_sim->executor());
         // Then the row's higher-order rays: the shading stage returned them in the batch (s.4.1).
         do {
             if (!issue(batch, cycle)) {

@@ -10,6 +10,7 @@
 
 #include "common/mmio_unit.h"
 #include "common/reg_field.h"
+#include "common/simulation.h"
 #include "kernels/raygen_kernel.h"
 
 namespace rv {
@@ -27,6 +28,8 @@ public:
     kernel::raygen_config config() const;
     // Whether the last frame stopped early because a later stage answered with an error.
     bool failed() const { return m_failed; }
+    // The simulator state to use (the platform's; by default the unit's own).
+    void attach(simulation& sim) { m_sim = &sim; }
 
 private:
     void run();
@@ -41,6 +44,8 @@ private:
     bool m_busy = false;
     bool m_failed = false;
     uint64_t m_aborted = 0;
+    simulation m_own_sim{simulation_config{1}}; // alone (a unit test): serial
+    simulation* m_sim = &m_own_sim;
 };
 
 } // namespace rv
