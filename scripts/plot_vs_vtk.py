@@ -57,15 +57,23 @@ def error(rmse, psnr):
     return "0 (identical)" if float(rmse) == 0 else f"{float(rmse):.4f} ({float(psnr):.1f} dB)"
 
 
+def early(r):
+    """The VP's frame with early termination (an approximation), where the run measured it."""
+    if not r.get("vp_et_seconds"):
+        return "-"
+    return f'{float(r["vp_et_seconds"]):.3f} ({float(r["vp_et_rmse"]):.4f}) at {r["early_termination"]}'
+
+
 def markdown(rows):
     out = ["| scene | volume | pair (VP model / VTK interpolation) | VTK s/frame | VP s/frame | VP / VTK | "
-           "VTK RMSE (PSNR) | VP RMSE (PSNR) | VP vs VTK RMSE | VP threads |",
-           "|---|---|---|---|---|---|---|---|---|---|"]
+           "VTK RMSE (PSNR) | VP RMSE (PSNR) | VP vs VTK RMSE | VP threads | "
+           "VP, early termination: s/frame (RMSE) |",
+           "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         out.append(f'| {r["scene"]} | {r["dims"]} | {r["pair"]} | {float(r["vtk_seconds"]):.3f} | '
                    f'{float(r["vp_seconds"]):.3f} | {float(r["vp_over_vtk"]):.1f} | '
                    f'{error(r["vtk_rmse"], r["vtk_psnr_db"])} | {error(r["vp_rmse"], r["vp_psnr_db"])} | '
-                   f'{float(r["vp_vs_vtk_rmse"]):.4f} | {r["vp_threads"]} |')
+                   f'{float(r["vp_vs_vtk_rmse"]):.4f} | {r["vp_threads"]} | {early(r)} |')
     return "\n".join(out)
 
 
