@@ -40,7 +40,8 @@ void add_simulator_options(CLI::App* cmd, simulator_options& o)
                   "same bits)");
     cmd->add_option("--early-termination", o.early_termination,
                     "Stop computing a ray once its transparency is below T, 0 < T < 1 (a "
-                    "simulator approximation: no channel moves by more than T; default off)")
+                    "simulator approximation: no composited channel moves by more than T; "
+                    "depth-gradient shading can move more; default off)")
         ->check(CLI::Validator(
             [](std::string& s) {
                 try {

@@ -11,17 +11,18 @@ namespace rv::kernel {
 
 namespace {
 
-// The bounds of `n` stored voxels of type T (little-endian, as decode_voxel reads them).
+// The bounds of `n` stored voxels of type T, `stride` bytes apart (little-endian, as
+// decode_voxel reads them).
 template <class T>
-void bounds(const uint8_t* p, uint32_t n, uint32_t& lo, uint32_t& hi)
+void bounds(const uint8_t* p, uint32_t n, size_t stride, uint32_t& lo, uint32_t& hi)
 {
     T l = static_cast<T>(~T{0}), h = 0;
-    for (uint32_t i = 0; i < n; ++i) {
+    for (uint32_t i = 0; i < n; ++i, p += stride) {
         T v;
         if constexpr (sizeof(T) == 1) {
-            v = p[i];
+            v = p[0];
         } else {
-            v = static_cast<T>(p[2 * i] | (p[2 * i + 1] << 8));
+            v = static_cast<T>(p[0] | (p[1] << 8));
         }
         l = std::min(l, v);
         h = std::max(h, v);
@@ -32,40 +33,20 @@ void bounds(const uint8_t* p, uint32_t n, uint32_t& lo, uint32_t& hi)
 
 } // namespace
 
-void brick_grid::add_row(const uint8_t* row, uint32_t n, unsigned bytes, size_t first_brick,
-                         size_t brick_step)
+void brick_grid::add_row(const uint8_t* row, uint32_t n, size_t stride, unsigned bytes,
+                         size_t first_brick, size_t brick_step)
 {
     for (uint32_t i = 0, b = 0; i < n; i += k_brick_side, ++b) {
-        const uint32_t len = std::min(k_brick_side, n - i);
+        // The brick's voxels and one on each side: [i - 1, i + side].
+        const uint32_t first = i > 0 ? i - 1 : 0;
+        const uint32_t end = std::min(n, i + k_brick_side + 1);
         const size_t at = first_brick + b * brick_step;
+        const uint8_t* p = row + static_cast<size_t>(first) * stride;
         if (bytes == 2)
-            bounds<uint16_t>(row + 2 * static_cast<size_t>(i), len, m_lo[at], m_hi[at]);
+            bounds<uint16_t>(p, end - first, stride, m_lo[at], m_hi[at]);
         else
-            bounds<uint8_t>(row + i, len, m_lo[at], m_hi[at]);
+            bounds<uint8_t>(p, end - first, stride, m_lo[at], m_hi[at]);
     }
-}
-
-void brick_grid::build(const volume_view& volume, const executor& exec)
-{
-    const uint32_t* n = volume.dims;
-    for (unsigned a = 0; a < 3; ++a) m_bricks[a] = (n[a] + k_brick_side - 1) / k_brick_side;
-    const size_t count = static_cast<size_t>(m_bricks[0]) * m_bricks[1] * m_bricks[2];
-    m_lo.assign(count, UINT32_MAX);
-    m_hi.assign(count, 0);
-    // One layer of bricks along z per task.
-    exec.for_each(m_bricks[2], 1, [&](size_t b0, size_t b1) {
-        for (size_t layer = b0; layer < b1; ++layer) {
-            const uint32_t z_end = std::min<uint32_t>(n[2], (layer + 1) * k_brick_side);
-            for (uint32_t z = static_cast<uint32_t>(layer) * k_brick_side; z < z_end; ++z) {
-                for (uint32_t y = 0; y < n[1]; ++y) {
-                    const size_t row =
-                        static_cast<size_t>(n[0]) * (y + static_cast<size_t>(n[1]) * z);
-                    add_row(volume.data + row * volume.voxel_bytes, n[0], volume.voxel_bytes,
-                            index(0, y / k_brick_side, static_cast<uint32_t>(layer)), 1);
-                }
-            }
-        }
-    });
 }
 
 namespace {
@@ -146,12 +127,15 @@ void visibility::build(const brick_grid (&grid)[3], const table_summary& table,
             }
         }
     });
-    // The whole volume's count of visible bricks: the last entry of axis 0's group tables.
-    uint32_t total = 0;
-    const size_t plane = static_cast<size_t>(m_bricks[1] + 1) * (m_bricks[2] + 1);
-    for (size_t g = 0; g < m_group_sat[0].size() / std::max<size_t>(plane, 1); ++g)
-        total += m_group_sat[0][(g + 1) * plane - 1];
-    m_none = total == 0;
+    // Per axis, the whole volume's count of visible bricks: the last entry of each group table.
+    for (unsigned a = 0; a < 3; ++a) {
+        const size_t plane =
+            static_cast<size_t>(m_bricks[eq::slice_u(a)] + 1) * (m_bricks[eq::slice_v(a)] + 1);
+        uint32_t total = 0;
+        for (size_t g = 0; plane > 0 && g < m_group_sat[a].size() / plane; ++g)
+            total += m_group_sat[a][(g + 1) * plane - 1];
+        m_none[a] = total == 0;
+    }
     m_built = true;
 }
 

@@ -35,11 +35,11 @@ constexpr unsigned k_slab_group = 4;
 
 class brick_grid {
 public:
-    // From the banks of `axis` (banks.voxel(axis, k, u, v), the layout of vmu_kernel.h).
+    // From the banks of `axis` (banks.slice(axis, k): a kernel::detail::slice_ref-like view of
+    // slice k, the layout of vmu_kernel.h). Each brick's bounds include a one-voxel apron in u
+    // and v: a bilinear read near a brick's edge mixes the neighbour's voxels.
     template <class Banks>
     void build(const Banks& banks, unsigned axis, const executor& exec);
-    // From a host-order volume (x fastest): the grid of every axis when all read one copy.
-    void build(const volume_view& volume, const executor& exec);
     bool built() const { return !m_lo.empty(); }
     uint32_t bricks(unsigned a) const { return m_bricks[a]; }
     // Bounds of brick (bx, by, bz).
@@ -51,8 +51,9 @@ public:
     }
 
 private:
-    // A row of n stored voxels along one axis into its bricks (first_brick, + brick_step, ...).
-    void add_row(const uint8_t* row, uint32_t n, unsigned bytes, size_t first_brick,
+    // A row of n stored voxels `stride` bytes apart into its bricks (first_brick, +
+    // brick_step, ...), each also taking the voxel on either side of it (the apron).
+    void add_row(const uint8_t* row, uint32_t n, size_t stride, unsigned bytes, size_t first_brick,
                  size_t brick_step);
     uint32_t m_bricks[3] = {0, 0, 0};
     std::vector<uint32_t> m_lo, m_hi;
@@ -102,8 +103,9 @@ public:
         return query(m_group_sat[axis], axis, group, u0, u1, v0, v1);
     }
     uint32_t slabs(unsigned axis) const { return m_bricks[axis]; }
-    // No brick is visible: no sample of the frame can give a leaf that is not clear.
-    bool none() const { return m_none; }
+    // No brick of `axis`'s grid is visible: no sample of a ray of that principal axis can give
+    // a leaf that is not clear.
+    bool none(unsigned axis) const { return m_none[axis]; }
 
 private:
     bool m_built = false;
@@ -112,7 +114,7 @@ private:
     // lower first) of visible bricks, (nu + 1) x (nv + 1) entries.
     std::vector<uint32_t> m_sat[3];
     std::vector<uint32_t> m_group_sat[3]; // the same, per group of slabs
-    bool m_none = false;
+    bool m_none[3] = {false, false, false};
     bool query(const std::vector<uint32_t>& sat, unsigned axis, uint32_t layer, double u0,
                double u1, double v0, double v1) const;
 };
@@ -120,24 +122,6 @@ private:
 // The three above, kept up to date with the volume and the table they were made for: the VMU
 // beam asks it which slabs to read, the LUT whether it may drop clear leaves. `volume` and
 // `table` are versions (any change of the data must change them).
-// Whether banks of type B give a slice as stored (B::slice_data(axis, k), B::voxel_bytes()).
-template <class B, class = void>
-struct has_slice_data : std::false_type {
-};
-template <class B>
-struct has_slice_data<B, std::void_t<decltype(std::declval<const B&>().slice_data(0u, 0u))>>
-    : std::true_type {
-};
-
-// Whether banks of type B are one host-order volume (B::host_volume()).
-template <class B, class = void>
-struct has_host_volume : std::false_type {
-};
-template <class B>
-struct has_host_volume<B, std::void_t<decltype(std::declval<const B&>().host_volume())>>
-    : std::true_type {
-};
-
 class occupancy {
 public:
     // The LUT's table as its unit holds it now (not copied; valid until the next call).
@@ -172,13 +156,7 @@ public:
         const table_summary& t = table();
         if (!t.clean() || m_by_difference) return nullptr;
         if (!m_grid[0].built() || volume != m_volume_version) {
-            if constexpr (has_host_volume<Banks>::value) {
-                // One copy of the volume read by every axis: one grid, built in host order.
-                m_grid[0].build(banks.host_volume(), exec);
-                m_grid[1] = m_grid[2] = m_grid[0];
-            } else {
-                for (unsigned a = 0; a < 3; ++a) m_grid[a].build(banks, a, exec);
-            }
+            for (unsigned a = 0; a < 3; ++a) m_grid[a].build(banks, a, exec);
             m_volume_version = volume;
             m_vis_stale = true;
         }
@@ -224,33 +202,31 @@ void brick_grid::build(const Banks& banks, unsigned axis, const executor& exec)
     m_lo.assign(count, UINT32_MAX);
     m_hi.assign(count, 0);
     const unsigned u = eq::slice_u(axis), v = eq::slice_v(axis);
-    // One layer of bricks along the axis per task: its bricks are written by that task alone.
+    uint32_t unit[3] = {0, 0, 0};
+    unit[u] = 1;
+    const size_t step = index(unit[0], unit[1], unit[2]); // between neighbouring bricks in u
+    // One layer of bricks along the axis per task: its bricks are written by that task alone
+    // (the apron is in u and v only: a sample reads only its own slice).
     exec.for_each(m_bricks[axis], 1, [&](size_t b0, size_t b1) {
         for (size_t layer = b0; layer < b1; ++layer) {
             const uint32_t k_end = std::min<uint32_t>(n[axis], (layer + 1) * k_brick_side);
             for (uint32_t k = static_cast<uint32_t>(layer) * k_brick_side; k < k_end; ++k) {
-                // The bricks along u of one row are `step` apart in the index.
-                uint32_t unit[3] = {0, 0, 0};
-                unit[u] = 1;
-                const size_t step = index(unit[0], unit[1], unit[2]);
+                const auto slice = banks.slice(axis, k);
                 for (uint32_t iv = 0; iv < n[v]; ++iv) {
-                    uint32_t at[3];
-                    at[axis] = static_cast<uint32_t>(layer);
-                    at[u] = 0;
-                    at[v] = iv / k_brick_side;
-                    const size_t row = index(at[0], at[1], at[2]);
-                    if constexpr (has_slice_data<Banks>::value) {
-                        // The slice as stored: one row of u is contiguous.
-                        const unsigned bytes = banks.voxel_bytes();
-                        add_row(banks.slice_data(axis, k) + static_cast<size_t>(iv) * n[u] * bytes,
-                                n[u], bytes, row, step);
-                    } else {
-                        for (uint32_t iu = 0; iu < n[u]; ++iu) {
-                            const uint32_t value = banks.voxel(axis, k, iu, iv);
-                            const size_t b = row + (iu / k_brick_side) * step;
-                            m_lo[b] = std::min(m_lo[b], value);
-                            m_hi[b] = std::max(m_hi[b], value);
-                        }
+                    // Row iv belongs to its brick in v and, on a brick's edge, to the apron of
+                    // the neighbour across it.
+                    const uint32_t bv = iv / k_brick_side;
+                    uint32_t rows[3] = {bv, bv, bv};
+                    if (iv % k_brick_side == 0 && bv > 0) rows[1] = bv - 1;
+                    if ((iv + 1) % k_brick_side == 0 && bv + 1 < m_bricks[v]) rows[2] = bv + 1;
+                    const uint8_t* row = slice.base + static_cast<size_t>(iv) * slice.sv;
+                    for (int r = 0; r < 3; ++r) {
+                        if (r > 0 && rows[r] == bv) continue;
+                        uint32_t at[3];
+                        at[axis] = static_cast<uint32_t>(layer);
+                        at[u] = 0;
+                        at[v] = rows[r];
+                        add_row(row, n[u], slice.su, slice.bytes, index(at[0], at[1], at[2]), step);
                     }
                 }
             }

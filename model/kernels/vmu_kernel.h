@@ -242,7 +242,7 @@ void read_spans(const vmu_config& c, const Banks& banks, ray_batch& batch, ray_r
     constexpr int slab_side = static_cast<int>(k_brick_side);
     constexpr int group_side = slab_side * static_cast<int>(k_slab_group);
     int group_end = 0; // samples before it lie in a group found visible
-    if (c.skip != nullptr && c.skip->none()) {
+    if (c.skip != nullptr && c.skip->none(s.axis)) {
         ray.span_count = ray.computed = 0;
         return;
     }

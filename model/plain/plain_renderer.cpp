@@ -87,7 +87,6 @@ struct volume_banks {
         return voxel_at(volume, at[0], at[1], at[2]);
     }
     uint32_t dim(unsigned a) const { return volume.dims[a]; }
-    const volume_view& host_volume() const { return volume; } // kernel::occupancy builds from it
     // Slice k of axis a, for the kernel's reads: the host order's strides.
     kernel::detail::slice_ref slice(unsigned a, unsigned k) const
     {
@@ -191,7 +190,7 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
         vmu.fast = true;
         vmu.skip = occ.prepare(banks, volume_id, exec);
         vmu.early_termination = sim.config().early_termination;
-        if (vmu.early_termination > 0.0f) {
+        if (vmu.early_termination > 0.0f && occ.table().clean()) { // as vmu_array
             vmu.table = &occ.table();
             vmu.by_difference = s.by_difference;
         }

@@ -81,7 +81,8 @@ void vmu_array::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& dela
         kernel::occupancy& occ = m_sim->occupancy();
         c.skip = occ.prepare(banks, volume, m_sim->executor());
         c.early_termination = sim.early_termination;
-        if (c.early_termination > 0.0f && occ.table().entries() != 0) {
+        // Only with a clean table: then the LUT classifies only the samples read (compact).
+        if (c.early_termination > 0.0f && occ.table().clean()) {
             c.table = &occ.table();
             c.by_difference = occ.by_difference();
         }

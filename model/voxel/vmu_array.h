@@ -53,11 +53,6 @@ private:
             return nodes[k]->voxel(static_cast<axis>(a), u, v);
         }
         uint32_t dim(unsigned a) const { return dims[a]; }
-        // Node k's slice of axis a as stored, for kernel::brick_grid.
-        const uint8_t* slice_data(unsigned a, unsigned k) const
-        {
-            return nodes[k]->bank_data(static_cast<axis>(a));
-        }
         unsigned voxel_bytes() const { return nodes[0]->voxel_bytes(); }
         // Node k's slice of axis a for the kernel's reads (voxel (u, v) at u + n_u v).
         const kernel::detail::slice_ref& slice(unsigned a, unsigned k) const

@@ -142,6 +142,17 @@ std::vector<config> configs()
     s.mode.raytrace = 1;
     add("RayTracing", s, rt, false);
     add("SixteenBit", base_scene(2));
+    // Blocks of 0 and 200 on the bricks' grid, a table clear but for a band between them: only
+    // the continuous reads across a block's face (mixing both) are visible.
+    s = base_scene();
+    for (uint32_t z = 0; z < s.desc.nz; ++z)
+        for (uint32_t y = 0; y < s.desc.ny; ++y)
+            for (uint32_t x = 0; x < s.desc.nx; ++x)
+                s.voxels[x + s.desc.nx * (y + static_cast<size_t>(s.desc.ny) * z)] =
+                    ((x / 8 + y / 8 + z / 8) % 2 != 0 && x < 48) ? 200 : 0;
+    for (size_t i = 0; i < s.lut.size(); ++i)
+        s.lut[i].opacity = (i >= 90 && i <= 110) ? 0.3f : 0.0f;
+    add("BandTableAcrossBrickFaces", s, {}, false);
     return out;
 }
 

@@ -200,16 +200,35 @@ TEST(TableSummary, ARangeIsClearOnlyWithAMarginOfOneEntry)
 // A 40 x 24 x 17 volume, zero but for one voxel: only its bricks are visible, on every
 // principal axis.
 struct one_voxel_banks {
-    uint32_t at[3] = {21, 20, 13};
-    uint32_t voxel(unsigned a, unsigned k, uint32_t u, uint32_t v) const
+    static constexpr uint32_t n[3] = {40, 24, 17};
+    std::vector<uint8_t> data;
+    one_voxel_banks(uint32_t x, uint32_t y, uint32_t z, uint8_t value = 200)
+        : data(static_cast<size_t>(n[0]) * n[1] * n[2], 0)
     {
-        uint32_t p[3];
-        p[a] = k;
-        p[rv::eq::slice_u(a)] = u;
-        p[rv::eq::slice_v(a)] = v;
-        return p[0] == at[0] && p[1] == at[1] && p[2] == at[2] ? 200u : 0u;
+        data[x + n[0] * (y + static_cast<size_t>(n[1]) * z)] = value;
     }
-    uint32_t dim(unsigned a) const { return a == 0 ? 40u : a == 1 ? 24u : 17u; }
+    // Every voxel with y >= y0 holds `value` (a step along y).
+    one_voxel_banks& step_in_y(uint32_t y0, uint8_t value)
+    {
+        for (uint32_t z = 0; z < n[2]; ++z)
+            for (uint32_t y = y0; y < n[1]; ++y)
+                for (uint32_t x = 0; x < n[0]; ++x)
+                    data[x + n[0] * (y + static_cast<size_t>(n[1]) * z)] = value;
+        return *this;
+    }
+    uint32_t dim(unsigned a) const { return n[a]; }
+    // Slice k of axis a in host order (the plain renderer's strides).
+    struct slice_view {
+        const uint8_t* base;
+        size_t su, sv;
+        unsigned bytes;
+    };
+    slice_view slice(unsigned a, unsigned k) const
+    {
+        const size_t stride[3] = {1, n[0], static_cast<size_t>(n[0]) * n[1]};
+        return {data.data() + k * stride[a], stride[rv::eq::slice_u(a)], stride[rv::eq::slice_v(a)],
+                1};
+    }
 };
 
 TEST(Visibility, OnlyTheBricksNearAVisibleVoxelAreVisible)
@@ -218,12 +237,12 @@ TEST(Visibility, OnlyTheBricksNearAVisibleVoxelAreVisible)
     rv::kernel::occupancy occ;
     occ.set_table(t.data(), t.size(), 1, false);
     const rv::kernel::executor exec(2);
-    const rv::kernel::visibility* vis = occ.prepare(one_voxel_banks{}, 1, exec);
+    const rv::kernel::visibility* vis = occ.prepare(one_voxel_banks(21, 20, 13), 1, exec);
     ASSERT_NE(vis, nullptr);
     // x axis: the voxel's slab is 21 / 8 = 2, its brick y 16..23, z 8..15.
     EXPECT_TRUE(vis->any(0, 2, 20.5, 20.5, 13.5, 13.5));
     EXPECT_TRUE(vis->any(0, 2, 16.0, 16.0, 8.0, 8.0)) << "the brick's corner";
-    EXPECT_FALSE(vis->any(0, 2, 15.9, 15.9, 13.5, 13.5)) << "the brick before in y";
+    EXPECT_FALSE(vis->any(0, 2, 14.0, 14.4, 13.5, 13.5)) << "the brick before in y";
     EXPECT_FALSE(vis->any(0, 1, 0, 40, 0, 40)) << "a sample reads only its own slice";
     EXPECT_FALSE(vis->any(0, 3, 0, 40, 0, 40));
     EXPECT_TRUE(vis->any(0, 2, 0, 40, 0, 40));
@@ -233,11 +252,31 @@ TEST(Visibility, OnlyTheBricksNearAVisibleVoxelAreVisible)
     EXPECT_TRUE(vis->any_in_group(1, 0, 0, 40, 0, 40));
     // Indexed by differences, or with a table that is not clean, nothing may be skipped.
     occ.set_table(t.data(), t.size(), 1, true);
-    EXPECT_EQ(occ.prepare(one_voxel_banks{}, 1, exec), nullptr);
+    EXPECT_EQ(occ.prepare(one_voxel_banks(21, 20, 13), 1, exec), nullptr);
     auto unclean = t;
     unclean[0].r = -0.0f;
     occ.set_table(unclean.data(), unclean.size(), 2, false);
-    EXPECT_EQ(occ.prepare(one_voxel_banks{}, 1, exec), nullptr);
+    EXPECT_EQ(occ.prepare(one_voxel_banks(21, 20, 13), 1, exec), nullptr);
+}
+
+// A continuous read at a brick's edge mixes the neighbour's voxels: a value between two bricks'
+// ranges can be visible though neither brick's own range is (a table clear but for a band).
+TEST(Visibility, ABrickIncludesTheVoxelsAcrossItsEdge)
+{
+    const auto t = table_clear_except(256, {100});
+    rv::kernel::occupancy occ;
+    occ.set_table(t.data(), t.size(), 1, false);
+    const rv::kernel::executor exec(1);
+    // 200 from y = 16 on (brick 2 in y), 0 before: a read at y = 16.0 blends 15 and 16, 100.
+    one_voxel_banks step(0, 0, 0, 0);
+    step.step_in_y(16, 200);
+    const rv::kernel::visibility* vis = occ.prepare(step, 1, exec);
+    ASSERT_NE(vis, nullptr);
+    EXPECT_FALSE(vis->none(0));
+    EXPECT_TRUE(vis->any(0, 2, 15.6, 15.6, 13.0, 13.0)) << "brick 1 in y reads voxel 16";
+    EXPECT_TRUE(vis->any(2, 1, 21.0, 21.0, 15.6, 15.6)) << "z axis: the same in v";
+    // Every value of the volume (0 and 200) is clear: only the mixtures are not.
+    EXPECT_FALSE(vis->any(0, 2, 0.0, 6.0, 0.0, 40.0)) << "bricks away from the step";
 }
 
 TEST(Executor, EveryItemOnceInAnyThreadCount)
