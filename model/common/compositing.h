@@ -161,9 +161,10 @@ inline ka_fixed combine_fixed(const ka_fixed& f, const ka_fixed& b, uint32_t one
 template <uint32_t One>
 inline ka_fixed combine_fixed(const ka_fixed& f, const ka_fixed& b)
 {
-    auto mul = [](uint32_t x, uint32_t y) {
-        return static_cast<uint32_t>((static_cast<uint64_t>(x) * y + One / 2) / One);
-    };
+    // For One < 2^16 the product and its rounding fit 32 bits (65535^2 + 32767 < 2^32), so the
+    // division by the constant is a 32-bit multiply-shift.
+    static_assert(One <= 65535u, "the 32-bit product needs One < 2^16");
+    auto mul = [](uint32_t x, uint32_t y) { return (x * y + One / 2) / One; };
     auto add_sat = [](uint32_t x, uint32_t y) { return std::min<uint32_t>(One, x + y); };
     return ka_fixed{add_sat(f.r, mul(f.alpha, b.r)), add_sat(f.g, mul(f.alpha, b.g)),
                     add_sat(f.b, mul(f.alpha, b.b)), mul(f.alpha, b.alpha)};
