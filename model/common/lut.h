@@ -31,20 +31,36 @@ inline float lut_index(bool by_difference, const float* values, int j)
     return j == 0 ? 0.0f : std::fabs(values[j] - values[j - 1]);
 }
 
-// The entry at a fractional index: linear between the two neighbours, clamped to the table.
-inline lut_entry lut_lookup(const lut_entry* table, size_t entries, float index)
+// Where a fractional index falls in a table of `entries`: the two neighbours and the weight of
+// the second, the index clamped to the table.
+struct lut_position {
+    size_t i0, i1;
+    float f;
+};
+inline lut_position lut_position_of(size_t entries, float index)
 {
     const float top = static_cast<float>(entries - 1);
     const float x = std::clamp(index, 0.0f, top);
     const size_t i0 = static_cast<size_t>(std::floor(x));
-    const size_t i1 = std::min(i0 + 1, entries - 1);
-    const float f = x - static_cast<float>(i0);
-    const lut_entry& a = table[i0];
-    const lut_entry& b = table[i1];
+    return lut_position{i0, std::min(i0 + 1, entries - 1), x - static_cast<float>(i0)};
+}
+// One component between the two neighbours.
+inline float lut_mix(float p, float q, float f)
+{
+    return p + f * (q - p);
+}
+
+// The entry at a fractional index: linear between the two neighbours, clamped to the table.
+inline lut_entry lut_lookup(const lut_entry* table, size_t entries, float index)
+{
+    const lut_position at = lut_position_of(entries, index);
+    const lut_entry& a = table[at.i0];
+    const lut_entry& b = table[at.i1];
+    const float f = at.f;
     if (f == 0.0f) return a;
-    auto mix = [f](float p, float q) { return p + f * (q - p); };
-    return lut_entry{mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b), mix(a.alpha, b.alpha),
-                     mix(a.refractive_index, b.refractive_index)};
+    return lut_entry{lut_mix(a.r, b.r, f), lut_mix(a.g, b.g, f), lut_mix(a.b, b.b, f),
+                     lut_mix(a.alpha, b.alpha, f),
+                     lut_mix(a.refractive_index, b.refractive_index, f)};
 }
 
 // The leaf of eq. (1): K_i = c_i (1 - alpha_i), alpha_i.

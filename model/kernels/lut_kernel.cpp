@@ -64,23 +64,18 @@ void classify_dense(const lut_config& c, const lut_table& table, ray_batch& batc
 // false, with nothing else computed, when it is exactly 1.
 inline bool lookup_visible(const lut_table& t, float index, eq::lut_entry& e)
 {
-    const float top = static_cast<float>(t.count - 1);
-    const float x = std::clamp(index, 0.0f, top);
-    const size_t i0 = static_cast<size_t>(std::floor(x));
-    const size_t i1 = std::min(i0 + 1, t.count - 1);
-    const float f = x - static_cast<float>(i0);
-    const eq::lut_entry& a = t.entries[i0];
-    if (f == 0.0f) {
+    const eq::lut_position at = eq::lut_position_of(t.count, index);
+    const eq::lut_entry& a = t.entries[at.i0];
+    if (at.f == 0.0f) {
         e = a;
         return a.alpha != 1.0f;
     }
-    const eq::lut_entry& b = t.entries[i1];
-    auto mix = [f](float p, float q) { return p + f * (q - p); };
-    e.alpha = mix(a.alpha, b.alpha);
+    const eq::lut_entry& b = t.entries[at.i1];
+    e.alpha = eq::lut_mix(a.alpha, b.alpha, at.f);
     if (e.alpha == 1.0f) return false;
-    e.r = mix(a.r, b.r);
-    e.g = mix(a.g, b.g);
-    e.b = mix(a.b, b.b);
+    e.r = eq::lut_mix(a.r, b.r, at.f);
+    e.g = eq::lut_mix(a.g, b.g, at.f);
+    e.b = eq::lut_mix(a.b, b.b, at.f);
     return true;
 }
 

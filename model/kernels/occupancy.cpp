@@ -136,7 +136,6 @@ void visibility::build(const brick_grid (&grid)[3], const table_summary& table,
             total += m_group_sat[a][(g + 1) * plane - 1];
         m_none[a] = total == 0;
     }
-    m_built = true;
 }
 
 } // namespace rv::kernel

@@ -70,13 +70,9 @@ public:
     // The transparency at a fractional index, exactly as eq::lut_lookup interpolates it.
     float alpha(float index) const
     {
-        const float top = static_cast<float>(m_alpha.size() - 1);
-        const float x = std::clamp(index, 0.0f, top);
-        const size_t i0 = static_cast<size_t>(x);
-        const size_t i1 = std::min(i0 + 1, m_alpha.size() - 1);
-        const float f = x - static_cast<float>(i0);
-        if (f == 0.0f) return m_alpha[i0];
-        return m_alpha[i0] + f * (m_alpha[i1] - m_alpha[i0]);
+        const eq::lut_position at = eq::lut_position_of(m_alpha.size(), index);
+        if (at.f == 0.0f) return m_alpha[at.i0];
+        return eq::lut_mix(m_alpha[at.i0], m_alpha[at.i1], at.f);
     }
 
 private:
@@ -89,7 +85,6 @@ class visibility {
 public:
     // Axis a's slabs from grid[a].
     void build(const brick_grid (&grid)[3], const table_summary& table, const executor& exec);
-    bool built() const { return m_built; }
     // Whether a brick of slab `slab` along `axis`, with u in [u0, u1] and v in [v0, v1] (voxel
     // coordinates, clamped to the volume), can hold a sample whose leaf is not clear.
     bool any(unsigned axis, uint32_t slab, double u0, double u1, double v0, double v1) const
@@ -102,13 +97,11 @@ public:
     {
         return query(m_group_sat[axis], axis, group, u0, u1, v0, v1);
     }
-    uint32_t slabs(unsigned axis) const { return m_bricks[axis]; }
     // No brick of `axis`'s grid is visible: no sample of a ray of that principal axis can give
     // a leaf that is not clear.
     bool none(unsigned axis) const { return m_none[axis]; }
 
 private:
-    bool m_built = false;
     uint32_t m_bricks[3] = {0, 0, 0};
     // Per axis a: for each slab, the summed-area table over (bu, bv) (u, v the other two axes,
     // lower first) of visible bricks, (nu + 1) x (nv + 1) entries.

@@ -26,25 +26,16 @@ std::vector<uint8_t> sparse_volume(uint32_t nx, uint32_t ny, uint32_t nz, unsign
     };
     const ball balls[] = {
         {0.3, 0.35, 0.4, 0.14, 0.9}, {0.7, 0.6, 0.55, 0.11, 0.6}, {0.45, 0.75, 0.2, 0.09, 1.0}};
-    const double top = bytes == 2 ? 65535.0 : 255.0;
-    std::vector<uint8_t> v(static_cast<size_t>(nx) * ny * nz * bytes, 0);
-    for (uint32_t z = 0; z < nz; ++z)
-        for (uint32_t y = 0; y < ny; ++y)
-            for (uint32_t x = 0; x < nx; ++x) {
-                double f = 0;
-                for (const ball& b : balls) {
-                    const double dx = (x + 0.5) / nx - b.x, dy = (y + 0.5) / ny - b.y,
-                                 dz = (z + 0.5) / nz - b.z;
-                    const double d = std::sqrt(dx * dx + dy * dy + dz * dz) / b.r;
-                    if (d < 1) f = std::max(f, b.peak * (1 - d * d));
-                }
-                const uint32_t q = static_cast<uint32_t>(std::lround(f * top));
-                const size_t i =
-                    (x + static_cast<size_t>(nx) * (y + static_cast<size_t>(ny) * z)) * bytes;
-                v[i] = static_cast<uint8_t>(q);
-                if (bytes == 2) v[i + 1] = static_cast<uint8_t>(q >> 8);
-            }
-    return v;
+    return volume_of(nx, ny, nz, bytes, [&](uint32_t x, uint32_t y, uint32_t z) {
+        double f = 0;
+        for (const ball& b : balls) {
+            const double dx = (x + 0.5) / nx - b.x, dy = (y + 0.5) / ny - b.y,
+                         dz = (z + 0.5) / nz - b.z;
+            const double d = std::sqrt(dx * dx + dy * dy + dz * dz) / b.r;
+            if (d < 1) f = std::max(f, b.peak * (1 - d * d));
+        }
+        return f;
+    });
 }
 
 // What a configuration adds to the scene beyond view and mode.

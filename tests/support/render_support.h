@@ -75,23 +75,33 @@ inline traced render_both(const scene& s, const rv_raytrace& rt,
     return out;
 }
 
-// A smooth volume with structure on every axis (so that every index mode sees varied values).
-inline std::vector<uint8_t> smooth_volume(uint32_t nx, uint32_t ny, uint32_t nz, unsigned bytes)
+// A volume of `bytes`-byte voxels (x fastest, little-endian) holding field(x, y, z) in [0, 1]
+// scaled to the type's range and rounded.
+template <class Field>
+std::vector<uint8_t> volume_of(uint32_t nx, uint32_t ny, uint32_t nz, unsigned bytes,
+                               const Field& field)
 {
     std::vector<uint8_t> v(static_cast<size_t>(nx) * ny * nz * bytes);
     const double top = bytes == 2 ? 65535.0 : 255.0;
     for (uint32_t z = 0; z < nz; ++z)
         for (uint32_t y = 0; y < ny; ++y)
             for (uint32_t x = 0; x < nx; ++x) {
-                const double f = 0.5 + 0.25 * std::sin(0.41 * x + 0.2 * z) +
-                                 0.25 * std::cos(0.33 * y - 0.17 * x + 0.05 * z * z);
-                const uint32_t q = static_cast<uint32_t>(std::lround(f * top));
+                const uint32_t q = static_cast<uint32_t>(std::lround(field(x, y, z) * top));
                 const size_t i =
                     (x + static_cast<size_t>(nx) * (y + static_cast<size_t>(ny) * z)) * bytes;
                 v[i] = static_cast<uint8_t>(q);
                 if (bytes == 2) v[i + 1] = static_cast<uint8_t>(q >> 8);
             }
     return v;
+}
+
+// A smooth volume with structure on every axis (so that every index mode sees varied values).
+inline std::vector<uint8_t> smooth_volume(uint32_t nx, uint32_t ny, uint32_t nz, unsigned bytes)
+{
+    return volume_of(nx, ny, nz, bytes, [](uint32_t x, uint32_t y, uint32_t z) {
+        return 0.5 + 0.25 * std::sin(0.41 * x + 0.2 * z) +
+               0.25 * std::cos(0.33 * y - 0.17 * x + 0.05 * z * z);
+    });
 }
 
 // Translucent ramp: colour varies with the value, opacity up to `max_opacity`.
