@@ -16,6 +16,7 @@
 #include "kernels/executor.h"
 #include "kernels/occupancy.h"
 #include "kernels/ray_batch.h"
+#include "kernels/slice_walk.h"
 #include "revolver/revolver_regs.h"
 #include "voxel/bank_map.h"
 
@@ -59,19 +60,6 @@ auto logged_fetch(const Banks& banks, const eq::slice_range& s, const Log& log)
                            static_cast<uint32_t>(v));
     };
 }
-
-// One slice of the banks as stored: voxel (u, v) at base + u su + v sv bytes. Banks that can
-// give it (Banks::slice(axis, k)) let the unlogged reads skip the per-voxel lookups.
-struct slice_ref {
-    const uint8_t* base;
-    size_t su, sv;
-    unsigned bytes;
-    uint32_t operator()(int u, int v) const
-    {
-        return decode_voxel(base + static_cast<size_t>(u) * su + static_cast<size_t>(v) * sv,
-                            bytes);
-    }
-};
 
 template <class B, class = void>
 struct has_slice : std::false_type {
@@ -268,6 +256,15 @@ void read_spans(const vmu_config& c, const Banks& banks, ray_batch& batch, ray_r
         }
         if (!open) spans[span_count++] = sample_span{static_cast<uint32_t>(j), 0};
         open = true;
+        if constexpr (has_slice<Banks>::value) {
+            if (!stop_early) {
+                walk_slices(banks, c.continuous, ray, j, end, out);
+                spans[span_count - 1].count += static_cast<uint32_t>(end - j);
+                computed += static_cast<uint32_t>(end - j);
+                j = end;
+                continue;
+            }
+        }
         for (; j < end; ++j) {
             out[j] = detail::slice_read(banks, ray, s.first + j * s.step, c.continuous);
             ++spans[span_count - 1].count;

@@ -133,6 +133,9 @@ std::vector<config> configs()
     s.mode.raytrace = 1;
     add("RayTracing", s, rt, false);
     add("SixteenBit", base_scene(2));
+    s = base_scene(2);
+    s.mode.model = RV_DISCRETE;
+    add("SixteenBitDiscrete", s);
     // Blocks of 0 and 200 on the bricks' grid, a table clear but for a band between them: only
     // the continuous reads across a block's face (mixing both) are visible.
     s = base_scene();

@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: MIT
+// The beam's inner loop (kernels/slice_walk.h) against the per-sample read it replaces
+// (eq::slice_point, eq::slice_sample): the same bits for every sample of rays that stress it:
+// grazing rays, principal-axis ties, both directions along each axis, an eye inside the
+// volume, coordinates on cell faces, a non-cubic volume, 8- and 16-bit voxels.
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "kernels/slice_walk.h"
+#include "kernels/vmu_kernel.h"
+
+namespace {
+
+// A non-cubic volume of random voxels in host order, read as the plain renderer reads it.
+struct random_banks {
+    uint32_t n[3] = {37, 29, 23};
+    unsigned bytes;
+    std::vector<uint8_t> data;
+    explicit random_banks(unsigned voxel_bytes) : bytes(voxel_bytes)
+    {
+        std::mt19937 gen(7);
+        data.resize(static_cast<size_t>(n[0]) * n[1] * n[2] * bytes);
+        for (uint8_t& b : data) b = static_cast<uint8_t>(gen());
+    }
+    uint32_t dim(unsigned a) const { return n[a]; }
+    rv::kernel::detail::slice_ref slice(unsigned a, unsigned k) const
+    {
+        const size_t stride[3] = {bytes, bytes * n[0], bytes * static_cast<size_t>(n[0]) * n[1]};
+        return {data.data() + k * stride[a], stride[rv::eq::slice_u(a)],
+                stride[rv::eq::slice_v(a)], bytes};
+    }
+};
+
+std::vector<rv::eq::ray_geometry> hard_rays()
+{
+    using rv::eq::vec3;
+    std::vector<rv::eq::ray_geometry> rays;
+    const vec3 centre(18.5, 14.5, 11.5);
+    // Along and against each axis, through cell faces and grid points.
+    for (int a = 0; a < 3; ++a) {
+        for (double sign : {1.0, -1.0}) {
+            vec3 d(0.0);
+            d[a] = sign;
+            vec3 o(10.0, 10.0, 10.0); // on a face of every axis
+            o[a] = sign > 0 ? -5.0 : 60.0;
+            rays.push_back({o, d});
+            o[(a + 1) % 3] = 10.5; // on a grid value's line
+            rays.push_back({o, d});
+        }
+    }
+    // Ties between two and three axes, and grazing rays nearly in a slice's plane.
+    for (const vec3& d : {vec3(1, 1, 0.2), vec3(-1, 1, 1), vec3(1, -1, -1), vec3(1, 1e-9, 0.3),
+                          vec3(0.3, 1, 1e-12), vec3(1, 0.999999, 0.5)}) {
+        rays.push_back({centre - 80.0 * glm::normalize(d), glm::normalize(d)});
+    }
+    // Random rays from outside and from inside (the eye in the volume).
+    std::mt19937 gen(11);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    for (int i = 0; i < 300; ++i) {
+        vec3 d(unit(gen), unit(gen), unit(gen));
+        if (glm::length(d) < 1e-3) continue;
+        d = glm::normalize(d);
+        const vec3 inside(18.5 + 15 * unit(gen), 14.5 + 12 * unit(gen), 11.5 + 9 * unit(gen));
+        rays.push_back({i % 2 ? inside : inside - 90.0 * d, d});
+    }
+    return rays;
+}
+
+void expect_same_bits(const random_banks& banks, bool continuous)
+{
+    size_t samples = 0;
+    for (const rv::eq::ray_geometry& g : hard_rays()) {
+        rv::ray_record ray;
+        ray.geom = g;
+        ray.slices = rv::eq::sample_slices(ray.geom, banks.n);
+        const int count = ray.slices.count;
+        if (count == 0) continue;
+        std::vector<float> walked(static_cast<size_t>(count), -1.0f);
+        // Two runs, split in the middle, as the skipping reads them.
+        const int mid = count / 2;
+        rv::kernel::detail::walk_slices(banks, continuous, ray, 0, mid, walked.data());
+        rv::kernel::detail::walk_slices(banks, continuous, ray, mid, count, walked.data());
+        for (int j = 0; j < count; ++j) {
+            const float one = rv::kernel::detail::slice_read(
+                banks, ray, ray.slices.first + j * ray.slices.step, continuous);
+            ASSERT_EQ(std::memcmp(&one, &walked[static_cast<size_t>(j)], sizeof one), 0)
+                << "sample " << j << " of a ray along (" << g.direction.x << ", " << g.direction.y
+                << ", " << g.direction.z << "): " << one << " against " << walked[j];
+            ++samples;
+        }
+    }
+    EXPECT_GT(samples, 3000u); // the rays reach the volume
+}
+
+TEST(SliceWalk, GivesTheSingleReadsBitsDiscrete) { expect_same_bits(random_banks(1), false); }
+TEST(SliceWalk, GivesTheSingleReadsBitsContinuous) { expect_same_bits(random_banks(1), true); }
+TEST(SliceWalk, GivesTheSingleReadsBitsSixteenBit)
+{
+    expect_same_bits(random_banks(2), false);
+    expect_same_bits(random_banks(2), true);
+}
+
+} // namespace
