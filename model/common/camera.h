@@ -37,20 +37,40 @@ inline ray_geometry index_ray(const ray_geometry& world, const double spacing[3]
 }
 
 // The ray through pixel (column c, row w); row 0 is the top.
-inline ray_geometry camera_ray(const camera& cam, uint32_t c, uint32_t w)
+// What every ray of a frame shares: the camera's axes and the half-angle's tangent, computed
+// once (camera_ray computes nothing else per pixel, so the rays' bits are the same).
+struct camera_basis {
+    vec3 f, r, u;    // forward, right, up, unit length
+    double tan_half; // perspective: tan(fov / 2)
+    double aspect;   // width / height
+};
+
+inline camera_basis basis_of(const camera& cam)
 {
-    const vec3 f = normalize(cam.center - cam.eye);
-    const vec3 r = normalize(glm::cross(f, cam.up));
-    const vec3 u = glm::cross(r, f);
+    camera_basis b;
+    b.f = normalize(cam.center - cam.eye);
+    b.r = normalize(glm::cross(b.f, cam.up));
+    b.u = glm::cross(b.r, b.f);
+    b.tan_half = std::tan(cam.fov_deg * 0.5 * 3.14159265358979323846 / 180.0);
+    b.aspect = static_cast<double>(cam.width) / cam.height;
+    return b;
+}
+
+inline ray_geometry camera_ray(const camera& cam, const camera_basis& b, uint32_t c, uint32_t w)
+{
     const double sx = 2.0 * (c + 0.5) / cam.width - 1.0;
     const double sy = 1.0 - 2.0 * (w + 0.5) / cam.height;
-    const double aspect = static_cast<double>(cam.width) / cam.height;
     if (cam.perspective) {
-        const double t = std::tan(cam.fov_deg * 0.5 * 3.14159265358979323846 / 180.0);
-        return {cam.eye, normalize(f + (r * (sx * t * aspect) + u * (sy * t)))};
+        const double t = b.tan_half;
+        return {cam.eye, normalize(b.f + (b.r * (sx * t * b.aspect) + b.u * (sy * t)))};
     }
     const double h = cam.view_height * 0.5;
-    return {cam.eye + (r * (sx * h * aspect) + u * (sy * h)), f};
+    return {cam.eye + (b.r * (sx * h * b.aspect) + b.u * (sy * h)), b.f};
+}
+
+inline ray_geometry camera_ray(const camera& cam, uint32_t c, uint32_t w)
+{
+    return camera_ray(cam, basis_of(cam), c, w);
 }
 
 } // namespace rv::eq

@@ -7,6 +7,7 @@
 #define RV_MODEL_KERNELS_EXECUTOR_H
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 
 namespace rv::kernel {
@@ -36,6 +37,20 @@ public:
             n, grain,
             [](const void* b, size_t lo, size_t hi) { (*static_cast<const Body*>(b))(lo, hi); },
             &body);
+    }
+
+    // for_each for a batch whose work the caller estimates as `samples`: serial below
+    // k_parallel_samples, where waking the other threads would cost more than they save (a
+    // row of an empty volume's rays).
+    static constexpr uint64_t k_parallel_samples = 4096;
+    template <class Body>
+    void for_each(size_t n, size_t grain, uint64_t samples, const Body& body) const
+    {
+        if (samples < k_parallel_samples) {
+            if (n != 0) body(size_t{0}, n);
+            return;
+        }
+        for_each(n, grain, body);
     }
 
 private:

@@ -143,7 +143,13 @@ void lut_classify(const lut_config& c, const lut_table& table, ray_batch& batch,
         batch.candidates.assign(batch.values.size(), 0);
     }
     if (batch.compact) batch.leaf_at.resize(batch.values.size());
-    exec.for_each(batch.rays.size(), k_rays_per_task, [&](size_t r0, size_t r1) {
+    // The samples to classify: those the VMU computed when it read spans, else every one.
+    uint64_t work = batch.values.size();
+    if (batch.spans_valid && !c.raytrace) {
+        work = 0;
+        for (const ray_record& ray : batch.rays) work += ray.computed;
+    }
+    exec.for_each(batch.rays.size(), k_rays_per_task, work, [&](size_t r0, size_t r1) {
         for (size_t r = r0; r < r1; ++r) {
             ray_record& ray = batch.rays[r];
             if (c.raytrace)

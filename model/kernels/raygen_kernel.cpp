@@ -40,11 +40,13 @@ void generate_row(const raygen_config& c, uint32_t row, ray_batch& batch, const 
     const eq::camera& cam = c.camera;
     batch.children.clear();
     batch.rays.assign(cam.width, ray_record{});
+    const eq::camera_basis basis = eq::basis_of(cam);
     exec.for_each(cam.width, 32, [&](size_t c0, size_t c1) {
         for (size_t col = c0; col < c1; ++col) {
             ray_record& r = batch.rays[col];
             r.pixel = static_cast<uint32_t>(col) + cam.width * row;
-            r.geom = eq::index_ray(eq::camera_ray(cam, static_cast<uint32_t>(col), row), c.spacing);
+            r.geom = eq::index_ray(eq::camera_ray(cam, basis, static_cast<uint32_t>(col), row),
+                                   c.spacing);
             sample(c, r);
             if (c.section_on) {
                 r.section = eq::section_hit(r.geom, c.spacing, c.section, c.dims, r.section_t,

@@ -9,8 +9,8 @@
 
 #include <cstdint>
 
-#include "common/volume_view.h"
 #include "common/vmu_read.h"
+#include "common/volume_view.h"
 #include "kernels/ray_batch.h"
 
 namespace rv::kernel::detail {
@@ -77,10 +77,9 @@ void walk_slices(const Banks& banks, const ray_record& ray, int j0, int j1, floa
             const int iu = static_cast<int>(fu_floor), iv = static_cast<int>(fv_floor);
             const int u0 = clamp(iu, last_u), u1 = clamp(iu + 1, last_u);
             const int v0 = clamp(iv, last_v), v1 = clamp(iv + 1, last_v);
-            out[j] = eq::bilinear(voxel_value<Bytes>(slice, u0, v0),
-                                  voxel_value<Bytes>(slice, u1, v0),
-                                  voxel_value<Bytes>(slice, u0, v1),
-                                  voxel_value<Bytes>(slice, u1, v1), fu, fv);
+            out[j] = eq::bilinear(
+                voxel_value<Bytes>(slice, u0, v0), voxel_value<Bytes>(slice, u1, v0),
+                voxel_value<Bytes>(slice, u0, v1), voxel_value<Bytes>(slice, u1, v1), fu, fv);
         }
     }
 }

@@ -327,7 +327,11 @@ void vmu_read(const vmu_config& c, const Banks& banks, bank_load& load, unsigned
     if (!accounted && !any_equal_step) {
         batch.spans_valid = c.fast;
         if (c.fast) batch.spans.resize(batch.values.size());
-        exec.for_each(batch.rays.size(), 8, [&](size_t r0, size_t r1) {
+        // Nothing to read where no brick of any axis is visible (an empty volume or table).
+        uint64_t work = batch.values.size();
+        if (c.fast && c.skip != nullptr && c.skip->none(0) && c.skip->none(1) && c.skip->none(2))
+            work = 0;
+        exec.for_each(batch.rays.size(), 8, work, [&](size_t r0, size_t r1) {
             for (size_t r = r0; r < r1; ++r) {
                 ray_record& ray = batch.rays[r];
                 if (c.fast) {

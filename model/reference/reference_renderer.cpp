@@ -97,12 +97,13 @@ frame render(const volume_view& volume, const std::vector<rv_lut_entry>& lut, co
     out.width = cam.width;
     out.height = cam.height;
     out.rgba.assign(4 * static_cast<size_t>(cam.width) * cam.height, 0.0f);
+    const eq::camera_basis basis = eq::basis_of(cam);
     for (uint32_t w = 0; w < cam.height; ++w) {
         for (uint32_t c = 0; c < cam.width; ++c) {
             // In voxel-index space with a unit direction there: t is index distance, the unit
             // the LUT's opacity is per.
             const eq::ray_geometry ray = [&] {
-                eq::ray_geometry r = eq::index_ray(eq::camera_ray(cam, c, w), s.spacing);
+                eq::ray_geometry r = eq::index_ray(eq::camera_ray(cam, basis, c, w), s.spacing);
                 r.direction = eq::normalize(r.direction);
                 return r;
             }();

@@ -3,6 +3,7 @@
 // sparse tree gives the full tree's bits whatever leaves are clear; the clear-entry ranges and
 // the visible slabs are conservative; the executor splits work without changing results.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -291,6 +292,25 @@ TEST(Executor, EveryItemOnceInAnyThreadCount)
         for (int s : seen) ASSERT_EQ(s, 1);
     }
     EXPECT_GE(rv::kernel::executor(0).threads(), 1u) << "0: every core";
+}
+
+TEST(Executor, LittleWorkRunsInOneCallAndMuchWorkOverEveryItem)
+{
+    const rv::kernel::executor exec(2);
+    std::vector<std::pair<size_t, size_t>> calls;
+    exec.for_each(1000, 7, rv::kernel::executor::k_parallel_samples - 1,
+                  [&](size_t a, size_t b) { calls.emplace_back(a, b); });
+    ASSERT_EQ(calls.size(), 1u) << "below the threshold: serial, one chunk";
+    EXPECT_EQ(calls[0], std::make_pair(size_t{0}, size_t{1000}));
+    std::vector<std::atomic<int>> seen(1000);
+    std::atomic<int> chunks{0};
+    exec.for_each(seen.size(), 7, rv::kernel::executor::k_parallel_samples,
+                  [&](size_t a, size_t b) {
+                      ++chunks;
+                      for (size_t i = a; i < b; ++i) ++seen[i];
+                  });
+    for (const std::atomic<int>& s : seen) ASSERT_EQ(s.load(), 1);
+    EXPECT_GT(chunks.load(), 1) << "at the threshold: split";
 }
 
 } // namespace

@@ -30,8 +30,8 @@ struct random_banks {
     rv::kernel::detail::slice_ref slice(unsigned a, unsigned k) const
     {
         const size_t stride[3] = {bytes, bytes * n[0], bytes * static_cast<size_t>(n[0]) * n[1]};
-        return {data.data() + k * stride[a], stride[rv::eq::slice_u(a)],
-                stride[rv::eq::slice_v(a)], bytes};
+        return {data.data() + k * stride[a], stride[rv::eq::slice_u(a)], stride[rv::eq::slice_v(a)],
+                bytes};
     }
 };
 
@@ -96,8 +96,14 @@ void expect_same_bits(const random_banks& banks, bool continuous)
     EXPECT_GT(samples, 3000u); // the rays reach the volume
 }
 
-TEST(SliceWalk, GivesTheSingleReadsBitsDiscrete) { expect_same_bits(random_banks(1), false); }
-TEST(SliceWalk, GivesTheSingleReadsBitsContinuous) { expect_same_bits(random_banks(1), true); }
+TEST(SliceWalk, GivesTheSingleReadsBitsDiscrete)
+{
+    expect_same_bits(random_banks(1), false);
+}
+TEST(SliceWalk, GivesTheSingleReadsBitsContinuous)
+{
+    expect_same_bits(random_banks(1), true);
+}
 TEST(SliceWalk, GivesTheSingleReadsBitsSixteenBit)
 {
     expect_same_bits(random_banks(2), false);
