@@ -257,13 +257,30 @@ void read_spans(const vmu_config& c, const Banks& banks, ray_batch& batch, ray_r
         if (!open) spans[span_count++] = sample_span{static_cast<uint32_t>(j), 0};
         open = true;
         if constexpr (has_slice<Banks>::value) {
-            if (!stop_early) {
-                walk_slices(banks, c.continuous, ray, j, end, out);
-                spans[span_count - 1].count += static_cast<uint32_t>(end - j);
-                computed += static_cast<uint32_t>(end - j);
-                j = end;
-                continue;
+            // With early termination in chunks, each then checked sample by sample: the span
+            // ends at the sample that stops the ray (the LUT never sees the reads past it; they
+            // count as computed).
+            constexpr int k_chunk = 16;
+            while (j < end) {
+                const int e = stop_early ? std::min(end, j + k_chunk) : end;
+                walk_slices(banks, c.continuous, ray, j, e, out);
+                computed += static_cast<uint32_t>(e - j);
+                if (!stop_early) {
+                    spans[span_count - 1].count += static_cast<uint32_t>(e - j);
+                    j = e;
+                    continue;
+                }
+                for (; j < e; ++j) {
+                    ++spans[span_count - 1].count;
+                    transparency *= c.table->alpha(eq::lut_index(c.by_difference, out, j));
+                    if (transparency < c.early_termination) {
+                        ray.span_count = span_count;
+                        ray.computed = computed;
+                        return;
+                    }
+                }
             }
+            continue;
         }
         for (; j < end; ++j) {
             out[j] = detail::slice_read(banks, ray, s.first + j * s.step, c.continuous);
