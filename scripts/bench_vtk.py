@@ -69,7 +69,10 @@ class Revolver:
                 "threads": d.get("threads", 1), "samples": d.get("samples"),
                 # the samples the simulator computed, where it skips what cannot change the image
                 "computed": d.get("computed_samples", ""),
-                "same": d.get("same_image")}
+                "same": d.get("same_image"),
+                # every timed frame, to pool over rounds (older builds: the median alone)
+                "vp_runs": d.get("vp_runs_seconds", [d.get("vp_seconds")]),
+                "plain_runs": d.get("plain_runs_seconds", [d.get("plain_seconds")])}
 
     def rmse(self, a, b):
         return json.loads(self.run("compare", a, b))["overall"]["rmse"]
@@ -120,12 +123,20 @@ def measure(rv, name, scene, args, work):
         stem = work / f"{name}-{model}"
         log(f"  {name}: VP {model} against VTK {interpolation}")
         vtk_scene = vtk_render.VtkScene(setup, voxels, interpolation, args.threads)
-        vtk_s = vtk_render.median(vtk_scene.time_frames(args.warmup, args.runs))
+        # Rounds of VTK's frames and the VP's, alternating, each median over every frame of its
+        # rounds: a burst of load on the shared machine falls on both alike.
+        vtk_times, vp_times, plain_times = [], [], []
+        for r in range(args.rounds):
+            vtk_times += vtk_scene.time_frames(args.warmup if r == 0 else 0, args.runs)
+            vp = rv.bench(scene, model, args.runs, args.threads)
+            vp_times += vp["vp_runs"]
+            plain_times += vp["plain_runs"]
+        vtk_s = vtk_render.median(vtk_times)
+        vp["vp"], vp["plain"] = vtk_render.median(vp_times), vtk_render.median(plain_times)
         image = vtk_scene.image()
         vtk_render.write_exr(f"{stem}-vtk.exr", image)
         vtk_render.write_png(f"{stem}-vtk.png", image)
         del vtk_scene
-        vp = rv.bench(scene, model, args.runs, args.threads)
         rv.run("render", scene, "--model", model, "-o", f"{stem}-vp.exr", "--png", f"{stem}-vp.png")
         ref = reference(rv, scene, model, args.step, setup_path, volume_path, work / "references")
         # Early termination (an opt-in approximation of the simulator, not the machine's):
@@ -179,11 +190,16 @@ def main():
                    ", ".join(n for n, _, _ in CATALOGUE))
     p.add_argument("--runs", type=int, default=5, help="timed frames per renderer (median)")
     p.add_argument("--warmup", type=int, default=2, help="VTK frames before timing")
+    p.add_argument("--rounds", type=int, default=3,
+                   help="alternating rounds of VTK's and the VP's timed frames (medians over all)")
     p.add_argument("--early-termination", type=float, default=0.01,
                    help="the VP's early-termination threshold for the figures beside the exact ones")
     p.add_argument("--threads", type=int, default=2, help="VTK's threads (and the VP's if it has them)")
     p.add_argument("--step", type=float, default=0.25, help="the reference's step in voxels")
     args = p.parse_args()
+    for name in ("runs", "rounds"):
+        if getattr(args, name) < 1:
+            p.error(f"--{name} must be at least 1")
     work = pathlib.Path(args.work)
     (work / "references").mkdir(parents=True, exist_ok=True)
     rv = Revolver(args.revolver)
