@@ -64,15 +64,16 @@ class Revolver:
             args += ["--threads", threads]
         out = self.run(*args)
         d = json.loads(out[out.index("{"):])  # one JSON object, either version of the output
-        return {"vp": d.get("vp_seconds", d.get("vp_median_seconds")),
-                "plain": d.get("plain_seconds", d.get("plain_median_seconds")),
+        vp = d.get("vp_seconds", d.get("vp_median_seconds"))
+        plain = d.get("plain_seconds", d.get("plain_median_seconds"))
+        return {"vp": vp, "plain": plain,
                 "threads": d.get("threads", 1), "samples": d.get("samples"),
                 # the samples the simulator computed, where it skips what cannot change the image
                 "computed": d.get("computed_samples", ""),
                 "same": d.get("same_image"),
                 # every timed frame, to pool over rounds (older builds: the median alone)
-                "vp_runs": d.get("vp_runs_seconds", [d.get("vp_seconds")]),
-                "plain_runs": d.get("plain_runs_seconds", [d.get("plain_seconds")])}
+                "vp_runs": d.get("vp_runs_seconds") or [vp],
+                "plain_runs": d.get("plain_runs_seconds") or [plain]}
 
     def rmse(self, a, b):
         return json.loads(self.run("compare", a, b))["overall"]["rmse"]
@@ -144,9 +145,11 @@ def measure(rv, name, scene, args, work):
         et = {"seconds": "", "rmse": ""}
         if "--early-termination" in rv.bench_flags:
             flag = ["--early-termination", str(args.early_termination)]
-            et_vp = rv.bench(scene, model, args.runs, args.threads, flag)
+            et_times = []
+            for _ in range(args.rounds):  # rounds too, as the exact frame beside it
+                et_times += rv.bench(scene, model, args.runs, args.threads, flag)["vp_runs"]
             rv.run("render", scene, "--model", model, *flag, "-o", f"{stem}-vp-et.exr")
-            et = {"seconds": f"{et_vp['vp']:.4f}",
+            et = {"seconds": f"{vtk_render.median(et_times):.4f}",
                   "rmse": f"{rv.rmse(ref, f'{stem}-vp-et.exr'):.5f}"}
         shutil.copyfile(ref.with_suffix(".png"), f"{stem}-ref.png")
         vtk_e, vp_e = rv.rmse(ref, f"{stem}-vtk.exr"), rv.rmse(ref, f"{stem}-vp.exr")

@@ -37,8 +37,8 @@ inline ray_geometry index_ray(const ray_geometry& world, const double spacing[3]
 }
 
 // The ray through pixel (column c, row w); row 0 is the top.
-// What every ray of a frame shares: the camera's axes and the half-angle's tangent, computed
-// once (camera_ray computes nothing else per pixel, so the rays' bits are the same).
+// What every ray of a camera shares: its axes and the half-angle's tangent, computed once per
+// row rather than per pixel (the rays' bits are the same). `b` must be basis_of(cam).
 struct camera_basis {
     vec3 f, r, u;    // forward, right, up, unit length
     double tan_half; // perspective: tan(fov / 2)

@@ -20,6 +20,8 @@ struct simulation_config {
     unsigned threads = 0;           // 0: every core
     bool exhaustive = false;        // compute every sample (for checking the acceleration)
     float early_termination = 0.0f; // 0: off; else stop a ray's reads below this transparency
+    // A stage whose batch has fewer samples to work on runs on one thread (0: always spread).
+    uint32_t parallel_samples = static_cast<uint32_t>(kernel::executor::k_parallel_samples);
 
     void validate() const
     {
@@ -37,7 +39,10 @@ struct simulation_config {
 
 class simulation {
 public:
-    explicit simulation(const simulation_config& c = {}) : m_config(checked(c)), exec(c.threads) {}
+    explicit simulation(const simulation_config& c = {})
+        : m_config(checked(c)), exec(c.threads, c.parallel_samples)
+    {
+    }
     const simulation_config& config() const { return m_config; }
     const kernel::executor& executor() const { return exec; }
     kernel::occupancy& occupancy() { return m_occupancy; }

@@ -111,6 +111,7 @@ void rv_vp_config_default(rv_vp_config* config)
     config->threads = d.simulation.threads;
     config->exhaustive = d.simulation.exhaustive ? 1 : 0;
     config->early_termination = d.simulation.early_termination;
+    config->parallel_samples = d.simulation.parallel_samples;
 }
 
 rv_vp* rv_vp_create(const rv_vp_config* config, char* error, size_t error_size)
@@ -130,6 +131,7 @@ rv_vp* rv_vp_create(const rv_vp_config* config, char* error, size_t error_size)
         pc.simulation.threads = c.threads;
         pc.simulation.exhaustive = c.exhaustive != 0;
         pc.simulation.early_termination = c.early_termination;
+        pc.simulation.parallel_samples = c.parallel_samples;
         pc.validate();
 
         // One elaboration per SystemC kernel: every platform gets a fresh one. The previous

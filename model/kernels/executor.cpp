@@ -47,7 +47,8 @@ unsigned executor::hardware_threads()
     return n > 0 ? static_cast<unsigned>(n) : 1u;
 }
 
-executor::executor(unsigned threads) : m_threads(threads == 0 ? hardware_threads() : threads)
+executor::executor(unsigned threads, uint64_t parallel_samples)
+    : m_threads(threads == 0 ? hardware_threads() : threads), m_parallel_samples(parallel_samples)
 {
     if (m_threads > 1) {
         m_arena = std::make_unique<arena>();

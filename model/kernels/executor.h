@@ -14,13 +14,17 @@ namespace rv::kernel {
 
 class executor {
 public:
-    // `threads` 0: every core the process may use.
-    explicit executor(unsigned threads = 1);
+    // Samples below which for_each(n, grain, samples, body) runs serially by default.
+    static constexpr uint64_t k_parallel_samples = 4096;
+    // `threads` 0: every core the process may use. `parallel_samples`: see for_each below (0:
+    // always parallel, as the tests of thread independence ask).
+    explicit executor(unsigned threads = 1, uint64_t parallel_samples = k_parallel_samples);
     ~executor();
     executor(const executor&) = delete;
     executor& operator=(const executor&) = delete;
 
     unsigned threads() const { return m_threads; }
+    uint64_t parallel_samples() const { return m_parallel_samples; }
     // The cores the process may use.
     static unsigned hardware_threads();
 
@@ -39,14 +43,13 @@ public:
             &body);
     }
 
-    // for_each for a batch whose work the caller estimates as `samples`: serial below
-    // k_parallel_samples, where waking the other threads would cost more than they save (a
-    // row of an empty volume's rays).
-    static constexpr uint64_t k_parallel_samples = 4096;
+    // for_each for a batch whose work the caller estimates as `samples`: serial below the
+    // executor's parallel_samples, where waking the other threads would cost more than they
+    // save (a row of an empty volume's rays).
     template <class Body>
     void for_each(size_t n, size_t grain, uint64_t samples, const Body& body) const
     {
-        if (samples < k_parallel_samples) {
+        if (samples < m_parallel_samples) {
             if (n != 0) body(size_t{0}, n);
             return;
         }
@@ -58,6 +61,7 @@ private:
     void run(size_t n, size_t grain, chunk_fn fn, const void* body) const;
 
     unsigned m_threads;
+    uint64_t m_parallel_samples;
     struct arena;
     std::unique_ptr<arena> m_arena;
 };

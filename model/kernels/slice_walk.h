@@ -7,6 +7,7 @@
 #ifndef RV_MODEL_KERNELS_SLICE_WALK_H
 #define RV_MODEL_KERNELS_SLICE_WALK_H
 
+#include <cstddef>
 #include <cstdint>
 
 #include "common/vmu_read.h"
@@ -29,7 +30,9 @@ struct slice_ref {
 };
 
 // floor(x) for the slice coordinates (|x| far below 2^31): what std::floor gives, without the
-// library call the baseline x86-64 target makes of it.
+// library call the baseline x86-64 target makes of it, except at -0.0 (+0.0 here): harmless,
+// since the discrete read only converts it to int and the continuous read's p - 0.5 is never
+// -0.0.
 inline double floor_small(double x)
 {
     const double t = static_cast<double>(static_cast<int64_t>(x));

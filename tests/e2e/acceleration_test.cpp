@@ -162,6 +162,7 @@ result on_vp(const config& c, uint32_t threads, bool exhaustive, float early = 0
     vc.threads = threads;
     vc.exhaustive = exhaustive ? 1 : 0;
     vc.early_termination = early;
+    vc.parallel_samples = 0; // every row spread over the threads, however small
     vp_device d(&vc);
     if (!c.x.cuts.empty())
         check(rv_set_cut_planes(d.dev(), c.x.cuts.data(), static_cast<uint32_t>(c.x.cuts.size())),
@@ -188,7 +189,7 @@ result on_plain(const config& c, unsigned threads, bool exhaustive)
     settings.cut_planes = rv::plain::planes_from(c.x.cuts.data(), c.x.cuts.size());
     rv::plain::set_section(settings, c.x.section);
     if (c.x.raytrace) rv::plain::set_raytrace(settings, c.x.rt);
-    rv::simulation sim(rv::simulation_config{threads, exhaustive, 0.0f});
+    rv::simulation sim(rv::simulation_config{threads, exhaustive, 0.0f, 0});
     settings.sim = &sim;
     const rv::plain::frame f =
         rv::plain::render(v, rv::plain::hardware_table(c.s.lut.data(), c.s.lut.size()), settings);

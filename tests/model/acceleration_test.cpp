@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -298,19 +299,22 @@ TEST(Executor, LittleWorkRunsInOneCallAndMuchWorkOverEveryItem)
 {
     const rv::kernel::executor exec(2);
     std::vector<std::pair<size_t, size_t>> calls;
-    exec.for_each(1000, 7, rv::kernel::executor::k_parallel_samples - 1,
+    exec.for_each(1000, 7, exec.parallel_samples() - 1,
                   [&](size_t a, size_t b) { calls.emplace_back(a, b); });
     ASSERT_EQ(calls.size(), 1u) << "below the threshold: serial, one chunk";
     EXPECT_EQ(calls[0], std::make_pair(size_t{0}, size_t{1000}));
     std::vector<std::atomic<int>> seen(1000);
     std::atomic<int> chunks{0};
-    exec.for_each(seen.size(), 7, rv::kernel::executor::k_parallel_samples,
-                  [&](size_t a, size_t b) {
-                      ++chunks;
-                      for (size_t i = a; i < b; ++i) ++seen[i];
-                  });
+    exec.for_each(seen.size(), 7, exec.parallel_samples(), [&](size_t a, size_t b) {
+        ++chunks;
+        for (size_t i = a; i < b; ++i) ++seen[i];
+    });
     for (const std::atomic<int>& s : seen) ASSERT_EQ(s.load(), 1);
     EXPECT_GT(chunks.load(), 1) << "at the threshold: split";
+    const rv::kernel::executor always(2, 0);
+    chunks = 0;
+    always.for_each(1000, 7, 0, [&](size_t, size_t) { ++chunks; });
+    EXPECT_GT(chunks.load(), 1) << "threshold 0: split whatever the work";
 }
 
 } // namespace

@@ -52,6 +52,10 @@ std::vector<rv::eq::ray_geometry> hard_rays()
             rays.push_back({o, d});
         }
     }
+    // On the far faces (u or v = n: the clamped edge), and with -0.0 direction components.
+    rays.push_back({vec3(-5.0, 29.0, 23.0), vec3(1.0, -0.0, -0.0)});
+    rays.push_back({vec3(37.0, -4.0, 0.0), vec3(-0.0, 1.0, 0.0)});
+    rays.push_back({vec3(0.0, 29.0, 40.0), vec3(0.0, -0.0, -1.0)});
     // Ties between two and three axes, and grazing rays nearly in a slice's plane.
     for (const vec3& d : {vec3(1, 1, 0.2), vec3(-1, 1, 1), vec3(1, -1, -1), vec3(1, 1e-9, 0.3),
                           vec3(0.3, 1, 1e-12), vec3(1, 0.999999, 0.5)}) {
@@ -108,6 +112,61 @@ TEST(SliceWalk, GivesTheSingleReadsBitsSixteenBit)
 {
     expect_same_bits(random_banks(2), false);
     expect_same_bits(random_banks(2), true);
+}
+
+// The same volume read voxel by voxel (no slice()): the per-sample path of read_spans.
+struct per_voxel_banks {
+    const random_banks& b;
+    uint32_t dim(unsigned a) const { return b.dim(a); }
+    uint32_t voxel(unsigned a, unsigned k, uint32_t u, uint32_t v) const
+    {
+        return b.slice(a, k)(static_cast<int>(u), static_cast<int>(v));
+    }
+};
+
+// Early termination through the loop in chunks stops at the same sample, with the same spans
+// and values, as the per-sample reads.
+TEST(SliceWalk, EarlyTerminationStopsAtTheSameSampleInChunks)
+{
+    const random_banks banks(1);
+    std::vector<rv::eq::lut_entry> lut(256);
+    for (size_t i = 0; i < lut.size(); ++i)
+        lut[i] = {0.5f, 0.5f, 0.5f, i < 40 ? 1.0f : 0.97f - 0.0005f * static_cast<float>(i), 1.0f};
+    rv::kernel::table_summary table;
+    table.build(lut.data(), lut.size());
+    ASSERT_TRUE(table.clean());
+    rv::kernel::vmu_config c;
+    c.continuous = true;
+    c.fast = true;
+    c.table = &table;
+    c.early_termination = 0.3f;
+    size_t stopped_inside = 0;
+    for (const rv::eq::ray_geometry& g : hard_rays()) {
+        rv::ray_record ray;
+        ray.geom = g;
+        ray.slices = rv::eq::sample_slices(ray.geom, banks.n);
+        if (ray.slices.count == 0) continue;
+        rv::ray_record walked = ray, single = ray;
+        rv::ray_batch a, b;
+        for (rv::ray_batch* batch : {&a, &b}) {
+            batch->values.assign(static_cast<size_t>(ray.slices.count), -1.0f);
+            batch->spans.resize(batch->values.size());
+        }
+        rv::kernel::detail::read_spans(c, banks, a, walked);
+        rv::kernel::detail::read_spans(c, per_voxel_banks{banks}, b, single);
+        ASSERT_EQ(walked.span_count, single.span_count);
+        ASSERT_EQ(walked.span_count, 1u) << "no skipping: one span";
+        ASSERT_EQ(a.spans[0].first, b.spans[0].first);
+        ASSERT_EQ(a.spans[0].count, b.spans[0].count) << "the same stopping sample";
+        for (uint32_t j = 0; j < a.spans[0].count; ++j)
+            ASSERT_EQ(std::memcmp(&a.values[j], &b.values[j], sizeof(float)), 0) << j;
+        if (a.spans[0].count % 16 != 0 &&
+            a.spans[0].count < static_cast<uint32_t>(ray.slices.count))
+            ++stopped_inside;
+        EXPECT_GE(walked.computed, single.computed) << "a chunk's reads past the stop count";
+        EXPECT_LT(walked.computed, single.computed + 16);
+    }
+    EXPECT_GT(stopped_inside, 20u) << "rays that stop inside a chunk";
 }
 
 } // namespace

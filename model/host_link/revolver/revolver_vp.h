@@ -23,18 +23,22 @@ typedef struct rv_vp_config {
     double internal_bus_mhz;     /**< internal bus clock (default 66) */
     /* The simulator, not the machine (docs/design.md, "Simulation speed"): none of these
      * changes the simulated time, the transaction counts or the trace. */
-    uint32_t threads;        /**< threads for the stage kernels, 0 = every core (default 0) */
-    int exhaustive;          /**< nonzero: compute every sample (default 0: leave out only
+    uint32_t threads;          /**< threads for the stage kernels, 0 = every core (default 0) */
+    int exhaustive;            /**< nonzero: compute every sample (default 0: leave out only
                                   what cannot change the image; the same bits) */
-    float early_termination; /**< 0 = off (default); else in (0, 1): stop computing a ray once
+    float early_termination;   /**< 0 = off (default); else in (0, 1): stop computing a ray once
                                   its transparency is below it (an approximation: no channel
                                   moves by more than it) */
+    uint32_t parallel_samples; /**< a stage whose row has fewer samples to work on runs on one
+                                    thread (default 4096; 0: always on every thread) */
 } rv_vp_config;
 
 /** What the simulator did (not the machine's figures, which rv_frame_info gives). */
 typedef struct rv_vp_stats {
     uint32_t threads;          /**< threads the stage kernels use */
-    uint64_t computed_samples; /**< samples the last (or running) frame computed */
+    uint64_t computed_samples; /**< samples the last (or running) frame computed (with early
+                                    termination including the reads of a chunk past a ray's
+                                    stopping sample) */
 } rv_vp_stats;
 
 /** Fill a configuration with the defaults. */
