@@ -5,7 +5,7 @@
 # scenes with VTK's vtkFixedPointVolumeRayCastMapper and with the machine (scripts/bench_vtk.py),
 # writes docs/perf-vs-vtk.csv, docs/images/perf-vs-vtk.png, docs/images/perf-vs-vtk-views.png and
 # the table in docs/results.md, and prints the table. Needs a build (scripts/run-main.sh); the real
-# heads after scripts/get-real-data.sh (skipped without). About 5 to 8 minutes; arguments go to
+# heads after scripts/get-real-data.sh (skipped without). About 10 minutes; arguments go to
 # bench_vtk.py (e.g. --scenes blobs-in-shell-256).
 set -euo pipefail
 cd "$(dirname "$0")/.."
