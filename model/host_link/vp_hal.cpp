@@ -9,11 +9,13 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <sstream>
 
 #include "common/perfetto_writer.h"
 
 struct rv_vp {
+    sc_core::sc_simcontext* context = nullptr; // this platform's SystemC kernel
     std::unique_ptr<rv::platform> machine;
     rv::trace_recorder recorder;
     rv_hal hal{};
@@ -21,13 +23,54 @@ struct rv_vp {
 
 namespace {
 
+// SystemC keeps one current kernel per process (sc_curr_simcontext), and sc_start,
+// sc_time_stamp and sc_time's resolution all use it: a call on a platform must run in that
+// platform's kernel, or it simulates (and times) another one. The guard makes vp's kernel
+// current for the call and puts the previous one back after it. The lock serialises calls on
+// different platforms from different threads (the kernels share that global): they are safe,
+// one at a time.
+std::recursive_mutex& systemc_lock()
+{
+    static std::recursive_mutex lock;
+    return lock;
+}
+
+class in_context {
+public:
+    explicit in_context(const rv_vp* vp)
+        : m_hold(systemc_lock()), m_current(sc_core::sc_curr_simcontext),
+          m_default(sc_core::sc_default_global_context)
+    {
+        sc_core::sc_curr_simcontext = vp->context;
+        sc_core::sc_default_global_context = vp->context;
+    }
+    ~in_context()
+    {
+        sc_core::sc_curr_simcontext = m_current;
+        sc_core::sc_default_global_context = m_default;
+    }
+    in_context(const in_context&) = delete;
+    in_context& operator=(const in_context&) = delete;
+
+private:
+    std::lock_guard<std::recursive_mutex> m_hold;
+    sc_core::sc_simcontext* m_current;
+    sc_core::sc_simcontext* m_default;
+};
+
 rv::host_bridge& bridge(void* ctx)
 {
     return static_cast<rv_vp*>(ctx)->machine->host;
 }
 
+const rv_vp* vp_of(void* ctx)
+{
+    return static_cast<const rv_vp*>(ctx);
+}
+
 int hal_read32(void* ctx, uint32_t addr, uint32_t* value)
 {
+    const in_context in(vp_of(ctx));
     try {
         return bridge(ctx).read32(addr, *value) ? RV_HAL_OK : RV_HAL_BUS_ERROR;
     } catch (...) {
@@ -37,6 +80,7 @@ int hal_read32(void* ctx, uint32_t addr, uint32_t* value)
 
 int hal_write32(void* ctx, uint32_t addr, uint32_t value)
 {
+    const in_context in(vp_of(ctx));
     try {
         return bridge(ctx).write32(addr, value) ? RV_HAL_OK : RV_HAL_BUS_ERROR;
     } catch (...) {
@@ -46,6 +90,7 @@ int hal_write32(void* ctx, uint32_t addr, uint32_t value)
 
 int hal_write_block(void* ctx, uint32_t addr, const void* data, size_t len)
 {
+    const in_context in(vp_of(ctx));
     try {
         return bridge(ctx).write_block(addr, data, len) ? RV_HAL_OK : RV_HAL_BUS_ERROR;
     } catch (...) {
@@ -55,6 +100,7 @@ int hal_write_block(void* ctx, uint32_t addr, const void* data, size_t len)
 
 int hal_read_block(void* ctx, uint32_t addr, void* data, size_t len)
 {
+    const in_context in(vp_of(ctx));
     try {
         return bridge(ctx).read_block(addr, data, len) ? RV_HAL_OK : RV_HAL_BUS_ERROR;
     } catch (...) {
@@ -64,6 +110,7 @@ int hal_read_block(void* ctx, uint32_t addr, void* data, size_t len)
 
 int hal_wait_irq(void* ctx, uint32_t timeout_us)
 {
+    const in_context in(vp_of(ctx));
     try {
         return bridge(ctx).wait_irq(sc_core::sc_time(timeout_us, sc_core::SC_US)) ? RV_HAL_OK
                                                                                   : RV_HAL_TIMEOUT;
@@ -137,13 +184,17 @@ rv_vp* rv_vp_create(const rv_vp_config* config, char* error, size_t error_size)
         // One elaboration per SystemC kernel: every platform gets a fresh one. The previous
         // context is left allocated on purpose: deleting a context crashes SystemC 2.3 at exit.
         setenv("SC_COPYRIGHT_MESSAGE", "DISABLE", 0);
-        sc_core::sc_curr_simcontext = new sc_core::sc_simcontext();
-        sc_core::sc_default_global_context = sc_core::sc_curr_simcontext;
+        const std::lock_guard<std::recursive_mutex> hold(systemc_lock());
+        auto vp = std::make_unique<rv_vp>();
+        vp->context = new sc_core::sc_simcontext();
+        // Elaborated in its own kernel, which stays the current one afterwards (as a user's
+        // own SystemC code next to a single platform expects); every later call switches to it.
+        sc_core::sc_curr_simcontext = vp->context;
+        sc_core::sc_default_global_context = vp->context;
         // Elaborating a model with nothing to run yet is expected, not worth a warning.
         sc_core::sc_report_handler::set_actions(sc_core::SC_ID_NO_SC_START_ACTIVITY_,
                                                 sc_core::SC_DO_NOTHING);
 
-        auto vp = std::make_unique<rv_vp>();
         vp->machine = std::make_unique<rv::platform>("revolver", pc);
         sc_core::sc_start(sc_core::SC_ZERO_TIME); // finish elaboration, run initialisation
         vp->hal = rv_hal{vp.get(),        hal_read32,     hal_write32,
@@ -178,6 +229,7 @@ uint64_t rv_vp_time_ps(const rv_vp* vp)
     if (vp == nullptr) {
         return 0;
     }
+    const in_context in(vp);
     return static_cast<uint64_t>(vp->machine->host.now().to_seconds() * 1e12 + 0.5);
 }
 
@@ -228,6 +280,7 @@ void rv_vp_destroy(rv_vp* vp)
     if (vp == nullptr) {
         return;
     }
+    const in_context in(vp);
     try {
         vp->machine->set_trace(nullptr);
     } catch (...) {
