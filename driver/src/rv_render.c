@@ -343,6 +343,11 @@ rv_status rv_frame_info_get(rv_device *dev, rv_frame_info *info)
     if (dev == NULL || info == NULL) {
         return RV_ERR_NULL;
     }
+    /* While a frame runs its figures are not known, and the last frame's are not its: busy,
+     * as rv_read_frame is. */
+    if (dev->render_running) {
+        return RV_ERR_BUSY;
+    }
     if (!dev->frame_valid) {
         return RV_ERR_NO_FRAME;
     }

@@ -148,6 +148,14 @@ TEST(DriverMisuse, CommandsWhileARenderIsRunningAreBusy)
     EXPECT_EQ(rv_read_frame(d.dev(), frame.data(), frame.size()), RV_OK);
     EXPECT_GT(frame[3], 0.5f);
     EXPECT_EQ(rv_read_frame(d.dev(), frame.data(), 16), RV_ERR_BAD_SIZE);
+    // The frame's figures are the finished frame's; while the next frame runs they are busy,
+    // as its pixels are, not the last frame's figures.
+    rv_frame_info info{};
+    EXPECT_EQ(rv_frame_info_get(d.dev(), &info), RV_OK);
+    ASSERT_EQ(rv_render_start(d.dev()), RV_OK);
+    EXPECT_EQ(rv_frame_info_get(d.dev(), &info), RV_ERR_BUSY);
+    EXPECT_EQ(rv_wait(d.dev(), 1000000), RV_OK);
+    EXPECT_EQ(rv_frame_info_get(d.dev(), &info), RV_OK);
     // And the device takes the next volume.
     EXPECT_EQ(rv_upload_volume(d.dev(), &desc, v.data(), v.size()), RV_OK);
     EXPECT_EQ(d.debug_read(RV_VMU_NODE_BASE(1) + RV_VMU_BANK_X_OFFSET, 4),

@@ -212,7 +212,7 @@ rv_status rv_render_start(rv_device *dev);
 rv_status rv_wait(rv_device *dev, uint32_t timeout_us);
 /** Copy the last frame (RGBA float, row 0 at the top) into rgba, count = 4 * width * height. */
 rv_status rv_read_frame(rv_device *dev, float *rgba, size_t count);
-/** Figures of the last frame. */
+/** Figures of the last frame; RV_ERR_BUSY while a frame runs (until rv_wait returns RV_OK). */
 rv_status rv_frame_info_get(rv_device *dev, rv_frame_info *info);
 /** The device's own error code (RV_SCU_ERR_*) after RV_ERR_DEVICE. */
 uint32_t rv_device_error(const rv_device *dev);
