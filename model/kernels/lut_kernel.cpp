@@ -144,11 +144,9 @@ void lut_classify(const lut_config& c, const lut_table& table, ray_batch& batch,
     }
     if (batch.compact) batch.leaf_at.resize(batch.values.size());
     // The samples to classify: those the VMU computed when it read spans, else every one.
-    uint64_t work = batch.values.size();
-    if (batch.spans_valid && !c.raytrace) {
-        work = 0;
-        for (const ray_record& ray : batch.rays) work += ray.computed;
-    }
+    const uint64_t work = batch.spans_valid && !c.raytrace
+                              ? batch_total(batch, &ray_record::computed)
+                              : batch.values.size();
     exec.for_each(batch.rays.size(), k_rays_per_task, work, [&](size_t r0, size_t r1) {
         for (size_t r = r0; r < r1; ++r) {
             ray_record& ray = batch.rays[r];

@@ -80,6 +80,15 @@ struct ray_batch {
     std::vector<ray_record> children;
 };
 
+// One per-ray count summed over the batch (`field` is e.g. &ray_record::computed): what a
+// stage has to work on, for its executor.
+inline uint64_t batch_total(const ray_batch& batch, uint32_t ray_record::*field)
+{
+    uint64_t n = 0;
+    for (const ray_record& ray : batch.rays) n += ray.*field;
+    return n;
+}
+
 } // namespace rv
 
 #endif

@@ -116,11 +116,8 @@ void vcp_composite(const vcp_config& c, ray_batch& batch, const executor& exec)
     batch.depth.assign(c.depth ? batch.rays.size() : 0, 0.0f);
     if (c.raytrace) batch.hits.resize(batch.rays.size());
     // The leaves to join: the kept ones of a compact batch, else every sample's.
-    uint64_t work = batch.values.size();
-    if (batch.compact && !c.raytrace) {
-        work = 0;
-        for (const ray_record& ray : batch.rays) work += ray.leaf_count;
-    }
+    const uint64_t work = batch.compact && !c.raytrace ? batch_total(batch, &ray_record::leaf_count)
+                                                       : batch.values.size();
     exec.for_each(batch.rays.size(), k_rays_per_task, work, [&](size_t r0, size_t r1) {
         vcp_scratch scratch;
         for (size_t r = r0; r < r1; ++r) {

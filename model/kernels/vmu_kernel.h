@@ -185,6 +185,21 @@ void vmu_read_traced(const vmu_config& c, const Banks& banks, ray_batch& batch)
 
 namespace detail {
 
+// Samples j0 .. j1 - 1 of `ray` into out[j]: through the beam's loop where the banks give
+// their slices, else one read at a time.
+template <class Banks>
+void read_run(const Banks& banks, bool continuous, const ray_record& ray, int j0, int j1,
+              float* out)
+{
+    if constexpr (has_slice<Banks>::value) {
+        walk_slices(banks, continuous, ray, j0, j1, out);
+    } else {
+        const eq::slice_range& s = ray.slices;
+        for (int j = j0; j < j1; ++j)
+            out[j] = slice_read(banks, ray, s.first + j * s.step, continuous);
+    }
+}
+
 // The fast path (vmu_config::fast): each ray's samples as spans; with `skip`, the runs of a
 // ray in one slab of k_brick_side slices whose bricks cannot hold a visible value are left out
 // (their leaves would be exactly clear); with early termination the reads stop once the ray's
@@ -256,37 +271,21 @@ void read_spans(const vmu_config& c, const Banks& banks, ray_batch& batch, ray_r
         }
         if (!open) spans[span_count++] = sample_span{static_cast<uint32_t>(j), 0};
         open = true;
-        if constexpr (has_slice<Banks>::value) {
-            // With early termination in chunks, each then checked sample by sample: the span
-            // ends at the sample that stops the ray (the LUT never sees the reads past it; they
-            // count as computed).
-            constexpr int k_chunk = 16;
-            while (j < end) {
-                const int e = stop_early ? std::min(end, j + k_chunk) : end;
-                walk_slices(banks, c.continuous, ray, j, e, out);
-                computed += static_cast<uint32_t>(e - j);
-                if (!stop_early) {
-                    spans[span_count - 1].count += static_cast<uint32_t>(e - j);
-                    j = e;
-                    continue;
-                }
-                for (; j < e; ++j) {
-                    ++spans[span_count - 1].count;
-                    transparency *= c.table->alpha(eq::lut_index(c.by_difference, out, j));
-                    if (transparency < c.early_termination) {
-                        ray.span_count = span_count;
-                        ray.computed = computed;
-                        return;
-                    }
-                }
+        // With early termination in chunks, each then checked sample by sample: the span ends
+        // at the sample that stops the ray (the LUT never sees the reads past it; they count
+        // as computed).
+        constexpr int k_chunk = 16;
+        while (j < end) {
+            const int e = stop_early ? std::min(end, j + k_chunk) : end;
+            read_run(banks, c.continuous, ray, j, e, out);
+            computed += static_cast<uint32_t>(e - j);
+            if (!stop_early) {
+                spans[span_count - 1].count += static_cast<uint32_t>(e - j);
+                j = e;
+                continue;
             }
-            continue;
-        }
-        for (; j < end; ++j) {
-            out[j] = detail::slice_read(banks, ray, s.first + j * s.step, c.continuous);
-            ++spans[span_count - 1].count;
-            ++computed;
-            if (stop_early) {
+            for (; j < e; ++j) {
+                ++spans[span_count - 1].count;
                 transparency *= c.table->alpha(eq::lut_index(c.by_difference, out, j));
                 if (transparency < c.early_termination) {
                     ray.span_count = span_count;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "common/view.h"
+#include "kernels/beam_acceleration.h"
 #include "kernels/lut_kernel.h"
 #include "kernels/raygen_kernel.h"
 #include "kernels/shading_kernel.h"
@@ -178,24 +179,15 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
     const kernel::executor& exec = sim.executor();
     kernel::vmu_config vmu = c.vmu;
     kernel::lut_config lut_c = c.lut;
-    if (!sim.config().exhaustive) {
-        kernel::occupancy& occ = sim.occupancy();
-        occ.set_table(table.data(), table.size(), 0, s.by_difference);
-        occ.invalidate_table();
-        // The volume's identity: its address and shape (settings::sim).
-        const uint64_t volume_id = reinterpret_cast<uintptr_t>(volume.data) ^
-                                   (uint64_t{volume.dims[0]} << 1) ^
-                                   (uint64_t{volume.dims[1]} << 21) ^
-                                   (uint64_t{volume.dims[2]} << 41) ^ volume.voxel_bytes;
-        vmu.fast = true;
-        vmu.skip = occ.prepare(banks, volume_id, exec);
-        vmu.early_termination = sim.config().early_termination;
-        if (vmu.early_termination > 0.0f && occ.table().clean()) { // as vmu_array
-            vmu.table = &occ.table();
-            vmu.by_difference = s.by_difference;
-        }
-        lut_c.compact = occ.table().clean();
-    }
+    kernel::occupancy& occ = sim.occupancy();
+    occ.set_table(table.data(), table.size(), 0, s.by_difference);
+    occ.invalidate_table();
+    // The volume's identity: its address and shape (settings::sim).
+    const uint64_t volume_id = reinterpret_cast<uintptr_t>(volume.data) ^
+                               (uint64_t{volume.dims[0]} << 1) ^ (uint64_t{volume.dims[1]} << 21) ^
+                               (uint64_t{volume.dims[2]} << 41) ^ volume.voxel_bytes;
+    kernel::accelerate_beam(vmu, sim, banks, volume_id);             // as vmu_array
+    lut_c.compact = !sim.config().exhaustive && occ.table().clean(); // as c_alpha_lut
     kernel::line_buffer lines;
     kernel::trace_sums sums;
     std::vector<float> rgba;

@@ -3,6 +3,7 @@
 #include "voxel/vmu_array.h"
 
 #include "common/ray_link.h"
+#include "kernels/beam_acceleration.h"
 #include "revolver/revolver_regs.h"
 
 namespace rv {
@@ -70,23 +71,7 @@ void vmu_array::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& dela
                            m_slices.data(),
                            m_node_ptrs.size(),
                            {first.dim(axis_x), first.dim(axis_y), first.dim(axis_z)}};
-    // The simulator's acceleration (docs/design.md, "Simulation speed"): what the LUT's table
-    // and the banks allow the functional model to leave out; nothing here changes the timing.
-    const simulation_config& sim = m_sim->config();
-    // Exhaustive: ray tracing, too, reads every sample of all 5 rays (the plain renderer's
-    // oracle reading), not only what can change the result.
-    if (sim.exhaustive) c.read_everything = true;
-    if (!sim.exhaustive) {
-        c.fast = true;
-        kernel::occupancy& occ = m_sim->occupancy();
-        c.skip = occ.prepare(banks, volume, m_sim->executor());
-        c.early_termination = sim.early_termination;
-        // Only with a clean table: then the LUT classifies only the samples read (compact).
-        if (c.early_termination > 0.0f && occ.table().clean()) {
-            c.table = &occ.table();
-            c.by_difference = occ.by_difference();
-        }
-    }
+    kernel::accelerate_beam(c, *m_sim, banks, volume);
     kernel::vmu_read(c, banks, m_load, static_cast<unsigned>(m_nodes.size()), *batch,
                      m_sim->executor());
     m_sim->computed_samples += kernel::computed_samples(*batch);

@@ -80,6 +80,7 @@ void expect_same_bits(const random_banks& banks, bool continuous)
     for (const rv::eq::ray_geometry& g : hard_rays()) {
         rv::ray_record ray;
         ray.geom = g;
+        ray.first_value = 0;
         ray.slices = rv::eq::sample_slices(ray.geom, banks.n);
         const int count = ray.slices.count;
         if (count == 0) continue;
@@ -114,18 +115,9 @@ TEST(SliceWalk, GivesTheSingleReadsBitsSixteenBit)
     expect_same_bits(random_banks(2), true);
 }
 
-// The same volume read voxel by voxel (no slice()): the per-sample path of read_spans.
-struct per_voxel_banks {
-    const random_banks& b;
-    uint32_t dim(unsigned a) const { return b.dim(a); }
-    uint32_t voxel(unsigned a, unsigned k, uint32_t u, uint32_t v) const
-    {
-        return b.slice(a, k)(static_cast<int>(u), static_cast<int>(v));
-    }
-};
-
-// Early termination through the loop in chunks stops at the same sample, with the same spans
-// and values, as the per-sample reads.
+// Early termination through the loop in chunks stops where the rule says, sample by sample:
+// at the first sample whose product of transparencies is below the threshold (the values
+// read one at a time, with eq::slice_sample), with those values.
 TEST(SliceWalk, EarlyTerminationStopsAtTheSameSampleInChunks)
 {
     const random_banks banks(1);
@@ -144,27 +136,33 @@ TEST(SliceWalk, EarlyTerminationStopsAtTheSameSampleInChunks)
     for (const rv::eq::ray_geometry& g : hard_rays()) {
         rv::ray_record ray;
         ray.geom = g;
+        ray.first_value = 0;
         ray.slices = rv::eq::sample_slices(ray.geom, banks.n);
-        if (ray.slices.count == 0) continue;
-        rv::ray_record walked = ray, single = ray;
-        rv::ray_batch a, b;
-        for (rv::ray_batch* batch : {&a, &b}) {
-            batch->values.assign(static_cast<size_t>(ray.slices.count), -1.0f);
-            batch->spans.resize(batch->values.size());
+        const int count = ray.slices.count;
+        if (count == 0) continue;
+        // The rule, one read at a time.
+        std::vector<float> single(static_cast<size_t>(count));
+        uint32_t stop = 0;
+        float transparency = 1.0f;
+        while (stop < static_cast<uint32_t>(count)) {
+            single[stop] = rv::kernel::detail::slice_read(
+                banks, ray, ray.slices.first + static_cast<int>(stop) * ray.slices.step, true);
+            transparency *= table.alpha(single[stop]);
+            ++stop;
+            if (transparency < c.early_termination) break;
         }
-        rv::kernel::detail::read_spans(c, banks, a, walked);
-        rv::kernel::detail::read_spans(c, per_voxel_banks{banks}, b, single);
-        ASSERT_EQ(walked.span_count, single.span_count);
-        ASSERT_EQ(walked.span_count, 1u) << "no skipping: one span";
-        ASSERT_EQ(a.spans[0].first, b.spans[0].first);
-        ASSERT_EQ(a.spans[0].count, b.spans[0].count) << "the same stopping sample";
-        for (uint32_t j = 0; j < a.spans[0].count; ++j)
-            ASSERT_EQ(std::memcmp(&a.values[j], &b.values[j], sizeof(float)), 0) << j;
-        if (a.spans[0].count % 16 != 0 &&
-            a.spans[0].count < static_cast<uint32_t>(ray.slices.count))
-            ++stopped_inside;
-        EXPECT_GE(walked.computed, single.computed) << "a chunk's reads past the stop count";
-        EXPECT_LT(walked.computed, single.computed + 16);
+        rv::ray_batch batch;
+        batch.values.assign(static_cast<size_t>(count), -1.0f);
+        batch.spans.resize(batch.values.size());
+        rv::kernel::detail::read_spans(c, banks, batch, ray);
+        ASSERT_EQ(ray.span_count, 1u) << "no skipping: one span";
+        ASSERT_EQ(batch.spans[0].first, 0u);
+        ASSERT_EQ(batch.spans[0].count, stop) << "the same stopping sample";
+        for (uint32_t j = 0; j < stop; ++j)
+            ASSERT_EQ(std::memcmp(&batch.values[j], &single[j], sizeof(float)), 0) << j;
+        if (stop % 16 != 0 && stop < static_cast<uint32_t>(count)) ++stopped_inside;
+        EXPECT_GE(ray.computed, stop) << "a chunk's reads past the stop count";
+        EXPECT_LT(ray.computed, stop + 16);
     }
     EXPECT_GT(stopped_inside, 20u) << "rays that stop inside a chunk";
 }
