@@ -7,8 +7,14 @@
 #ifndef RV_MODEL_KERNELS_SLICE_WALK_H
 #define RV_MODEL_KERNELS_SLICE_WALK_H
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "common/vmu_read.h"
 #include "common/volume_view.h"
@@ -50,9 +56,21 @@ inline float voxel_value(const slice_ref& s, int u, int v)
     }
 }
 
+// floor_small for |x| < 2^31, through a 32-bit integer: the same value, in a form the compiler
+// vectorises (SSE2 converts two doubles to 32-bit integers at once, not to 64-bit ones).
+inline double floor_int32(double x)
+{
+    const double t = static_cast<double>(static_cast<int32_t>(x));
+    return t > x ? t - 1.0 : t;
+}
+
 // Samples j0 .. j1 - 1 of `ray` into out[j]: eq::slice_point's crossing of slice k, then
 // eq::slice_sample's read (discrete: the voxel holding it; continuous: bilinear in the 4 around
-// it, the edge values repeated).
+// it, the edge values repeated). In chunks of k_walk_chunk samples, each in two loops: first
+// the crossings' cells and fractions (arithmetic only, vectorised: two samples per SSE2
+// operation, each operation IEEE's as in the scalar form), then the voxel reads.
+constexpr int k_walk_chunk = 64;
+
 template <unsigned Bytes, bool Continuous, class Banks>
 void walk_slices(const Banks& banks, const ray_record& ray, int j0, int j1, float* out)
 {
@@ -63,26 +81,97 @@ void walk_slices(const Banks& banks, const ray_record& ray, int j0, int j1, floa
     const int nu = static_cast<int>(banks.dim(s.u)), nv = static_cast<int>(banks.dim(s.v));
     const int last_u = nu - 1, last_v = nv - 1;
     const auto clamp = [](int i, int last) { return i < 0 ? 0 : (i > last ? last : i); };
-    for (int j = j0; j < j1; ++j) {
-        const int k = s.first + j * s.step;
-        const double t = (k + 0.5 - oa) / da; // eq::slice_t
-        const double pu = ou + t * du, pv = ov + t * dv;
-        const slice_ref& slice = banks.slice(s.axis, static_cast<unsigned>(k));
-        if constexpr (!Continuous) {
-            const int iu = clamp(static_cast<int>(floor_small(pu)), last_u);
-            const int iv = clamp(static_cast<int>(floor_small(pv)), last_v);
-            out[j] = voxel_value<Bytes>(slice, iu, iv);
-        } else {
-            const double gu = pu - 0.5, gv = pv - 0.5;
-            const double fu_floor = floor_small(gu), fv_floor = floor_small(gv);
-            const float fu = static_cast<float>(gu - fu_floor);
-            const float fv = static_cast<float>(gv - fv_floor);
-            const int iu = static_cast<int>(fu_floor), iv = static_cast<int>(fv_floor);
-            const int u0 = clamp(iu, last_u), u1 = clamp(iu + 1, last_u);
-            const int v0 = clamp(iv, last_v), v1 = clamp(iv + 1, last_v);
-            out[j] = eq::bilinear(
-                voxel_value<Bytes>(slice, u0, v0), voxel_value<Bytes>(slice, u1, v0),
-                voxel_value<Bytes>(slice, u0, v1), voxel_value<Bytes>(slice, u1, v1), fu, fv);
+    const int first = s.first, step = s.step;
+    alignas(16) int32_t cell_u[k_walk_chunk], cell_v[k_walk_chunk];
+    alignas(16) float frac_u[k_walk_chunk], frac_v[k_walk_chunk];
+    for (int c0 = j0; c0 < j1; c0 += k_walk_chunk) {
+        const int m = std::min(k_walk_chunk, j1 - c0);
+        // The crossings: |coordinate| < 2^30 keeps the 32-bit floor exact (always, for the
+        // samples of a ray's slices, which lie inside the volume; checked, else the
+        // 64-bit form below).
+        bool wide = false;
+#if defined(__SSE2__)
+        const __m128d v_oa = _mm_set1_pd(oa), v_da = _mm_set1_pd(da), v_half = _mm_set1_pd(0.5);
+        const __m128d v_ou = _mm_set1_pd(ou), v_du = _mm_set1_pd(du);
+        const __m128d v_ov = _mm_set1_pd(ov), v_dv = _mm_set1_pd(dv);
+        const __m128d v_one = _mm_set1_pd(1.0), v_limit = _mm_set1_pd(0x1p30);
+        const __m128d v_abs = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffff));
+        int out_of_range = 0;
+        for (int i = 0; i < m; i += 2) {
+            const int k = first + (c0 + i) * step;
+            const __m128d kd = _mm_cvtepi32_pd(_mm_set_epi32(0, 0, k + step, k));
+            const __m128d t = _mm_div_pd(_mm_sub_pd(_mm_add_pd(kd, v_half), v_oa), v_da);
+            __m128d gu = _mm_add_pd(v_ou, _mm_mul_pd(t, v_du));
+            __m128d gv = _mm_add_pd(v_ov, _mm_mul_pd(t, v_dv));
+            if constexpr (Continuous) {
+                gu = _mm_sub_pd(gu, v_half);
+                gv = _mm_sub_pd(gv, v_half);
+            }
+            out_of_range |= _mm_movemask_pd(_mm_cmpnlt_pd(_mm_and_pd(gu, v_abs), v_limit)) |
+                            _mm_movemask_pd(_mm_cmpnlt_pd(_mm_and_pd(gv, v_abs), v_limit));
+            // floor_int32, two at a time: t - 1 where t > x.
+            const __m128d tu = _mm_cvtepi32_pd(_mm_cvttpd_epi32(gu));
+            const __m128d tv = _mm_cvtepi32_pd(_mm_cvttpd_epi32(gv));
+            const __m128d fu = _mm_sub_pd(tu, _mm_and_pd(_mm_cmpgt_pd(tu, gu), v_one));
+            const __m128d fv = _mm_sub_pd(tv, _mm_and_pd(_mm_cmpgt_pd(tv, gv), v_one));
+            _mm_storel_epi64(reinterpret_cast<__m128i*>(cell_u + i), _mm_cvttpd_epi32(fu));
+            _mm_storel_epi64(reinterpret_cast<__m128i*>(cell_v + i), _mm_cvttpd_epi32(fv));
+            if constexpr (Continuous) {
+                _mm_storel_pi(reinterpret_cast<__m64*>(frac_u + i),
+                              _mm_cvtpd_ps(_mm_sub_pd(gu, fu)));
+                _mm_storel_pi(reinterpret_cast<__m64*>(frac_v + i),
+                              _mm_cvtpd_ps(_mm_sub_pd(gv, fv)));
+            }
+        }
+        wide = out_of_range != 0;
+#else
+        for (int i = 0; i < m; ++i) {
+            const int k = first + (c0 + i) * step;
+            const double t = (k + 0.5 - oa) / da; // eq::slice_t
+            const double pu = ou + t * du, pv = ov + t * dv;
+            const double gu = Continuous ? pu - 0.5 : pu, gv = Continuous ? pv - 0.5 : pv;
+            wide |= !(std::fabs(gu) < 0x1p30) || !(std::fabs(gv) < 0x1p30);
+            const double fu_floor = floor_int32(gu), fv_floor = floor_int32(gv);
+            cell_u[i] = static_cast<int32_t>(fu_floor);
+            cell_v[i] = static_cast<int32_t>(fv_floor);
+            if constexpr (Continuous) {
+                frac_u[i] = static_cast<float>(gu - fu_floor);
+                frac_v[i] = static_cast<float>(gv - fv_floor);
+            }
+        }
+#endif
+        if (wide) {
+            for (int i = 0; i < m; ++i) {
+                const int k = first + (c0 + i) * step;
+                const double t = (k + 0.5 - oa) / da;
+                const double pu = ou + t * du, pv = ov + t * dv;
+                const double gu = Continuous ? pu - 0.5 : pu, gv = Continuous ? pv - 0.5 : pv;
+                const double fu_floor = floor_small(gu), fv_floor = floor_small(gv);
+                // Beyond 2^30 a cell clamps to an edge: any int beyond it does as well.
+                cell_u[i] = static_cast<int32_t>(std::clamp(fu_floor, -2.0, 0x1p30));
+                cell_v[i] = static_cast<int32_t>(std::clamp(fv_floor, -2.0, 0x1p30));
+                if constexpr (Continuous) {
+                    frac_u[i] = static_cast<float>(gu - fu_floor);
+                    frac_v[i] = static_cast<float>(gv - fv_floor);
+                }
+            }
+        }
+        float* o = out + c0;
+        for (int i = 0; i < m; ++i) {
+            const int k = first + (c0 + i) * step;
+            const slice_ref& slice = banks.slice(s.axis, static_cast<unsigned>(k));
+            if constexpr (!Continuous) {
+                o[i] =
+                    voxel_value<Bytes>(slice, clamp(cell_u[i], last_u), clamp(cell_v[i], last_v));
+            } else {
+                const int iu = cell_u[i], iv = cell_v[i];
+                const int u0 = clamp(iu, last_u), u1 = clamp(iu + 1, last_u);
+                const int v0 = clamp(iv, last_v), v1 = clamp(iv + 1, last_v);
+                o[i] = eq::bilinear(voxel_value<Bytes>(slice, u0, v0),
+                                    voxel_value<Bytes>(slice, u1, v0),
+                                    voxel_value<Bytes>(slice, u0, v1),
+                                    voxel_value<Bytes>(slice, u1, v1), frac_u[i], frac_v[i]);
+            }
         }
     }
 }

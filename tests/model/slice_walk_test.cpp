@@ -20,7 +20,9 @@ struct random_banks {
     uint32_t n[3] = {37, 29, 23};
     unsigned bytes;
     std::vector<uint8_t> data;
-    explicit random_banks(unsigned voxel_bytes) : bytes(voxel_bytes)
+    explicit random_banks(unsigned voxel_bytes, uint32_t nx = 37, uint32_t ny = 29,
+                          uint32_t nz = 23)
+        : n{nx, ny, nz}, bytes(voxel_bytes)
     {
         std::mt19937 gen(7);
         data.resize(static_cast<size_t>(n[0]) * n[1] * n[2] * bytes);
@@ -113,6 +115,42 @@ TEST(SliceWalk, GivesTheSingleReadsBitsSixteenBit)
 {
     expect_same_bits(random_banks(2), false);
     expect_same_bits(random_banks(2), true);
+}
+
+// Rays longer than the loop's chunks (k_walk_chunk samples), with odd lengths: a long x side.
+TEST(SliceWalk, GivesTheSingleReadsBitsAcrossChunks)
+{
+    ASSERT_GT(157, rv::kernel::detail::k_walk_chunk * 2);
+    expect_same_bits(random_banks(1, 157, 29, 23), false);
+    expect_same_bits(random_banks(1, 157, 29, 23), true);
+}
+
+// Crossings far outside the volume (beyond 2^30, where the vectorised floor's 32-bit integers
+// would not hold them) take the loop's wide form and still give the single reads' bits: the
+// edge voxels. No ray of sample_slices has them; a run given by hand does.
+TEST(SliceWalk, CrossingsFarOutsideGiveTheSingleReadsBits)
+{
+    const random_banks banks(1);
+    for (bool continuous : {false, true}) {
+        for (const rv::eq::vec3& o :
+             {rv::eq::vec3(-3.0, 1.5e9, -1.2e9), rv::eq::vec3(-3.0, 7.0, 2.0e9),
+              rv::eq::vec3(-3.0, -2e9, 5.5)}) {
+            rv::ray_record ray;
+            ray.geom = {o, rv::eq::vec3(1.0, 1e-3, -2e-3)};
+            ray.slices = rv::eq::sample_slices(ray.geom, banks.n); // the axis and its sides
+            ray.slices.first = 0;
+            ray.slices.step = 1;
+            ray.slices.count = static_cast<int>(banks.n[0]);
+            std::vector<float> walked(banks.n[0], -1.0f);
+            rv::kernel::detail::walk_slices(banks, continuous, ray, 0, ray.slices.count,
+                                            walked.data());
+            for (int j = 0; j < ray.slices.count; ++j) {
+                const float one = rv::kernel::detail::slice_read(banks, ray, j, continuous);
+                ASSERT_EQ(std::memcmp(&one, &walked[static_cast<size_t>(j)], sizeof one), 0)
+                    << "sample " << j << ": " << one << " against " << walked[j];
+            }
+        }
+    }
 }
 
 // Early termination through the loop in chunks stops where the rule says, sample by sample:
