@@ -91,6 +91,10 @@ bool is_clear(const eq::ka& k)
 void classify_compact(const lut_config& c, const lut_table& table, ray_batch& batch,
                       ray_record& ray)
 {
+    if (batch.spans_valid && ray.span_count == 0) { // the VMU computed none of its samples
+        ray.leaf_count = 0;
+        return;
+    }
     const float* v = batch.values.data() + ray.first_value;
     eq::ka* leaf = batch.leaves.data() + ray.first_value;
     uint32_t* at = batch.leaf_at.data() + ray.first_value;

@@ -69,6 +69,15 @@ void composite_compact(const vcp_config& c, vcp_scratch& scratch, ray_batch& bat
     const ray_record& ray = batch.rays[r];
     const eq::slice_range& s = ray.slices;
     const size_t count = ray.leaf_count;
+    if (count == 0 && c.fixed_bits == 0) { // the tree's sparse reduction of no leaf: its clear
+        if (!c.depth) {
+            batch.composited[r] = eq::clear_leaf;
+        } else {
+            batch.composited[r] = eq::clear_depth_leaf.c;
+            batch.depth[r] = eq::clear_depth_leaf.d;
+        }
+        return;
+    }
     const eq::ka* leaves = batch.leaves.data() + ray.first_value;
     const uint32_t* at = batch.leaf_at.data() + ray.first_value;
     const uint32_t first = static_cast<uint32_t>(eq::first_leaf(s, ray.tree_span));
