@@ -6,6 +6,7 @@ target_include_directories(revolver_regs INTERFACE
 # The firmware-style driver: C11, reaches the device only through revolver_hal.h.
 add_library(revolver_driver STATIC
     src/rv_device.c
+    src/rv_handles.c
     src/rv_volume.c
     src/rv_lut.c
     src/rv_mode.c

@@ -134,15 +134,22 @@ rv_status rv_open(rv_device **out, const rv_hal *hal)
         return RV_ERR_NO_MEMORY;
     }
     dev->hal = *hal;
-
-    /* Reset, identify, mask interrupts, clear stale causes, then enable (Zephyr-style init). */
-    uint32_t id = 0;
-    rv_status st = rv_reg_write(dev, RV_SCU_CTRL, RV_SCU_CTRL_RESET);
-    if (st == RV_OK) {
-        st = rv_reg_read(dev, RV_SCU_ID, &id);
+    /* One handle per device: a second open would reset it under the first. */
+    if (!rv_handle_claim(dev)) {
+        free(dev);
+        return RV_ERR_BUSY;
     }
+
+    /* Identify before touching anything: a device that does not answer, or is not a ReVolver,
+     * is left as it was. Then reset, mask interrupts, clear stale causes, enable (Zephyr-style
+     * init). */
+    uint32_t id = 0;
+    rv_status st = rv_reg_read(dev, RV_SCU_ID, &id);
     if (st == RV_OK && id != RV_ID_VALUE) {
         st = RV_ERR_NO_DEVICE;
+    }
+    if (st == RV_OK) {
+        st = rv_reg_write(dev, RV_SCU_CTRL, RV_SCU_CTRL_RESET);
     }
     if (st == RV_OK) {
         st = rv_reg_write(dev, RV_SCU_CTRL, 0);
@@ -154,7 +161,7 @@ rv_status rv_open(rv_device **out, const rv_hal *hal)
         st = rv_reg_write(dev, RV_SCU_CTRL, RV_SCU_CTRL_IRQ_EN);
     }
     if (st != RV_OK) {
-        free(dev);
+        (void)rv_handle_release(dev);
         return st;
     }
     dev->mode.model = RV_DISCRETE;
@@ -165,15 +172,17 @@ rv_status rv_open(rv_device **out, const rv_hal *hal)
 
 void rv_close(rv_device *dev)
 {
-    if (dev == NULL) {
+    /* NULL, closed or never opened: nothing to do (and nothing touched). */
+    if (dev == NULL || !rv_handle_live(dev)) {
         return;
     }
-    /* Leave the device idle with its interrupt masked. */
+    /* Leave the device idle with its interrupt masked (a write that fails, because the
+     * platform behind the HAL is gone, changes nothing here). */
     (void)rv_reg_write(dev, RV_SCU_CTRL, 0);
-    free(dev);
+    (void)rv_handle_release(dev);
 }
 
 uint32_t rv_device_error(const rv_device *dev)
 {
-    return dev == NULL ? RV_SCU_ERR_NONE : dev->device_error;
+    return dev == NULL || !rv_handle_live(dev) ? RV_SCU_ERR_NONE : dev->device_error;
 }

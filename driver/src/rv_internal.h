@@ -32,7 +32,25 @@ struct rv_device {
     uint32_t frame_width, frame_height;
     rv_frame_info frame_info;
     uint32_t device_error; /* RV_SCU_ERR_* of the last failed command */
+    rv_device *next_live;  /* rv_handles.c's list of open handles */
 };
+
+/* The handle table (rv_handles.c). */
+bool rv_handle_live(const rv_device *dev);
+/* Enter an opened device; false (and nothing entered) if its HAL is open under another handle. */
+bool rv_handle_claim(rv_device *dev);
+/* Take a handle out (its memory is freed some closes later); false if it was not open. */
+bool rv_handle_release(rv_device *dev);
+/* The first check of every call on a handle: NULL, then not open. */
+#define RV_CHECK_HANDLE(dev)                                                                       \
+    do {                                                                                           \
+        if ((dev) == NULL) {                                                                       \
+            return RV_ERR_NULL;                                                                    \
+        }                                                                                          \
+        if (!rv_handle_live(dev)) {                                                                \
+            return RV_ERR_BAD_HANDLE;                                                              \
+        }                                                                                          \
+    } while (0)
 
 rv_status rv_reg_read(rv_device *dev, uint32_t offset, uint32_t *value);
 rv_status rv_reg_write(rv_device *dev, uint32_t offset, uint32_t value);

@@ -17,6 +17,7 @@ static void put_f32(unsigned char *dst, float value)
 
 rv_status rv_load_lut(rv_device *dev, const rv_lut_entry *entries, size_t count)
 {
+    RV_CHECK_HANDLE(dev);
     if (dev == NULL || entries == NULL) {
         return RV_ERR_NULL;
     }

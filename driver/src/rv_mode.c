@@ -154,6 +154,7 @@ rv_status rv_write_render_mode(rv_device *dev)
 
 rv_status rv_set_mode(rv_device *dev, const rv_mode *mode)
 {
+    RV_CHECK_HANDLE(dev);
     if (dev == NULL || mode == NULL) {
         return RV_ERR_NULL;
     }

@@ -33,6 +33,7 @@ static bool camera_is_degenerate(const rv_view *v)
 
 rv_status rv_set_view(rv_device *dev, const rv_view *view)
 {
+    RV_CHECK_HANDLE(dev);
     if (dev == NULL || view == NULL) {
         return RV_ERR_NULL;
     }
@@ -91,6 +92,7 @@ rv_status rv_set_view(rv_device *dev, const rv_view *view)
 
 rv_status rv_set_spacing(rv_device *dev, const float spacing[3])
 {
+    RV_CHECK_HANDLE(dev);
     if (dev == NULL || spacing == NULL) {
         return RV_ERR_NULL;
     }
@@ -113,6 +115,7 @@ rv_status rv_set_spacing(rv_device *dev, const float spacing[3])
 
 rv_status rv_set_cut_planes(rv_device *dev, const rv_plane *planes, uint32_t count)
 {
+    RV_CHECK_HANDLE(dev);
     if (dev == NULL || (planes == NULL && count > 0)) {
         return RV_ERR_NULL;
     }
@@ -145,6 +148,7 @@ rv_status rv_set_cut_planes(rv_device *dev, const rv_plane *planes, uint32_t cou
 
 rv_status rv_set_section(rv_device *dev, const rv_section *section)
 {
+    RV_CHECK_HANDLE(dev);
     if (dev == NULL || section == NULL) {
         return RV_ERR_NULL;
     }
@@ -182,6 +186,7 @@ rv_status rv_set_section(rv_device *dev, const rv_section *section)
 
 rv_status rv_set_timing(rv_device *dev, const rv_timing *timing)
 {
+    RV_CHECK_HANDLE(dev);
     if (dev == NULL || timing == NULL) {
         return RV_ERR_NULL;
     }
@@ -205,6 +210,7 @@ rv_status rv_set_timing(rv_device *dev, const rv_timing *timing)
 
 rv_status rv_set_raytrace(rv_device *dev, const rv_raytrace *rt)
 {
+    RV_CHECK_HANDLE(dev);
     if (dev == NULL || rt == NULL) {
         return RV_ERR_NULL;
     }
@@ -234,6 +240,7 @@ rv_status rv_set_raytrace(rv_device *dev, const rv_raytrace *rt)
 
 rv_status rv_render_start(rv_device *dev)
 {
+    RV_CHECK_HANDLE(dev);
     if (dev == NULL) {
         return RV_ERR_NULL;
     }
@@ -272,6 +279,7 @@ rv_status rv_render_start(rv_device *dev)
 
 rv_status rv_wait(rv_device *dev, uint32_t timeout_us)
 {
+    RV_CHECK_HANDLE(dev);
     if (dev == NULL) {
         return RV_ERR_NULL;
     }
@@ -318,6 +326,7 @@ rv_status rv_wait(rv_device *dev, uint32_t timeout_us)
 
 rv_status rv_read_frame(rv_device *dev, float *rgba, size_t count)
 {
+    RV_CHECK_HANDLE(dev);
     if (dev == NULL || rgba == NULL) {
         return RV_ERR_NULL;
     }
@@ -340,6 +349,7 @@ rv_status rv_read_frame(rv_device *dev, float *rgba, size_t count)
 
 rv_status rv_frame_info_get(rv_device *dev, rv_frame_info *info)
 {
+    RV_CHECK_HANDLE(dev);
     if (dev == NULL || info == NULL) {
         return RV_ERR_NULL;
     }

@@ -28,6 +28,7 @@ const char *rv_status_str(rv_status status)
     case RV_ERR_UNSUPPORTED: return "the device does not support this";
     case RV_ERR_NO_MEMORY: return "out of memory";
     case RV_ERR_NO_RAYTRACE: return "ray tracing is on but no ray-tracing parameters were set";
+    case RV_ERR_BAD_HANDLE: return "the device handle is not open (closed, or never opened)";
     }
     return "unknown status";
 }

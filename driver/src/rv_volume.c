@@ -5,6 +5,7 @@
 rv_status rv_upload_volume(rv_device *dev, const rv_volume_desc *desc, const void *voxels,
                            size_t bytes)
 {
+    RV_CHECK_HANDLE(dev);
     if (dev == NULL || desc == NULL || voxels == NULL) {
         return RV_ERR_NULL;
     }

@@ -15,6 +15,7 @@
 #include "common/perfetto_writer.h"
 
 struct rv_vp {
+    uintptr_t id = 0;                          // the HAL's context: see live_platforms
     sc_core::sc_simcontext* context = nullptr; // this platform's SystemC kernel
     std::unique_ptr<rv::platform> machine;
     rv::trace_recorder recorder;
@@ -58,65 +59,68 @@ private:
     sc_core::sc_simcontext* m_default;
 };
 
-rv::host_bridge& bridge(void* ctx)
+// The platforms not yet destroyed, by id. The HAL's context is the id, not the platform's
+// address: a driver handle that outlives its platform (rv_vp_destroy before rv_close) then
+// reaches nothing and gets a bus error, and ids are never reused. Guarded by systemc_lock.
+std::map<uintptr_t, rv_vp*>& live_platforms()
 {
-    return static_cast<rv_vp*>(ctx)->machine->host;
+    static std::map<uintptr_t, rv_vp*> live;
+    return live;
 }
 
-const rv_vp* vp_of(void* ctx)
+bool is_live(const rv_vp* vp)
 {
-    return static_cast<const rv_vp*>(ctx);
+    if (vp == nullptr) return false;
+    for (const auto& entry : live_platforms())
+        if (entry.second == vp) return true;
+    return false;
+}
+
+// Runs op(bridge) in the platform of HAL context ctx; a bus error if it was destroyed, or if
+// the model throws (no exception crosses into C).
+template <class Op>
+int on_platform(void* ctx, int failure, const Op& op)
+{
+    const std::lock_guard<std::recursive_mutex> hold(systemc_lock());
+    const auto found = live_platforms().find(reinterpret_cast<uintptr_t>(ctx));
+    if (found == live_platforms().end()) return RV_HAL_BUS_ERROR;
+    const in_context in(found->second);
+    try {
+        return op(found->second->machine->host) ? RV_HAL_OK : failure;
+    } catch (...) {
+        return RV_HAL_BUS_ERROR;
+    }
 }
 
 int hal_read32(void* ctx, uint32_t addr, uint32_t* value)
 {
-    const in_context in(vp_of(ctx));
-    try {
-        return bridge(ctx).read32(addr, *value) ? RV_HAL_OK : RV_HAL_BUS_ERROR;
-    } catch (...) {
-        return RV_HAL_BUS_ERROR;
-    }
+    return on_platform(ctx, RV_HAL_BUS_ERROR,
+                       [&](rv::host_bridge& b) { return b.read32(addr, *value); });
 }
 
 int hal_write32(void* ctx, uint32_t addr, uint32_t value)
 {
-    const in_context in(vp_of(ctx));
-    try {
-        return bridge(ctx).write32(addr, value) ? RV_HAL_OK : RV_HAL_BUS_ERROR;
-    } catch (...) {
-        return RV_HAL_BUS_ERROR;
-    }
+    return on_platform(ctx, RV_HAL_BUS_ERROR,
+                       [&](rv::host_bridge& b) { return b.write32(addr, value); });
 }
 
 int hal_write_block(void* ctx, uint32_t addr, const void* data, size_t len)
 {
-    const in_context in(vp_of(ctx));
-    try {
-        return bridge(ctx).write_block(addr, data, len) ? RV_HAL_OK : RV_HAL_BUS_ERROR;
-    } catch (...) {
-        return RV_HAL_BUS_ERROR;
-    }
+    return on_platform(ctx, RV_HAL_BUS_ERROR,
+                       [&](rv::host_bridge& b) { return b.write_block(addr, data, len); });
 }
 
 int hal_read_block(void* ctx, uint32_t addr, void* data, size_t len)
 {
-    const in_context in(vp_of(ctx));
-    try {
-        return bridge(ctx).read_block(addr, data, len) ? RV_HAL_OK : RV_HAL_BUS_ERROR;
-    } catch (...) {
-        return RV_HAL_BUS_ERROR;
-    }
+    return on_platform(ctx, RV_HAL_BUS_ERROR,
+                       [&](rv::host_bridge& b) { return b.read_block(addr, data, len); });
 }
 
 int hal_wait_irq(void* ctx, uint32_t timeout_us)
 {
-    const in_context in(vp_of(ctx));
-    try {
-        return bridge(ctx).wait_irq(sc_core::sc_time(timeout_us, sc_core::SC_US)) ? RV_HAL_OK
-                                                                                  : RV_HAL_TIMEOUT;
-    } catch (...) {
-        return RV_HAL_BUS_ERROR;
-    }
+    return on_platform(ctx, RV_HAL_TIMEOUT, [&](rv::host_bridge& b) {
+        return b.wait_irq(sc_core::sc_time(timeout_us, sc_core::SC_US));
+    });
 }
 
 void set_error(char* error, size_t size, const char* text)
@@ -197,8 +201,15 @@ rv_vp* rv_vp_create(const rv_vp_config* config, char* error, size_t error_size)
 
         vp->machine = std::make_unique<rv::platform>("revolver", pc);
         sc_core::sc_start(sc_core::SC_ZERO_TIME); // finish elaboration, run initialisation
-        vp->hal = rv_hal{vp.get(),        hal_read32,     hal_write32,
-                         hal_write_block, hal_read_block, hal_wait_irq};
+        static uintptr_t next_id = 0;
+        vp->id = ++next_id;
+        vp->hal = rv_hal{reinterpret_cast<void*>(vp->id),
+                         hal_read32,
+                         hal_write32,
+                         hal_write_block,
+                         hal_read_block,
+                         hal_wait_irq};
+        live_platforms()[vp->id] = vp.get();
         return vp.release();
     } catch (const std::exception& e) {
         set_error(error, error_size, e.what());
@@ -210,12 +221,14 @@ rv_vp* rv_vp_create(const rv_vp_config* config, char* error, size_t error_size)
 
 const rv_hal* rv_vp_hal(rv_vp* vp)
 {
-    return vp == nullptr ? nullptr : &vp->hal;
+    const std::lock_guard<std::recursive_mutex> hold(systemc_lock());
+    return is_live(vp) ? &vp->hal : nullptr;
 }
 
 int rv_vp_stats_get(const rv_vp* vp, rv_vp_stats* stats)
 {
-    if (vp == nullptr || stats == nullptr) {
+    const std::lock_guard<std::recursive_mutex> hold(systemc_lock());
+    if (!is_live(vp) || stats == nullptr) {
         return -1;
     }
     const rv::simulation& sim = vp->machine->simulation;
@@ -226,7 +239,8 @@ int rv_vp_stats_get(const rv_vp* vp, rv_vp_stats* stats)
 
 uint64_t rv_vp_time_ps(const rv_vp* vp)
 {
-    if (vp == nullptr) {
+    const std::lock_guard<std::recursive_mutex> hold(systemc_lock());
+    if (!is_live(vp)) {
         return 0;
     }
     const in_context in(vp);
@@ -235,7 +249,8 @@ uint64_t rv_vp_time_ps(const rv_vp* vp)
 
 void rv_vp_trace_start(rv_vp* vp)
 {
-    if (vp == nullptr) {
+    const std::lock_guard<std::recursive_mutex> hold(systemc_lock());
+    if (!is_live(vp)) {
         return;
     }
     vp->recorder.clear();
@@ -244,7 +259,8 @@ void rv_vp_trace_start(rv_vp* vp)
 
 int rv_vp_trace_write(rv_vp* vp, const char* path)
 {
-    if (vp == nullptr || path == nullptr) {
+    const std::lock_guard<std::recursive_mutex> hold(systemc_lock());
+    if (!is_live(vp) || path == nullptr) {
         return -1;
     }
     try {
@@ -261,7 +277,8 @@ int rv_vp_trace_write(rv_vp* vp, const char* path)
 
 char* rv_vp_transaction_counts(rv_vp* vp)
 {
-    if (vp == nullptr) {
+    const std::lock_guard<std::recursive_mutex> hold(systemc_lock());
+    if (!is_live(vp)) {
         return nullptr;
     }
     try {
@@ -277,9 +294,11 @@ char* rv_vp_transaction_counts(rv_vp* vp)
 
 void rv_vp_destroy(rv_vp* vp)
 {
-    if (vp == nullptr) {
+    const std::lock_guard<std::recursive_mutex> hold(systemc_lock());
+    if (!is_live(vp)) { // NULL, or destroyed already
         return;
     }
+    live_platforms().erase(vp->id); // its HAL reaches nothing from now on
     const in_context in(vp);
     try {
         vp->machine->set_trace(nullptr);

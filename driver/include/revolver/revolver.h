@@ -39,6 +39,7 @@ typedef enum rv_status {
     RV_ERR_UNSUPPORTED = 20,  /**< the device does not implement the requested mode */
     RV_ERR_NO_MEMORY = 21,    /**< the driver could not allocate its state */
     RV_ERR_NO_RAYTRACE = 22,  /**< ray tracing is on but rv_set_raytrace was never called */
+    RV_ERR_BAD_HANDLE = 23,   /**< the handle is not open: closed already, or never opened */
 } rv_status;
 
 /** Opaque device handle. */
@@ -159,9 +160,13 @@ typedef struct rv_frame_info {
     uint64_t stall_cycles;      /**< cycles the pipeline waited for busy banks */
 } rv_frame_info;
 
-/** Open the device behind hal: reset it, check its ID, mask interrupts, then enable them. */
+/** Open the device behind hal: check its ID, reset it, mask interrupts, then enable them.
+ *  RV_ERR_BUSY (the device untouched) if the same HAL (context and operations) is open under
+ *  another handle; a device whose ID cannot be read or is wrong is left as it was. */
 rv_status rv_open(rv_device **dev, const rv_hal *hal);
-/** Close the handle (NULL is accepted). The device is left idle. */
+/** Close the handle; the device is left idle with its interrupt masked. NULL, a closed handle
+ *  and a handle whose platform was destroyed first are accepted (nothing happens to any
+ *  device). Every other call on a closed handle returns RV_ERR_BAD_HANDLE. */
 void rv_close(rv_device *dev);
 /** Upload a volume through the SCU's stream window; bytes must be nx*ny*nz*(1 or 2).
  *  Returns when the volume is in the VMU banks. */

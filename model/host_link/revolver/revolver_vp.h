@@ -46,7 +46,9 @@ void rv_vp_config_default(rv_vp_config *config);
 /** Build a virtual platform (a fresh SystemC kernel each time). NULL on failure, with the
  *  reason in error (if not NULL). */
 rv_vp *rv_vp_create(const rv_vp_config *config, char *error, size_t error_size);
-/** The HAL port of this platform, valid until rv_vp_destroy. */
+/** The HAL port of this platform (NULL for a NULL or destroyed platform). A driver handle
+ *  opened on it may outlive the platform: after rv_vp_destroy its calls fail with RV_ERR_BUS
+ *  and rv_close is safe, in either order. */
 const rv_hal *rv_vp_hal(rv_vp *vp);
 /** What the simulator did; 0 on success, -1 on a NULL argument. */
 int rv_vp_stats_get(const rv_vp *vp, rv_vp_stats *stats);
@@ -60,6 +62,8 @@ int rv_vp_trace_write(rv_vp *vp, const char *path);
  *  whether or not a trace is recording), as "unit=count" lines; the caller frees the string
  *  with free(). NULL on failure. */
 char *rv_vp_transaction_counts(rv_vp *vp);
+/** Release the platform; NULL and a platform destroyed already are accepted. Every rv_vp_*
+ *  call on a destroyed platform returns its failure value (NULL, -1 or 0) or does nothing. */
 void rv_vp_destroy(rv_vp *vp);
 
 #ifdef __cplusplus
