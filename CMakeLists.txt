@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(revolver VERSION 0.1.0 LANGUAGES C CXX)
+project(revolver VERSION 0.2.0 LANGUAGES C CXX)
 
 # Debian's libsystemc was built as C++17: its link-time symbol sc_api_version_2_3_4_cxx201703L
 # only resolves when the model is compiled as C++17 (docs/design.md).

@@ -21,25 +21,10 @@ rv_status rv_reg_write(rv_device *dev, uint32_t offset, uint32_t value)
     return RV_OK;
 }
 
-rv_status rv_status_from_device(uint32_t device_error)
-{
-    switch (device_error) {
-    case RV_SCU_ERR_NONE: return RV_OK;
-    case RV_SCU_ERR_BAD_DIMS: return RV_ERR_BAD_DIMS;
-    case RV_SCU_ERR_BAD_FORMAT: return RV_ERR_BAD_FORMAT;
-    case RV_SCU_ERR_BAD_LUT_SIZE: return RV_ERR_LUT_SIZE;
-    case RV_SCU_ERR_NO_VOLUME: return RV_ERR_NO_VOLUME;
-    case RV_SCU_ERR_NO_LUT: return RV_ERR_NO_LUT;
-    case RV_SCU_ERR_LUT_MISMATCH: return RV_ERR_LUT_MISMATCH;
-    case RV_SCU_ERR_BAD_VIEW: return RV_ERR_BAD_VIEW;
-    case RV_SCU_ERR_UNSUPPORTED: return RV_ERR_UNSUPPORTED;
-    case RV_SCU_ERR_BAD_TIMING:
-    case RV_SCU_ERR_BAD_RAYTRACE: return RV_ERR_BAD_VALUE;
-    default: return RV_ERR_DEVICE;
-    }
-}
-
-/* Reads the device's error code and acknowledges both interrupt causes. */
+/* Reads the device's error code and acknowledges both interrupt causes. A refusal or failure
+ * of the device is RV_ERR_DEVICE, whatever its code (rv_device_error gives it): the driver's
+ * own codes (RV_ERR_NO_VOLUME, RV_ERR_LUT_SIZE, ...) mean that the driver refused the call
+ * before the device was asked, so the two never read alike (issue 14, defect 4). */
 static rv_status take_device_error(rv_device *dev)
 {
     uint32_t code = 0;
@@ -52,8 +37,7 @@ static rv_status take_device_error(rv_device *dev)
     if (st != RV_OK) {
         return st;
     }
-    st = rv_status_from_device(code);
-    return st == RV_OK ? RV_ERR_DEVICE : st;
+    return RV_ERR_DEVICE;
 }
 
 rv_status rv_command(rv_device *dev, uint32_t command)

@@ -60,8 +60,6 @@ rv_status rv_command(rv_device *dev, uint32_t command);
 rv_status rv_stream(rv_device *dev, const void *data, size_t bytes);
 /* Wait for the command in flight to finish; acknowledges the interrupt. */
 rv_status rv_wait_done(rv_device *dev, uint32_t timeout_us);
-/* Translate an RV_SCU_ERR_* code into the driver's status. */
-rv_status rv_status_from_device(uint32_t device_error);
 /* The RENDER_MODE word of a mode (its values checked) and a projection. */
 uint32_t rv_render_mode_word(const rv_mode *mode, rv_projection projection);
 /* Write RENDER_MODE from the view's projection and the mode. */

@@ -320,6 +320,8 @@ rv_status rv_wait(rv_device *dev, uint32_t timeout_us)
     dev->frame_info.stall_cycles = ((uint64_t)st_hi << 32) | st_lo;
     dev->frame_width = dev->view.width;
     dev->frame_height = dev->view.height;
+    dev->frame_info.width = dev->frame_width;
+    dev->frame_info.height = dev->frame_height;
     dev->frame_valid = true;
     return RV_OK;
 }

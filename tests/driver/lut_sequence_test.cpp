@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 // rv_load_lut on the recording HAL: the register and stream sequence, the 20-byte entries as
 // they go on the bus (alpha = 1 - opacity), and where a refusal stops it (docs/driver-api.md).
+#include <cmath>
 #include <cstring>
+#include <string>
 
 #include "driver/sequence.h"
 
@@ -72,13 +74,48 @@ TEST_F(lut_load, BadTablesTouchNoRegister)
     EXPECT_EQ(take(), lines{});
 }
 
+// rv_check_lut names the first bad entry, its member and why (issue 14, defect 6).
+TEST(LutCheck, NamesTheEntryTheFieldAndTheReason)
+{
+    std::vector<rv_lut_entry> t(256, rv_lut_entry{0.5f, 0.5f, 0.5f, 0.5f, 1.0f});
+    size_t entry = 99;
+    const char *field = "x", *reason = "x";
+    EXPECT_EQ(rv_check_lut(t.data(), t.size(), &entry, &field, &reason), RV_OK);
+    EXPECT_EQ(field, nullptr);
+    EXPECT_EQ(reason, nullptr);
+    t[200].refractive_index = 0.0f;
+    t[201].opacity = std::nanf("");
+    EXPECT_EQ(rv_check_lut(t.data(), t.size(), &entry, &field, &reason), RV_ERR_BAD_VALUE);
+    EXPECT_EQ(entry, 200u);
+    EXPECT_STREQ(field, "refractive_index");
+    EXPECT_NE(std::string(reason).find("ray tracing"), std::string::npos) << reason;
+    t[200].refractive_index = 1.0f;
+    EXPECT_EQ(rv_check_lut(t.data(), t.size(), &entry, &field, &reason), RV_ERR_BAD_VALUE);
+    EXPECT_EQ(entry, 201u);
+    EXPECT_STREQ(field, "opacity");
+    EXPECT_STREQ(reason, "is not finite");
+    t[201].opacity = 1.5f;
+    EXPECT_EQ(rv_check_lut(t.data(), t.size(), nullptr, &field, &reason), RV_ERR_BAD_VALUE);
+    EXPECT_STREQ(reason, "must be <= 1");
+    t[201].opacity = 1.0f;
+    t[3].g = -0.25f;
+    EXPECT_EQ(rv_check_lut(t.data(), t.size(), &entry, &field, nullptr), RV_ERR_BAD_VALUE);
+    EXPECT_EQ(entry, 3u);
+    EXPECT_STREQ(field, "g");
+    EXPECT_EQ(rv_check_lut(t.data(), 100, &entry, &field, &reason), RV_ERR_LUT_SIZE);
+    EXPECT_STREQ(field, "count");
+    EXPECT_EQ(rv_check_lut(nullptr, 256, &entry, &field, &reason), RV_ERR_NULL);
+}
+
 // The SCU refuses LOAD_LUT (its size check): nothing is streamed.
 TEST_F(lut_load, ARefusedCommandStreamsNothing)
 {
     f.regs[RV_SCU_STATUS] = RV_SCU_STATUS_ERROR;
     f.regs[RV_SCU_ERROR] = RV_SCU_ERR_BAD_LUT_SIZE;
     const auto t = table(256);
-    EXPECT_EQ(rv_load_lut(dev, t.data(), t.size()), RV_ERR_LUT_SIZE);
+    // The device's refusal, not the driver's own RV_ERR_LUT_SIZE: the code says which.
+    EXPECT_EQ(rv_load_lut(dev, t.data(), t.size()), RV_ERR_DEVICE);
+    EXPECT_EQ(rv_device_error(dev), static_cast<uint32_t>(RV_SCU_ERR_BAD_LUT_SIZE));
     EXPECT_EQ(take(),
               cat({{W(RV_SCU_LUT_ENTRIES, 256)}, command(RV_SCU_CMD_LOAD_LUT), device_error()}));
     EXPECT_EQ(f.written.size(), 0u);

@@ -129,4 +129,32 @@ TEST(DriverHandles, ClosedOrUnknownHandlesAreRefused)
     EXPECT_STRNE(rv_status_str(RV_ERR_BAD_HANDLE), "unknown status");
 }
 
+// The initialisers give what they document, and what the driver accepts (issue 14, defect 6).
+TEST(DriverInitialisers, ModeAndViewDefaultsAreAcceptedAsDocumented)
+{
+    const rv_mode mode = RV_MODE_INIT;
+    EXPECT_EQ(mode.model, RV_DISCRETE);
+    EXPECT_EQ(mode.lut_index, RV_INDEX_VALUE);
+    EXPECT_EQ(mode.depth_gradient_shading, 0);
+    EXPECT_FLOAT_EQ(mode.shading_ambient, 0.3f);
+    EXPECT_FLOAT_EQ(mode.shading_diffuse, 0.7f);
+    EXPECT_EQ(mode.precision, RV_PRECISION_FLOAT);
+    EXPECT_EQ(mode.raytrace, 0);
+    const char *field = nullptr, *reason = nullptr;
+    EXPECT_EQ(rv_check_mode(&mode, nullptr, &field, &reason), RV_OK) << field << ": " << reason;
+    fake_hal f;
+    f.regs[RV_SCU_ID] = RV_ID_VALUE;
+    f.regs[RV_SCU_CMD_FREE] = RV_SCU_CMD_FIFO_DEPTH;
+    rv_device* dev = nullptr;
+    ASSERT_EQ(rv_open(&dev, &f.hal), RV_OK);
+    const rv_view view = RV_VIEW_INIT;
+    EXPECT_EQ(view.projection, RV_PERSPECTIVE);
+    EXPECT_EQ(view.width, 256u);
+    EXPECT_EQ(view.height, 256u);
+    EXPECT_EQ(rv_set_view(dev, &view), RV_OK);
+    EXPECT_EQ(rv_set_mode(dev, &mode), RV_OK);
+    rv_close(dev);
+    EXPECT_GE(RV_API_VERSION, 2);
+}
+
 } // namespace

@@ -94,7 +94,9 @@ TEST_F(upload, ARefusedCommandStreamsNothing)
     f.regs[RV_SCU_ERROR] = RV_SCU_ERR_BAD_FORMAT;
     const rv_volume_desc desc{2, 2, 2, RV_VOXEL_U8};
     const auto voxels = ramp(8);
-    EXPECT_EQ(rv_upload_volume(dev, &desc, voxels.data(), voxels.size()), RV_ERR_BAD_FORMAT);
+    // The device's refusal, not the driver's own RV_ERR_BAD_FORMAT: the code says which.
+    EXPECT_EQ(rv_upload_volume(dev, &desc, voxels.data(), voxels.size()), RV_ERR_DEVICE);
+    EXPECT_EQ(rv_device_error(dev), static_cast<uint32_t>(RV_SCU_ERR_BAD_FORMAT));
     EXPECT_EQ(take(), cat({{R(RV_SCU_NODES)},
                            geometry(2, 2, 2, RV_VOL_FORMAT_U8),
                            command(RV_SCU_CMD_UPLOAD_VOLUME),

@@ -62,6 +62,8 @@ TEST(Render, HomogeneousBlockAlongAnAxisGivesTheClosedForm)
     rv_frame_info info;
     ASSERT_EQ(rv_frame_info_get(d.dev(), &info), RV_OK);
     EXPECT_EQ(info.rays, n * n);
+    EXPECT_EQ(info.width, n);
+    EXPECT_EQ(info.height, n);
     EXPECT_EQ(info.samples, static_cast<uint64_t>(n) * n * n);
     // One ray per 160 ns machine cycle, then the pipeline drains: VMU read 1 + LUT 1 + tree 9
     // levels + shading 1 = 12 cycles after the last ray entered.

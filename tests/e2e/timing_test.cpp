@@ -93,7 +93,7 @@ TEST(Timing, BadTimingIsRefusedByTheDriverAndByTheDevice)
     check(rv_set_view(d.dev(), &s.view), "view");
     rv_status st = rv_render_start(d.dev());
     if (st == RV_OK) st = rv_wait(d.dev(), 1000000);
-    EXPECT_EQ(st, RV_ERR_BAD_VALUE);
+    EXPECT_EQ(st, RV_ERR_DEVICE) << "the device's refusal, not the driver's RV_ERR_BAD_VALUE";
     EXPECT_EQ(rv_device_error(d.dev()), RV_SCU_ERR_BAD_TIMING);
     // And the device renders again once the timing is valid.
     const rv_timing good{160000, 80000, RV_LAYOUT_PAGE_PAIRS};

@@ -10,6 +10,11 @@
 
 #include "revolver/revolver_hal.h"
 
+/** The API's version: raised whenever a declaration of this header changes shape (the changes
+ *  are listed in docs/driver-api.md, "API versions"). 2: handles checked (RV_ERR_BAD_HANDLE),
+ *  rv_frame_info's width and height, RV_MODE_INIT, RV_VIEW_INIT, rv_check_lut. */
+#define RV_API_VERSION 2
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -77,6 +82,18 @@ typedef struct rv_view {
     float background[3];
 } rv_view;
 
+/** An rv_view that rv_set_view accepts: perspective, 30 degrees, from (0, 0, 2) towards the
+ *  origin with y up, 256 x 256 pixels, a black background (view height 1 for a parallel
+ *  projection). Set the camera for the volume. `rv_view v = RV_VIEW_INIT;` */
+#define RV_VIEW_INIT                                                                               \
+    {                                                                                              \
+        RV_PERSPECTIVE, {0.0f, 0.0f, 2.0f}, {0.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, 30.0f, 1.0f,   \
+            256u, 256u,                                                                            \
+        {                                                                                          \
+            0.0f, 0.0f, 0.0f                                                                       \
+        }                                                                                          \
+    }
+
 typedef enum rv_model { RV_DISCRETE = 0, RV_CONTINUOUS = 1 } rv_model;
 typedef enum rv_lut_index { RV_INDEX_VALUE = 0, RV_INDEX_DIFFERENCE = 1 } rv_lut_index;
 
@@ -119,6 +136,15 @@ typedef struct rv_mode {
                                      memory and float precision, no cross-section (rv_check_mode) */
 } rv_mode;
 
+/** An rv_mode of the defaults: the discrete model, the value as LUT index, no shading (its
+ *  terms 0.3 and 0.7 when turned on), the machine's sampling and memory, no bank counting, no
+ *  opacity correction, float precision, no ray tracing. `rv_mode m = RV_MODE_INIT;` */
+#define RV_MODE_INIT                                                                               \
+    {                                                                                              \
+        RV_DISCRETE, RV_INDEX_VALUE, 0, 0.3f, 0.7f, RV_SAMPLING_PRINCIPAL, RV_MEMORY_TRIPLE, 0, 0, \
+            RV_PRECISION_FLOAT, 0                                                                  \
+    }
+
 /** How the reflected and refracted rays weigh into the pixel (docs/design.md, "Ray tracing"). */
 typedef enum rv_weighting {
     RV_WEIGHT_FRESNEL =
@@ -158,6 +184,7 @@ typedef struct rv_frame_info {
     uint32_t pipeline_fill_ns;  /**< pipeline fill and drain (beyond (rays + stalls) x cycle) */
     uint64_t bank_conflicts;    /**< reads that found their bank busy (what-if architectures) */
     uint64_t stall_cycles;      /**< cycles the pipeline waited for busy banks */
+    uint32_t width, height;     /**< the frame's image size, in pixels */
 } rv_frame_info;
 
 /** Open the device behind hal: check its ID, reset it, mask interrupts, then enable them.
@@ -172,8 +199,15 @@ void rv_close(rv_device *dev);
  *  Returns when the volume is in the VMU banks. */
 rv_status rv_upload_volume(rv_device *dev, const rv_volume_desc *desc, const void *voxels,
                            size_t bytes);
-/** Load the c/alpha-LUT: count must be 256 or 65536; opacities in [0, 1]. */
+/** Load the c/alpha-LUT: count must be 256 or 65536 entries, each as rv_check_lut says. */
 rv_status rv_load_lut(rv_device *dev, const rv_lut_entry *entries, size_t count);
+/** The LUT check rv_load_lut makes, with no device: count 256 or 65536 (RV_ERR_LUT_SIZE), then
+ *  every entry: r, g, b finite and >= 0, opacity in [0, 1], refractive_index finite and > 0
+ *  (the device keeps it for ray tracing whatever the mode) (RV_ERR_BAD_VALUE). On an error
+ *  `entry` is the first bad entry's index, `field` names its member (or "entries", "count") and
+ *  `reason` says why (static strings; NULL on success; each pointer may be NULL). */
+rv_status rv_check_lut(const rv_lut_entry *entries, size_t count, size_t *entry, const char **field,
+                       const char **reason);
 /** Set the camera and image size. */
 rv_status rv_set_view(rv_device *dev, const rv_view *view);
 /** Set the rendering mode. */
