@@ -53,6 +53,9 @@ install(FILES driver/include/revolver/revolver.h driver/include/revolver/revolve
     driver/include/revolver/revolver_hal.h model/host_link/revolver/revolver_vp.h
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/revolver)
 install(TARGETS revolver RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The docs the headers name (docs/*.md), with their pictures: share/doc/revolver.
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}
+    FILES_MATCHING PATTERN "*.md" PATTERN "*.png" PATTERN "*.csv")
 set_target_properties(revolver_driver PROPERTIES EXPORT_NAME driver)
 set_target_properties(revolver_vp PROPERTIES EXPORT_NAME vp)
 set_target_properties(revolver_model PROPERTIES EXPORT_NAME model)

@@ -7,7 +7,9 @@ add_library(revolver_kernels STATIC
     kernels/executor.cpp
     kernels/occupancy.cpp)
 target_include_directories(revolver_kernels PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
-target_link_libraries(revolver_kernels PUBLIC revolver_regs glm::glm TBB::tbb
+# glm and nlohmann_json are header-only and no installed header includes them: build-tree
+# requirements only, so that find_package(revolver) needs neither (docs/driver-api.md).
+target_link_libraries(revolver_kernels PUBLIC revolver_regs $<BUILD_INTERFACE:glm::glm> TBB::tbb
     PRIVATE revolver_warnings)
 
 # The SystemC TLM-2.0 model: one file pair per hardware unit, folders by stage (Fig. 2).
@@ -32,8 +34,8 @@ add_library(revolver_model STATIC
     sc_main.cpp)
 target_include_directories(revolver_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(revolver_model
-    PUBLIC revolver_regs revolver_kernels SystemC::systemc glm::glm
-    PRIVATE revolver_warnings nlohmann_json::nlohmann_json)
+    PUBLIC revolver_regs revolver_kernels SystemC::systemc $<BUILD_INTERFACE:glm::glm>
+    PRIVATE revolver_warnings $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 # libsystemc.so's main() needs an sc_main; pull ours (sc_main.cpp) into every program.
 target_link_options(revolver_model INTERFACE "LINKER:-u,sc_main")
 

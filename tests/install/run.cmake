@@ -10,8 +10,16 @@ function(run)
     set(last_output "${out}" PARENT_SCOPE)
 endfunction()
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix)
+# The docs the headers name are installed beside them.
+foreach(doc driver-api.md design.md coordinates.md tracing.md)
+    if(NOT EXISTS ${WORK_DIR}/prefix/share/doc/revolver/${doc})
+        message(FATAL_ERROR "not installed: share/doc/revolver/${doc}")
+    endif()
+endforeach()
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/install -B ${WORK_DIR}/consumer -G Ninja
     -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DREVOLVER_EXAMPLE=${SOURCE_DIR}/host/examples/render_minimal.c
+    # The package must not need the build's header-only dependencies.
+    -DCMAKE_DISABLE_FIND_PACKAGE_glm=ON -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON
     "-DCMAKE_C_FLAGS=${SANITIZE_FLAGS}" "-DCMAKE_CXX_FLAGS=${SANITIZE_FLAGS}"
     "-DCMAKE_EXE_LINKER_FLAGS=${SANITIZE_FLAGS}")
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/consumer)
@@ -30,4 +38,14 @@ run(${WORK_DIR}/pc_example)
 if(NOT last_output MATCHES "render_minimal: ok")
     message(FATAL_ERROR "the pkg-config build did not say ok: ${last_output}")
 endif()
-message(STATUS "installed package: find_package and pkg-config builds ran ok")
+# A C-only project: the driver with a HAL of its own, no C++ compiler enabled.
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/install/c_only -B ${WORK_DIR}/c_only -G Ninja
+    -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix
+    -DCMAKE_DISABLE_FIND_PACKAGE_glm=ON -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON
+    "-DCMAKE_C_FLAGS=${SANITIZE_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${SANITIZE_FLAGS}")
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/c_only)
+run(${WORK_DIR}/c_only/driver_only)
+if(NOT last_output MATCHES "driver_only: ok")
+    message(FATAL_ERROR "the C-only consumer did not say ok: ${last_output}")
+endif()
+message(STATUS "installed package: find_package (C++ and C-only) and pkg-config builds ran ok")

@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: MIT
  * ReVolver driver API (C11). Host programs use only this header (and a HAL port).
  * Every call validates its arguments and the device state, returns an rv_status, prints
- * nothing and leaves the device usable after an error. */
+ * nothing and leaves the device usable after an error. The docs this header names
+ * (docs/NAME.md) are installed in PREFIX/share/doc/revolver. */
 #ifndef REVOLVER_REVOLVER_H
 #define REVOLVER_REVOLVER_H
 
