@@ -47,12 +47,12 @@ static int wait_irq(void *ctx, uint32_t timeout_us)
     return RV_HAL_TIMEOUT;
 }
 
-#define CHECK(cond)                                                                            \
-    do {                                                                                       \
-        if (!(cond)) {                                                                         \
-            printf("driver_only: failed: %s\n", #cond);                                        \
-            return 1;                                                                          \
-        }                                                                                      \
+#define CHECK(cond)                                                                                \
+    do {                                                                                           \
+        if (!(cond)) {                                                                             \
+            printf("driver_only: failed: %s\n", #cond);                                            \
+            return 1;                                                                              \
+        }                                                                                          \
     } while (0)
 
 int main(void)
