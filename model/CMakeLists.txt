@@ -40,7 +40,7 @@ target_link_libraries(revolver_model
 target_link_options(revolver_model INTERFACE "LINKER:-u,sc_main")
 
 # The virtual platform's HAL port (C API in host_link/revolver/revolver_vp.h).
-add_library(revolver_vp STATIC host_link/vp_hal.cpp)
+add_library(revolver_vp STATIC host_link/vp_hal.cpp host_link/vp_trace.cpp)
 target_include_directories(revolver_vp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/host_link>
     $<INSTALL_INTERFACE:include>)
 target_link_libraries(revolver_vp PUBLIC revolver_model PRIVATE revolver_warnings)

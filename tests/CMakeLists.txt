@@ -109,4 +109,5 @@ rv_add_test(model_acceleration_test LABEL model SOURCES model/acceleration_test.
 rv_add_test(model_slice_walk_test LABEL model SOURCES model/slice_walk_test.cpp)
 rv_add_test(e2e_two_platforms_test LABEL e2e SOURCES e2e/two_platforms_test.cpp)
 rv_add_test(e2e_handles_test LABEL e2e SOURCES e2e/handles_test.cpp)
+rv_add_test(e2e_trace_api_test LABEL e2e SOURCES e2e/trace_api_test.cpp)
 rv_add_test(e2e_acceleration_test LABEL e2e SOURCES e2e/acceleration_test.cpp)

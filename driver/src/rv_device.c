@@ -145,7 +145,7 @@ rv_status rv_open(rv_device **out, const rv_hal *hal)
         st = rv_reg_write(dev, RV_SCU_CTRL, RV_SCU_CTRL_IRQ_EN);
     }
     if (st != RV_OK) {
-        (void)rv_handle_release(dev);
+        (void)rv_handle_forget(dev);
         return st;
     }
     dev->mode.model = RV_DISCRETE;

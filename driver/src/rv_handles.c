@@ -60,6 +60,24 @@ bool rv_handle_claim(rv_device *dev)
     return true;
 }
 
+bool rv_handle_forget(rv_device *dev)
+{
+    lock();
+    rv_device **at = &live;
+    while (*at != NULL && *at != dev) {
+        at = &(*at)->next_live;
+    }
+    const bool found = *at != NULL;
+    if (found) {
+        *at = dev->next_live;
+    }
+    unlock();
+    if (found) {
+        free(dev);
+    }
+    return found;
+}
+
 bool rv_handle_release(rv_device *dev)
 {
     lock();

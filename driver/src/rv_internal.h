@@ -39,6 +39,8 @@ struct rv_device {
 bool rv_handle_live(const rv_device *dev);
 /* Enter an opened device; false (and nothing entered) if its HAL is open under another handle. */
 bool rv_handle_claim(rv_device *dev);
+/* Take out a handle the caller never saw (a failed open) and free it at once. */
+bool rv_handle_forget(rv_device *dev);
 /* Take a handle out (its memory is freed some closes later); false if it was not open. */
 bool rv_handle_release(rv_device *dev);
 /* The first check of every call on a handle: NULL, then not open. */

@@ -21,11 +21,11 @@ const char *rv_status_str(rv_status status)
     case RV_ERR_NO_VOLUME: return "no volume uploaded";
     case RV_ERR_NO_LUT: return "no LUT loaded";
     case RV_ERR_NO_VIEW: return "no view set";
-    case RV_ERR_BUSY: return "device busy: a render is running";
+    case RV_ERR_BUSY: return "device busy: a render is running, or the device is open already";
     case RV_ERR_NOT_STARTED: return "no render was started";
     case RV_ERR_NO_FRAME: return "no frame has been rendered";
     case RV_ERR_DEVICE: return "the device reported an error";
-    case RV_ERR_UNSUPPORTED: return "the device does not support this";
+    case RV_ERR_UNSUPPORTED: return "the machine does not support this combination of modes";
     case RV_ERR_NO_MEMORY: return "out of memory";
     case RV_ERR_NO_RAYTRACE: return "ray tracing is on but no ray-tracing parameters were set";
     case RV_ERR_BAD_HANDLE: return "the device handle is not open (closed, or never opened)";

@@ -12,17 +12,9 @@
 #include <mutex>
 #include <sstream>
 
-#include "common/perfetto_writer.h"
+#include "host_link/vp_instance.h"
 
-struct rv_vp {
-    uintptr_t id = 0;                          // the HAL's context: see live_platforms
-    sc_core::sc_simcontext* context = nullptr; // this platform's SystemC kernel
-    std::unique_ptr<rv::platform> machine;
-    rv::trace_recorder recorder;
-    rv_hal hal{};
-};
-
-namespace {
+namespace rv::vp_detail {
 
 // SystemC keeps one current kernel per process (sc_curr_simcontext), and sc_start,
 // sc_time_stamp and sc_time's resolution all use it: a call on a platform must run in that
@@ -35,6 +27,13 @@ std::recursive_mutex& systemc_lock()
     static std::recursive_mutex lock;
     return lock;
 }
+
+} // namespace rv::vp_detail
+
+namespace {
+
+using rv::vp_detail::is_live;
+using rv::vp_detail::systemc_lock;
 
 class in_context {
 public:
@@ -68,7 +67,15 @@ std::map<uintptr_t, rv_vp*>& live_platforms()
     return live;
 }
 
-bool is_live(const rv_vp* vp)
+} // namespace
+
+bool rv::vp_detail::inside_simulation()
+{
+    sc_core::sc_simcontext* now = sc_core::sc_curr_simcontext;
+    return now != nullptr && now->get_status() == sc_core::SC_RUNNING;
+}
+
+bool rv::vp_detail::is_live(const rv_vp* vp)
 {
     if (vp == nullptr) return false;
     for (const auto& entry : live_platforms())
@@ -76,12 +83,17 @@ bool is_live(const rv_vp* vp)
     return false;
 }
 
+namespace {
+
 // Runs op(bridge) in the platform of HAL context ctx; a bus error if it was destroyed, or if
 // the model throws (no exception crosses into C).
 template <class Op>
 int on_platform(void* ctx, int failure, const Op& op)
 {
     const std::lock_guard<std::recursive_mutex> hold(systemc_lock());
+    // From inside a running simulation (a SystemC process of the caller's own, or of a
+    // platform) the call would start a second scheduler on top of the running one: refused.
+    if (rv::vp_detail::inside_simulation()) return RV_HAL_BUS_ERROR;
     const auto found = live_platforms().find(reinterpret_cast<uintptr_t>(ctx));
     if (found == live_platforms().end()) return RV_HAL_BUS_ERROR;
     const in_context in(found->second);
@@ -240,39 +252,11 @@ int rv_vp_stats_get(const rv_vp* vp, rv_vp_stats* stats)
 uint64_t rv_vp_time_ps(const rv_vp* vp)
 {
     const std::lock_guard<std::recursive_mutex> hold(systemc_lock());
-    if (!is_live(vp)) {
+    if (!is_live(vp) || rv::vp_detail::inside_simulation()) {
         return 0;
     }
     const in_context in(vp);
     return static_cast<uint64_t>(vp->machine->host.now().to_seconds() * 1e12 + 0.5);
-}
-
-void rv_vp_trace_start(rv_vp* vp)
-{
-    const std::lock_guard<std::recursive_mutex> hold(systemc_lock());
-    if (!is_live(vp)) {
-        return;
-    }
-    vp->recorder.clear();
-    vp->machine->set_trace(&vp->recorder);
-}
-
-int rv_vp_trace_write(rv_vp* vp, const char* path)
-{
-    const std::lock_guard<std::recursive_mutex> hold(systemc_lock());
-    if (!is_live(vp) || path == nullptr) {
-        return -1;
-    }
-    try {
-        std::ofstream out(path, std::ios::binary);
-        if (!out) {
-            return -1;
-        }
-        rv::write_perfetto_json(out, vp->recorder.events());
-        return out.good() ? 0 : -1;
-    } catch (...) {
-        return -1;
-    }
 }
 
 char* rv_vp_transaction_counts(rv_vp* vp)
@@ -305,9 +289,12 @@ void rv_vp_destroy(rv_vp* vp)
     } catch (...) {
     }
     // The modules stay with their kernel (destroying a SystemC module tree after simulation
-    // is unsafe in 2.3); only the host-side state is released.
+    // is unsafe in 2.3); only the host-side state is released. The handle itself is kept (a
+    // few bytes): a new platform never takes a destroyed one's address, so an old pointer
+    // cannot name it.
     vp->machine.release();
-    delete vp;
+    vp->recorder.clear();
+    vp->recorder.set_callback(nullptr, nullptr);
 }
 
 } // extern "C"

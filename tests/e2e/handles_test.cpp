@@ -68,4 +68,41 @@ TEST(Handles, CloseThenDestroyAndUseAfterClose)
     // vp_device's destructor closes `dev` a second time, then destroys: both safe.
 }
 
+// A SystemC process of the caller's own kernel that calls the platform's HAL would start the
+// platform's scheduler inside the running one: refused with a bus error, and the platform
+// works on afterwards.
+SC_MODULE(hal_caller)
+{
+    const rv_hal* hal = nullptr;
+    int result = 1;
+    SC_CTOR(hal_caller)
+    {
+        SC_THREAD(run);
+    }
+    void run()
+    {
+        uint32_t id = 0;
+        result = hal->read32(hal->ctx, RV_HOST_SCU_REGS_BASE + RV_SCU_ID, &id);
+    }
+};
+
+TEST(Handles, ACallFromInsideASimulationIsRefused)
+{
+    vp_device d;
+    sc_core::sc_simcontext* platform_kernel = sc_core::sc_curr_simcontext;
+    // The caller's own kernel, with its own process (left allocated: SystemC 2.3 cannot tear
+    // a simulated module tree down).
+    auto* mine = new sc_core::sc_simcontext();
+    sc_core::sc_curr_simcontext = mine;
+    sc_core::sc_default_global_context = mine;
+    auto* caller = new hal_caller("caller");
+    caller->hal = rv_vp_hal(d.vp());
+    sc_core::sc_start(sc_core::SC_ZERO_TIME);
+    EXPECT_EQ(caller->result, RV_HAL_BUS_ERROR);
+    sc_core::sc_curr_simcontext = platform_kernel;
+    sc_core::sc_default_global_context = platform_kernel;
+    const std::vector<uint8_t> voxels(512, 7);
+    EXPECT_EQ(rv_upload_volume(d.dev(), &k_desc, voxels.data(), voxels.size()), RV_OK);
+}
+
 } // namespace

@@ -5,3 +5,7 @@ find_package(revolver CONFIG REQUIRED)
 add_executable(render_minimal ${REVOLVER_EXAMPLE})
 target_link_libraries(render_minimal PRIVATE revolver::vp revolver::driver)
 set_target_properties(render_minimal PROPERTIES LINKER_LANGUAGE CXX)
+# A user's test on the installed headers: traces in memory (rv_vp_trace_*).
+add_executable(trace_consumer ${CMAKE_CURRENT_LIST_DIR}/trace_consumer.c)
+target_link_libraries(trace_consumer PRIVATE revolver::vp revolver::driver)
+set_target_properties(trace_consumer PROPERTIES LINKER_LANGUAGE CXX)

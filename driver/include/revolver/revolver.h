@@ -38,11 +38,13 @@ typedef enum rv_status {
     RV_ERR_NO_VOLUME = 13,    /**< render before a volume was uploaded */
     RV_ERR_NO_LUT = 14,       /**< render before a LUT was loaded */
     RV_ERR_NO_VIEW = 15,      /**< render before a view was set */
-    RV_ERR_BUSY = 16,         /**< a command while a render is running: call rv_wait first */
+    RV_ERR_BUSY = 16,         /**< a command while a render is running (call rv_wait first), the
+                                   command queue full, or rv_open of a device open already */
     RV_ERR_NOT_STARTED = 17,  /**< rv_wait with no render started */
     RV_ERR_NO_FRAME = 18,     /**< read a frame that was never rendered */
     RV_ERR_DEVICE = 19,       /**< the device reported an error (see rv_device_error) */
-    RV_ERR_UNSUPPORTED = 20,  /**< the device does not implement the requested mode */
+    RV_ERR_UNSUPPORTED = 20,  /**< a combination of modes the machine does not have (the
+                                   driver's check, rv_check_mode) */
     RV_ERR_NO_MEMORY = 21,    /**< the driver could not allocate its state */
     RV_ERR_NO_RAYTRACE = 22,  /**< ray tracing is on but rv_set_raytrace was never called */
     RV_ERR_BAD_HANDLE = 23,   /**< the handle is not open: closed already, or never opened */

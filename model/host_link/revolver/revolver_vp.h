@@ -54,8 +54,45 @@ const rv_hal *rv_vp_hal(rv_vp *vp);
 int rv_vp_stats_get(const rv_vp *vp, rv_vp_stats *stats);
 /** Simulated time now, in picoseconds. */
 uint64_t rv_vp_time_ps(const rv_vp *vp);
-/** Start recording every bus and link transaction (clears an earlier recording). */
+/** One recorded transaction (docs/tracing.md, "Events"). Its strings stay valid until the
+ *  platform is destroyed. */
+typedef struct rv_vp_trace_event {
+    const char *target;    /**< the unit that served it ("scu", "vmu0".."vmu511", "lut", ...) */
+    const char *initiator; /**< the unit that started it ("host", "scu", "raygen", ...) */
+    int is_write;          /**< 1 write, 0 read */
+    uint64_t address;      /**< on the bus that carried it; 0 on a point-to-point link */
+    uint32_t length;       /**< bytes; on a pipeline link, the batch's rays */
+    int ok;                /**< 1 if the target answered OK, 0 if with an error */
+    uint64_t start_ps;     /**< simulated time it started */
+    uint64_t duration_ps;  /**< simulated time it took */
+} rv_vp_trace_event;
+
+/** Which transactions a recording keeps. Every set condition must hold. */
+typedef struct rv_vp_trace_filter {
+    const char *target;    /**< NULL: any; else a unit name, or a prefix ending in '*' ("vmu*") */
+    const char *initiator; /**< NULL: any; the same form */
+    uint64_t address_lo;   /**< with address_hi > address_lo: addresses in [lo, hi) only */
+    uint64_t address_hi;
+} rv_vp_trace_filter;
+
+/** Called as each kept transaction ends (inside the simulation: it must not call the driver
+ *  or the platform). */
+typedef void (*rv_vp_trace_fn)(const rv_vp_trace_event *event, void *user);
+
+/** Start recording the bus and link transactions the filter admits (clears an earlier
+ *  recording; the filter and callback stay as set). */
 void rv_vp_trace_start(rv_vp *vp);
+/** Stop recording; the recording stays readable. */
+void rv_vp_trace_stop(rv_vp *vp);
+/** Set the filter (copied; NULL: keep everything) for the transactions recorded from now on;
+ *  0 on success, -1 on a destroyed platform. */
+int rv_vp_trace_set_filter(rv_vp *vp, const rv_vp_trace_filter *filter);
+/** Set a callback for each kept transaction as it ends (NULL: none); 0, or -1. */
+int rv_vp_trace_set_callback(rv_vp *vp, rv_vp_trace_fn fn, void *user);
+/** Transactions recorded, in the order they started. */
+size_t rv_vp_trace_count(const rv_vp *vp);
+/** Recorded transaction `index` into *event; 0, or -1 (index out of range, NULL argument). */
+int rv_vp_trace_get(const rv_vp *vp, size_t index, rv_vp_trace_event *event);
 /** Write the recording as Perfetto / Chrome trace-event JSON; 0 on success. */
 int rv_vp_trace_write(rv_vp *vp, const char *path);
 /** Transactions served per unit since the platform was built (bus and pipeline links; counted
