@@ -15,8 +15,8 @@ namespace {
 bool matches(const std::string& pattern, const std::string& name)
 {
     if (pattern.empty()) return true;
-    if (pattern.back() == '*') return name.compare(0, pattern.size() - 1, pattern, 0,
-                                                   pattern.size() - 1) == 0;
+    if (pattern.back() == '*')
+        return name.compare(0, pattern.size() - 1, pattern, 0, pattern.size() - 1) == 0;
     return name == pattern;
 }
 

@@ -9,12 +9,12 @@
 #include <revolver/revolver_regs.h>
 #include <revolver/revolver_vp.h>
 
-#define CHECK(cond)                                                                            \
-    do {                                                                                       \
-        if (!(cond)) {                                                                         \
-            printf("trace_consumer: failed: %s (line %d)\n", #cond, __LINE__);                 \
-            return 1;                                                                          \
-        }                                                                                      \
+#define CHECK(cond)                                                                                \
+    do {                                                                                           \
+        if (!(cond)) {                                                                             \
+            printf("trace_consumer: failed: %s (line %d)\n", #cond, __LINE__);                     \
+            return 1;                                                                              \
+        }                                                                                          \
     } while (0)
 
 static void count_rows(const rv_vp_trace_event *e, void *user)
