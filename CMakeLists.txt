@@ -46,19 +46,23 @@ add_subdirectory(host)
 # and a pkg-config file (revolver.pc).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS revolver_regs revolver_driver revolver_kernels revolver_model revolver_vp revolver_warnings
+install(TARGETS revolver_regs revolver_driver revolver_kernels revolver_model revolver_sc_main_stub revolver_vp revolver_warnings
     EXPORT revolverTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES driver/include/revolver/revolver.h driver/include/revolver/revolver_regs.h
     driver/include/revolver/revolver_hal.h model/host_link/revolver/revolver_vp.h
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/revolver)
 install(TARGETS revolver RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The model's C++ headers, for a SystemC top level of the user's own (docs/systemc-library.md).
+install(DIRECTORY model/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/revolver/model
+    FILES_MATCHING PATTERN "*.h")
 # The docs the headers name (docs/*.md), with their pictures: share/doc/revolver.
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}
     FILES_MATCHING PATTERN "*.md" PATTERN "*.png" PATTERN "*.csv")
 set_target_properties(revolver_driver PROPERTIES EXPORT_NAME driver)
 set_target_properties(revolver_vp PROPERTIES EXPORT_NAME vp)
 set_target_properties(revolver_model PROPERTIES EXPORT_NAME model)
+set_target_properties(revolver_sc_main_stub PROPERTIES EXPORT_NAME sc_main_stub)
 set_target_properties(revolver_regs PROPERTIES EXPORT_NAME regs)
 set_target_properties(revolver_kernels PROPERTIES EXPORT_NAME kernels)
 set_target_properties(revolver_warnings PROPERTIES EXPORT_NAME warnings)

@@ -25,3 +25,8 @@ target_link_libraries(revolver PRIVATE revolver_host revolver_driver revolver_vp
 add_executable(render_minimal examples/render_minimal.c)
 target_link_libraries(render_minimal PRIVATE revolver_driver revolver_vp revolver_warnings)
 set_target_properties(render_minimal PROPERTIES LINKER_LANGUAGE CXX)
+
+# A SystemC top level of the user's own: the platform, a test bench on the host bus, the C
+# driver inside the simulation (docs/systemc-library.md). Its own sc_main: no stub.
+add_executable(own_sc_main examples/own_sc_main.cpp)
+target_link_libraries(own_sc_main PRIVATE revolver_model revolver_driver revolver_warnings)

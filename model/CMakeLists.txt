@@ -6,7 +6,8 @@ add_library(revolver_kernels STATIC
     kernels/shading_kernel.cpp
     kernels/executor.cpp
     kernels/occupancy.cpp)
-target_include_directories(revolver_kernels PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_include_directories(revolver_kernels PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:include/revolver/model>)
 # glm and nlohmann_json are header-only and no installed header includes them: build-tree
 # requirements only, so that find_package(revolver) needs neither (docs/driver-api.md).
 target_link_libraries(revolver_kernels PUBLIC revolver_regs $<BUILD_INTERFACE:glm::glm> TBB::tbb
@@ -30,20 +31,27 @@ add_library(revolver_model STATIC
     shading/shading_unit.cpp
     frame/frame_buffer.cpp
     host_link/host_bridge.cpp
-    platform.cpp
-    sc_main.cpp)
-target_include_directories(revolver_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+    platform.cpp)
+# Installed: the model's headers under include/revolver/model, for a top level of the user's own
+# (docs/systemc-library.md); they include GLM's headers (Debian's libglm-dev), not its target.
+target_include_directories(revolver_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:include/revolver/model>)
 target_link_libraries(revolver_model
     PUBLIC revolver_regs revolver_kernels SystemC::systemc $<BUILD_INTERFACE:glm::glm>
     PRIVATE revolver_warnings $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
-# libsystemc.so's main() needs an sc_main; pull ours (sc_main.cpp) into every program.
-target_link_options(revolver_model INTERFACE "LINKER:-u,sc_main")
+# libsystemc.so's main() needs an sc_main. Programs with a main() of their own (every C host
+# program through revolver_vp) get ours (sc_main.cpp); a SystemC program of the user's own
+# links revolver_model alone and brings its sc_main.
+add_library(revolver_sc_main_stub STATIC sc_main.cpp)
+target_link_libraries(revolver_sc_main_stub PUBLIC SystemC::systemc PRIVATE revolver_warnings)
+target_link_options(revolver_sc_main_stub INTERFACE "LINKER:-u,sc_main")
 
 # The virtual platform's HAL port (C API in host_link/revolver/revolver_vp.h).
 add_library(revolver_vp STATIC host_link/vp_hal.cpp host_link/vp_trace.cpp)
 target_include_directories(revolver_vp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/host_link>
     $<INSTALL_INTERFACE:include>)
-target_link_libraries(revolver_vp PUBLIC revolver_model PRIVATE revolver_warnings)
+target_link_libraries(revolver_vp PUBLIC revolver_model revolver_sc_main_stub
+    PRIVATE revolver_warnings)
 
 # The plain renderer: the same algorithm with no SystemC (functional oracle and speed baseline).
 add_library(revolver_plain STATIC plain/plain_renderer.cpp)

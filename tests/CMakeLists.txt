@@ -23,13 +23,13 @@ endfunction()
 
 # The register header compiles as C11 and as C++17, and the docs are generated from it.
 add_executable(regmap_doc regs/regmap_doc.cpp)
-target_link_libraries(regmap_doc PRIVATE revolver_model revolver_warnings)
+target_link_libraries(regmap_doc PRIVATE revolver_model revolver_sc_main_stub revolver_warnings)
 add_custom_target(update-docs
     COMMAND regmap_doc > ${PROJECT_SOURCE_DIR}/docs/register-map.md
     COMMENT "Regenerating docs/register-map.md from revolver_regs.h")
 rv_add_test(regs_test LABEL unit SOURCES regs/regs_c11.c regs/regs_cxx17_test.cpp
     regs/docs_match_header_test.cpp)
-target_link_libraries(regs_test PRIVATE revolver_model)
+target_link_libraries(regs_test PRIVATE revolver_model revolver_sc_main_stub)
 target_compile_definitions(regs_test PRIVATE RV_REGMAP_DOC_EXE="$<TARGET_FILE:regmap_doc>")
 add_dependencies(regs_test regmap_doc)
 
@@ -53,6 +53,9 @@ rv_add_test(e2e_analytic_test LABEL e2e SOURCES e2e/analytic_test.cpp)
 rv_add_test(model_compositing_test LABEL model SOURCES model/compositing_test.cpp)
 rv_add_test(e2e_shading_test LABEL e2e SOURCES e2e/shading_test.cpp)
 # The C example runs end to end through the driver (it exits non-zero on any driver error).
+add_test(NAME Example.OwnScMain COMMAND own_sc_main)
+set_tests_properties(Example.OwnScMain PROPERTIES LABELS host TIMEOUT 120
+    ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE" PASS_REGULAR_EXPRESSION "own_sc_main: ok")
 add_test(NAME Example.RenderMinimal COMMAND render_minimal)
 set_tests_properties(Example.RenderMinimal PROPERTIES LABELS host TIMEOUT 120
     ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE" PASS_REGULAR_EXPRESSION "render_minimal: ok")

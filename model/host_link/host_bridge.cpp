@@ -104,8 +104,11 @@ void host_bridge::irq_changed()
 {
     const bool level = irq.read();
     m_irq = level;
-    if (level && sc_core::sc_get_status() == sc_core::SC_RUNNING) {
-        sc_core::sc_pause(); // hand control back to the host thread waiting in wait_irq
+    // Hand control back to the host thread waiting in wait_irq. Only then: in a simulation of
+    // the user's own (sc_main with a test bench on the host bus) nobody waits here, and a pause
+    // would end the user's sc_start early.
+    if (level && m_waiting && sc_core::sc_get_status() == sc_core::SC_RUNNING) {
+        sc_core::sc_pause();
     }
 }
 
@@ -116,9 +119,11 @@ bool host_bridge::wait_irq(const sc_core::sc_time& timeout)
         return true;
     }
     const sc_core::sc_time deadline = sc_core::sc_time_stamp() + timeout;
+    m_waiting = true;
     while (!m_irq && sc_core::sc_time_stamp() < deadline) {
         sc_core::sc_start(deadline - sc_core::sc_time_stamp());
     }
+    m_waiting = false;
     // An interrupt due exactly at the deadline: its delta cycles (the SCU's write, the line's
     // update, this bridge's method) all run at the deadline's time.
     while (!m_irq && sc_core::sc_pending_activity_at_current_time()) {

@@ -43,6 +43,7 @@ private:
     const unsigned m_max_burst;
     sc_core::sc_time m_local = sc_core::SC_ZERO_TIME;
     bool m_irq = false;
+    bool m_waiting = false; // in wait_irq: a rising interrupt pauses the simulation
 };
 
 } // namespace rv

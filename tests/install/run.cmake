@@ -18,6 +18,7 @@ foreach(doc driver-api.md design.md coordinates.md tracing.md)
 endforeach()
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/install -B ${WORK_DIR}/consumer -G Ninja
     -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DREVOLVER_EXAMPLE=${SOURCE_DIR}/host/examples/render_minimal.c
+    -DREVOLVER_OWN_SC_MAIN=${SOURCE_DIR}/host/examples/own_sc_main.cpp
     # The package must not need the build's header-only dependencies.
     -DCMAKE_DISABLE_FIND_PACKAGE_glm=ON -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON
     "-DCMAKE_C_FLAGS=${SANITIZE_FLAGS}" "-DCMAKE_CXX_FLAGS=${SANITIZE_FLAGS}"
@@ -26,6 +27,11 @@ run(${CMAKE_COMMAND} --build ${WORK_DIR}/consumer)
 run(${WORK_DIR}/consumer/render_minimal)
 if(NOT last_output MATCHES "render_minimal: ok")
     message(FATAL_ERROR "the example did not say ok: ${last_output}")
+endif()
+set(ENV{SC_COPYRIGHT_MESSAGE} DISABLE)
+run(${WORK_DIR}/consumer/own_sc_main)
+if(NOT last_output MATCHES "own_sc_main: ok")
+    message(FATAL_ERROR "the user's own sc_main on the installed model failed: ${last_output}")
 endif()
 run(${WORK_DIR}/consumer/trace_consumer)
 if(NOT last_output MATCHES "trace_consumer: ok")
