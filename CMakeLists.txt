@@ -46,7 +46,12 @@ add_subdirectory(host)
 # and a pkg-config file (revolver.pc).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS revolver_regs revolver_driver revolver_kernels revolver_model revolver_sc_main_stub revolver_vp revolver_warnings
+# Two export sets: the driver alone (C11, no SystemC: find_package(revolver COMPONENTS driver))
+# and the platform on top of it.
+install(TARGETS revolver_regs revolver_driver revolver_warnings
+    EXPORT revolverDriverTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS revolver_kernels revolver_model revolver_sc_main_stub revolver_vp
     EXPORT revolverTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES driver/include/revolver/revolver.h driver/include/revolver/revolver_regs.h
@@ -66,6 +71,8 @@ set_target_properties(revolver_sc_main_stub PROPERTIES EXPORT_NAME sc_main_stub)
 set_target_properties(revolver_regs PROPERTIES EXPORT_NAME regs)
 set_target_properties(revolver_kernels PROPERTIES EXPORT_NAME kernels)
 set_target_properties(revolver_warnings PROPERTIES EXPORT_NAME warnings)
+install(EXPORT revolverDriverTargets NAMESPACE revolver::
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/revolver)
 install(EXPORT revolverTargets NAMESPACE revolver::
     DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/revolver)
 configure_package_config_file(cmake/revolverConfig.cmake.in

@@ -52,6 +52,8 @@ endif()
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/install/c_only -B ${WORK_DIR}/c_only -G Ninja
     -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix
     -DCMAKE_DISABLE_FIND_PACKAGE_glm=ON -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON
+    # The driver component needs neither SystemC (found through pkg-config) nor oneTBB.
+    -DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON -DCMAKE_DISABLE_FIND_PACKAGE_TBB=ON
     "-DCMAKE_C_FLAGS=${SANITIZE_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${SANITIZE_FLAGS}")
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/c_only)
 run(${WORK_DIR}/c_only/driver_only)

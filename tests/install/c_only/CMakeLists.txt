@@ -2,7 +2,7 @@
 # with its own HAL, as firmware for a board of its own would.
 cmake_minimum_required(VERSION 3.25)
 project(revolver_c_consumer C)
-find_package(revolver 0.2 CONFIG REQUIRED)
+find_package(revolver 0.2 CONFIG REQUIRED COMPONENTS driver) # no SystemC needed
 add_executable(driver_only driver_only.c)
 target_link_libraries(driver_only PRIVATE revolver::driver)
 set_target_properties(driver_only PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON)
