@@ -60,17 +60,24 @@ bool rv_handle_claim(rv_device *dev)
     return true;
 }
 
-bool rv_handle_forget(rv_device *dev)
+/* Takes dev out of the list of open handles (the lock held); false if it was not there. */
+static bool unlink_live(const rv_device *dev)
 {
-    lock();
     rv_device **at = &live;
     while (*at != NULL && *at != dev) {
         at = &(*at)->next_live;
     }
-    const bool found = *at != NULL;
-    if (found) {
-        *at = dev->next_live;
+    if (*at == NULL) {
+        return false;
     }
+    *at = dev->next_live;
+    return true;
+}
+
+bool rv_handle_forget(rv_device *dev)
+{
+    lock();
+    const bool found = unlink_live(dev);
     unlock();
     if (found) {
         free(dev);
@@ -81,15 +88,10 @@ bool rv_handle_forget(rv_device *dev)
 bool rv_handle_release(rv_device *dev)
 {
     lock();
-    rv_device **at = &live;
-    while (*at != NULL && *at != dev) {
-        at = &(*at)->next_live;
-    }
-    if (*at == NULL) {
+    if (!unlink_live(dev)) {
         unlock();
         return false;
     }
-    *at = dev->next_live;
     rv_device *oldest = retired[retired_next];
     retired[retired_next] = dev;
     retired_next = (retired_next + 1) % RV_RETIRED_HANDLES;

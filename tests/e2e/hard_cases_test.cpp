@@ -30,11 +30,7 @@ void look(scene& s, const float eye[3], const float center[3], const float up[3]
           float size, uint32_t w, uint32_t h)
 {
     s.view.projection = perspective ? RV_PERSPECTIVE : RV_PARALLEL;
-    for (int i = 0; i < 3; ++i) {
-        s.view.eye[i] = eye[i];
-        s.view.center[i] = center[i];
-        s.view.up[i] = up[i];
-    }
+    aim(s.view, eye, center, up);
     s.view.fov_deg = perspective ? size : 30;
     s.view.view_height = perspective ? 1 : size;
     s.view.width = w;

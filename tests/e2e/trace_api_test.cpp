@@ -108,11 +108,7 @@ TEST(TraceApi, ACallbackSeesEveryKeptTransactionOfARender)
     s.lut = rv::test::ramp_lut(RV_LUT_ENTRIES_8BIT, 0.3f);
     s.view.projection = RV_PARALLEL;
     const float eye[3] = {4, 4, -20}, center[3] = {4, 4, 4}, up[3] = {0, 1, 0};
-    for (int i = 0; i < 3; ++i) {
-        s.view.eye[i] = eye[i];
-        s.view.center[i] = center[i];
-        s.view.up[i] = up[i];
-    }
+    rv::test::aim(s.view, eye, center, up);
     s.view.view_height = 10.0f;
     s.view.width = 6;
     s.view.height = 5;

@@ -76,14 +76,21 @@ std::vector<rv::eq::ray_geometry> hard_rays()
     return rays;
 }
 
+// A ray of the batch at value slot 0, with its slices on the banks' volume.
+rv::ray_record ray_on(const random_banks& banks, const rv::eq::ray_geometry& g)
+{
+    rv::ray_record ray;
+    ray.geom = g;
+    ray.first_value = 0;
+    ray.slices = rv::eq::sample_slices(ray.geom, banks.n);
+    return ray;
+}
+
 void expect_same_bits(const random_banks& banks, bool continuous)
 {
     size_t samples = 0;
     for (const rv::eq::ray_geometry& g : hard_rays()) {
-        rv::ray_record ray;
-        ray.geom = g;
-        ray.first_value = 0;
-        ray.slices = rv::eq::sample_slices(ray.geom, banks.n);
+        const rv::ray_record ray = ray_on(banks, g);
         const int count = ray.slices.count;
         if (count == 0) continue;
         std::vector<float> walked(static_cast<size_t>(count), -1.0f);
@@ -172,10 +179,7 @@ TEST(SliceWalk, EarlyTerminationStopsAtTheSameSampleInChunks)
     c.early_termination = 0.3f;
     size_t stopped_inside = 0;
     for (const rv::eq::ray_geometry& g : hard_rays()) {
-        rv::ray_record ray;
-        ray.geom = g;
-        ray.first_value = 0;
-        ray.slices = rv::eq::sample_slices(ray.geom, banks.n);
+        rv::ray_record ray = ray_on(banks, g);
         const int count = ray.slices.count;
         if (count == 0) continue;
         // The rule, one read at a time.

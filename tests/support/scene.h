@@ -19,6 +19,16 @@ struct scene {
     rv_mode mode{};
 };
 
+// The camera as gluLookAt's three points, into a view.
+inline void aim(rv_view& v, const float eye[3], const float center[3], const float up[3])
+{
+    for (int i = 0; i < 3; ++i) {
+        v.eye[i] = eye[i];
+        v.center[i] = center[i];
+        v.up[i] = up[i];
+    }
+}
+
 } // namespace rv::test
 
 #endif
