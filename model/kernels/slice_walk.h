@@ -56,14 +56,6 @@ inline float voxel_value(const slice_ref& s, int u, int v)
     }
 }
 
-// floor_small for |x| < 2^31, through a 32-bit integer: the same value, in a form the compiler
-// vectorises (SSE2 converts two doubles to 32-bit integers at once, not to 64-bit ones).
-inline double floor_int32(double x)
-{
-    const double t = static_cast<double>(static_cast<int32_t>(x));
-    return t > x ? t - 1.0 : t;
-}
-
 // Samples j0 .. j1 - 1 of `ray` into out[j]: eq::slice_point's crossing of slice k, then
 // eq::slice_sample's read (discrete: the voxel holding it; continuous: bilinear in the 4 around
 // it, the edge values repeated). In chunks of k_walk_chunk samples, each in two loops: first
@@ -86,8 +78,8 @@ void walk_slices(const Banks& banks, const ray_record& ray, int j0, int j1, floa
     alignas(16) float frac_u[k_walk_chunk], frac_v[k_walk_chunk];
     for (int c0 = j0; c0 < j1; c0 += k_walk_chunk) {
         const int m = std::min(k_walk_chunk, j1 - c0);
-        // The crossings: |coordinate| < 2^30 keeps the 32-bit floor exact (always, for the
-        // samples of a ray's slices, which lie inside the volume; checked, else the
+        // The crossings: |coordinate| < 2^30 keeps SSE2's 32-bit floor exact (always, for the
+        // samples of a ray's slices, which lie inside the volume; checked, else the scalar
         // 64-bit form below).
         bool wide = false;
 #if defined(__SSE2__)
@@ -109,7 +101,7 @@ void walk_slices(const Banks& banks, const ray_record& ray, int j0, int j1, floa
             }
             out_of_range |= _mm_movemask_pd(_mm_cmpnlt_pd(_mm_and_pd(gu, v_abs), v_limit)) |
                             _mm_movemask_pd(_mm_cmpnlt_pd(_mm_and_pd(gv, v_abs), v_limit));
-            // floor_int32, two at a time: t - 1 where t > x.
+            // floor_small through 32-bit integers, two at a time: t - 1 where t > x.
             const __m128d tu = _mm_cvtepi32_pd(_mm_cvttpd_epi32(gu));
             const __m128d tv = _mm_cvtepi32_pd(_mm_cvttpd_epi32(gv));
             const __m128d fu = _mm_sub_pd(tu, _mm_and_pd(_mm_cmpgt_pd(tu, gu), v_one));
@@ -125,20 +117,7 @@ void walk_slices(const Banks& banks, const ray_record& ray, int j0, int j1, floa
         }
         wide = out_of_range != 0;
 #else
-        for (int i = 0; i < m; ++i) {
-            const int k = first + (c0 + i) * step;
-            const double t = (k + 0.5 - oa) / da; // eq::slice_t
-            const double pu = ou + t * du, pv = ov + t * dv;
-            const double gu = Continuous ? pu - 0.5 : pu, gv = Continuous ? pv - 0.5 : pv;
-            wide |= !(std::fabs(gu) < 0x1p30) || !(std::fabs(gv) < 0x1p30);
-            const double fu_floor = floor_int32(gu), fv_floor = floor_int32(gv);
-            cell_u[i] = static_cast<int32_t>(fu_floor);
-            cell_v[i] = static_cast<int32_t>(fv_floor);
-            if constexpr (Continuous) {
-                frac_u[i] = static_cast<float>(gu - fu_floor);
-                frac_v[i] = static_cast<float>(gv - fv_floor);
-            }
-        }
+        wide = true; // no SSE2: every chunk in the scalar form below
 #endif
         if (wide) {
             for (int i = 0; i < m; ++i) {
