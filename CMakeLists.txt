@@ -55,7 +55,8 @@ install(TARGETS revolver_kernels revolver_model revolver_sc_main_stub revolver_v
     EXPORT revolverTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES driver/include/revolver/revolver.h driver/include/revolver/revolver_regs.h
-    driver/include/revolver/revolver_hal.h model/host_link/revolver/revolver_vp.h
+    driver/include/revolver/revolver_hal.h driver/include/revolver/revolver_socket_hal.h
+    driver/include/revolver/revolver_vp_protocol.h model/host_link/revolver/revolver_vp.h
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/revolver)
 install(TARGETS revolver RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The model's C++ headers, for a SystemC top level of the user's own (docs/systemc-library.md).

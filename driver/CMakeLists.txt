@@ -11,6 +11,8 @@ add_library(revolver_driver STATIC
     src/rv_lut.c
     src/rv_mode.c
     src/rv_render.c
-    src/rv_status.c)
+    src/rv_status.c
+    src/rv_socket_address.c
+    src/rv_socket_hal.c)
 target_link_libraries(revolver_driver PUBLIC revolver_regs PRIVATE revolver_warnings m)
 set_target_properties(revolver_driver PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON)

@@ -16,10 +16,13 @@ target_link_libraries(revolver_host
 add_executable(revolver revolver/main.cpp revolver/session.cpp revolver/atomic_outputs.cpp
     revolver/report.cpp revolver/scene_frames.cpp revolver/render_commands.cpp
     revolver/bench_commands.cpp revolver/paper_table_command.cpp revolver/reference_commands.cpp
-    revolver/data_commands.cpp revolver/export_command.cpp)
+    revolver/data_commands.cpp revolver/export_command.cpp revolver/vp_runner.cpp
+    revolver/vp_connection.cpp)
 target_link_libraries(revolver PRIVATE revolver_host revolver_driver revolver_vp
     revolver_plain revolver_reference revolver_warnings CLI11::CLI11 nlohmann_json::nlohmann_json
     glm::glm)
+# The runner parses its --listen address as the driver's socket HAL does (one address form).
+target_include_directories(revolver PRIVATE ${PROJECT_SOURCE_DIR}/driver/src)
 
 # The smallest host program: C, driver API only.
 add_executable(render_minimal examples/render_minimal.c)
@@ -30,3 +33,8 @@ set_target_properties(render_minimal PROPERTIES LINKER_LANGUAGE CXX)
 # driver inside the simulation (docs/systemc-library.md). Its own sc_main: no stub.
 add_executable(own_sc_main examples/own_sc_main.cpp)
 target_link_libraries(own_sc_main PRIVATE revolver_model revolver_driver revolver_warnings)
+
+# Firmware as its own process, against `revolver vp --listen` (docs/vp-protocol.md): C, the
+# driver library only, no SystemC.
+add_executable(firmware_over_socket examples/firmware_over_socket.c)
+target_link_libraries(firmware_over_socket PRIVATE revolver_driver revolver_warnings)

@@ -114,3 +114,16 @@ rv_add_test(e2e_two_platforms_test LABEL e2e SOURCES e2e/two_platforms_test.cpp)
 rv_add_test(e2e_handles_test LABEL e2e SOURCES e2e/handles_test.cpp)
 rv_add_test(e2e_trace_api_test LABEL e2e SOURCES e2e/trace_api_test.cpp)
 rv_add_test(e2e_acceleration_test LABEL e2e SOURCES e2e/acceleration_test.cpp)
+# The standalone runner (revolver vp --listen): the driver's device-level tests through both
+# HAL ports, and clients that break the protocol.
+rv_add_test(e2e_driver_device_test LABEL e2e SOURCES e2e/driver_device_test.cpp)
+rv_add_test(host_vp_runner_test LABEL host SOURCES host/vp_runner_test.cpp)
+target_link_libraries(host_vp_runner_test PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(host_vp_runner_test PRIVATE
+    RV_FIRMWARE_EXE="$<TARGET_FILE:firmware_over_socket>"
+    RV_RENDER_MINIMAL_EXE="$<TARGET_FILE:render_minimal>")
+add_dependencies(host_vp_runner_test firmware_over_socket render_minimal)
+foreach(t e2e_driver_device_test host_vp_runner_test)
+    target_compile_definitions(${t} PRIVATE RV_REVOLVER_EXE="$<TARGET_FILE:revolver>")
+    add_dependencies(${t} revolver)
+endforeach()

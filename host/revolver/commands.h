@@ -104,6 +104,17 @@ struct export_options {
 };
 int run_export(const export_options& opt);
 
+// vp_runner.cpp: the platform as its own process, serving the driver over a socket.
+struct vp_options {
+    std::string listen;      // unix:PATH or 127.0.0.1:PORT (docs/vp-protocol.md)
+    uint32_t nodes = 512;    // VMU nodes
+    unsigned clients = 0;    // stop after this many clients (0: at SIGINT or SIGTERM)
+    std::string trace_path;  // record every transaction; Perfetto JSON here on exit
+    std::string report_path; // the report as JSON here on exit (it is printed either way)
+    unsigned message_timeout_ms = 10000; // RV_VP_MESSAGE_TIMEOUT_MS: a stalled client is dropped
+};
+int run_vp(const vp_options& opt);
+
 } // namespace rv::cli
 
 #endif

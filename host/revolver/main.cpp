@@ -197,6 +197,23 @@ int main(int argc, char** argv)
     exporter->add_option("--volume", ex.volume_path, "Write the volume here (NRRD)");
     exporter->add_option("--setup", ex.setup_path, "Write the driver's settings here (JSON)");
 
+    vp_options vo;
+    CLI::App* vp = app.add_subcommand(
+        "vp", "Run the platform as its own process: serve the driver's HAL (registers, blocks, "
+              "interrupt) to one client at a time over a socket (docs/vp-protocol.md) until "
+              "SIGINT or SIGTERM; print the report on exit");
+    vp->add_option("--listen", vo.listen, "unix:PATH, or 127.0.0.1:PORT (PORT 0: any free one)")
+        ->required();
+    vp->add_option("--nodes", vo.nodes, "VMU nodes (1..512)")->check(CLI::Range(1u, RV_MAX_NODES));
+    vp->add_option("--clients", vo.clients, "Stop after serving this many clients");
+    vp->add_option("--trace", vo.trace_path,
+                   "Record every transaction; write them as Perfetto JSON here on exit");
+    vp->add_option("--report", vo.report_path, "Also write the report as JSON here");
+    vp->add_option("--message-timeout-ms", vo.message_timeout_ms,
+                   "Drop a client whose message does not come whole within this time")
+        ->check(CLI::Range(1u, 3600000u));
+    add_simulator_options(vp, sim);
+
     CLI::App* default_scene = app.add_subcommand(
         "default-scene", "Print the built-in default scene as a scene file to start from");
 
@@ -221,6 +238,7 @@ int main(int argc, char** argv)
         if (resample->parsed()) return run_resample(rs);
         if (default_scene->parsed()) return run_default_scene();
         if (exporter->parsed()) return run_export(ex);
+        if (vp->parsed()) return run_vp(vo);
     } catch (const std::exception& e) {
         std::cerr << "revolver: " << e.what() << '\n';
         return 1;

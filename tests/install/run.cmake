@@ -11,7 +11,7 @@ function(run)
 endfunction()
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix)
 # The docs the headers name are installed beside them.
-foreach(doc driver-api.md design.md coordinates.md tracing.md)
+foreach(doc driver-api.md design.md coordinates.md tracing.md vp-protocol.md)
     if(NOT EXISTS ${WORK_DIR}/prefix/share/doc/revolver/${doc})
         message(FATAL_ERROR "not installed: share/doc/revolver/${doc}")
     endif()
@@ -51,6 +51,7 @@ endif()
 # A C-only project: the driver with a HAL of its own, no C++ compiler enabled.
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/install/c_only -B ${WORK_DIR}/c_only -G Ninja
     -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix
+    -DREVOLVER_FIRMWARE=${SOURCE_DIR}/host/examples/firmware_over_socket.c
     -DCMAKE_DISABLE_FIND_PACKAGE_glm=ON -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON
     # The driver component needs neither SystemC (found through pkg-config) nor oneTBB.
     -DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON -DCMAKE_DISABLE_FIND_PACKAGE_TBB=ON
@@ -60,4 +61,16 @@ run(${WORK_DIR}/c_only/driver_only)
 if(NOT last_output MATCHES "driver_only: ok")
     message(FATAL_ERROR "the C-only consumer did not say ok: ${last_output}")
 endif()
+# Firmware as its own process against the installed runner: the runner's first line says it
+# listens, then the firmware (the driver library only) renders through it, and the runner stops
+# after that one client and prints its report.
+set(vp_socket unix:${WORK_DIR}/vp.sock)
+execute_process(
+    COMMAND ${WORK_DIR}/prefix/bin/revolver vp --listen ${vp_socket} --clients 1 --nodes 64
+    COMMAND sh -c "head -n 1 > /dev/null && exec ${WORK_DIR}/c_only/firmware_over_socket ${vp_socket}"
+    RESULTS_VARIABLE vp_results OUTPUT_VARIABLE vp_out ERROR_VARIABLE vp_err)
+if(NOT vp_results STREQUAL "0;0" OR NOT vp_out MATCHES "firmware_over_socket: ok")
+    message(FATAL_ERROR "firmware over the installed runner failed (${vp_results}):\n${vp_out}\n${vp_err}")
+endif()
+message(STATUS "over the installed runner: ${vp_out}")
 message(STATUS "installed package: find_package (C++ and C-only) and pkg-config builds ran ok")
