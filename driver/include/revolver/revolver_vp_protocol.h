@@ -31,13 +31,16 @@
  *  platform gave them, or the runner's refusal of a message, which never reached the platform.
  *  After a refusal marked "closes" the runner drops the connection (the stream cannot be
  *  trusted past it); after the others it reads the next message. */
-#define RV_VP_REFUSED_OP (-16) /**< unknown operation (its payload is skipped) */
-#define RV_VP_REFUSED_LENGTH                                                                       \
-    (-17)                           /**< payload above RV_VP_MAX_PAYLOAD, or on an op that takes
-                                         none (closes) */
-#define RV_VP_REFUSED_ADDRESS (-18) /**< the access does not lie inside one host window */
-#define RV_VP_REFUSED_HELLO (-19)   /**< no HELLO first, or another protocol version (closes) */
-#define RV_VP_REFUSED_BUSY (-20)    /**< the runner serves another client (closes) */
+/* unknown operation (its payload, if any, is read and dropped) */
+#define RV_VP_REFUSED_OP (-16)
+/* a length above RV_VP_MAX_PAYLOAD, or a length on an op that takes none (closes) */
+#define RV_VP_REFUSED_LENGTH (-17)
+/* the access does not lie inside one host window */
+#define RV_VP_REFUSED_ADDRESS (-18)
+/* no HELLO first, or another protocol version (closes) */
+#define RV_VP_REFUSED_HELLO (-19)
+/* the runner serves another client (closes) */
+#define RV_VP_REFUSED_BUSY (-20)
 
 /* Request header, little-endian, RV_VP_HEADER_BYTES bytes:
  *   bytes 0-3   op
