@@ -85,23 +85,27 @@ public:
     const std::string& address() const { return m_address; }
     std::filesystem::path folder() const { return m_dir; }
     // True while the process runs.
-    bool alive() const
-    {
-        int status = 0;
-        return m_pid > 0 && waitpid(m_pid, &status, WNOHANG) == 0;
-    }
+    bool alive() { return m_pid > 0 && !reaped(false); }
     // Sends sig (0: none, the runner stops by itself) and waits; the exit code (128 + signal
     // if a signal ended it). stdout() then holds everything it printed.
     int stop(int sig = SIGTERM)
     {
         if (m_pid <= 0) return m_exit;
-        if (sig != 0) kill(m_pid, sig);
-        while (read_some(60000)) {
+        if (sig != 0 && m_exit < 0) kill(m_pid, sig);
+        // Its output to the end; a runner that does not stop within a minute is killed (and
+        // the test then sees 128 + SIGKILL), so a hung runner fails the test, not the suite.
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+        while (!reaped(false)) {
+            if (std::chrono::steady_clock::now() > deadline) {
+                kill(m_pid, SIGKILL);
+                reaped(true);
+                break;
+            }
+            if (!read_some(100)) usleep(10000);
         }
-        int status = 0;
-        waitpid(m_pid, &status, 0);
+        while (read_some(0)) {
+        }
         m_pid = -1;
-        m_exit = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
         return m_exit;
     }
     const std::string& stdout_text() const { return m_stdout; }
@@ -114,6 +118,16 @@ public:
     }
 
 private:
+    // Whether the process has ended (waiting for it if block); its exit code into m_exit.
+    bool reaped(bool block)
+    {
+        if (m_exit >= 0) return true;
+        int status = 0;
+        if (waitpid(m_pid, &status, block ? 0 : WNOHANG) != m_pid) return false;
+        m_exit = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+        return true;
+    }
+
     // Reads what stdout has within timeout_ms; false at its end (or on the timeout).
     bool read_some(int timeout_ms)
     {
