@@ -117,8 +117,11 @@ rv_add_test(e2e_acceleration_test LABEL e2e SOURCES e2e/acceleration_test.cpp)
 # The standalone runner (revolver vp --listen): the driver's device-level tests through both
 # HAL ports, and clients that break the protocol.
 rv_add_test(e2e_driver_device_test LABEL e2e SOURCES e2e/driver_device_test.cpp)
+target_link_libraries(e2e_driver_device_test PRIVATE nlohmann_json::nlohmann_json)
 rv_add_test(host_vp_runner_test LABEL host SOURCES host/vp_runner_test.cpp)
 target_link_libraries(host_vp_runner_test PRIVATE nlohmann_json::nlohmann_json)
+# Its raw clients parse addresses and encode headers as the driver does.
+target_include_directories(host_vp_runner_test PRIVATE ${PROJECT_SOURCE_DIR}/driver/src)
 target_compile_definitions(host_vp_runner_test PRIVATE
     RV_FIRMWARE_EXE="$<TARGET_FILE:firmware_over_socket>"
     RV_RENDER_MINIMAL_EXE="$<TARGET_FILE:render_minimal>")

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "revolver/revolver_vp_protocol.h"
 #include "scene_frames.h"
 
 namespace rv::cli {
@@ -111,7 +112,7 @@ struct vp_options {
     unsigned clients = 0;    // stop after this many clients (0: at SIGINT or SIGTERM)
     std::string trace_path;  // record every transaction; Perfetto JSON here on exit
     std::string report_path; // the report as JSON here on exit (it is printed either way)
-    unsigned message_timeout_ms = 10000; // RV_VP_MESSAGE_TIMEOUT_MS: a stalled client is dropped
+    unsigned message_timeout_ms = RV_VP_MESSAGE_TIMEOUT_MS; // a stalled client is dropped
 };
 int run_vp(const vp_options& opt);
 

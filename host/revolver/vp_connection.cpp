@@ -13,23 +13,13 @@
 
 #include "revolver/revolver_regs.h"
 #include "revolver/revolver_vp_protocol.h"
+#include "rv_vp_wire.h"
 
 namespace rv::cli {
 
 namespace {
 
 using clock_type = std::chrono::steady_clock;
-
-void put32(unsigned char* p, uint32_t v)
-{
-    for (int i = 0; i < 4; ++i) p[i] = static_cast<unsigned char>(v >> (8 * i));
-}
-
-uint32_t get32(const unsigned char* p)
-{
-    return static_cast<uint32_t>(p[0]) | (static_cast<uint32_t>(p[1]) << 8) |
-           (static_cast<uint32_t>(p[2]) << 16) | (static_cast<uint32_t>(p[3]) << 24);
-}
 
 // Waits until fd is ready for events or the deadline passes; false on the deadline.
 bool ready_by(int fd, short events, clock_type::time_point deadline)
@@ -59,7 +49,7 @@ io recv_by(int fd, void* data, size_t len, clock_type::time_point deadline, size
             break;
         }
         const ssize_t n = recv(fd, p + done, len - done, 0);
-        if (n < 0 && errno == EINTR) continue;
+        if (n < 0 && (errno == EINTR || errno == EAGAIN || errno == EWOULDBLOCK)) continue;
         if (n <= 0) {
             result = n == 0 ? io::eof : io::failed;
             break;
@@ -76,7 +66,7 @@ bool send_by(int fd, const void* data, size_t len, clock_type::time_point deadli
     while (len > 0) {
         if (!ready_by(fd, POLLOUT, deadline)) return false;
         const ssize_t n = send(fd, p, len, MSG_NOSIGNAL);
-        if (n < 0 && errno == EINTR) continue;
+        if (n < 0 && (errno == EINTR || errno == EAGAIN || errno == EWOULDBLOCK)) continue;
         if (n <= 0) return false;
         p += n;
         len -= static_cast<size_t>(n);
@@ -126,7 +116,8 @@ const char* refusal_name(unsigned kind)
 }
 
 vp_connection::vp_connection(int fd, const rv_hal& hal, runner_counts& counts, unsigned timeout_ms)
-    : m_fd(fd), m_timeout_ms(timeout_ms), m_hal(hal), m_counts(counts)
+    : m_fd(fd), m_timeout_ms(timeout_ms), m_hal(hal), m_counts(counts),
+      m_hello_deadline(deadline_in(timeout_ms))
 {
 }
 
@@ -139,19 +130,19 @@ vp_connection::got vp_connection::read_message_header(header& h)
 {
     unsigned char b[RV_VP_HEADER_BYTES];
     size_t n = 0;
-    const io r = recv_by(m_fd, b, sizeof b, deadline_in(m_timeout_ms), &n);
+    const io r = recv_by(m_fd, b, sizeof b, m_deadline, &n);
     if (r != io::ok) return n == 0 && r == io::eof ? got::eof_at_start : got::broken;
-    h = header{get32(b), get32(b + 4), get32(b + 8), get32(b + 12)};
+    const rv_vp_words w = rv_vp_decode(b);
+    h = header{w.w[0], w.w[1], w.w[2], w.w[3]};
     return got::whole;
 }
 
 bool vp_connection::reply(int32_t status, uint32_t value, const void* data, uint32_t len)
 {
-    unsigned char b[RV_VP_HEADER_BYTES] = {};
-    put32(b, static_cast<uint32_t>(status));
-    put32(b + 4, value);
-    put32(b + 8, len);
-    const auto deadline = deadline_in(m_timeout_ms);
+    unsigned char b[RV_VP_HEADER_BYTES];
+    const rv_vp_words w{{static_cast<uint32_t>(status), value, len, 0}};
+    rv_vp_encode(&w, b);
+    const auto deadline = deadline_in(m_timeout_ms); // the client must take its reply in time
     if (!send_by(m_fd, b, sizeof b, deadline) || (len > 0 && !send_by(m_fd, data, len, deadline))) {
         std::fprintf(stderr, "revolver vp: a client stopped reading its reply; dropped\n");
         ++m_counts.dropped;
@@ -177,7 +168,7 @@ bool vp_connection::read_payload(uint32_t len)
 {
     m_payload.resize(len);
     size_t n = 0;
-    if (recv_by(m_fd, m_payload.data(), len, deadline_in(m_timeout_ms), &n) == io::ok) return true;
+    if (recv_by(m_fd, m_payload.data(), len, m_deadline, &n) == io::ok) return true;
     std::fprintf(stderr, "revolver vp: a client left mid-message (%zu of %u payload bytes)\n", n,
                  len);
     ++m_counts.dropped;
@@ -202,6 +193,8 @@ int32_t vp_connection::carry_out(const header& h, uint32_t& value)
 
 bool vp_connection::serve_one()
 {
+    // The whole message (header and payload) must arrive within the timeout of its first byte.
+    m_deadline = deadline_in(m_timeout_ms);
     header h{};
     const got g = read_message_header(h);
     if (g != got::whole) {
@@ -246,15 +239,19 @@ bool vp_connection::serve_one()
 
 void vp_connection::refuse_busy(int fd, runner_counts& counts)
 {
-    unsigned char b[RV_VP_HEADER_BYTES];
-    // Its HELLO first (up to a second), so that the refusal is the reply the client waits for.
-    (void)recv_by(fd, b, sizeof b, deadline_in(1000), nullptr);
-    unsigned char r[RV_VP_HEADER_BYTES] = {};
-    put32(r, static_cast<uint32_t>(RV_VP_REFUSED_BUSY));
-    put32(r + 4, RV_VP_PROTOCOL_VERSION);
-    (void)send_by(fd, r, sizeof r, deadline_in(1000));
+    // The refusal is the reply to the HELLO the client is about to send (or has sent); 16 bytes
+    // always fit in a new socket's buffer, so this never waits.
+    unsigned char r[RV_VP_HEADER_BYTES];
+    const rv_vp_words w{{static_cast<uint32_t>(RV_VP_REFUSED_BUSY), RV_VP_PROTOCOL_VERSION, 0, 0}};
+    rv_vp_encode(&w, r);
+    (void)send(fd, r, sizeof r, MSG_NOSIGNAL | MSG_DONTWAIT);
+    shutdown(fd, SHUT_WR);
     ++counts.busy_clients;
-    close(fd);
+}
+
+bool vp_connection::hello_overdue() const
+{
+    return !m_hello && clock_type::now() > m_hello_deadline;
 }
 
 } // namespace rv::cli

@@ -6,6 +6,7 @@
 #define RV_CLI_VP_CONNECTION_H
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -38,7 +39,11 @@ public:
     // has ended (the client left, broke the protocol or stalled). Closes the socket then.
     bool serve_one();
     int fd() const { return m_fd; }
-    // Reads a HELLO and refuses it as busy, then closes (the runner serves one client at once).
+    // True once the client has had the message timeout since it connected and sent no HELLO:
+    // the runner drops it, so that an idle connection does not hold the device.
+    bool hello_overdue() const;
+    // Answers a connection with the busy refusal and shuts its sending side (the runner serves
+    // one client at once); the caller closes it once the client has gone or after a while.
     static void refuse_busy(int fd, runner_counts& counts);
 
 private:
@@ -57,6 +62,7 @@ private:
     const rv_hal& m_hal;
     runner_counts& m_counts;
     bool m_hello = false;
+    std::chrono::steady_clock::time_point m_hello_deadline, m_deadline;
     std::vector<unsigned char> m_payload;
 };
 

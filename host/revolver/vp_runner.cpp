@@ -9,6 +9,7 @@
 #include <fstream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -37,20 +38,26 @@ extern "C" void on_stop(int sig)
 }
 
 // A unix socket's path may hold a socket left by a runner that died: taken over if nobody
-// answers on it. Anything else there (a live runner, a file) is an error, left as it is.
+// listens there (the probe's connect is refused). Anything else there (a live runner, a file,
+// a socket we cannot probe) is an error, and the path is left as it is.
 void claim_unix_path(const rv_socket_address& a, const std::string& text)
 {
     struct stat st {};
     if (lstat(a.path, &st) != 0) return;
     if (!S_ISSOCK(st.st_mode))
         throw run_error("cannot listen on " + text + ": the path exists and is not a socket");
-    char error[256];
-    const int fd = rv_socket_connect(&a, text.c_str(), error, sizeof error);
-    if (fd >= 0) {
-        close(fd);
-        throw run_error("cannot listen on " + text + ": another runner is listening there");
+    const int fd = socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
+    if (fd < 0) throw run_error(std::string("socket: ") + std::strerror(errno));
+    const int r = connect(fd, reinterpret_cast<const sockaddr*>(&a.storage), a.length);
+    const int why = errno;
+    close(fd);
+    if (r != 0 && why == ECONNREFUSED) {
+        unlink(a.path); // stale
+        return;
     }
-    unlink(a.path);
+    if (r == 0 || why == EAGAIN || why == EINPROGRESS)
+        throw run_error("cannot listen on " + text + ": another runner is listening there");
+    throw run_error("cannot listen on " + text + ": " + std::strerror(why));
 }
 
 // The listening socket; the address as a client should give it (with the port chosen, for :0).
@@ -184,22 +191,48 @@ int run_vp(const vp_options& opt)
 
     runner_counts counts;
     std::unique_ptr<vp_connection> client;
+    // Connections refused as busy: kept until the client has gone (or for a second), so that
+    // the refusal is not lost to a reset of a socket closed with the HELLO unread.
+    struct refused {
+        int fd;
+        clock_type::time_point until;
+    };
+    std::vector<refused> lingering;
     while (g_stop_signal == 0 && (opt.clients == 0 || counts.clients < opt.clients || client)) {
-        const int client_fd = client ? client->fd() : -1; // poll skips a negative fd
-        pollfd fds[2] = {{listener, POLLIN, 0}, {client_fd, POLLIN, 0}};
-        if (poll(fds, 2, 200) <= 0) continue;
+        std::vector<pollfd> fds = {{listener, POLLIN, 0}, {client ? client->fd() : -1, POLLIN, 0}};
+        for (const refused& r : lingering) fds.push_back({r.fd, POLLIN, 0});
+        if (poll(fds.data(), fds.size(), 200) < 0) continue;
         // The client first: a client that has just left frees the platform for the next one.
-        if (client_fd >= 0 && (fds[1].revents & (POLLIN | POLLHUP | POLLERR)) &&
-            !client->serve_one())
+        if (client && (fds[1].revents & (POLLIN | POLLHUP | POLLERR)) && !client->serve_one())
             client.reset();
+        if (client && client->hello_overdue()) {
+            std::fprintf(stderr, "revolver vp: a client sent no HELLO in time; dropped\n");
+            ++counts.dropped;
+            client.reset();
+        }
+        for (size_t i = lingering.size(); i-- > 0;) {
+            char sink[256];
+            const bool gone = (fds[2 + i].revents & (POLLIN | POLLHUP | POLLERR)) &&
+                              recv(lingering[i].fd, sink, sizeof sink, MSG_DONTWAIT) <= 0;
+            if (gone || clock_type::now() > lingering[i].until) {
+                close(lingering[i].fd);
+                lingering.erase(lingering.begin() + static_cast<std::ptrdiff_t>(i));
+            }
+        }
         if (fds[0].revents & POLLIN) {
-            const int fd = accept4(listener, nullptr, nullptr, SOCK_CLOEXEC);
-            if (fd >= 0 && client)
-                vp_connection::refuse_busy(fd, counts);
-            else if (fd >= 0)
+            const int fd = accept4(listener, nullptr, nullptr, SOCK_CLOEXEC | SOCK_NONBLOCK);
+            if (fd >= 0 && !client) {
                 client = std::make_unique<vp_connection>(fd, hal, counts, opt.message_timeout_ms);
+            } else if (fd >= 0) {
+                vp_connection::refuse_busy(fd, counts);
+                if (lingering.size() < 64) // a flood of connections is closed at once
+                    lingering.push_back({fd, clock_type::now() + std::chrono::seconds(1)});
+                else
+                    close(fd);
+            }
         }
     }
+    for (const refused& r : lingering) close(r.fd);
     client.reset();
     close(listener);
     if (where.is_unix) unlink(where.path);

@@ -5,10 +5,12 @@
 // figures are the machine's, so both ports must give them exactly.
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <memory>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "revolver/revolver_regs.h"
 #include "support/device_port.h"
@@ -180,13 +182,15 @@ INSTANTIATE_TEST_SUITE_P(Ports, DriverDevice,
                              return p.param == port_kind::in_process ? "InProcess" : "Runner";
                          });
 
-// The same perspective frame of a random volume through both ports: the same bits and the same
-// figures (the socket carries the frame in messages of at most 16 MiB; a 1024^2 frame is 16 MiB
-// and one float more spills into a second message).
+// The same perspective frame of a random volume through both ports: the same bits, the same
+// figures, and the same simulated time once the frame has been read back (the socket carries
+// the frame in messages of at most 16 MiB: a 1024^2 frame is 16 MiB, and a column more spills
+// into a second message, which the bus must carry as it carries one block).
 TEST(DriverDevicePorts, TheRunnerGivesTheInProcessBitsAndFigures)
 {
     std::vector<float> frames[2];
     rv_frame_info infos[2]{};
+    uint64_t read_back_ps[2] = {0, 0};
     for (const port_kind kind : {port_kind::in_process, port_kind::runner}) {
         device_port port(kind, 64);
         rv_device* dev = nullptr;
@@ -214,7 +218,18 @@ TEST(DriverDevicePorts, TheRunnerGivesTheInProcessBitsAndFigures)
         ASSERT_EQ(rv_read_frame(dev, frame.data(), frame.size()), RV_OK);
         ASSERT_EQ(rv_frame_info_get(dev, &infos[kind == port_kind::runner]), RV_OK);
         rv_close(dev);
+        if (kind == port_kind::in_process) {
+            read_back_ps[0] = rv_vp_time_ps(port.vp());
+        } else {
+            rv_socket_hal_close(port.socket());
+            ASSERT_EQ(port.runner()->stop(SIGTERM), 0);
+            std::ifstream in(port.runner()->folder() / "report.json");
+            ASSERT_TRUE(in) << "the runner's report";
+            read_back_ps[1] = nlohmann::json::parse(in)["simulated_ps"].get<uint64_t>();
+        }
     }
+    EXPECT_GT(read_back_ps[0], infos[0].simulated_ns * 1000);
+    EXPECT_EQ(read_back_ps[0], read_back_ps[1]) << "the frame's read-back took the same time";
     ASSERT_EQ(frames[0].size(), frames[1].size());
     EXPECT_EQ(std::memcmp(frames[0].data(), frames[1].data(), frames[0].size() * sizeof(float)), 0);
     EXPECT_GT(infos[0].samples, 0u);

@@ -3,7 +3,7 @@
 // (docs/vp-protocol.md): each bad message is refused or its client dropped, and the platform
 // serves the next client as if nothing happened; its report counts what it refused.
 #include <sys/socket.h>
-#include <sys/un.h>
+#include <sys/time.h>
 #include <unistd.h>
 
 #include <sys/wait.h>
@@ -24,6 +24,8 @@
 #include "revolver/revolver_regs.h"
 #include "revolver/revolver_socket_hal.h"
 #include "revolver/revolver_vp_protocol.h"
+#include "rv_socket_address.h"
+#include "rv_vp_wire.h"
 #include "support/vp_runner.h"
 
 namespace {
@@ -35,14 +37,12 @@ class raw_client {
 public:
     explicit raw_client(const std::string& address)
     {
-        sockaddr_un a{};
-        a.sun_family = AF_UNIX;
-        std::strncpy(a.sun_path, address.c_str() + 5, sizeof a.sun_path - 1);
-        m_fd = socket(AF_UNIX, SOCK_STREAM, 0);
-        if (connect(m_fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
-            close(m_fd);
-            m_fd = -1;
-        }
+        rv_socket_address a;
+        if (rv_socket_address_parse(address.c_str(), &a, nullptr, 0) == 0)
+            m_fd = rv_socket_connect(&a, address.c_str(), nullptr, 0);
+        // A runner that stops answering fails the test in 10 s instead of hanging it.
+        const timeval limit{10, 0};
+        if (m_fd >= 0) setsockopt(m_fd, SOL_SOCKET, SO_RCVTIMEO, &limit, sizeof limit);
     }
     ~raw_client()
     {
@@ -56,12 +56,8 @@ public:
     void request(uint32_t op, uint32_t address, uint32_t value, uint32_t length, size_t payload = 0)
     {
         std::vector<unsigned char> b(RV_VP_HEADER_BYTES + payload, 0xA5);
-        for (int i = 0; i < 4; ++i) {
-            b[i] = static_cast<unsigned char>(op >> (8 * i));
-            b[4 + i] = static_cast<unsigned char>(address >> (8 * i));
-            b[8 + i] = static_cast<unsigned char>(value >> (8 * i));
-            b[12 + i] = static_cast<unsigned char>(length >> (8 * i));
-        }
+        const rv_vp_words w{{op, address, value, length}};
+        rv_vp_encode(&w, b.data());
         send_bytes(b);
     }
     // The reply's status and value (its payload read and kept); false at the connection's end.
@@ -69,14 +65,10 @@ public:
     {
         unsigned char h[RV_VP_HEADER_BYTES];
         if (!read_exactly(h, sizeof h)) return false;
-        auto get = [&](int at) {
-            return static_cast<uint32_t>(h[at]) | (static_cast<uint32_t>(h[at + 1]) << 8) |
-                   (static_cast<uint32_t>(h[at + 2]) << 16) |
-                   (static_cast<uint32_t>(h[at + 3]) << 24);
-        };
-        status = static_cast<int32_t>(get(0));
-        value = get(4);
-        payload.resize(get(8));
+        const rv_vp_words w = rv_vp_decode(h);
+        status = static_cast<int32_t>(w.w[0]);
+        value = w.w[1];
+        payload.resize(w.w[2]);
         return read_exactly(payload.data(), payload.size());
     }
     int32_t status_of(uint32_t op, uint32_t address, uint32_t value, uint32_t length,
@@ -144,7 +136,7 @@ void driver_renders(const std::string& address)
 
 TEST(VpRunner, MalformedMessagesAreRefusedAndThePlatformServesOn)
 {
-    vp_runner runner({"--message-timeout-ms", "300", "--report", "REPORT"});
+    vp_runner runner({"--message-timeout-ms", "1000", "--report", "REPORT"});
     {
         raw_client c(runner.address()); // a truncated header, then gone
         ASSERT_TRUE(c.connected());
@@ -193,7 +185,12 @@ TEST(VpRunner, MalformedMessagesAreRefusedAndThePlatformServesOn)
         raw_client c(runner.address()); // stalls mid-header past the message timeout
         hello(c);
         c.send_bytes({2, 0, 0, 0});
-        std::this_thread::sleep_for(std::chrono::milliseconds(600));
+        std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+        EXPECT_TRUE(c.closed_by_runner());
+    }
+    {
+        raw_client c(runner.address()); // connects and sends nothing: must not hold the device
+        std::this_thread::sleep_for(std::chrono::milliseconds(1500));
         EXPECT_TRUE(c.closed_by_runner());
     }
     driver_renders(runner.address());
@@ -222,7 +219,7 @@ TEST(VpRunner, MalformedMessagesAreRefusedAndThePlatformServesOn)
     EXPECT_EQ(r["refused"]["bad length"], 1);
     EXPECT_EQ(r["refused"]["no hello or another version"], 2);
     EXPECT_EQ(r["clients_refused_busy"], 1);
-    EXPECT_EQ(r["clients_dropped"], 3) << "truncated header, gone mid-payload, stalled";
+    EXPECT_EQ(r["clients_dropped"], 4) << "truncated header, gone mid-payload, stalled, idle";
     EXPECT_GT(r["requests"]["wait_irq"].get<int>(), 0);
     EXPECT_GT(r["simulated_ps"].get<double>(), 0);
 }

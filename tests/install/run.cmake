@@ -68,7 +68,7 @@ set(vp_socket unix:${WORK_DIR}/vp.sock)
 execute_process(
     COMMAND ${WORK_DIR}/prefix/bin/revolver vp --listen ${vp_socket} --clients 1 --nodes 64
     COMMAND sh -c "head -n 1 > /dev/null && exec ${WORK_DIR}/c_only/firmware_over_socket ${vp_socket}"
-    RESULTS_VARIABLE vp_results OUTPUT_VARIABLE vp_out ERROR_VARIABLE vp_err)
+    RESULTS_VARIABLE vp_results OUTPUT_VARIABLE vp_out ERROR_VARIABLE vp_err TIMEOUT 120)
 if(NOT vp_results STREQUAL "0;0" OR NOT vp_out MATCHES "firmware_over_socket: ok")
     message(FATAL_ERROR "firmware over the installed runner failed (${vp_results}):\n${vp_out}\n${vp_err}")
 endif()

@@ -37,8 +37,8 @@ public:
             if (m_vp == nullptr) throw std::runtime_error(error);
             m_hal = rv_vp_hal(m_vp);
         } else {
-            m_runner = std::make_unique<vp_runner>(
-                std::vector<std::string>{"--nodes", std::to_string(nodes)});
+            m_runner = std::make_unique<vp_runner>(std::vector<std::string>{
+                "--nodes", std::to_string(nodes), "--report", "report.json"});
             if (rv_socket_hal_connect(m_runner->address().c_str(), &m_socket, error,
                                       sizeof error) != 0)
                 throw std::runtime_error(error);
@@ -56,6 +56,7 @@ public:
     const rv_hal* hal() const { return m_hal; }
     port_kind kind() const { return m_kind; }
     vp_runner* runner() { return m_runner.get(); }
+    rv_vp* vp() { return m_vp; } // in process only
     rv_socket_hal* socket() { return m_socket; }
 
 private:

@@ -59,12 +59,21 @@ public:
         posix_spawn_file_actions_destroy(&fa);
         close(out[1]);
         m_out = out[0];
-        if (r != 0) throw std::runtime_error("cannot start " + args[0]);
-        // Ready when the first line arrives (the platform is built and listening).
+        if (r != 0) {
+            m_pid = -1;
+            cleanup();
+            throw std::runtime_error("cannot start " + args[0]);
+        }
+        // Ready when the first line arrives (the platform is built and listening); a runner
+        // that does not get there within a minute is stopped and the test fails.
         const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
         while (m_stdout.find('\n') == std::string::npos) {
-            if (std::chrono::steady_clock::now() > deadline || !read_some(1000))
-                throw std::runtime_error("the runner did not start: " + m_stdout + stderr_text());
+            if (std::chrono::steady_clock::now() > deadline || (!read_some(1000) && !alive())) {
+                const std::string why = "the runner did not start: " + m_stdout + stderr_text();
+                stop(SIGKILL);
+                cleanup();
+                throw std::runtime_error(why);
+            }
         }
         const std::string mark = "listening on ";
         const size_t at = m_stdout.find(mark);
@@ -75,9 +84,7 @@ public:
     ~vp_runner()
     {
         if (m_pid > 0) stop();
-        close(m_out);
-        std::error_code ignored;
-        std::filesystem::remove_all(m_dir, ignored);
+        cleanup();
     }
     vp_runner(const vp_runner&) = delete;
     vp_runner& operator=(const vp_runner&) = delete;
@@ -118,6 +125,14 @@ public:
     }
 
 private:
+    void cleanup()
+    {
+        if (m_out >= 0) close(m_out);
+        m_out = -1;
+        std::error_code ignored;
+        std::filesystem::remove_all(m_dir, ignored);
+    }
+
     // Whether the process has ended (waiting for it if block); its exit code into m_exit.
     bool reaped(bool block)
     {

@@ -15,7 +15,8 @@
 /** The most payload one message carries (a request's or a reply's). The socket HAL splits
  *  longer blocks into messages of at most this many bytes at consecutive addresses. */
 #define RV_VP_MAX_PAYLOAD (16u * 1024u * 1024u)
-/** A message started must be whole within this many milliseconds, or the runner drops the
+/** A message must arrive whole within this many milliseconds of its first byte, a reply be
+ *  taken within as long, and a HELLO come within as long of connecting, or the runner drops the
  *  client (a stalled or truncated message does not hold the platform). */
 #define RV_VP_MESSAGE_TIMEOUT_MS 10000u
 
