@@ -3,8 +3,15 @@
 #include "atomic_outputs.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
+#include <set>
+#include <system_error>
+
+#include <unistd.h>
+
+#include "session.h"
 
 namespace rv::cli {
 
@@ -25,9 +32,36 @@ void forget(const std::string& temp)
 
 } // namespace
 
+void output_set::check(const std::vector<std::string>& paths)
+{
+    namespace fs = std::filesystem;
+    std::set<fs::path> seen;
+    for (const std::string& path : paths) {
+        if (path.empty()) continue;
+        std::error_code ec;
+        const fs::path p = fs::absolute(path, ec).lexically_normal();
+        if (!seen.insert(p).second) throw run_error(path + " is given for two outputs");
+        if (fs::is_directory(p, ec)) throw run_error("cannot write " + path + ": it is a folder");
+        // The nearest folder that exists must be a folder, and writable (the rest is created).
+        fs::path folder = p.parent_path();
+        while (!folder.empty() && !fs::exists(folder, ec) && folder != folder.parent_path())
+            folder = folder.parent_path();
+        if (!fs::is_directory(folder, ec))
+            throw run_error("cannot write " + path + ": " + folder.string() + " is not a folder");
+        if (access(folder.c_str(), W_OK) != 0)
+            throw run_error("cannot write " + path + ": the folder " + folder.string() +
+                            " is not writable");
+    }
+}
+
 std::string output_set::temp_for(const std::string& path)
 {
     if (path.empty()) return {};
+    const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+    std::error_code ec;
+    if (!folder.empty() && !std::filesystem::exists(folder, ec) &&
+        !std::filesystem::create_directories(folder, ec))
+        throw run_error("cannot write " + path + ": cannot make the folder " + folder.string());
     const std::string temp = path + ".partial";
     m_files.emplace_back(temp, path);
     partial_files().push_back(temp);
@@ -36,10 +70,40 @@ std::string output_set::temp_for(const std::string& path)
 
 void output_set::commit()
 {
+    namespace fs = std::filesystem;
+    // Files this commit replaces are set aside first, so that a failed rename can put every
+    // earlier file back.
+    std::vector<std::pair<std::string, std::string>> set_aside; // backup, final
+    std::error_code ec;
+    auto undo = [&](size_t renamed) {
+        for (size_t i = 0; i < renamed; ++i) fs::remove(m_files[i].second, ec);
+        for (const auto& [backup, final_path] : set_aside) fs::rename(backup, final_path, ec);
+    };
     for (const auto& [temp, final_path] : m_files) {
-        std::filesystem::rename(temp, final_path);
-        forget(temp);
+        if (fs::is_directory(final_path, ec)) {
+            undo(0);
+            throw run_error("cannot write " + final_path + ": it is a folder");
+        }
+        if (!fs::exists(final_path, ec)) continue;
+        const std::string backup = final_path + ".replaced";
+        fs::rename(final_path, backup, ec);
+        if (ec) {
+            const std::string why = ec.message();
+            undo(0);
+            throw run_error("cannot replace " + final_path + ": " + why);
+        }
+        set_aside.emplace_back(backup, final_path);
     }
+    for (size_t i = 0; i < m_files.size(); ++i) {
+        fs::rename(m_files[i].first, m_files[i].second, ec);
+        if (ec) {
+            const std::string why = ec.message();
+            undo(i);
+            throw run_error("cannot write " + m_files[i].second + ": " + why);
+        }
+    }
+    for (const auto& [backup, final_path] : set_aside) fs::remove(backup, ec);
+    for (const auto& [temp, final_path] : m_files) forget(temp);
     m_files.clear();
 }
 
@@ -49,6 +113,17 @@ output_set::~output_set()
         std::remove(temp.c_str());
         forget(temp);
     }
+}
+
+void check_exr_path(const std::string& path)
+{
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
+    if (ext != ".exr")
+        throw run_error("-o " + path +
+                        ": the image is OpenEXR, so its name must end in .exr (a PNG "
+                        "preview goes to --png)");
 }
 
 void remove_partial_outputs()

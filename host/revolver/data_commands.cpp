@@ -80,6 +80,7 @@ int run_resample(const resample_options& opt)
     if (!opt.dims.empty() && (opt.dims.size() != 3 || opt.type.empty())) {
         throw run_error("resample: a raw file needs --dims NX NY NZ and --type");
     }
+    output_set::check({opt.output});
     rv::host::volume_load_options large;
     large.max_side = 8192;
     volume v = opt.dims.empty()
@@ -112,6 +113,7 @@ int run_default_scene()
 // The default phantom and LUT into the machine, nothing rendered.
 int run_upload(const upload_options& opt)
 {
+    output_set::check({opt.report_path, opt.trace_path});
     const auto wall_start = clock_type::now();
     session m;
     rv_vp_trace_start(m.vp());

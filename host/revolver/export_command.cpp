@@ -64,6 +64,7 @@ int run_export(const export_options& opt)
 {
     if (opt.volume_path.empty() && opt.setup_path.empty())
         throw run_error("export: give --volume or --setup (or both)");
+    output_set::check({opt.volume_path, opt.setup_path});
     loaded_scene l = load(opt.scene);
     output_set out;
     if (!opt.volume_path.empty()) {

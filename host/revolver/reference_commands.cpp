@@ -22,6 +22,8 @@ namespace rv::cli {
 int run_reference(const reference_options& opt)
 {
     const auto wall_start = clock_type::now();
+    check_exr_path(opt.exr_path);
+    output_set::check({opt.exr_path, opt.png_path, opt.report_path});
     const loaded_scene l = load(opt.scene);
     if (l.s.section.enabled)
         throw run_error("reference: the cross-section has no reference; remove it");
@@ -60,6 +62,7 @@ int run_reference(const reference_options& opt)
 
 int run_compare(const compare_options& opt)
 {
+    output_set::check({opt.diff_path});
     const rv::host::image a = rv::host::read_exr(opt.a), b = rv::host::read_exr(opt.b);
     nlohmann::json result;
     try {

@@ -22,6 +22,8 @@ namespace rv::cli {
 
 int run_render(const render_options& opt)
 {
+    check_exr_path(opt.exr_path);
+    output_set::check({opt.exr_path, opt.png_path, opt.report_path, opt.trace_path});
     render_figures figures;
     figures.wall_start = clock_type::now();
     const loaded_scene l = load(opt.scene);

@@ -46,6 +46,7 @@ struct scene {
     // World units per voxel: the scene's "volume.spacing", else the file's (after load).
     float spacing[3] = {1.0f, 1.0f, 1.0f};
     bool spacing_given = false;
+    bool view_height_given = false;   // the camera's own (else --projection parallel derives it)
     std::vector<rv_plane> cut_planes; // at most 6
     rv_section section{};             // "cross_section"
     // "mode": "raytrace" and its "raytrace" parameters (s.5).

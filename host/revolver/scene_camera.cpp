@@ -2,6 +2,7 @@
 // A scene's camera and rendering mode: the "camera" section read (its vector checks in GLM),
 // the model and projection set by name (also the CLI's overrides), the "raytrace" parameters,
 // and the driver's mode check reported under the scene's keys (scene.h).
+#include <cmath>
 #include <map>
 
 #include <glm/glm.hpp>
@@ -44,11 +45,13 @@ void read_camera(const reader& r, scene& s)
         if (!(fov > 0.0 && fov < 180.0))
             r.fail("must be in (0, 180) degrees, got " + json(fov).dump(), "fov_deg");
         v.fov_deg = static_cast<float>(fov);
-        v.view_height = r.has("view_height") ? static_cast<float>(r.number("view_height")) : 1.0f;
+        s.view_height_given = r.has("view_height");
+        v.view_height = s.view_height_given ? static_cast<float>(r.number("view_height")) : 1.0f;
     } else {
         const double h = r.number("view_height");
         if (!(h > 0.0)) r.fail("must be > 0", "view_height");
         v.view_height = static_cast<float>(h);
+        s.view_height_given = true;
         v.fov_deg = r.has("fov_deg") ? static_cast<float>(r.number("fov_deg")) : 30.0f;
         if (!(v.fov_deg > 0.0f && v.fov_deg < 180.0f))
             r.fail("must be in (0, 180) degrees", "fov_deg");
@@ -135,6 +138,16 @@ void set_projection(scene& s, const std::string& projection)
     if (!value) {
         throw scene_error("projection \"" + projection + "\" is not one of " +
                           name_list(k_projection_names));
+    }
+    // A perspective camera made parallel (--projection) without a view height of its own frames
+    // at the centre what the perspective camera framed there: 2 |center - eye| tan(fov / 2).
+    if (*value == RV_PARALLEL && !s.view_height_given) {
+        const glm::dvec3 f =
+            glm::dvec3(glm::make_vec3(s.view.center)) - glm::dvec3(glm::make_vec3(s.view.eye));
+        const double half =
+            static_cast<double>(s.view.fov_deg) * 0.5 * 3.14159265358979323846 / 180.0;
+        s.view.view_height = static_cast<float>(2.0 * glm::length(f) * std::tan(half));
+        s.view_height_given = true;
     }
     s.projection = projection;
     s.view.projection = *value;

@@ -87,17 +87,6 @@ int listen_on(const std::string& text, rv_socket_address& a, std::string& bound)
     return fd;
 }
 
-// An output path is checked before the platform serves anyone: a run's report is not lost
-// at its end to a folder that does not exist.
-void check_writable(const std::string& path, const char* what)
-{
-    if (path.empty()) return;
-    const std::string probe = path + ".partial";
-    if (!std::ofstream(probe))
-        throw run_error(std::string("cannot write the ") + what + " to " + path);
-    std::remove(probe.c_str());
-}
-
 nlohmann::json report_json(const runner_counts& c, rv_vp* vp, const std::string& address)
 {
     nlohmann::json requests = nlohmann::json::object(), refused = nlohmann::json::object();
@@ -161,8 +150,9 @@ void print_report(const nlohmann::json& r, const std::string& trace_path)
 
 int run_vp(const vp_options& opt)
 {
-    check_writable(opt.trace_path, "trace");
-    check_writable(opt.report_path, "report");
+    // Before the platform serves anyone: a run's report is not lost at its end to a folder
+    // that does not exist.
+    output_set::check({opt.trace_path, opt.report_path});
     rv_socket_address where{};
     std::string address;
     const int listener = listen_on(opt.listen, where, address);

@@ -244,8 +244,11 @@ TEST(VpRunner, ServesTcpOnLoopbackAndStopsAfterItsClientsWithTheTrace)
 int run_revolver(const std::string& args, std::string& err)
 {
     const std::string log = testing::TempDir() + "rv_vp_err.txt";
-    const int status =
-        std::system((std::string(RV_REVOLVER_EXE) + " " + args + " > /dev/null 2> " + log).c_str());
+    // Under `timeout`: a runner that should have refused but serves fails the test in a minute
+    // instead of hanging it.
+    const int status = std::system(
+        ("timeout 60 " + std::string(RV_REVOLVER_EXE) + " " + args + " > /dev/null 2> " + log)
+            .c_str());
     std::ifstream in(log);
     err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -270,11 +273,11 @@ TEST(VpRunner, RefusesWhatItCannotServeAndTouchesNothing)
     EXPECT_EQ(std::string(std::istreambuf_iterator<char>(kept), {}), "keep me");
     EXPECT_EQ(run_revolver("vp --listen " + first.address(), err), 1);
     EXPECT_NE(err.find("another runner is listening"), std::string::npos) << err;
-    EXPECT_EQ(run_revolver("vp --listen unix:" + (first.folder() / "b").string() +
-                               " --trace /nonexistent/dir/t.json",
+    EXPECT_EQ(run_revolver("vp --listen unix:" + (first.folder() / "b").string() + " --trace " +
+                               file + "/t.json",
                            err),
               1);
-    EXPECT_NE(err.find("cannot write the trace"), std::string::npos) << err;
+    EXPECT_NE(err.find("is not a folder"), std::string::npos) << err;
     EXPECT_TRUE(first.alive());
     driver_renders(first.address()); // the first runner unharmed
 }
