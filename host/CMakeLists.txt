@@ -21,6 +21,7 @@ add_executable(revolver revolver/main.cpp revolver/session.cpp revolver/atomic_o
 target_link_libraries(revolver PRIVATE revolver_host revolver_driver revolver_vp
     revolver_plain revolver_reference revolver_warnings CLI11::CLI11 nlohmann_json::nlohmann_json
     glm::glm)
+target_compile_definitions(revolver PRIVATE REVOLVER_VERSION="${PROJECT_VERSION}")
 # The runner parses its --listen address as the driver's socket HAL does (one address form).
 target_include_directories(revolver PRIVATE ${PROJECT_SOURCE_DIR}/driver/src)
 

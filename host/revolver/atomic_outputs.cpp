@@ -70,6 +70,9 @@ std::string output_set::temp_for(const std::string& path)
 
 void output_set::commit()
 {
+    // A Ctrl-C that came while the outputs were written (after the last check in the render)
+    // still stops the program here: nothing is renamed into place.
+    check_interrupt();
     namespace fs = std::filesystem;
     // Files this commit replaces are set aside first, so that a failed rename can put every
     // earlier file back.

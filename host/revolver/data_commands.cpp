@@ -23,8 +23,24 @@ namespace rv::cli {
 using rv::host::volume;
 
 // What a volume file holds: dims, type, spacing, value range and a histogram.
+namespace {
+
+// --dims and --type describe a raw file: on a file with a header of its own they would read
+// its header as voxels.
+void refuse_raw_options_on(const std::string& command, const std::string& path,
+                           const std::vector<uint32_t>& dims, const std::string& type)
+{
+    if (dims.empty() && type.empty()) return;
+    if (const rv::host::volume_loader* loader = rv::host::loader_for(path))
+        throw run_error(command + ": " + path + " is a " + loader->format +
+                        " file with a header of its own; --dims and --type are for raw files");
+}
+
+} // namespace
+
 int run_info(const info_options& opt)
 {
+    refuse_raw_options_on("info", opt.path, opt.dims, opt.type);
     volume v;
     if (!opt.dims.empty() || !opt.type.empty()) {
         if (opt.dims.size() != 3 || opt.type.empty()) {
@@ -55,7 +71,7 @@ int run_info(const info_options& opt)
         ++histogram[b];
     }
     const double vlo = std::min(value(lo), value(hi)), vhi = std::max(value(lo), value(hi));
-    const nlohmann::json info = {
+    nlohmann::json info = {
         {"file", opt.path},
         {"format", v.format},
         {"dims", v.dims},
@@ -67,9 +83,13 @@ int run_info(const info_options& opt)
         {"value_range", {vlo, vhi}},
         {"scaling", {{"slope", v.slope}, {"intercept", v.intercept}}},
         {"histogram", {{"bins", bins}, {"low", vlo}, {"high", vhi}, {"counts", histogram}}},
-        {"note", "the orientation is reported, not applied; the spacing is (world = index x "
-                 "spacing)"},
+        {"note", "the orientation is reported, not applied; a voxel's world position is its "
+                 "index times the spacing"},
     };
+    if (v.has_directions) {
+        info["space_directions"] = v.directions;
+        if (!v.directions_note.empty()) info["directions_note"] = v.directions_note;
+    }
     std::cout << info.dump(2) << '\n';
     return 0;
 }
@@ -80,6 +100,7 @@ int run_resample(const resample_options& opt)
     if (!opt.dims.empty() && (opt.dims.size() != 3 || opt.type.empty())) {
         throw run_error("resample: a raw file needs --dims NX NY NZ and --type");
     }
+    refuse_raw_options_on("resample", opt.path, opt.dims, opt.type);
     output_set::check({opt.output});
     rv::host::volume_load_options large;
     large.max_side = 8192;
@@ -88,17 +109,16 @@ int run_resample(const resample_options& opt)
                    : rv::host::load_raw(opt.path, {opt.dims.at(0), opt.dims.at(1), opt.dims.at(2)},
                                         rv::host::parse_voxel_type(opt.type), large);
     const auto before = v.dims;
-    do {
+    // Halved until every side fits: a volume that fits already is written as it is (NRRD).
+    unsigned halvings = 0;
+    for (; std::max({v.dims[0], v.dims[1], v.dims[2]}) > rv::host::k_max_side; ++halvings)
         v = rv::host::halve(v);
-    } while (std::max({v.dims[0], v.dims[1], v.dims[2]}) > rv::host::k_max_side);
     output_set out;
     rv::host::write_nrrd(out.temp_for(opt.output), v);
     out.commit();
-    std::cout << nlohmann::json{{"input", opt.path},
-                                {"input_dims", before},
-                                {"output", opt.output},
-                                {"output_dims", v.dims},
-                                {"spacing", v.spacing}}
+    std::cout << nlohmann::json{{"input", opt.path},    {"input_dims", before},
+                                {"output", opt.output}, {"output_dims", v.dims},
+                                {"halvings", halvings}, {"spacing", v.spacing}}
                      .dump(2)
               << '\n';
     return 0;

@@ -2,12 +2,17 @@
 // revolver: the host program of the virtual platform. It reaches the machine only through the
 // driver API (revolver.h) and the virtual platform's HAL port (revolver_vp.h). This file wires
 // the command line (CLI11) to the subcommands (commands.h), which live one group to a file.
+#include <algorithm>
+#include <cstdio>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+#include "revolver/revolver.h"
 #include "revolver/revolver_regs.h"
 #include "session.h"
 #include "volume_io.h"
@@ -54,6 +59,35 @@ void add_simulator_options(CLI::App* cmd, simulator_options& o)
             "0 < T < 1"));
 }
 
+// The subcommand nearest to a mistyped one (edit distance at most 2), or "".
+std::string nearest_subcommand(const CLI::App& app, const std::string& typed)
+{
+    auto distance = [](const std::string& a, const std::string& b) {
+        std::vector<size_t> row(b.size() + 1);
+        for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+        for (size_t i = 1; i <= a.size(); ++i) {
+            size_t diagonal = row[0];
+            row[0] = i;
+            for (size_t j = 1; j <= b.size(); ++j) {
+                const size_t up = row[j];
+                row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+                diagonal = up;
+            }
+        }
+        return row[b.size()];
+    };
+    std::string best;
+    size_t best_distance = 3; // 0: the name itself
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+        const size_t d = distance(typed, sub->get_name());
+        if (d < best_distance) {
+            best_distance = d;
+            best = sub->get_name();
+        }
+    }
+    return best;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -62,6 +96,17 @@ int main(int argc, char** argv)
     CLI::App app{"revolver: the ReVolver virtual platform (SystemC TLM-2.0 model of the 1995 "
                  "Kyoto University volume-rendering machine)"};
     app.require_subcommand(1);
+    app.fallthrough(); // --quiet after the subcommand too
+    app.set_version_flag("--version", std::string("revolver ") + REVOLVER_VERSION +
+                                          " (driver API " + std::to_string(RV_API_VERSION) + ")");
+    app.option_defaults()->always_capture_default(); // every option's help shows its default
+    bool quiet = false;
+    app.add_flag("-q,--quiet", quiet,
+                 "Print nothing on standard output (errors still go to "
+                 "standard error)");
+    std::string help_topic;
+    CLI::App* help = app.add_subcommand("help", "Print the help of revolver or of a subcommand");
+    help->add_option("subcommand", help_topic, "The subcommand");
 
     render_options rd;
     CLI::App* render = app.add_subcommand(
@@ -220,9 +265,36 @@ int main(int argc, char** argv)
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
+        // A mistyped subcommand: name the nearest one.
+        if (argc > 1 && argv[1][0] != '-' && nearest_subcommand(app, argv[1]) != argv[1]) {
+            const std::string near = nearest_subcommand(app, argv[1]);
+            std::cerr << "revolver: unknown subcommand '" << argv[1] << "'"
+                      << (near.empty() ? "" : "; did you mean '" + near + "'?")
+                      << " (revolver --help lists them)\n";
+            return 2;
+        }
         const int code = app.exit(e);
         return code == 0 ? 0 : 2;
     }
+    if (help->parsed()) {
+        if (help_topic.empty()) { // app.help() would give the help subcommand's own
+            std::cout << app.get_formatter()->make_help(&app, "revolver",
+                                                        CLI::AppFormatMode::Normal);
+            return 0;
+        }
+        const CLI::App* topic = nullptr;
+        try {
+            topic = app.get_subcommand(help_topic);
+        } catch (const CLI::OptionNotFound&) {
+        }
+        if (topic == nullptr || topic == help) {
+            std::cerr << "revolver help: no subcommand '" << help_topic << "'\n";
+            return 2;
+        }
+        std::cout << topic->help();
+        return 0;
+    }
+    if (quiet && std::freopen("/dev/null", "w", stdout) == nullptr) return 1;
     set_simulator_options(sim);
     try {
         if (render->parsed()) return run_render(rd);

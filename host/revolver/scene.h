@@ -67,6 +67,9 @@ nlohmann::json default_scene_json();
 // Sets model and projection by name, as the CLI's overrides do; throws scene_error.
 void set_model(scene& s, const std::string& model);
 void set_projection(scene& s, const std::string& projection);
+// The mode check a scene file gets (rv_check_mode, with the scene's key), after the command
+// line changed the scene (`what`: "--model continuous"); throws scene_error.
+void check_overridden_mode(const scene& s, const std::string& what);
 
 // The scene's volume, loaded or generated.
 volume load_volume(const scene& s);

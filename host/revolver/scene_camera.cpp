@@ -89,7 +89,7 @@ void read_raytrace(const reader& top, scene& s)
 }
 
 // The scene key of what rv_check_mode names: an rv_mode member, or "section".
-static std::string scene_key(const std::string& field)
+std::string scene_key(const std::string& field)
 {
     static const std::map<std::string, std::string> keys = {
         {"model", "model"},
@@ -130,6 +130,15 @@ void set_model(scene& s, const std::string& model)
     }
     s.model_name = model;
     s.mode.model = *value;
+}
+
+void check_overridden_mode(const scene& s, const std::string& what)
+{
+    const char* field = nullptr;
+    const char* reason = nullptr;
+    if (rv_check_mode(&s.mode, &s.section, &field, &reason) != RV_OK)
+        throw scene_error(s.name + " with " + what + ": " + scene_detail::scene_key(field) + ": " +
+                          reason);
 }
 
 void set_projection(scene& s, const std::string& projection)

@@ -14,7 +14,10 @@ rv::host::scene scene_of(const scene_options& o)
     rv::host::scene s =
         o.path.empty() ? rv::host::parse_scene(rv::host::default_scene_json(), ".", "default scene")
                        : rv::host::load_scene(o.path);
-    if (!o.model.empty()) rv::host::set_model(s, o.model);
+    if (!o.model.empty()) {
+        rv::host::set_model(s, o.model);
+        rv::host::check_overridden_mode(s, "--model " + o.model);
+    }
     if (!o.projection.empty()) rv::host::set_projection(s, o.projection);
     if (o.size != 0) s.view.width = s.view.height = o.size;
     return s;

@@ -134,16 +134,17 @@ public:
             out[i] = number_of(v[i], std::string(key) + "[" + std::to_string(i) + "]");
         return out;
     }
-    std::array<uint32_t, 3> dims(const char* key) const
+    // Three sides in 1..max (the machine's node count unless a caller says otherwise).
+    std::array<uint32_t, 3> dims(const char* key, uint32_t max = k_max_side) const
     {
         const json& v = at(key);
         if (!v.is_array() || v.size() != 3) fail("must be an array of 3 integers", key);
         std::array<uint32_t, 3> out{};
         for (int i = 0; i < 3; ++i) {
             if (!v[i].is_number_integer() || v[i].get<long long>() < 1 ||
-                v[i].get<long long>() > k_max_side) {
-                fail("sides must be integers in 1.." + std::to_string(k_max_side) +
-                         " (the machine has 512 nodes)",
+                v[i].get<long long>() > max) {
+                fail("sides must be integers in 1.." + std::to_string(max) +
+                         (max == k_max_side ? " (the machine has 512 nodes)" : ""),
                      key);
             }
             out[i] = v[i].get<uint32_t>();
@@ -168,6 +169,8 @@ void read_raytrace(const reader& top, scene& s);
 // What the driver would refuse (what ray tracing cannot be combined with), refused here with the
 // driver's reason under the scene's key.
 void check_mode(const reader& top, const scene& s);
+// The scene key of a field rv_check_mode names ("shading.depth_gradient", "mode", ...).
+std::string scene_key(const std::string& field);
 
 } // namespace rv::host::scene_detail
 

@@ -57,11 +57,20 @@ void read_volume(const reader& r, const std::string& base_dir, scene& s)
         return;
     }
     s.volume_source = scene::source::raw;
-    s.dims = r.dims("dims");
+    s.dims = r.dims("dims", 8192); // larger than the machine: refused below, with the way out
     try {
         s.type = parse_voxel_type(r.text("type", {"uint8", "uint16", "int16"}));
     } catch (const volume_error& e) {
         r.fail(e.what(), "type");
+    }
+    if (std::max({s.dims[0], s.dims[1], s.dims[2]}) > k_max_side) {
+        const auto& d = s.dims;
+        r.fail("a side is above the machine's " + std::to_string(k_max_side) +
+                   " nodes; halve the file with `revolver resample " + s.volume_path + " --dims " +
+                   std::to_string(d[0]) + " " + std::to_string(d[1]) + " " + std::to_string(d[2]) +
+                   " --type " + voxel_type_name(s.type) +
+                   " -o OUT.nrrd` and give OUT.nrrd as the file",
+               "dims");
     }
 }
 

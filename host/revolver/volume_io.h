@@ -40,6 +40,11 @@ struct volume {
     double slope = 1.0, intercept = 0.0;
     std::string format;      // "raw", "nrrd", "nifti", "metaimage", "phantom"
     std::string orientation; // what the header says (reported, not applied)
+    // NRRD's space directions: axis i steps by directions[i] in the space (world units); the
+    // spacing is their lengths. A note when they are not the space's axes (reported by info).
+    bool has_directions = false;
+    std::array<std::array<double, 3>, 3> directions{};
+    std::string directions_note;
     std::string stored_from; // a wider file type mapped onto 16 bits, if any
 };
 

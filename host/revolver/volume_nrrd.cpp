@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
 // NRRD files (teem's format, version 1-5): the magic line, "field: value" lines, a blank line,
 // then the data (or a detached data file). Fields that change how the data must be read are
-// checked; descriptive ones (kinds, labels, space, origin, content) are accepted and not needed
-// here. Also the writer `resample` uses.
+// checked; the spacing comes from "space directions" (each axis's length) or "spacings";
+// descriptive ones (kinds, labels, space, origin, content) are accepted and reported. Also the
+// writer `resample` uses.
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -46,6 +48,49 @@ voxel_type nrrd_type(const std::string& path, const std::string& t)
                            "\" is not supported (8-bit unsigned, 16-bit signed or unsigned)");
     }
     return it->second;
+}
+
+// "space directions: (a,b,c) (d,e,f) (g,h,i)": one vector per axis, in the space's units. The
+// spacing is each vector's length (NRRD gives either these or "spacings"); the directions are
+// kept for info, with a note when an axis is not along the space's axes or two are not
+// orthogonal (the machine renders in index space: the picture is the scan's, unrotated).
+void read_space_directions(const std::string& path, const std::string& text, volume& v)
+{
+    const std::string what = path + ": NRRD space directions \"" + text + "\"";
+    std::istringstream s(text);
+    for (auto& d : v.directions) {
+        char open = 0, c1 = 0, c2 = 0, close = 0;
+        if (!(s >> open >> d[0] >> c1 >> d[1] >> c2 >> d[2] >> close) || open != '(' || c1 != ',' ||
+            c2 != ',' || close != ')')
+            throw volume_error(what + " is not three vectors (x,y,z), one per axis");
+        const double length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        if (!(length > 0) || !std::isfinite(length))
+            throw volume_error(what + " has an axis of length 0 or not finite");
+    }
+    std::string rest;
+    if (s >> rest) throw volume_error(what + " has more than three vectors");
+    bool aligned = true, orthogonal = true;
+    for (int i = 0; i < 3; ++i) {
+        const auto& d = v.directions[i];
+        v.spacing[i] = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        for (int j = 0; j < 3; ++j) {
+            if (j != i && std::fabs(d[j]) > 1e-6 * v.spacing[i]) aligned = false;
+            if (j <= i) continue;
+            const auto& e = v.directions[j];
+            const double dot = d[0] * e[0] + d[1] * e[1] + d[2] * e[2];
+            if (std::fabs(dot) >
+                1e-6 * v.spacing[i] * (std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2])))
+                orthogonal = false;
+        }
+    }
+    v.has_directions = true;
+    if (!orthogonal)
+        v.directions_note = "the axes are not orthogonal (a sheared grid): rendered as if they "
+                            "were, each with its length as the spacing";
+    else if (!aligned)
+        v.directions_note = "the axes are not along the space's (a rotated or oblique scan): "
+                            "rendered in the file's index order, each with its length as the "
+                            "spacing, not rotated into the space";
 }
 
 } // namespace
@@ -181,7 +226,9 @@ volume load_nrrd(const std::string& path, const volume_load_options& options)
             v.orientation +=
                 std::string(v.orientation.empty() ? "" : "; ") + key + ": " + fields[key];
     }
-    if (fields.count("spacings")) {
+    if (fields.count("space directions")) {
+        read_space_directions(path, fields["space directions"], v);
+    } else if (fields.count("spacings")) {
         std::istringstream s(fields["spacings"]);
         std::array<double, 3> sp{};
         if ((s >> sp[0] >> sp[1] >> sp[2]) && sp[0] > 0 && sp[1] > 0 && sp[2] > 0) v.spacing = sp;

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
-// The command line's overrides of a scene (issue 15, defect 2): --projection parallel on a
+// The command line's reading of a scene and a volume file (issue 15): --projection parallel on a
 // perspective scene without a view height frames what the perspective camera framed, instead of
-// a view 1 voxel high.
+// a view 1 voxel high (defect 2); `info` shows a NRRD's space directions and the spacing they
+// give (defect 3).
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
@@ -50,6 +51,43 @@ TEST_F(Cli, AParallelOverrideFramesWhatThePerspectiveCameraFramed)
     ASSERT_EQ(run("render " + tight + " --projection parallel -o " + path("tight.exr")), 0)
         << m_err;
     EXPECT_EQ(covered_pixels(path("tight.exr")), 64u * 48) << "2 voxels high: all phantom";
+}
+
+TEST_F(Cli, InfoShowsANrrdsSpaceDirectionsAndTheirSpacing)
+{
+    std::ofstream(path("v.nrrd"), std::ios::binary)
+        << "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n"
+           "space: left-posterior-superior\nspace directions: (0,0.5,0) (0.5,0,0) (0,0,2)\n\n"
+        << std::string(8, '\x01');
+    ASSERT_EQ(run("info " + path("v.nrrd")), 0) << m_err;
+    const json info = json::parse(std::ifstream(path("stdout.txt")));
+    EXPECT_EQ(info["spacing"], json({0.5, 0.5, 2.0}));
+    EXPECT_EQ(info["space_directions"], json({{0, 0.5, 0}, {0.5, 0, 0}, {0, 0, 2}}));
+    EXPECT_NE(info["directions_note"].get<std::string>().find("rotated or oblique"),
+              std::string::npos)
+        << "x and y swapped: not the space's axes";
+}
+
+// --model continuous on a ray-traced scene: the message a scene file with the same setting gets
+// (defect 6), naming the key and the reason, not "the device does not support this".
+TEST_F(Cli, AModelOverrideTheModeCannotTakeIsNamedAsInTheScene)
+{
+    json s = small_scene();
+    s["model"] = "discrete";
+    s["mode"] = "raytrace";
+    s["raytrace"] = {{"delta", 50}};
+    const std::string scene = write_scene("rt.json", s.dump());
+    EXPECT_EQ(run("render " + scene + " --model continuous -o " + path("a.exr")), 1);
+    const std::string from_cli = m_err;
+    s["model"] = "continuous";
+    EXPECT_EQ(run("render " + write_scene("rtc.json", s.dump()) + " -o " + path("b.exr")), 1);
+    const std::string from_file = m_err;
+    EXPECT_NE(from_cli.find("--model continuous"), std::string::npos) << from_cli;
+    EXPECT_EQ(from_cli.find("does not support"), std::string::npos) << from_cli;
+    // The same key and reason after the origin.
+    const std::string reason = from_file.substr(from_file.find(": ", from_file.find("rtc")));
+    EXPECT_NE(from_cli.find(reason.substr(0, reason.size() - 1)), std::string::npos)
+        << from_cli << " vs " << from_file;
 }
 
 } // namespace

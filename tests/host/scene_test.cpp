@@ -267,7 +267,7 @@ TEST(Scene, OtherProblemsAreNamed)
     expect_error(d, {"volume.type", "float32"});
     d = minimal();
     d["volume"]["dims"] = {4, 5, 513};
-    expect_error(d, {"volume.dims", "1..512"});
+    expect_error(d, {"volume.dims", "512 nodes", "--dims 4 5 513 --type uint8"});
     d = minimal();
     d["volume"]["phantom"] = "shepp-logan";
     expect_error(d, {"volume", "either"});

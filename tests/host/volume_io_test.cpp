@@ -117,7 +117,7 @@ TEST_F(VolumeFiles, RawSizeMismatchesAreErrors)
         [&] {
             load_raw(write("big.raw", ""), {513, 1, 1}, voxel_type::u8);
         },
-        "outside 1..512");
+        "above the machine's 512 nodes; halve it with `revolver resample");
     expect_error([&] { load_raw(write("zero.raw", ""), {1, 0, 1}, voxel_type::u8); }, "along y");
     expect_error(
         [&] {

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+// The command line's own help (issue 15, defect 10): --version, `revolver help [SUBCOMMAND]`,
+// each option's default in its help, a hint for a mistyped subcommand, --quiet.
+#include "cli_fixture.h"
+
+namespace rv_test_cli {
+namespace {
+
+std::string stdout_of(const fs::path& dir)
+{
+    std::ifstream in(dir / "stdout.txt");
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+TEST_F(Cli, VersionHelpAndAMistypedSubcommand)
+{
+    ASSERT_EQ(run("--version"), 0) << m_err;
+    EXPECT_EQ(stdout_of(m_dir).rfind("revolver 0.", 0), 0u) << stdout_of(m_dir);
+    EXPECT_EQ(run("rendr"), 2);
+    EXPECT_NE(m_err.find("did you mean 'render'?"), std::string::npos) << m_err;
+    EXPECT_EQ(run("frobnicate"), 2);
+    EXPECT_NE(m_err.find("unknown subcommand 'frobnicate'"), std::string::npos) << m_err;
+    ASSERT_EQ(run("help render"), 0) << m_err;
+    const std::string help = stdout_of(m_dir);
+    EXPECT_NE(help.find("--png"), std::string::npos) << help;
+    EXPECT_NE(help.find("out/default.exr"), std::string::npos) << "the default of -o: " << help;
+    EXPECT_EQ(run("help nosuch"), 2);
+    EXPECT_NE(m_err.find("no subcommand 'nosuch'"), std::string::npos) << m_err;
+    ASSERT_EQ(run("help"), 0);
+    EXPECT_NE(stdout_of(m_dir).find("vp"), std::string::npos);
+}
+
+TEST_F(Cli, QuietPrintsNothingOnStandardOutput)
+{
+    const std::string scene = write_scene("s.json", small_scene().dump());
+    ASSERT_EQ(run("render " + scene + " -o " + path("a.exr")), 0) << m_err;
+    EXPECT_FALSE(stdout_of(m_dir).empty()) << "the report, without --quiet";
+    ASSERT_EQ(run("render " + scene + " -o " + path("b.exr") + " --quiet"), 0) << m_err;
+    EXPECT_EQ(stdout_of(m_dir), "");
+    EXPECT_TRUE(fs::exists(path("b.exr")));
+    ASSERT_EQ(run("-q render " + scene + " -o " + path("c.exr")), 0) << m_err;
+    EXPECT_EQ(stdout_of(m_dir), "");
+}
+
+} // namespace
+} // namespace rv_test_cli
