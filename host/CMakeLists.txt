@@ -28,7 +28,6 @@ target_include_directories(revolver PRIVATE ${PROJECT_SOURCE_DIR}/driver/src)
 # The smallest host program: C, driver API only.
 add_executable(render_minimal examples/render_minimal.c)
 target_link_libraries(render_minimal PRIVATE revolver_driver revolver_vp revolver_warnings)
-set_target_properties(render_minimal PROPERTIES LINKER_LANGUAGE CXX)
 
 # A SystemC top level of the user's own: the platform, a test bench on the host bus, the C
 # driver inside the simulation (docs/systemc-library.md). Its own sc_main: no stub.

@@ -52,6 +52,9 @@ target_include_directories(revolver_vp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
     $<INSTALL_INTERFACE:include>)
 target_link_libraries(revolver_vp PUBLIC revolver_model revolver_sc_main_stub
     PRIVATE revolver_warnings)
+# A C program links it with the C linker, which does not bring the C++ runtime the platform
+# (and SystemC) need: the package says so itself.
+target_link_libraries(revolver_vp INTERFACE $<$<LINK_LANGUAGE:C>:stdc++>)
 
 # The plain renderer: the same algorithm with no SystemC (functional oracle and speed baseline).
 add_library(revolver_plain STATIC plain/plain_renderer.cpp)

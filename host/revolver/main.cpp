@@ -231,8 +231,15 @@ int main(int argc, char** argv)
     add_simulator_options(orbit, sim);
     orbit->add_option("--frames", ob.frames, "Frames in the orbit")->check(CLI::Range(1u, 3600u));
     orbit->add_option("-o,--output", ob.dir, "Output folder");
-    orbit->add_option("--delay-ms", ob.delay_ms, "GIF delay between frames")
-        ->check(CLI::Range(10u, 10000u));
+    orbit->add_option("--delay-ms", ob.delay_ms, "GIF delay between frames (steps of 10 ms)")
+        ->check(CLI::Range(10u, 10000u))
+        ->check(CLI::Validator(
+            [](std::string& s) {
+                // A GIF stores delays in hundredths of a second: anything else would be rounded.
+                return std::stoul(s) % 10 == 0 ? std::string()
+                                               : "GIF delays are in steps of 10 ms, not " + s;
+            },
+            "a multiple of 10"));
 
     export_options ex;
     CLI::App* exporter = app.add_subcommand(

@@ -140,8 +140,7 @@ csv_output::csv_output(output_set& out, const std::string& path, bool append) : 
 
 void csv_output::line(const char* text)
 {
-    stream() << text;
-    if (!m_path.empty()) std::cout << text << std::flush;
+    stream() << text; // the file, or standard output without one: never both
 }
 
 void csv_output::finish()

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 
 #include "mode_names.h"
 #include "revolver/revolver_regs.h"
@@ -131,12 +133,17 @@ scene load_scene(const std::string& path)
 {
     std::ifstream in(path);
     if (!in) throw scene_error(path + ": cannot open");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     nlohmann::json doc;
     try {
-        doc = nlohmann::json::parse(in);
+        doc = nlohmann::json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {
-        throw scene_error(path +
-                          ": not valid JSON (NaN and Infinity are not JSON numbers): " + e.what());
+        // The hint only where it can be the cause: a NaN or an Infinity in the file.
+        const bool non_finite =
+            text.find("NaN") != std::string::npos || text.find("Infinity") != std::string::npos;
+        throw scene_error(path + ": not valid JSON" +
+                          (non_finite ? " (NaN and Infinity are not JSON numbers)" : "") + ": " +
+                          e.what());
     }
     const std::filesystem::path p(path);
     scene s = parse_scene(doc, p.parent_path().string(), path);

@@ -44,5 +44,24 @@ TEST_F(Cli, QuietPrintsNothingOnStandardOutput)
     EXPECT_EQ(stdout_of(m_dir), "");
 }
 
+// Smaller defects (9): a JSON syntax error gets the NaN hint only when the file has a NaN or an
+// Infinity; --csv replaces standard output instead of copying to it.
+TEST_F(Cli, TheJsonHintOnlyWhereItAppliesAndTheCsvReplacesStdout)
+{
+    EXPECT_EQ(run("render " + write_scene("comma.json", "{\"model\": \"discrete\",}")), 1);
+    EXPECT_NE(m_err.find("not valid JSON"), std::string::npos) << m_err;
+    EXPECT_EQ(m_err.find("NaN"), std::string::npos) << "no NaN in the file: " << m_err;
+    EXPECT_EQ(run("render " + write_scene("nan.json", "{\"lut\": NaN}")), 1);
+    EXPECT_NE(m_err.find("NaN and Infinity are not JSON numbers"), std::string::npos) << m_err;
+    ASSERT_EQ(run("bench conflicts --sizes 8 --step 45 --image 8 --csv " + path("c.csv")), 0)
+        << m_err;
+    EXPECT_EQ(stdout_of(m_dir), "") << "the CSV went to its file only";
+    EXPECT_EQ(run("orbit --frames 2 --delay-ms 15 -o " + path("orbit")), 2);
+    EXPECT_NE(m_err.find("steps of 10 ms"), std::string::npos) << "not rounded silently: " << m_err;
+    std::ifstream csv(path("c.csv"));
+    std::string header;
+    EXPECT_TRUE(std::getline(csv, header) && !header.empty());
+}
+
 } // namespace
 } // namespace rv_test_cli

@@ -61,6 +61,17 @@ run(${WORK_DIR}/c_only/driver_only)
 if(NOT last_output MATCHES "driver_only: ok")
     message(FATAL_ERROR "the C-only consumer did not say ok: ${last_output}")
 endif()
+# A C-only project (no C++ enabled) that links the platform itself: the package brings the C++
+# runtime.
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/install/c_vp -B ${WORK_DIR}/c_vp -G Ninja
+    -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DREVOLVER_EXAMPLE=${SOURCE_DIR}/host/examples/render_minimal.c
+    -DCMAKE_DISABLE_FIND_PACKAGE_glm=ON -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON
+    "-DCMAKE_C_FLAGS=${SANITIZE_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${SANITIZE_FLAGS}")
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/c_vp)
+run(${WORK_DIR}/c_vp/render_minimal_c)
+if(NOT last_output MATCHES "render_minimal: ok")
+    message(FATAL_ERROR "the C-only platform consumer did not say ok: ${last_output}")
+endif()
 # Firmware as its own process against the installed runner: the runner's first line says it
 # listens, then the firmware (the driver library only) renders through it, and the runner stops
 # after that one client and prints its report.
