@@ -32,6 +32,11 @@ void add_scene_options(CLI::App* cmd, scene_options& o)
         ->check(CLI::IsMember({"parallel", "perspective"}));
     cmd->add_option("--size", o.size, "Override the image size: N x N pixels")
         ->check(CLI::Range(1u, RV_MAX_IMAGE_SIDE));
+    cmd->add_option("--view", o.view,
+                    "Look from the patient's side (LPS axes) instead of the scene's eye: anterior, "
+                    "posterior, left, right, superior, inferior")
+        ->check(CLI::IsMember(rv::host::view_names()));
+    cmd->add_flag("--fit", o.fit, "Frame the volume (its bounding sphere fills the view)");
 }
 
 // The simulator's options (session.h) on a subcommand that renders.

@@ -27,6 +27,18 @@ struct lut_point {
     double value, r, g, b, opacity, refractive_index;
 };
 
+// Where the camera goes once the volume's size is known (scene_placement.cpp): a named view, or
+// azimuth and elevation about the centre, and/or framing the volume ("fit").
+struct camera_placement {
+    std::string view;   // "anterior", ...; empty: none
+    bool orbit = false; // azimuth / elevation given
+    double azimuth_deg = 0, elevation_deg = 0;
+    double distance = 0;       // from the centre; 0: what frames the volume
+    bool center_given = false; // else the volume's centre
+    bool fit = false;          // frame the volume's bounding sphere
+    bool pending() const { return fit || orbit || !view.empty(); }
+};
+
 struct scene {
     std::string name;
     // Volume: a file (raw or NRRD) or a generated phantom.
@@ -41,6 +53,7 @@ struct scene {
     std::vector<lut_point> lut_points;
     std::string projection = "perspective";
     rv_view view{};
+    camera_placement placement;
     rv_mode mode{};
     rv_timing timing{RV_DRAM_ACCESS_PS, RV_DRAM_PAGE_PS, RV_LAYOUT_PAGE_PAIRS};
     // World units per voxel: the scene's "volume.spacing", else the file's (after load).
@@ -70,6 +83,14 @@ void set_projection(scene& s, const std::string& projection);
 // The mode check a scene file gets (rv_check_mode, with the scene's key), after the command
 // line changed the scene (`what`: "--model continuous"); throws scene_error.
 void check_overridden_mode(const scene& s, const std::string& what);
+
+// The names of the views (from the patient's side, with the volume's axes read as DICOM's
+// LPS: x to the left, y to the back, z up): "anterior", "posterior", "left", "right",
+// "superior", "inferior".
+const std::vector<std::string>& view_names();
+// Places the camera as s.placement says, for a volume of `dims` voxels at s.spacing (after the
+// volume is loaded); nothing without a placement. Throws scene_error.
+void place_camera(scene& s, const std::array<uint32_t, 3>& dims);
 
 // The scene's volume, loaded or generated.
 volume load_volume(const scene& s);

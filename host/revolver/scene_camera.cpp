@@ -2,6 +2,7 @@
 // A scene's camera and rendering mode: the "camera" section read (its vector checks in GLM),
 // the model and projection set by name (also the CLI's overrides), the "raytrace" parameters,
 // and the driver's mode check reported under the scene's keys (scene.h).
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -17,28 +18,82 @@ namespace rv::host {
 
 namespace scene_detail {
 
+// "view", "azimuth"/"elevation"/"distance", "fit" (scene_placement.cpp does the placing).
+void read_placement(const reader& r, scene& s)
+{
+    camera_placement& p = s.placement;
+    if (r.has("view")) {
+        p.view = r.text("view");
+        const auto& names = view_names();
+        if (std::find(names.begin(), names.end(), p.view) == names.end()) {
+            std::string list;
+            for (const std::string& n : names) list += (list.empty() ? "\"" : ", \"") + n + "\"";
+            r.fail("\"" + p.view + "\" is not one of " + list, "view");
+        }
+    }
+    p.orbit = r.has("azimuth") || r.has("elevation");
+    if (p.orbit && !p.view.empty()) r.fail("give \"view\" or \"azimuth\"/\"elevation\", not both");
+    if (p.orbit) {
+        p.azimuth_deg = r.has("azimuth") ? r.number("azimuth") : 0.0;
+        p.elevation_deg = r.has("elevation") ? r.number("elevation") : 0.0;
+        if (!(std::fabs(p.elevation_deg) < 90.0))
+            r.fail("must be in (-90, 90) degrees (straight up or down: use view superior or "
+                   "inferior)",
+                   "elevation");
+    }
+    if (r.has("distance")) {
+        if (p.view.empty() && !p.orbit) r.fail("needs \"view\" or \"azimuth\"", "distance");
+        p.distance = r.number("distance");
+        if (!(p.distance > 0.0)) r.fail("must be > 0", "distance");
+    }
+    if (r.has("fit")) {
+        if (!r.at("fit").is_boolean()) r.fail("must be true or false", "fit");
+        p.fit = r.at("fit").get<bool>();
+    }
+    // "fit" alone, with no eye to keep the direction of: the anterior view.
+    if (p.fit && p.view.empty() && !p.orbit && !r.has("eye")) p.view = "anterior";
+    p.center_given = r.has("center");
+}
+
 void read_camera(const reader& r, scene& s)
 {
-    r.allow({"projection", "eye", "center", "up", "fov_deg", "view_height", "width", "height"});
+    r.allow({"projection", "eye", "center", "up", "fov_deg", "view_height", "width", "height",
+             "view", "azimuth", "elevation", "distance", "fit"});
     s.projection = r.has("projection") ? r.name("projection", k_projection_names) : "perspective";
     rv_view& v = s.view;
-    const auto eye = r.vec3("eye"), center = r.vec3("center"), up = r.vec3("up");
-    for (int i = 0; i < 3; ++i) {
-        v.eye[i] = static_cast<float>(eye[i]);
-        v.center[i] = static_cast<float>(center[i]);
-        v.up[i] = static_cast<float>(up[i]);
-    }
-    // In double, as read. glm::dot sums x, y, z in that order and glm::cross's products are the
-    // hand-written ones (operands swapped, which is exact), so the checks are bit-identical.
-    const glm::dvec3 u(glm::make_vec3(up.data()));
-    const glm::dvec3 f = glm::make_vec3(center.data()) - glm::make_vec3(eye.data());
-    const double f2 = glm::dot(f, f);
-    const double u2 = glm::dot(u, u);
-    if (f2 == 0.0) r.fail("eye and center are the same point", "center");
-    if (u2 == 0.0) r.fail("must not be the zero vector", "up");
-    const glm::dvec3 c = glm::cross(f, u);
-    if (glm::dot(c, c) <= 1e-8 * f2 * u2) {
-        r.fail("is (nearly) parallel to the view direction center - eye", "up");
+    read_placement(r, s);
+    const camera_placement& p = s.placement;
+    if (!p.view.empty() || p.orbit) {
+        // The placement gives the eye and up; a centre of its own may stay.
+        for (const char* key : {"eye", "up"})
+            if (r.has(key))
+                r.fail("remove it: \"" + std::string(p.orbit ? "azimuth" : "view") +
+                           "\" places the camera",
+                       key);
+        if (r.has("center")) {
+            const auto center = r.vec3("center");
+            for (int i = 0; i < 3; ++i) v.center[i] = static_cast<float>(center[i]);
+        }
+    } else {
+        const auto eye = r.vec3("eye"), center = r.vec3("center"), up = r.vec3("up");
+        for (int i = 0; i < 3; ++i) {
+            v.eye[i] = static_cast<float>(eye[i]);
+            v.center[i] = static_cast<float>(center[i]);
+            v.up[i] = static_cast<float>(up[i]);
+        }
+        // In double, as read. glm::dot sums x, y, z in that order and glm::cross's products are
+        // the hand-written ones (operands swapped, which is exact), so the checks are
+        // bit-identical.
+        const glm::dvec3 u(glm::make_vec3(up.data()));
+        const glm::dvec3 f = glm::make_vec3(center.data()) - glm::make_vec3(eye.data());
+        const double f2 = glm::dot(f, f);
+        const double u2 = glm::dot(u, u);
+        if (f2 == 0.0) r.fail("eye and center are the same point", "center");
+        if (u2 == 0.0) r.fail("must not be the zero vector", "up");
+        const glm::dvec3 c = glm::cross(f, u);
+        if (glm::dot(c, c) <= 1e-8 * f2 * u2) {
+            r.fail("is (nearly) parallel to the view direction center - eye", "up");
+        }
     }
     if (s.projection == "perspective") {
         const double fov = r.number("fov_deg");
@@ -47,6 +102,9 @@ void read_camera(const reader& r, scene& s)
         v.fov_deg = static_cast<float>(fov);
         s.view_height_given = r.has("view_height");
         v.view_height = s.view_height_given ? static_cast<float>(r.number("view_height")) : 1.0f;
+    } else if (!r.has("view_height") && s.placement.pending()) {
+        v.view_height = 1.0f; // the placement frames the volume (place_camera)
+        v.fov_deg = 30.0f;
     } else {
         const double h = r.number("view_height");
         if (!(h > 0.0)) r.fail("must be > 0", "view_height");
@@ -150,7 +208,7 @@ void set_projection(scene& s, const std::string& projection)
     }
     // A perspective camera made parallel (--projection) without a view height of its own frames
     // at the centre what the perspective camera framed there: 2 |center - eye| tan(fov / 2).
-    if (*value == RV_PARALLEL && !s.view_height_given) {
+    if (*value == RV_PARALLEL && !s.view_height_given && !s.placement.pending()) {
         const glm::dvec3 f =
             glm::dvec3(glm::make_vec3(s.view.center)) - glm::dvec3(glm::make_vec3(s.view.eye));
         const double half =

@@ -20,6 +20,11 @@ rv::host::scene scene_of(const scene_options& o)
     }
     if (!o.projection.empty()) rv::host::set_projection(s, o.projection);
     if (o.size != 0) s.view.width = s.view.height = o.size;
+    if (!o.view.empty()) {
+        s.placement.view = o.view;
+        s.placement.orbit = false;
+    }
+    if (o.fit) s.placement.fit = true;
     return s;
 }
 
@@ -32,6 +37,7 @@ loaded_scene load(const scene_options& o)
     if (!l.s.spacing_given) {
         for (int i = 0; i < 3; ++i) l.s.spacing[i] = static_cast<float>(l.v.spacing[i]);
     }
+    rv::host::place_camera(l.s, l.v.dims); // the volume's size and spacing known now
     return l;
 }
 

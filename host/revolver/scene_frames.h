@@ -20,6 +20,8 @@ struct scene_options {
     std::string path; // empty: the built-in default scene
     std::string model, projection;
     uint32_t size = 0;
+    std::string view; // a named view instead of the scene's eye and up
+    bool fit = false; // frame the volume
 };
 
 struct loaded_scene {

@@ -90,5 +90,26 @@ TEST_F(Cli, AModelOverrideTheModeCannotTakeIsNamedAsInTheScene)
         << from_cli << " vs " << from_file;
 }
 
+// --view and --fit on the command line, and a camera that is only {"fit": true}: the phantom is
+// in view and framed (it covers a good part of the image without touching every pixel).
+TEST_F(Cli, ViewAndFitFrameThePhantom)
+{
+    json s = small_scene();
+    s["camera"]["width"] = s["camera"]["height"] = 48;
+    const std::string scene = write_scene("s.json", s.dump());
+    ASSERT_EQ(run("render " + scene + " --view left --fit -o " + path("left.exr")), 0) << m_err;
+    // The bounding sphere of the box fills the view; the phantom's ellipsoids, inside the box,
+    // cover about 15 % of it (a camera that missed, or a view 1 voxel wide, gives 0 or 100 %).
+    const size_t left = covered_pixels(path("left.exr"));
+    EXPECT_GT(left, 48u * 48 / 10);
+    EXPECT_LT(left, 48u * 48);
+    json f = small_scene();
+    f["camera"] = {{"fit", true}, {"fov_deg", 30}, {"width", 48}, {"height", 48}};
+    ASSERT_EQ(run("render " + write_scene("f.json", f.dump()) + " -o " + path("fit.exr")), 0)
+        << m_err;
+    EXPECT_GT(covered_pixels(path("fit.exr")), 48u * 48 / 10);
+    EXPECT_EQ(run("render " + scene + " --view sideways"), 2) << "not a view name";
+}
+
 } // namespace
 } // namespace rv_test_cli
