@@ -48,7 +48,7 @@ rv_add_test(host_files_test LABEL host SOURCES host/volume_io_test.cpp
 target_link_libraries(host_files_test PRIVATE revolver_host ZLIB::ZLIB glm::glm)
 rv_add_test(host_cli_test LABEL host SOURCES host/cli_test.cpp host/cli_export_test.cpp
     host/cli_outputs_test.cpp host/cli_overrides_test.cpp host/cli_help_test.cpp
-    host/cli_volume_hints_test.cpp)
+    host/cli_volume_hints_test.cpp host/cli_presets_test.cpp)
 target_link_libraries(host_cli_test PRIVATE nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
 target_compile_definitions(host_cli_test PRIVATE RV_REVOLVER_EXE="$<TARGET_FILE:revolver>")
 add_dependencies(host_cli_test revolver)

@@ -35,7 +35,10 @@ scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const 
     const std::string mode = top.has("mode") ? top.text("mode", {"volume", "raytrace"}) : "volume";
     if (top.has("raytrace") && mode != "raytrace")
         top.fail("needs \"mode\": \"raytrace\"", "raytrace");
-    read_lut(top.child("lut"), s);
+    if (top.has("lut") && top.at("lut").is_string())
+        s.lut_preset = scene_detail::preset_name(top, "lut");
+    else
+        read_lut(top.child("lut"), s);
     read_camera(top.child("camera"), s);
     if (model == "discrete" && s.index_name == "interpolated") {
         top.fail("\"interpolated\" needs the continuous model (the discrete model has no "

@@ -51,6 +51,7 @@ struct scene {
     std::string model_name = "discrete";
     std::string index_name = "value";
     std::vector<lut_point> lut_points;
+    std::string lut_preset; // "lut": "ct-bone": the points come from it once the data is known
     std::string projection = "perspective";
     rv_view view{};
     camera_placement placement;

@@ -163,6 +163,8 @@ private:
 // "raytrace" and the mode check).
 void read_volume(const reader& r, const std::string& base_dir, scene& s);
 void read_lut(const reader& r, scene& s);
+// The LUT preset named at r's key (lut_presets.h); an unknown name fails listing them.
+std::string preset_name(const reader& r, const char* key);
 void read_camera(const reader& r, scene& s);
 // "raytrace": the parameters of s.5 (what ray tracing cannot be combined with: check_mode).
 void read_raytrace(const reader& top, scene& s);

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <filesystem>
 
+#include "lut_presets.h"
 #include "phantom.h"
 #include "scene.h"
 #include "scene_reader.h"
@@ -74,10 +75,25 @@ void read_volume(const reader& r, const std::string& base_dir, scene& s)
     }
 }
 
+std::string preset_name(const reader& r, const char* key)
+{
+    const std::string name = r.text(key);
+    if (find_lut_preset(name) != nullptr) return name;
+    std::string list;
+    for (const lut_preset& p : lut_presets())
+        list += (list.empty() ? "\"" : ", \"") + p.name + "\"";
+    r.fail("\"" + name + "\" is not a preset: one of " + list, key);
+}
+
 void read_lut(const reader& r, scene& s)
 {
-    r.allow({"index", "points"});
+    r.allow({"index", "points", "preset"});
     s.index_name = r.has("index") ? r.name("index", k_lut_index_names) : "value";
+    if (r.has("preset")) {
+        if (r.has("points")) r.fail("give \"points\" or \"preset\", not both");
+        s.lut_preset = preset_name(r, "preset");
+        return;
+    }
     const json& points = r.at("points");
     if (!points.is_array() || points.empty())
         r.fail("must be a non-empty array of points", "points");
@@ -140,10 +156,28 @@ std::vector<rv_lut_entry> build_lut(const scene& s, const volume& v)
 {
     const size_t entries = v.voxel_bytes == 2 ? RV_LUT_ENTRIES_16BIT : RV_LUT_ENTRIES_8BIT;
     std::vector<rv_lut_entry> lut(entries);
-    const std::vector<lut_point>& pts = s.lut_points;
+    auto data_value = [&](double stored) {
+        return v.slope * (stored - v.value_offset) + v.intercept;
+    };
+    std::vector<lut_point> from_preset;
+    if (!s.lut_preset.empty()) {
+        // The data's range in its own units, which a relative preset spreads over.
+        uint32_t lo = UINT32_MAX, hi = 0;
+        const size_t count = v.voxels.size() / v.voxel_bytes;
+        for (size_t i = 0; i < count; ++i) {
+            const uint32_t x =
+                v.voxel_bytes == 2 ? v.voxels[2 * i] | (v.voxels[2 * i + 1] << 8) : v.voxels[i];
+            lo = std::min(lo, x);
+            hi = std::max(hi, x);
+        }
+        if (count == 0) lo = hi = 0;
+        const double a = data_value(lo), b = data_value(hi);
+        from_preset = preset_points(*find_lut_preset(s.lut_preset), std::min(a, b), std::max(a, b));
+    }
+    const std::vector<lut_point>& pts = s.lut_preset.empty() ? s.lut_points : from_preset;
     for (size_t i = 0; i < entries; ++i) {
         // The table index in the data's own units (file value, then NIfTI's scaling).
-        const double value = v.slope * (static_cast<double>(i) - v.value_offset) + v.intercept;
+        const double value = data_value(static_cast<double>(i));
         // The first point above the value; clamped to the first and last point.
         const auto above =
             std::upper_bound(pts.begin(), pts.end(), value,
