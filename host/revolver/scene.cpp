@@ -38,7 +38,7 @@ scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const 
     if (top.has("lut") && top.at("lut").is_string())
         s.lut_preset = scene_detail::preset_name(top, "lut");
     else
-        read_lut(top.child("lut"), s);
+        read_lut(top.child("lut"), s, base_dir);
     read_camera(top.child("camera"), s);
     if (model == "discrete" && s.index_name == "interpolated") {
         top.fail("\"interpolated\" needs the continuous model (the discrete model has no "

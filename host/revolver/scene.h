@@ -51,7 +51,8 @@ struct scene {
     std::string model_name = "discrete";
     std::string index_name = "value";
     std::vector<lut_point> lut_points;
-    std::string lut_preset; // "lut": "ct-bone": the points come from it once the data is known
+    std::string lut_preset;   // "lut": "ct-bone": the points come from it once the data is known
+    bool lut_rescale = false; // "lut.rescale": the points' range spread over the data's
     std::string projection = "perspective";
     rv_view view{};
     camera_placement placement;

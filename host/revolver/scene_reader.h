@@ -162,7 +162,7 @@ private:
 // The sections of a scene (scene_volume.cpp: "volume" and "lut"; scene_camera.cpp: "camera",
 // "raytrace" and the mode check).
 void read_volume(const reader& r, const std::string& base_dir, scene& s);
-void read_lut(const reader& r, scene& s);
+void read_lut(const reader& r, scene& s, const std::string& base_dir);
 // The LUT preset named at r's key (lut_presets.h); an unknown name fails listing them.
 std::string preset_name(const reader& r, const char* key);
 void read_camera(const reader& r, scene& s);

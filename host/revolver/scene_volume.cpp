@@ -5,6 +5,7 @@
 #include <cctype>
 #include <filesystem>
 
+#include "lut_import.h"
 #include "lut_presets.h"
 #include "phantom.h"
 #include "scene.h"
@@ -85,13 +86,36 @@ std::string preset_name(const reader& r, const char* key)
     r.fail("\"" + name + "\" is not a preset: one of " + list, key);
 }
 
-void read_lut(const reader& r, scene& s)
+void read_lut(const reader& r, scene& s, const std::string& base_dir)
 {
-    r.allow({"index", "points", "preset"});
+    r.allow({"index", "points", "preset", "paraview", "slicer", "name", "rescale"});
     s.index_name = r.has("index") ? r.name("index", k_lut_index_names) : "value";
+    if (r.has("rescale")) {
+        if (!r.at("rescale").is_boolean()) r.fail("must be true or false", "rescale");
+        s.lut_rescale = r.at("rescale").get<bool>();
+    }
+    if (int(r.has("points")) + int(r.has("preset")) + int(r.has("paraview")) +
+            int(r.has("slicer")) >
+        1)
+        r.fail("give one of \"points\", \"preset\", \"paraview\" and \"slicer\"");
+    if (r.has("name") && !r.has("paraview")) r.fail("is for a \"paraview\" file", "name");
     if (r.has("preset")) {
-        if (r.has("points")) r.fail("give \"points\" or \"preset\", not both");
+        if (s.lut_rescale) r.fail("a preset has its own units", "rescale");
         s.lut_preset = preset_name(r, "preset");
+        return;
+    }
+    for (const char* tool : {"paraview", "slicer"}) {
+        if (!r.has(tool)) continue;
+        std::filesystem::path p(r.text(tool));
+        if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
+        const std::string file = p.lexically_normal().string();
+        try {
+            s.lut_points = std::string(tool) == "slicer"
+                               ? import_slicer_vp(file)
+                               : import_paraview(file, r.has("name") ? r.text("name") : "");
+        } catch (const scene_error& e) {
+            r.fail(e.what(), tool);
+        }
         return;
     }
     const json& points = r.at("points");
@@ -159,9 +183,9 @@ std::vector<rv_lut_entry> build_lut(const scene& s, const volume& v)
     auto data_value = [&](double stored) {
         return v.slope * (stored - v.value_offset) + v.intercept;
     };
-    std::vector<lut_point> from_preset;
-    if (!s.lut_preset.empty()) {
-        // The data's range in its own units, which a relative preset spreads over.
+    std::vector<lut_point> spread; // a preset's or rescaled points, in the data's units
+    if (!s.lut_preset.empty() || s.lut_rescale) {
+        // The data's range in its own units, which relative points spread over.
         uint32_t lo = UINT32_MAX, hi = 0;
         const size_t count = v.voxels.size() / v.voxel_bytes;
         for (size_t i = 0; i < count; ++i) {
@@ -172,9 +196,17 @@ std::vector<rv_lut_entry> build_lut(const scene& s, const volume& v)
         }
         if (count == 0) lo = hi = 0;
         const double a = data_value(lo), b = data_value(hi);
-        from_preset = preset_points(*find_lut_preset(s.lut_preset), std::min(a, b), std::max(a, b));
+        const double low = std::min(a, b), high = std::max(a, b);
+        if (!s.lut_preset.empty()) {
+            spread = preset_points(*find_lut_preset(s.lut_preset), low, high);
+        } else {
+            spread = s.lut_points;
+            const double x0 = spread.front().value, x1 = spread.back().value;
+            for (lut_point& q : spread)
+                q.value = x1 > x0 ? low + (q.value - x0) / (x1 - x0) * (high - low) : low;
+        }
     }
-    const std::vector<lut_point>& pts = s.lut_preset.empty() ? s.lut_points : from_preset;
+    const std::vector<lut_point>& pts = spread.empty() ? s.lut_points : spread;
     for (size_t i = 0; i < entries; ++i) {
         // The table index in the data's own units (file value, then NIfTI's scaling).
         const double value = data_value(static_cast<double>(i));

@@ -83,6 +83,27 @@ TEST_F(Cli, EveryPresetRendersTheSyntheticHeadNeitherEmptyNorSaturated)
     }
 }
 
+// The imports render too: Slicer's CT-AAA and the hand-written ParaView bone map on the head.
+TEST_F(Cli, ImportedTransferFunctionsRenderTheSyntheticHead)
+{
+    const std::string raw = write_head(path("head.raw"));
+    const std::string data = std::string(RV_SOURCE_DIR) + "/tests/data/transfer_functions/";
+    for (const json& lut : {json{{"slicer", data + "ct-aaa.vp"}},
+                            json{{"paraview", data + "bone-hu.paraview.json"}}}) {
+        json s = small_scene();
+        s["volume"] = {{"file", raw}, {"dims", {32, 32, 32}}, {"type", "int16"}};
+        s["lut"] = lut;
+        s["camera"] = {
+            {"view", "anterior"}, {"fit", true}, {"fov_deg", 30}, {"width", 32}, {"height", 32}};
+        ASSERT_EQ(run("render " + write_scene("i.json", s.dump()) + " -o " + path("i.exr")), 0)
+            << lut.dump() << m_err;
+        const rgba_image im = read_rgba(path("i.exr"));
+        size_t seen = 0;
+        for (float a : im.a) seen += a > 0.05f;
+        EXPECT_GT(seen, im.a.size() / 20) << lut.dump();
+    }
+}
+
 TEST_F(Cli, PresetsAreNamedAndExclusiveWithPoints)
 {
     json s = small_scene();
