@@ -114,7 +114,7 @@ TEST_F(Cli, PresetsAreNamedAndExclusiveWithPoints)
         << m_err;
     s["lut"] = {{"preset", "grey"}, {"points", {{0, 0, 0, 0, 0}, {1, 1, 1, 1, 1}}}};
     EXPECT_EQ(run("render " + write_scene("b.json", s.dump()) + " -o " + path("b.exr")), 1);
-    EXPECT_NE(m_err.find("not both"), std::string::npos) << m_err;
+    EXPECT_NE(m_err.find("give one of \"points\", \"preset\""), std::string::npos) << m_err;
     s["lut"] = {{"preset", "grey"}, {"index", "value"}};
     EXPECT_EQ(run("render " + write_scene("c.json", s.dump()) + " -o " + path("c.exr")), 0)
         << m_err;
