@@ -43,7 +43,7 @@ rv_add_test(e2e_upload_banks_test LABEL e2e SOURCES e2e/upload_banks_test.cpp)
 rv_add_test(e2e_render_test LABEL e2e SOURCES e2e/render_test.cpp)
 rv_add_test(e2e_vp_vs_plain_test LABEL e2e SOURCES e2e/vp_vs_plain_test.cpp)
 rv_add_test(host_files_test LABEL host SOURCES host/volume_io_test.cpp
-    host/volume_nrrd_space_test.cpp host/scene_placement_test.cpp host/lut_import_test.cpp
+    host/volume_nrrd_space_test.cpp host/volume_wide_test.cpp host/scene_placement_test.cpp host/lut_import_test.cpp
     host/scene_test.cpp
     host/compare_test.cpp host/phantom_test.cpp)
 target_link_libraries(host_files_test PRIVATE revolver_host ZLIB::ZLIB glm::glm)

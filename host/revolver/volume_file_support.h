@@ -33,6 +33,15 @@ std::vector<uint8_t> read_maybe_gzip(const std::string& path);
 std::vector<uint8_t> gunzip(const std::string& path, const uint8_t* data, size_t size,
                             uint64_t expected);
 
+// Voxel types wider than 16 bits, or int8 (volume_wide.cpp): read as numbers and mapped from
+// their range onto 16 bits; slope and intercept keep the data's units, stored_from names it.
+enum class wide_type { i8, i32, u32, f32, f64 };
+unsigned wide_bytes_of(wide_type t);
+const char* wide_name(wide_type t);
+volume from_wide_bytes(const std::string& what, const std::array<uint32_t, 3>& dims, wide_type t,
+                       bool swap, const std::vector<uint8_t>& data,
+                       const volume_load_options& options);
+
 // Without leading and trailing white space.
 std::string trim(const std::string& s);
 // Whether `s` ends with `suffix` (suffix lowered, `s` as it is).

@@ -66,16 +66,29 @@ volume load_metaimage(const std::string& path, const volume_load_options& option
     }
     voxel_count(path, dims, options);
     const std::string& et = field("ElementType");
-    voxel_type type;
+    voxel_type type = voxel_type::u16;
+    bool is_wide = false; // wider than 16 bits, or signed 8: mapped onto 16 bits
+    detail::wide_type wide{};
     if (et == "MET_UCHAR")
         type = voxel_type::u8;
     else if (et == "MET_SHORT")
         type = voxel_type::i16;
     else if (et == "MET_USHORT")
         type = voxel_type::u16;
+    else if (et == "MET_CHAR")
+        is_wide = true, wide = detail::wide_type::i8;
+    else if (et == "MET_INT")
+        is_wide = true, wide = detail::wide_type::i32;
+    else if (et == "MET_UINT")
+        is_wide = true, wide = detail::wide_type::u32;
+    else if (et == "MET_FLOAT")
+        is_wide = true, wide = detail::wide_type::f32;
+    else if (et == "MET_DOUBLE")
+        is_wide = true, wide = detail::wide_type::f64;
     else
         throw volume_error(path + ": MetaImage ElementType " + et +
-                           " is not supported (MET_UCHAR, MET_SHORT, MET_USHORT)");
+                           " is not supported (MET_UCHAR, MET_SHORT, MET_USHORT; MET_CHAR, "
+                           "MET_INT, MET_UINT, MET_FLOAT, MET_DOUBLE mapped onto 16 bits)");
     if (fields.count("ElementNumberOfChannels") && fields["ElementNumberOfChannels"] != "1") {
         throw volume_error(path + ": MetaImage with " + fields["ElementNumberOfChannels"] +
                            " channels is not supported");
@@ -108,9 +121,11 @@ volume load_metaimage(const std::string& path, const volume_load_options& option
             throw volume_error(what + ": HeaderSize is past the end of the data");
         raw.erase(raw.begin(), raw.begin() + skip);
     }
-    const uint64_t expected = voxel_count(path, dims, options) * file_bytes_of(type);
+    const uint64_t expected = voxel_count(path, dims, options) *
+                              (is_wide ? detail::wide_bytes_of(wide) : file_bytes_of(type));
     if (compressed) raw = gunzip(what, raw.data(), raw.size(), expected);
-    volume v = from_file_bytes(what, dims, type, big_endian, raw, options);
+    volume v = is_wide ? detail::from_wide_bytes(what, dims, wide, big_endian, raw, options)
+                       : from_file_bytes(what, dims, type, big_endian, raw, options);
     const char* spacing_key = fields.count("ElementSpacing") ? "ElementSpacing" : "ElementSize";
     if (fields.count(spacing_key)) {
         std::istringstream s(fields[spacing_key]);

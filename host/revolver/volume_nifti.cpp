@@ -73,36 +73,23 @@ volume load_nifti(const std::string& path, const volume_load_options& options)
     // Types wider than the machine's 16 bits (or signed 8-bit) are read as numbers and mapped
     // linearly from their range onto 16 bits; the scaling keeps the data's own units.
     unsigned wide_bytes = 0;
-    const char* wide_name = nullptr;
+    detail::wide_type wide = detail::wide_type::i8;
     switch (datatype) {
     case 2: type = voxel_type::u8; break;
     case 4: type = voxel_type::i16; break;
     case 512: type = voxel_type::u16; break;
-    case 256:
-        wide_bytes = 1;
-        wide_name = "int8";
-        break;
-    case 8:
-        wide_bytes = 4;
-        wide_name = "int32";
-        break;
-    case 768:
-        wide_bytes = 4;
-        wide_name = "uint32";
-        break;
-    case 16:
-        wide_bytes = 4;
-        wide_name = "float32";
-        break;
-    case 64:
-        wide_bytes = 8;
-        wide_name = "float64";
-        break;
+    case 256: wide = detail::wide_type::i8; break;
+    case 8: wide = detail::wide_type::i32; break;
+    case 768: wide = detail::wide_type::u32; break;
+    case 16: wide = detail::wide_type::f32; break;
+    case 64: wide = detail::wide_type::f64; break;
     default:
         throw volume_error(path + ": NIfTI datatype " + std::to_string(datatype) +
                            " is not supported (2 uint8, 4 int16, 8 int32, 16 float32, 64 float64, "
                            "256 int8, 512 uint16, 768 uint32)");
     }
+    const bool is_wide = datatype != 2 && datatype != 4 && datatype != 512;
+    if (is_wide) wide_bytes = detail::wide_bytes_of(wide);
     voxel_count(path, dims, options);
     std::vector<uint8_t> data;
     std::string what = path;
@@ -130,65 +117,7 @@ volume load_nifti(const std::string& path, const volume_load_options& options)
     if (wide_bytes == 0) {
         v = from_file_bytes(what, dims, type, swap, data, options);
     } else {
-        const uint64_t count = voxel_count(path, dims, options);
-        if (data.size() < count * wide_bytes) {
-            throw volume_error(
-                what + ": truncated: " + std::to_string(data.size()) + " bytes of voxel data, " +
-                wide_name + " " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" +
-                std::to_string(dims[2]) + " needs " + std::to_string(count * wide_bytes));
-        }
-        std::vector<double> x(count);
-        for (uint64_t i = 0; i < count; ++i) {
-            uint8_t b[8];
-            std::memcpy(b, data.data() + i * wide_bytes, wide_bytes);
-            if (swap) std::reverse(b, b + wide_bytes);
-            switch (datatype) {
-            case 256: x[i] = static_cast<int8_t>(b[0]); break;
-            case 8: {
-                int32_t t;
-                std::memcpy(&t, b, 4);
-                x[i] = t;
-                break;
-            }
-            case 768: {
-                uint32_t t;
-                std::memcpy(&t, b, 4);
-                x[i] = t;
-                break;
-            }
-            case 16: {
-                float t;
-                std::memcpy(&t, b, 4);
-                x[i] = t;
-                break;
-            }
-            default: {
-                double t;
-                std::memcpy(&t, b, 8);
-                x[i] = t;
-                break;
-            }
-            }
-            if (!std::isfinite(x[i])) {
-                throw volume_error(what + ": voxel " + std::to_string(i) +
-                                   " is not a finite number");
-            }
-        }
-        const double lo = *std::min_element(x.begin(), x.end()),
-                     hi = *std::max_element(x.begin(), x.end());
-        const double step = hi > lo ? (hi - lo) / 65535.0 : 1.0;
-        v.dims = dims;
-        v.file_type = voxel_type::u16;
-        v.voxel_bytes = 2;
-        v.voxels.resize(2 * count);
-        for (uint64_t i = 0; i < count; ++i) {
-            const auto q = static_cast<uint16_t>(std::lround((x[i] - lo) / step));
-            v.voxels[2 * i] = static_cast<uint8_t>(q);
-            v.voxels[2 * i + 1] = static_cast<uint8_t>(q >> 8);
-        }
-        v.slope = step;
-        v.intercept = lo;
-        v.stored_from = wide_name;
+        v = detail::from_wide_bytes(what, dims, wide, swap, data, options);
     }
     for (int a = 0; a < 3; ++a) {
         const float p = std::fabs(f32(80 + 4 * a));

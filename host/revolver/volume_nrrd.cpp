@@ -45,9 +45,28 @@ voxel_type nrrd_type(const std::string& path, const std::string& t)
     auto it = names.find(t);
     if (it == names.end()) {
         throw volume_error(path + ": NRRD type \"" + t +
-                           "\" is not supported (8-bit unsigned, 16-bit signed or unsigned)");
+                           "\" is not supported (8-bit unsigned, 16-bit signed or unsigned; "
+                           "int8, 32-bit integers, float and double are mapped onto 16 bits)");
     }
     return it->second;
+}
+
+// The NRRD types wider than the machine's 16 bits (and int8), read through from_wide_bytes.
+bool nrrd_wide_type(const std::string& t, detail::wide_type& out)
+{
+    using detail::wide_type;
+    static const std::map<std::string, wide_type> names = {
+        {"signed char", wide_type::i8},   {"int8", wide_type::i8},
+        {"int8_t", wide_type::i8},        {"int", wide_type::i32},
+        {"signed int", wide_type::i32},   {"int32", wide_type::i32},
+        {"int32_t", wide_type::i32},      {"uint", wide_type::u32},
+        {"unsigned int", wide_type::u32}, {"uint32", wide_type::u32},
+        {"uint32_t", wide_type::u32},     {"float", wide_type::f32},
+        {"double", wide_type::f64}};
+    const auto it = names.find(t);
+    if (it == names.end()) return false;
+    out = it->second;
+    return true;
 }
 
 // "space directions: (a,b,c) (d,e,f) (g,h,i)": one vector per axis, in the space's units. The
@@ -140,7 +159,9 @@ volume load_nrrd(const std::string& path, const volume_load_options& options)
             throw volume_error(path + ": NRRD header has no \"" + key + "\" field");
         return it->second;
     };
-    const voxel_type type = nrrd_type(path, field("type"));
+    detail::wide_type wide{};
+    const bool is_wide = nrrd_wide_type(field("type"), wide);
+    const voxel_type type = is_wide ? voxel_type::u16 : nrrd_type(path, field("type"));
     if (field("dimension") != "3") {
         throw volume_error(path + ": NRRD dimension is " + field("dimension") +
                            ", only 3 is supported");
@@ -169,7 +190,7 @@ volume load_nrrd(const std::string& path, const volume_load_options& options)
                            "\" is not supported (raw or gzip)");
     }
     bool big_endian = false;
-    if (type != voxel_type::u8) {
+    if (type != voxel_type::u8 && !(is_wide && detail::wide_bytes_of(wide) == 1)) {
         const std::string& endian = field("endian");
         if (endian != "little" && endian != "big") {
             throw volume_error(path + ": NRRD endian \"" + endian + "\" must be little or big");
@@ -216,10 +237,12 @@ volume load_nrrd(const std::string& path, const volume_load_options& options)
     }
     data += byte_skip;
     size -= static_cast<size_t>(byte_skip);
-    const uint64_t expected = voxel_count(path, dims, options) * file_bytes_of(type);
+    const uint64_t expected = voxel_count(path, dims, options) *
+                              (is_wide ? detail::wide_bytes_of(wide) : file_bytes_of(type));
     std::vector<uint8_t> bytes = encoding == "gzip" ? gunzip(what, data, size, expected)
                                                     : std::vector<uint8_t>(data, data + size);
-    volume v = from_file_bytes(what, dims, type, big_endian, bytes, options);
+    volume v = is_wide ? detail::from_wide_bytes(what, dims, wide, big_endian, bytes, options)
+                       : from_file_bytes(what, dims, type, big_endian, bytes, options);
     v.format = "nrrd";
     for (const char* key : {"space", "space directions", "space origin"}) {
         if (fields.count(key))

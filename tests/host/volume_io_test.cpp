@@ -164,8 +164,9 @@ TEST_F(VolumeFiles, NrrdProblemsAreNamed)
 {
     const std::string data = bytes_0_to(30);
     expect_error([&] { load_nrrd(write("m.nrrd", "P5\n" + data)); }, "not a NRRD file");
-    expect_error([&] { load_nrrd(write("t.nrrd", header("float", "5 3 2", "raw") + data)); },
-                 "type \"float\" is not supported");
+    // float is read now (volume_wide_test.cpp); 64-bit integers are not.
+    expect_error([&] { load_nrrd(write("t.nrrd", header("int64", "5 3 2", "raw") + data)); },
+                 "type \"int64\" is not supported");
     expect_error([&] { load_nrrd(write("d.nrrd", header("uchar", "5 6", "raw") + data)); },
                  "are not 3 positive integers");
     expect_error([&] { load_nrrd(write("e.nrrd", header("uchar", "5 3 2", "bzip2") + data)); },
@@ -364,12 +365,11 @@ TEST_F(VolumeFiles, MetaImageProblemsAreNamed)
     const std::string data = bytes_0_to(12);
     expect_error(
         [&] {
-            load_metaimage(write(
-                "a.mha",
-                "NDims = 3\nDimSize = 3 2 2\nElementType = MET_FLOAT\nElementDataFile = LOCAL\n" +
-                    data));
+            load_metaimage(write("a.mha", "NDims = 3\nDimSize = 3 2 2\nElementType = "
+                                          "MET_LONG_LONG\nElementDataFile = LOCAL\n" +
+                                              data));
         },
-        "MET_FLOAT");
+        "MET_LONG_LONG");
     expect_error(
         [&] {
             load_metaimage(write(
