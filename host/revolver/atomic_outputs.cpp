@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <set>
 #include <system_error>
@@ -74,38 +76,47 @@ void output_set::commit()
     // still stops the program here: nothing is renamed into place.
     check_interrupt();
     namespace fs = std::filesystem;
-    // Files this commit replaces are set aside first, so that a failed rename can put every
-    // earlier file back.
-    std::vector<std::pair<std::string, std::string>> set_aside; // backup, final
     std::error_code ec;
-    auto undo = [&](size_t renamed) {
-        for (size_t i = 0; i < renamed; ++i) fs::remove(m_files[i].second, ec);
-        for (const auto& [backup, final_path] : set_aside) fs::rename(backup, final_path, ec);
-    };
-    for (const auto& [temp, final_path] : m_files) {
-        if (fs::is_directory(final_path, ec)) {
-            undo(0);
+    for (const auto& [temp, final_path] : m_files)
+        if (fs::is_directory(final_path, ec))
             throw run_error("cannot write " + final_path + ": it is a folder");
+    // Each rename replaces its file at once. With several outputs, a hard link keeps each file a
+    // rename replaces, so that a failed rename can put the earlier ones back: all or none.
+    std::vector<std::pair<std::string, std::string>> kept; // link to the earlier file, final
+    auto drop_kept = [&] {
+        for (const auto& [backup, final_path] : kept) fs::remove(backup, ec);
+    };
+    if (m_files.size() > 1) {
+        for (const auto& [temp, final_path] : m_files) {
+            if (!fs::exists(final_path, ec)) continue;
+            std::string backup = final_path + ".replaced";
+            for (int n = 1; fs::exists(backup, ec); ++n)
+                backup = final_path + ".replaced." + std::to_string(n);
+            if (::link(final_path.c_str(), backup.c_str()) != 0) {
+                const std::string why = std::strerror(errno);
+                drop_kept();
+                throw run_error("cannot keep " + final_path + " while replacing it: " + why);
+            }
+            kept.emplace_back(backup, final_path);
         }
-        if (!fs::exists(final_path, ec)) continue;
-        const std::string backup = final_path + ".replaced";
-        fs::rename(final_path, backup, ec);
-        if (ec) {
-            const std::string why = ec.message();
-            undo(0);
-            throw run_error("cannot replace " + final_path + ": " + why);
-        }
-        set_aside.emplace_back(backup, final_path);
     }
     for (size_t i = 0; i < m_files.size(); ++i) {
         fs::rename(m_files[i].first, m_files[i].second, ec);
-        if (ec) {
-            const std::string why = ec.message();
-            undo(i);
-            throw run_error("cannot write " + m_files[i].second + ": " + why);
+        if (!ec) continue;
+        const std::string why = ec.message();
+        for (size_t j = 0; j < i; ++j) { // the renamed ones back to what they were
+            const std::string& final_path = m_files[j].second;
+            const auto earlier = std::find_if(
+                kept.begin(), kept.end(), [&](const auto& k) { return k.second == final_path; });
+            if (earlier != kept.end())
+                fs::rename(earlier->first, final_path, ec);
+            else
+                fs::remove(final_path, ec);
         }
+        drop_kept();
+        throw run_error("cannot write " + m_files[i].second + ": " + why);
     }
-    for (const auto& [backup, final_path] : set_aside) fs::remove(backup, ec);
+    drop_kept();
     for (const auto& [temp, final_path] : m_files) forget(temp);
     m_files.clear();
 }

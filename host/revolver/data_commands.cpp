@@ -114,7 +114,7 @@ int run_resample(const resample_options& opt)
     for (; std::max({v.dims[0], v.dims[1], v.dims[2]}) > rv::host::k_max_side; ++halvings)
         v = rv::host::halve(v);
     output_set out;
-    rv::host::write_nrrd(out.temp_for(opt.output), v);
+    rv::host::write_nrrd(out.temp_for(opt.output), v, true); // the data's units kept
     out.commit();
     std::cout << nlohmann::json{{"input", opt.path},    {"input_dims", before},
                                 {"output", opt.output}, {"output_dims", v.dims},

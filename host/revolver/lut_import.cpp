@@ -125,9 +125,13 @@ std::vector<lut_point> import_paraview(const std::string& path, const std::strin
     if (!doc.is_array() || doc.empty())
         throw scene_error(path + ": a ParaView export is a list of presets; this is not one");
     const nlohmann::json* preset = nullptr;
+    auto name_of = [](const nlohmann::json& p) {
+        const auto it = p.find("Name");
+        return it != p.end() && it->is_string() ? it->get<std::string>() : std::string();
+    };
     for (const nlohmann::json& p : doc) {
         if (!p.is_object()) continue;
-        const std::string n = p.value("Name", std::string());
+        const std::string n = name_of(p);
         if (name.empty() || n == name) {
             preset = &p;
             break;
@@ -137,7 +141,8 @@ std::vector<lut_point> import_paraview(const std::string& path, const std::strin
         throw scene_error(
             path + ": " +
             (name.empty() ? "no preset in the file" : "no preset named \"" + name + "\""));
-    const std::string what = path + ": " + preset->value("Name", std::string("the preset"));
+    const std::string what =
+        path + ": " + (name_of(*preset).empty() ? "the preset" : name_of(*preset));
     if (!preset->contains("RGBPoints")) throw scene_error(what + " has no RGBPoints");
     const std::vector<double> rgb = numbers((*preset)["RGBPoints"], 4, what + "'s RGBPoints");
     std::vector<double> opacity;

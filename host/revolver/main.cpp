@@ -237,14 +237,7 @@ int main(int argc, char** argv)
     orbit->add_option("--frames", ob.frames, "Frames in the orbit")->check(CLI::Range(1u, 3600u));
     orbit->add_option("-o,--output", ob.dir, "Output folder");
     orbit->add_option("--delay-ms", ob.delay_ms, "GIF delay between frames (steps of 10 ms)")
-        ->check(CLI::Range(10u, 10000u))
-        ->check(CLI::Validator(
-            [](std::string& s) {
-                // A GIF stores delays in hundredths of a second: anything else would be rounded.
-                return std::stoul(s) % 10 == 0 ? std::string()
-                                               : "GIF delays are in steps of 10 ms, not " + s;
-            },
-            "a multiple of 10"));
+        ->check(CLI::Range(10u, 10000u));
 
     export_options ex;
     CLI::App* exporter = app.add_subcommand(
@@ -306,7 +299,26 @@ int main(int argc, char** argv)
         std::cout << topic->help();
         return 0;
     }
-    if (quiet && std::freopen("/dev/null", "w", stdout) == nullptr) return 1;
+    // --quiet silences reports; where standard output is the command's output, it is refused.
+    if (quiet) {
+        const bool csv_to_stdout = (bench_conflicts->parsed() && cf.csv_path.empty()) ||
+                                   (bench_error->parsed() && se.csv_path.empty());
+        for (const CLI::App* c : {default_scene, info, compare, vp, bench_frame, paper}) {
+            if (c->parsed() || csv_to_stdout) {
+                std::cerr << "revolver: --quiet: the output of "
+                          << (csv_to_stdout ? "bench" : c->get_name())
+                          << " is standard output; redirect it instead\n";
+                return 2;
+            }
+        }
+        if (std::freopen("/dev/null", "w", stdout) == nullptr) return 1;
+    }
+    // A GIF stores delays in hundredths of a second: anything else would be rounded.
+    if (orbit->parsed() && ob.delay_ms % 10 != 0) {
+        std::cerr << "revolver orbit: --delay-ms: GIF delays are in steps of 10 ms, not "
+                  << ob.delay_ms << "\n";
+        return 2;
+    }
     set_simulator_options(sim);
     try {
         if (render->parsed()) return run_render(rd);

@@ -67,6 +67,10 @@ int run_render(const render_options& opt)
 // degrees: numbered PNGs, an animated GIF and a report per frame.
 int run_orbit(const orbit_options& opt)
 {
+    // The frames' folder, checked before anything is computed.
+    std::error_code ec;
+    if (std::filesystem::exists(opt.dir, ec) && !std::filesystem::is_directory(opt.dir, ec))
+        throw run_error("cannot write the orbit into " + opt.dir + ": it is a file, not a folder");
     const loaded_scene l = load(opt.scene);
     session m;
     double upload_ns = 0, lut_ns = 0;

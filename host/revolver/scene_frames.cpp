@@ -18,13 +18,14 @@ rv::host::scene scene_of(const scene_options& o)
         rv::host::set_model(s, o.model);
         rv::host::check_overridden_mode(s, "--model " + o.model);
     }
-    if (!o.projection.empty()) rv::host::set_projection(s, o.projection);
-    if (o.size != 0) s.view.width = s.view.height = o.size;
+    // The placement first: a projection made parallel under a view or a fit is framed by it.
     if (!o.view.empty()) {
         s.placement.view = o.view;
         s.placement.orbit = false;
     }
     if (o.fit) s.placement.fit = true;
+    if (!o.projection.empty()) rv::host::set_projection(s, o.projection);
+    if (o.size != 0) s.view.width = s.view.height = o.size;
     return s;
 }
 

@@ -78,6 +78,8 @@ void place_camera(scene& s, const std::array<uint32_t, 3>& dims)
         d = orbit(p.azimuth_deg, p.elevation_deg);
     } else { // fit alone: the scene's own direction (centre to eye) and up
         const glm::dvec3 eye(v.eye[0], v.eye[1], v.eye[2]);
+        if (glm::length(eye - given) == 0.0) // in float, as the driver gets them
+            throw scene_error(s.name + ": camera: eye and center are the same point");
         d = {glm::normalize(eye - given), glm::dvec3(v.up[0], v.up[1], v.up[2])};
     }
     double distance = p.distance;
@@ -86,8 +88,10 @@ void place_camera(scene& s, const std::array<uint32_t, 3>& dims)
         const double half_v = static_cast<double>(v.fov_deg) * k_pi / 360;
         const double aspect = static_cast<double>(v.width) / v.height;
         const double half = std::min(half_v, std::atan(std::tan(half_v) * aspect));
-        distance = v.projection == RV_PERSPECTIVE ? k_fit_margin * radius / std::sin(half)
-                                                  : 2.0 * radius + 1.0; // outside the volume
+        // A parallel eye outside the volume, also about a centre of the user's own.
+        distance = v.projection == RV_PERSPECTIVE
+                       ? k_fit_margin * radius / std::sin(half)
+                       : glm::length(center - 0.5 * extent) + radius + 1.0;
     }
     if (v.projection == RV_PARALLEL && (p.fit || !s.view_height_given)) {
         // The sphere's diameter on the narrower side.

@@ -67,7 +67,9 @@ volume apply_window(const volume& v, double low, double high);
 void value_range(const volume& v, double& low, double& high);
 
 // A NRRD file (raw encoding) of the volume, in its file type and spacing.
-void write_nrrd(const std::string& path, const volume& v);
+// With data_values, a volume whose stored values are scaled (NIfTI's slope and intercept, a wide
+// type mapped onto 16 bits) is written as float data values, so that its units survive.
+void write_nrrd(const std::string& path, const volume& v, bool data_values = false);
 
 // Raw voxels in file order, little-endian (volume_raw.cpp).
 volume load_raw(const std::string& path, std::array<uint32_t, 3> dims, voxel_type type,

@@ -259,10 +259,27 @@ volume load_nrrd(const std::string& path, const volume_load_options& options)
     return v;
 }
 
-void write_nrrd(const std::string& path, const volume& v)
+void write_nrrd(const std::string& path, const volume& v, bool data_values)
 {
     std::ofstream f(path, std::ios::binary);
     if (!f) throw volume_error(path + ": cannot create");
+    if (data_values && (v.slope != 1.0 || v.intercept != 0.0)) {
+        f << "NRRD0004\n# written by revolver\ntype: float\ndimension: 3\nsizes: " << v.dims[0]
+          << ' ' << v.dims[1] << ' ' << v.dims[2] << "\nspacings: " << v.spacing[0] << ' '
+          << v.spacing[1] << ' ' << v.spacing[2] << "\nencoding: raw\nendian: little\n\n";
+        const size_t count = v.voxels.size() / v.voxel_bytes;
+        std::vector<float> values(count);
+        for (size_t i = 0; i < count; ++i) {
+            const unsigned stored =
+                v.voxel_bytes == 2 ? v.voxels[2 * i] | (v.voxels[2 * i + 1] << 8) : v.voxels[i];
+            values[i] = static_cast<float>(
+                v.slope * (static_cast<double>(stored) - v.value_offset) + v.intercept);
+        }
+        f.write(reinterpret_cast<const char*>(values.data()),
+                static_cast<std::streamsize>(values.size() * sizeof(float)));
+        if (!f) throw volume_error(path + ": write failed");
+        return;
+    }
     const char* type = v.file_type == voxel_type::u8    ? "uchar"
                        : v.file_type == voxel_type::u16 ? "ushort"
                                                         : "short";

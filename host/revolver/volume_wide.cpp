@@ -87,6 +87,9 @@ volume from_wide_bytes(const std::string& what, const std::array<uint32_t, 3>& d
     }
     const double lo = *std::min_element(x.begin(), x.end()),
                  hi = *std::max_element(x.begin(), x.end());
+    if (!std::isfinite(hi - lo))
+        throw volume_error(what + ": the values span more than a double holds (" +
+                           std::to_string(lo) + " .. " + std::to_string(hi) + ")");
     const double step = hi > lo ? (hi - lo) / 65535.0 : 1.0;
     volume v;
     v.dims = dims;

@@ -42,6 +42,11 @@ TEST_F(Cli, QuietPrintsNothingOnStandardOutput)
     EXPECT_TRUE(fs::exists(path("b.exr")));
     ASSERT_EQ(run("-q render " + scene + " -o " + path("c.exr")), 0) << m_err;
     EXPECT_EQ(stdout_of(m_dir), "");
+    // Where standard output is the output, --quiet is refused instead of printing nothing.
+    for (const char* cmd : {"default-scene -q", "paper-table -q", "vp --listen unix:x -q"}) {
+        EXPECT_EQ(run(cmd), 2) << cmd;
+        EXPECT_NE(m_err.find("is standard output"), std::string::npos) << cmd << ": " << m_err;
+    }
 }
 
 // Smaller defects (9): a JSON syntax error gets the NaN hint only when the file has a NaN or an

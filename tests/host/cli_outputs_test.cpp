@@ -65,6 +65,20 @@ TEST_F(CliOutputs, OneFileForTwoOutputsAndAnExrNamedPngAreRefused)
         << "a PNG path need not exist yet: " << m_err;
 }
 
+// Replacing several outputs keeps links to the earlier files until every rename is done; a file
+// of the user's own with the link's name is not touched.
+TEST_F(CliOutputs, ReplacingSeveralOutputsLeavesTheUsersOtherFilesAlone)
+{
+    const std::string scene = write_scene("s.json", small_scene().dump());
+    std::ofstream(path("old.exr")) << "old";
+    std::ofstream(path("old.exr.replaced")) << "mine";
+    ASSERT_EQ(run("render " + scene + " -o " + path("old.exr") + " --png " + path("old.png")), 0)
+        << m_err;
+    EXPECT_NE(read_text(path("old.exr")), "old") << "replaced by the render";
+    EXPECT_EQ(read_text(path("old.exr.replaced")), "mine");
+    EXPECT_FALSE(fs::exists(path("old.exr.replaced.1"))) << "the link is gone after the commit";
+}
+
 TEST_F(CliOutputs, AMissingOutputFolderIsCreated)
 {
     const std::string scene = write_scene("s.json", small_scene().dump());

@@ -38,6 +38,26 @@ TEST_F(Cli, ResampleLeavesAVolumeThatFitsAsItIs)
     EXPECT_EQ(r["halvings"], 0);
 }
 
+// A float volume halved keeps its values (written as float data, not as 16-bit codes).
+TEST_F(Cli, ResampleKeepsTheUnitsOfAWideVolume)
+{
+    std::string data;
+    for (int i = 0; i < 4 * 2 * 2; ++i) {
+        const float v = i < 8 ? -1000.5f : 250.25f; // two x-halves of different values
+        data.append(reinterpret_cast<const char*>(&v), sizeof v);
+    }
+    std::ofstream(path("f.nrrd"), std::ios::binary)
+        << "NRRD0004\ntype: float\ndimension: 3\nsizes: 4 2 2\nencoding: raw\nendian: little\n\n"
+        << data;
+    ASSERT_EQ(run("resample " + path("f.nrrd") + " -o " + path("h.nrrd")), 0) << m_err;
+    ASSERT_EQ(run("info " + path("h.nrrd")), 0) << m_err;
+    std::ifstream out(path("stdout.txt"));
+    const json info = json::parse(out);
+    EXPECT_EQ(info["dims"], json({4, 2, 2})) << "it fits: written as it is";
+    EXPECT_NEAR(info["value_range"][0].get<double>(), -1000.5, 0.02);
+    EXPECT_NEAR(info["value_range"][1].get<double>(), 250.25, 0.02);
+}
+
 TEST_F(Cli, RawOptionsOnAFileWithAHeaderAreRefused)
 {
     const std::string raw = path("v.raw");

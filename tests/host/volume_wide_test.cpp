@@ -82,6 +82,13 @@ TEST_F(WideVolumes, NrrdFloatAndDoubleKeepTheirValues)
     EXPECT_NEAR(value(i, 0), -70000, 140000.0 / 65535 / 2);
     EXPECT_THROW(nrrd("float", bytes_of<float>({1, NAN, 2, 3})), std::exception);
     try {
+        nrrd("double", bytes_of<double>({1e308, -1e308, 0, 0}));
+        ADD_FAILURE() << "a range wider than a double accepted";
+    } catch (const std::exception& e) {
+        EXPECT_NE(std::string(e.what()).find("span more than a double"), std::string::npos)
+            << e.what();
+    }
+    try {
         nrrd("float", bytes_of<float>({1, 2, 3, 4, 5}));
         ADD_FAILURE() << "a fifth float accepted";
     } catch (const std::exception& e) {
