@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/temp_folder.h"
+
 #include "scene.h"
 
 namespace {
@@ -19,17 +21,8 @@ namespace {
 using namespace rv::host;
 using nlohmann::json;
 
-class LutImport : public testing::Test {
+class LutImport : public rv::test::temp_folder_test {
 protected:
-    void SetUp() override
-    {
-        m_dir = std::filesystem::temp_directory_path() /
-                ("rv_pv_" + std::to_string(::getpid()) + "_" +
-                 testing::UnitTest::GetInstance()->current_test_info()->name());
-        std::filesystem::create_directories(m_dir);
-    }
-    void TearDown() override { std::filesystem::remove_all(m_dir); }
-
     scene parse(const json& lut, const std::string& file_text)
     {
         std::ofstream(m_dir / "tf.json") << file_text;
@@ -41,7 +34,6 @@ protected:
         d["lut"] = lut;
         return parse_scene(d, m_dir.string(), "s.json");
     }
-    std::filesystem::path m_dir;
 };
 
 // The tests' data: written by hand from ParaView's format (a list of presets; "RGBPoints"

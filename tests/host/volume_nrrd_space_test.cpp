@@ -12,23 +12,16 @@
 
 #include <gtest/gtest.h>
 
+#include "support/temp_folder.h"
+
 #include "volume_io.h"
 
 namespace {
 
 using rv::host::volume;
 
-class NrrdSpace : public testing::Test {
+class NrrdSpace : public rv::test::temp_folder_test {
 protected:
-    void SetUp() override
-    {
-        m_dir = std::filesystem::temp_directory_path() /
-                ("rv_nrrd_space_" + std::to_string(::getpid()) + "_" +
-                 testing::UnitTest::GetInstance()->current_test_info()->name());
-        std::filesystem::create_directories(m_dir);
-    }
-    void TearDown() override { std::filesystem::remove_all(m_dir); }
-
     // A 2 x 2 x 2 uchar NRRD with these header lines.
     volume load(const std::string& lines)
     {
@@ -40,7 +33,6 @@ protected:
             << std::string(8, '\x07');
         return rv::host::load_nrrd(p);
     }
-    std::filesystem::path m_dir;
 };
 
 TEST_F(NrrdSpace, TheSpacingIsEachDirectionsLength)

@@ -13,29 +13,16 @@
 
 #include <gtest/gtest.h>
 
+#include "support/temp_folder.h"
+
 #include "volume_io.h"
 
 namespace {
 
 using rv::host::volume;
 
-class WideVolumes : public testing::Test {
+class WideVolumes : public rv::test::temp_folder_test {
 protected:
-    void SetUp() override
-    {
-        m_dir = std::filesystem::temp_directory_path() /
-                ("rv_wide_" + std::to_string(::getpid()) + "_" +
-                 testing::UnitTest::GetInstance()->current_test_info()->name());
-        std::filesystem::create_directories(m_dir);
-    }
-    void TearDown() override { std::filesystem::remove_all(m_dir); }
-    std::string write(const std::string& name, const std::string& bytes)
-    {
-        const std::string p = (m_dir / name).string();
-        std::ofstream(p, std::ios::binary) << bytes;
-        return p;
-    }
-    std::filesystem::path m_dir;
 };
 
 template <class T>
