@@ -8,6 +8,7 @@
 #include <stdlib.h>
 
 #include "rv_internal.h"
+#include "rv_spinlock.h"
 
 #define RV_RETIRED_HANDLES 64
 
@@ -18,13 +19,12 @@ static unsigned retired_next;
 
 static void lock(void)
 {
-    while (atomic_flag_test_and_set_explicit(&handles_lock, memory_order_acquire)) {
-    }
+    rv_spin_lock(&handles_lock);
 }
 
 static void unlock(void)
 {
-    atomic_flag_clear_explicit(&handles_lock, memory_order_release);
+    rv_spin_unlock(&handles_lock);
 }
 
 static bool same_device(const rv_hal *a, const rv_hal *b)

@@ -17,6 +17,7 @@
 
 #include "revolver/revolver_vp_protocol.h"
 #include "rv_socket_address.h"
+#include "rv_spinlock.h"
 #include "rv_vp_wire.h"
 
 struct rv_socket_hal {
@@ -39,13 +40,12 @@ static unsigned retired_next;
 
 static void lock(void)
 {
-    while (atomic_flag_test_and_set_explicit(&ports_lock, memory_order_acquire)) {
-    }
+    rv_spin_lock(&ports_lock);
 }
 
 static void unlock(void)
 {
-    atomic_flag_clear_explicit(&ports_lock, memory_order_release);
+    rv_spin_unlock(&ports_lock);
 }
 
 /* The open port of a HAL context, or NULL. (A port is used by one thread at a time: nothing

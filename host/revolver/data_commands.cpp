@@ -52,12 +52,8 @@ int run_info(const info_options& opt)
         v = rv::host::load_volume_file(opt.path);
     }
     const size_t count = static_cast<size_t>(v.dims[0]) * v.dims[1] * v.dims[2];
-    auto stored = [&](size_t i) {
-        return v.voxel_bytes == 2
-                   ? static_cast<double>(v.voxels[2 * i] | (v.voxels[2 * i + 1] << 8))
-                   : static_cast<double>(v.voxels[i]);
-    };
-    auto value = [&](double s) { return v.slope * (s - v.value_offset) + v.intercept; };
+    auto stored = [&](size_t i) { return static_cast<double>(rv::host::stored_value(v, i)); };
+    auto value = [&](double s) { return rv::host::data_value(v, s); };
     double lo = INFINITY, hi = -INFINITY;
     for (size_t i = 0; i < count; ++i) {
         lo = std::min(lo, stored(i));

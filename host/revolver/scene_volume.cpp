@@ -180,22 +180,17 @@ std::vector<rv_lut_entry> build_lut(const scene& s, const volume& v)
 {
     const size_t entries = v.voxel_bytes == 2 ? RV_LUT_ENTRIES_16BIT : RV_LUT_ENTRIES_8BIT;
     std::vector<rv_lut_entry> lut(entries);
-    auto data_value = [&](double stored) {
-        return v.slope * (stored - v.value_offset) + v.intercept;
-    };
     std::vector<lut_point> spread; // a preset's or rescaled points, in the data's units
     if (!s.lut_preset.empty() || s.lut_rescale) {
         // The data's range in its own units, which relative points spread over.
         uint32_t lo = UINT32_MAX, hi = 0;
         const size_t count = v.voxels.size() / v.voxel_bytes;
         for (size_t i = 0; i < count; ++i) {
-            const uint32_t x =
-                v.voxel_bytes == 2 ? v.voxels[2 * i] | (v.voxels[2 * i + 1] << 8) : v.voxels[i];
-            lo = std::min(lo, x);
-            hi = std::max(hi, x);
+            lo = std::min(lo, stored_value(v, i));
+            hi = std::max(hi, stored_value(v, i));
         }
         if (count == 0) lo = hi = 0;
-        const double a = data_value(lo), b = data_value(hi);
+        const double a = data_value(v, lo), b = data_value(v, hi);
         const double low = std::min(a, b), high = std::max(a, b);
         if (!s.lut_preset.empty()) {
             spread = preset_points(*find_lut_preset(s.lut_preset), low, high);
@@ -209,7 +204,7 @@ std::vector<rv_lut_entry> build_lut(const scene& s, const volume& v)
     const std::vector<lut_point>& pts = spread.empty() ? s.lut_points : spread;
     for (size_t i = 0; i < entries; ++i) {
         // The table index in the data's own units (file value, then NIfTI's scaling).
-        const double value = data_value(static_cast<double>(i));
+        const double value = data_value(v, static_cast<double>(i));
         // The first point above the value; clamped to the first and last point.
         const auto above =
             std::upper_bound(pts.begin(), pts.end(), value,

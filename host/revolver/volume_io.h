@@ -56,6 +56,18 @@ struct volume_load_options {
     uint32_t max_side = k_max_side;
 };
 
+// Voxel i's stored value (the machine's 8 or 16 bits, little-endian).
+inline uint32_t stored_value(const volume& v, size_t i)
+{
+    return v.voxel_bytes == 2 ? static_cast<uint32_t>(v.voxels[2 * i] | (v.voxels[2 * i + 1] << 8))
+                              : v.voxels[i];
+}
+// A stored value in the data's own units.
+inline double data_value(const volume& v, double stored)
+{
+    return v.slope * (stored - v.value_offset) + v.intercept;
+}
+
 // Half the size along each axis (odd sides round up), each voxel the rounded mean of its
 // 2 x 2 x 2 block; the spacing doubles.
 volume halve(const volume& v);

@@ -269,12 +269,8 @@ void write_nrrd(const std::string& path, const volume& v, bool data_values)
           << v.spacing[1] << ' ' << v.spacing[2] << "\nencoding: raw\nendian: little\n\n";
         const size_t count = v.voxels.size() / v.voxel_bytes;
         std::vector<float> values(count);
-        for (size_t i = 0; i < count; ++i) {
-            const unsigned stored =
-                v.voxel_bytes == 2 ? v.voxels[2 * i] | (v.voxels[2 * i + 1] << 8) : v.voxels[i];
-            values[i] = static_cast<float>(
-                v.slope * (static_cast<double>(stored) - v.value_offset) + v.intercept);
-        }
+        for (size_t i = 0; i < count; ++i)
+            values[i] = static_cast<float>(data_value(v, stored_value(v, i)));
         f.write(reinterpret_cast<const char*>(values.data()),
                 static_cast<std::streamsize>(values.size() * sizeof(float)));
         if (!f) throw volume_error(path + ": write failed");

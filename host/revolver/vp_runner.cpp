@@ -21,6 +21,7 @@
 
 #include "atomic_outputs.h"
 #include "commands.h"
+#include "report.h"
 #include "revolver/revolver_vp.h"
 #include "revolver/revolver_vp_protocol.h"
 #include "rv_socket_address.h"
@@ -94,15 +95,7 @@ nlohmann::json report_json(const runner_counts& c, rv_vp* vp, const std::string&
         requests[op_name(op)] = c.requests[op];
     for (unsigned k = 0; k < c.refused.size(); ++k) refused[refusal_name(k)] = c.refused[k];
     nlohmann::json units = nlohmann::json::object();
-    if (char* counts = rv_vp_transaction_counts(vp)) {
-        std::string lines = counts;
-        std::free(counts);
-        for (size_t at = 0, end; (end = lines.find('\n', at)) != std::string::npos; at = end + 1) {
-            const std::string line = lines.substr(at, end - at);
-            const size_t eq = line.find('=');
-            units[line.substr(0, eq)] = std::stoull(line.substr(eq + 1));
-        }
-    }
+    for (const auto& [unit, n] : unit_counts(vp)) units[unit] = n;
     rv_vp_stats stats{};
     rv_vp_stats_get(vp, &stats);
     return {{"address", address},

@@ -43,6 +43,16 @@ protected:
         })");
     }
     std::string path(const std::string& name) const { return (m_dir / name).string(); }
+    // A file's whole text ("" if it cannot be read).
+    static std::string read_text(const fs::path& p)
+    {
+        std::ifstream in(p);
+        std::stringstream s;
+        s << in.rdbuf();
+        return s.str();
+    }
+    // What the last run() printed on standard output.
+    std::string stdout_text() const { return read_text(m_dir / "stdout.txt"); }
     std::string write_scene(const std::string& name, const std::string& text)
     {
         std::ofstream(path(name)) << text;

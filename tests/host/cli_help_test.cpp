@@ -6,42 +6,34 @@
 namespace rv_test_cli {
 namespace {
 
-std::string stdout_of(const fs::path& dir)
-{
-    std::ifstream in(dir / "stdout.txt");
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 TEST_F(Cli, VersionHelpAndAMistypedSubcommand)
 {
     ASSERT_EQ(run("--version"), 0) << m_err;
-    EXPECT_EQ(stdout_of(m_dir).rfind("revolver 0.", 0), 0u) << stdout_of(m_dir);
+    EXPECT_EQ(stdout_text().rfind("revolver 0.", 0), 0u) << stdout_text();
     EXPECT_EQ(run("rendr"), 2);
     EXPECT_NE(m_err.find("did you mean 'render'?"), std::string::npos) << m_err;
     EXPECT_EQ(run("frobnicate"), 2);
     EXPECT_NE(m_err.find("unknown subcommand 'frobnicate'"), std::string::npos) << m_err;
     ASSERT_EQ(run("help render"), 0) << m_err;
-    const std::string help = stdout_of(m_dir);
+    const std::string help = stdout_text();
     EXPECT_NE(help.find("--png"), std::string::npos) << help;
     EXPECT_NE(help.find("out/default.exr"), std::string::npos) << "the default of -o: " << help;
     EXPECT_EQ(run("help nosuch"), 2);
     EXPECT_NE(m_err.find("no subcommand 'nosuch'"), std::string::npos) << m_err;
     ASSERT_EQ(run("help"), 0);
-    EXPECT_NE(stdout_of(m_dir).find("vp"), std::string::npos);
+    EXPECT_NE(stdout_text().find("vp"), std::string::npos);
 }
 
 TEST_F(Cli, QuietPrintsNothingOnStandardOutput)
 {
     const std::string scene = write_scene("s.json", small_scene().dump());
     ASSERT_EQ(run("render " + scene + " -o " + path("a.exr")), 0) << m_err;
-    EXPECT_FALSE(stdout_of(m_dir).empty()) << "the report, without --quiet";
+    EXPECT_FALSE(stdout_text().empty()) << "the report, without --quiet";
     ASSERT_EQ(run("render " + scene + " -o " + path("b.exr") + " --quiet"), 0) << m_err;
-    EXPECT_EQ(stdout_of(m_dir), "");
+    EXPECT_EQ(stdout_text(), "");
     EXPECT_TRUE(fs::exists(path("b.exr")));
     ASSERT_EQ(run("-q render " + scene + " -o " + path("c.exr")), 0) << m_err;
-    EXPECT_EQ(stdout_of(m_dir), "");
+    EXPECT_EQ(stdout_text(), "");
     // Where standard output is the output, --quiet is refused instead of printing nothing.
     for (const char* cmd : {"default-scene -q", "paper-table -q", "vp --listen unix:x -q"}) {
         EXPECT_EQ(run(cmd), 2) << cmd;
@@ -60,7 +52,7 @@ TEST_F(Cli, TheJsonHintOnlyWhereItAppliesAndTheCsvReplacesStdout)
     EXPECT_NE(m_err.find("NaN and Infinity are not JSON numbers"), std::string::npos) << m_err;
     ASSERT_EQ(run("bench conflicts --sizes 8 --step 45 --image 8 --csv " + path("c.csv")), 0)
         << m_err;
-    EXPECT_EQ(stdout_of(m_dir), "") << "the CSV went to its file only";
+    EXPECT_EQ(stdout_text(), "") << "the CSV went to its file only";
     EXPECT_EQ(run("orbit --frames 2 --delay-ms 15 -o " + path("orbit")), 2);
     EXPECT_NE(m_err.find("steps of 10 ms"), std::string::npos) << "not rounded silently: " << m_err;
     std::ifstream csv(path("c.csv"));

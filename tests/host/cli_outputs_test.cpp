@@ -8,14 +8,6 @@
 namespace rv_test_cli {
 namespace {
 
-std::string read_text(const fs::path& p)
-{
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 class CliOutputs : public Cli {
 protected:
     // No file other than `keep` and the scene is left in the folder, and old.exr is unchanged.

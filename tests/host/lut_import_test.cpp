@@ -34,6 +34,18 @@ protected:
         d["lut"] = lut;
         return parse_scene(d, m_dir.string(), "s.json");
     }
+    // The scene with this lut and file is refused, naming the lut's key and the needle.
+    void expect_refused(const json& lut, const std::string& file_text, const std::string& key,
+                        const std::string& needle)
+    {
+        try {
+            parse(lut, file_text);
+            ADD_FAILURE() << "accepted: " << file_text;
+        } catch (const scene_error& e) {
+            EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+        }
+    }
 };
 
 // The tests' data: written by hand from ParaView's format (a list of presets; "RGBPoints"
@@ -82,13 +94,7 @@ TEST_F(LutImport, ANamedPresetAndAMapWithoutOpacityRescaledToTheData)
 TEST_F(LutImport, ProblemsNameTheFileAndTheKey)
 {
     auto fails = [&](const json& lut, const std::string& text, const std::string& needle) {
-        try {
-            parse(lut, text);
-            ADD_FAILURE() << "accepted: " << text;
-        } catch (const scene_error& e) {
-            EXPECT_NE(std::string(e.what()).find("lut.paraview"), std::string::npos) << e.what();
-            EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-        }
+        expect_refused(lut, text, "lut.paraview", needle);
     };
     const json pv = {{"paraview", "tf.json"}};
     fails({{"paraview", "missing.json"}}, "[]", "cannot open");
@@ -113,13 +119,7 @@ TEST_F(LutImport, ASlicerVolumePropertyFile)
     EXPECT_DOUBLE_EQ(p.g, 0.894893);
     EXPECT_DOUBLE_EQ(s.lut_points.front().value, -3024);
     auto fails = [&](const std::string& text, const std::string& needle) {
-        try {
-            parse({{"slicer", "tf.json"}}, text);
-            ADD_FAILURE() << "accepted: " << text;
-        } catch (const scene_error& e) {
-            EXPECT_NE(std::string(e.what()).find("lut.slicer"), std::string::npos) << e.what();
-            EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-        }
+        expect_refused({{"slicer", "tf.json"}}, text, "lut.slicer", needle);
     };
     fails("1\n1\n0.9\n0.1\n0.2\n10\n4 0 0 1 1\n4 0 1 255 1\n", "has 9 lines");
     fails("1\n1\n0.9\n0.1\n0.2\n10\n6 0 0 1 1\n4 0 1 255 1\n8 0 0 0 0 1 1 1 1\n",
