@@ -27,6 +27,7 @@ find_package(GIF REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(TBB CONFIG REQUIRED) # the simulator's threads (model/kernels/executor.h)
+find_package(GDCM 3 CONFIG REQUIRED) # DICOM series (host/revolver/volume_dicom.cpp)
 
 # Project code builds warning-free; dependencies come in as system headers.
 add_library(revolver_warnings INTERFACE)

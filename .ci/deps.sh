@@ -5,6 +5,7 @@ packages=(
     build-essential cmake ninja-build pkg-config
     libsystemc-dev libglm-dev libopenexr-dev libimath-dev
     libgtest-dev nlohmann-json3-dev libpng-dev zlib1g-dev libcli11-dev libgif-dev libtbb-dev clang-format
+    libgdcm-dev libgdcm-tools # GDCM; its CMake package names the tools' binaries too
 )
 missing=()
 for p in "${packages[@]}"; do

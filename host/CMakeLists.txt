@@ -1,16 +1,19 @@
 # The host library: scenes (the top level; the volume and LUT; the camera and mode), volume
-# files (one source per format), phantoms, images.
+# files (one source per format; DICOM series through GDCM), phantoms, images.
 add_library(revolver_host STATIC revolver/phantom.cpp revolver/phantom_shepp_logan.cpp
     revolver/image_writer.cpp
     revolver/volume_io.cpp revolver/volume_file_support.cpp revolver/volume_raw.cpp
     revolver/volume_nrrd.cpp revolver/volume_nifti.cpp revolver/volume_metaimage.cpp revolver/volume_wide.cpp
+    revolver/volume_dicom.cpp
     revolver/volume_transforms.cpp revolver/scene.cpp revolver/scene_volume.cpp
     revolver/scene_camera.cpp revolver/scene_placement.cpp revolver/lut_presets.cpp revolver/lut_import.cpp
     revolver/image_compare.cpp)
 target_include_directories(revolver_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/revolver)
 target_link_libraries(revolver_host
     PUBLIC revolver_regs revolver_driver nlohmann_json::nlohmann_json
-    PRIVATE revolver_warnings OpenEXR::OpenEXR PNG::PNG ZLIB::ZLIB GIF::GIF glm::glm)
+    PRIVATE revolver_warnings OpenEXR::OpenEXR PNG::PNG ZLIB::ZLIB GIF::GIF glm::glm gdcmMSFF)
+# GDCM's imported targets carry no include folder.
+target_include_directories(revolver_host SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
 
 # The revolver program: main.cpp wires the command line; one source per subcommand group, and
 # the session, atomic outputs, reports and scene frames they share.

@@ -42,15 +42,20 @@ rv_add_test(e2e_upload_test LABEL e2e SOURCES e2e/upload_trace_test.cpp)
 rv_add_test(e2e_upload_banks_test LABEL e2e SOURCES e2e/upload_banks_test.cpp)
 rv_add_test(e2e_render_test LABEL e2e SOURCES e2e/render_test.cpp)
 rv_add_test(e2e_vp_vs_plain_test LABEL e2e SOURCES e2e/vp_vs_plain_test.cpp)
+# DICOM slices written with GDCM, as the loader reads them (tests/support/dicom_writer.h).
+add_library(rv_dicom_writer STATIC support/dicom_writer.cpp)
+target_include_directories(rv_dicom_writer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(rv_dicom_writer SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
+target_link_libraries(rv_dicom_writer PRIVATE gdcmMSFF revolver_warnings)
 rv_add_test(host_files_test LABEL host SOURCES host/volume_io_test.cpp
-    host/volume_nrrd_space_test.cpp host/volume_wide_test.cpp host/scene_placement_test.cpp host/lut_import_test.cpp
+    host/volume_nrrd_space_test.cpp host/volume_wide_test.cpp host/volume_dicom_test.cpp host/scene_placement_test.cpp host/lut_import_test.cpp
     host/scene_test.cpp
     host/compare_test.cpp host/phantom_test.cpp)
-target_link_libraries(host_files_test PRIVATE revolver_host ZLIB::ZLIB glm::glm)
+target_link_libraries(host_files_test PRIVATE revolver_host rv_dicom_writer ZLIB::ZLIB glm::glm)
 rv_add_test(host_cli_test LABEL host SOURCES host/cli_test.cpp host/cli_export_test.cpp
     host/cli_outputs_test.cpp host/cli_overrides_test.cpp host/cli_help_test.cpp
-    host/cli_volume_hints_test.cpp host/cli_presets_test.cpp)
-target_link_libraries(host_cli_test PRIVATE nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
+    host/cli_volume_hints_test.cpp host/cli_presets_test.cpp host/cli_dicom_test.cpp)
+target_link_libraries(host_cli_test PRIVATE rv_dicom_writer nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
 target_compile_definitions(host_cli_test PRIVATE RV_REVOLVER_EXE="$<TARGET_FILE:revolver>")
 add_dependencies(host_cli_test revolver)
 rv_add_test(e2e_analytic_test LABEL e2e SOURCES e2e/analytic_test.cpp)

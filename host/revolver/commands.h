@@ -80,6 +80,7 @@ struct info_options {
     std::string path;
     std::vector<uint32_t> dims;
     std::string type;
+    std::string series; // a DICOM folder's series
 };
 int run_info(const info_options& opt);
 
@@ -87,6 +88,7 @@ struct resample_options {
     std::string path, output;
     std::vector<uint32_t> dims;
     std::string type;
+    std::string series;
 };
 int run_resample(const resample_options& opt);
 

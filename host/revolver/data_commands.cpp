@@ -28,9 +28,17 @@ namespace {
 // --dims and --type describe a raw file: on a file with a header of its own they would read
 // its header as voxels.
 void refuse_raw_options_on(const std::string& command, const std::string& path,
-                           const std::vector<uint32_t>& dims, const std::string& type)
+                           const std::vector<uint32_t>& dims, const std::string& type,
+                           const std::string& series)
 {
+    const bool folder = rv::host::is_volume_folder(path);
+    if (!series.empty() && !folder)
+        throw run_error(command + ": --series chooses a DICOM series in a folder; " + path +
+                        " is a file");
     if (dims.empty() && type.empty()) return;
+    if (folder)
+        throw run_error(command + ": " + path +
+                        " is a folder (a DICOM series); --dims and --type are for raw files");
     if (const rv::host::volume_loader* loader = rv::host::loader_for(path))
         throw run_error(command + ": " + path + " is a " + loader->format +
                         " file with a header of its own; --dims and --type are for raw files");
@@ -40,7 +48,7 @@ void refuse_raw_options_on(const std::string& command, const std::string& path,
 
 int run_info(const info_options& opt)
 {
-    refuse_raw_options_on("info", opt.path, opt.dims, opt.type);
+    refuse_raw_options_on("info", opt.path, opt.dims, opt.type, opt.series);
     volume v;
     if (!opt.dims.empty() || !opt.type.empty()) {
         if (opt.dims.size() != 3 || opt.type.empty()) {
@@ -49,7 +57,9 @@ int run_info(const info_options& opt)
         v = rv::host::load_raw(opt.path, {opt.dims[0], opt.dims[1], opt.dims[2]},
                                rv::host::parse_voxel_type(opt.type));
     } else {
-        v = rv::host::load_volume_file(opt.path);
+        rv::host::volume_load_options options;
+        options.series = opt.series;
+        v = rv::host::load_volume_file(opt.path, options);
     }
     const size_t count = static_cast<size_t>(v.dims[0]) * v.dims[1] * v.dims[2];
     auto stored = [&](size_t i) { return static_cast<double>(rv::host::stored_value(v, i)); };
@@ -82,6 +92,7 @@ int run_info(const info_options& opt)
         {"note", "the orientation is reported, not applied; a voxel's world position is its "
                  "index times the spacing"},
     };
+    if (!v.series.empty()) info["series"] = v.series;
     if (v.has_directions) {
         info["space_directions"] = v.directions;
         if (!v.directions_note.empty()) info["directions_note"] = v.directions_note;
@@ -96,10 +107,11 @@ int run_resample(const resample_options& opt)
     if (!opt.dims.empty() && (opt.dims.size() != 3 || opt.type.empty())) {
         throw run_error("resample: a raw file needs --dims NX NY NZ and --type");
     }
-    refuse_raw_options_on("resample", opt.path, opt.dims, opt.type);
+    refuse_raw_options_on("resample", opt.path, opt.dims, opt.type, opt.series);
     output_set::check({opt.output});
     rv::host::volume_load_options large;
     large.max_side = 8192;
+    large.series = opt.series;
     volume v = opt.dims.empty()
                    ? rv::host::load_volume_file(opt.path, large)
                    : rv::host::load_raw(opt.path, {opt.dims.at(0), opt.dims.at(1), opt.dims.at(2)},

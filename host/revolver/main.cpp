@@ -210,23 +210,27 @@ int main(int argc, char** argv)
         "info", "Print what a volume file holds: dims, type, spacing, value range, histogram");
     info->add_option("volume", io.path,
                      "Volume file (" + rv::host::volume_extension_list() +
-                         ", or raw with --dims and --type)")
+                         ", a folder of DICOM files, or raw with --dims and --type)")
         ->required()
-        ->check(CLI::ExistingFile);
+        ->check(CLI::ExistingPath);
     info->add_option("--dims", io.dims, "Raw files: NX NY NZ")->expected(3);
     info->add_option("--type", io.type, "Raw files: voxel type")
         ->check(CLI::IsMember({"uint8", "uint16", "int16"}));
+    info->add_option(
+        "--series", io.series,
+        "DICOM folders: the series' Series Instance UID (needed when it holds several)");
 
     resample_options rs;
     CLI::App* resample = app.add_subcommand(
         "resample", "Halve a volume (2 x 2 x 2 means) until every side fits 512; writes NRRD");
-    resample->add_option("volume", rs.path, "Volume file (as for info)")
+    resample->add_option("volume", rs.path, "Volume file or DICOM folder (as for info)")
         ->required()
-        ->check(CLI::ExistingFile);
+        ->check(CLI::ExistingPath);
     resample->add_option("-o,--output", rs.output, "Output NRRD file")->required();
     resample->add_option("--dims", rs.dims, "Raw files: NX NY NZ")->expected(3);
     resample->add_option("--type", rs.type, "Raw files: voxel type")
         ->check(CLI::IsMember({"uint8", "uint16", "int16"}));
+    resample->add_option("--series", rs.series, "DICOM folders: the series (as for info)");
 
     orbit_options ob;
     CLI::App* orbit = app.add_subcommand(

@@ -42,9 +42,11 @@ struct camera_placement {
 struct scene {
     std::string name;
     // Volume: a file (raw or NRRD) or a generated phantom.
-    // raw: dims and type from the scene; nrrd: any file with a header (NRRD, NIfTI, MetaImage).
+    // raw: dims and type from the scene; nrrd: any file with a header (NRRD, NIfTI, MetaImage)
+    // or a folder of DICOM files.
     enum class source { raw, nrrd, phantom } volume_source = source::phantom;
     std::string volume_path;          // resolved against the scene file's folder
+    std::string series;               // a DICOM folder's series, by Series Instance UID
     std::array<uint32_t, 3> dims{};   // raw and phantom
     voxel_type type = voxel_type::u8; // raw
     std::string phantom;              // "shepp-logan"

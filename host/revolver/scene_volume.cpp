@@ -17,7 +17,7 @@ namespace scene_detail {
 
 void read_volume(const reader& r, const std::string& base_dir, scene& s)
 {
-    r.allow({"file", "dims", "type", "phantom", "spacing", "window"});
+    r.allow({"file", "dims", "type", "phantom", "spacing", "window", "series"});
     if (r.has("window")) {
         const nlohmann::json& w = r.at("window");
         if (w.is_string() && w.get<std::string>() == "auto") {
@@ -52,6 +52,18 @@ void read_volume(const reader& r, const std::string& base_dir, scene& s)
     s.volume_path = p.lexically_normal().string();
     std::string name = p.filename().string();
     std::transform(name.begin(), name.end(), name.begin(), ::tolower);
+    const bool folder = is_volume_folder(s.volume_path);
+    if (r.has("series")) {
+        if (!folder)
+            r.fail("chooses a DICOM series in a folder; \"file\" is not a folder", "series");
+        s.series = r.text("series");
+    }
+    if (folder) {
+        s.volume_source = scene::source::nrrd; // a DICOM series: its files give dims and type
+        if (r.has("dims") || r.has("type"))
+            r.fail("a DICOM series' files give dims and type; remove them here");
+        return;
+    }
     if (loader_for(name) != nullptr) {
         s.volume_source = scene::source::nrrd; // a file whose header gives dims and type
         if (r.has("dims") || r.has("type"))
@@ -149,7 +161,11 @@ static volume load_unwindowed(const scene& s)
 {
     switch (s.volume_source) {
     case scene::source::raw: return load_raw(s.volume_path, s.dims, s.type);
-    case scene::source::nrrd: return load_volume_file(s.volume_path);
+    case scene::source::nrrd: {
+        volume_load_options options;
+        options.series = s.series;
+        return load_volume_file(s.volume_path, options);
+    }
     case scene::source::phantom: break;
     }
     volume v;

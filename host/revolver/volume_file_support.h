@@ -41,6 +41,16 @@ const char* wide_name(wide_type t);
 volume from_wide_bytes(const std::string& what, const std::array<uint32_t, 3>& dims, wide_type t,
                        bool swap, const std::vector<uint8_t>& data,
                        const volume_load_options& options);
+// Values in the data's units (finite, dims already checked) mapped from their range onto 16 bits;
+// stored_from names what they were. `what` names the source in errors.
+volume from_values(const std::string& what, const std::array<uint32_t, 3>& dims,
+                   const std::vector<double>& x, const char* stored_from);
+
+// Axis i steps by directions[i] in the file's space: the spacing becomes each one's length, and
+// the volume keeps them for info, with a note when an axis is not along the space's axes or two
+// are not orthogonal (the machine renders in index space: the picture is the scan's, unrotated).
+// NRRD's space directions and DICOM's orientation and positions.
+void set_directions(volume& v, const std::array<std::array<double, 3>, 3>& directions);
 
 // Without leading and trailing white space.
 std::string trim(const std::string& s);

@@ -4,6 +4,7 @@
 #include "volume_io.h"
 
 #include <algorithm>
+#include <filesystem>
 
 #include "volume_file_support.h"
 
@@ -100,11 +101,18 @@ std::string volume_extension_list()
     return list;
 }
 
+bool is_volume_folder(const std::string& path)
+{
+    std::error_code ec;
+    return std::filesystem::is_directory(path, ec);
+}
+
 volume load_volume_file(const std::string& path, const volume_load_options& options)
 {
+    if (is_volume_folder(path)) return load_dicom_series(path, options);
     if (const volume_loader* loader = loader_for(path)) return loader->load(path, options);
     throw volume_error(path + ": unknown volume format (" + volume_extension_list() +
-                       "; raw files need \"dims\" and \"type\")");
+                       ", or a folder of DICOM files; raw files need \"dims\" and \"type\")");
 }
 
 } // namespace rv::host

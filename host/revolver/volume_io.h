@@ -46,6 +46,7 @@ struct volume {
     std::array<std::array<double, 3>, 3> directions{};
     std::string directions_note;
     std::string stored_from; // a wider file type mapped onto 16 bits, if any
+    std::string series;      // a DICOM series' Series Instance UID
 };
 
 constexpr uint32_t k_max_side = 512; // the VMU has 512 nodes (s.4.2.2)
@@ -54,6 +55,8 @@ constexpr uint32_t k_max_side = 512; // the VMU has 512 nodes (s.4.2.2)
 struct volume_load_options {
     // The largest side; above the node count only to read a volume for halving (resample).
     uint32_t max_side = k_max_side;
+    // A DICOM folder's series, by Series Instance UID; empty: the folder must hold one.
+    std::string series;
 };
 
 // Voxel i's stored value (the machine's 8 or 16 bits, little-endian).
@@ -95,6 +98,11 @@ volume load_nifti(const std::string& path, const volume_load_options& options = 
 // raw or zlib-compressed (volume_metaimage.cpp).
 volume load_metaimage(const std::string& path, const volume_load_options& options = {});
 
+// A folder of DICOM files, one series of single-frame slices (volume_dicom.cpp, with GDCM).
+volume load_dicom_series(const std::string& folder, const volume_load_options& options = {});
+// Whether a volume path names a folder (a DICOM series) rather than a file.
+bool is_volume_folder(const std::string& path);
+
 // A format whose header gives dims and type, and the file name endings that select it.
 struct volume_loader {
     const char* format;                  // as volume::format says it
@@ -107,8 +115,8 @@ const std::vector<volume_loader>& volume_loaders();
 const volume_loader* loader_for(const std::string& path);
 // Every loader's extensions: ".nrrd, .nhdr, .nii, .nii.gz, .hdr, .mha, .mhd".
 std::string volume_extension_list();
-// By the file name's extension (loader_for); anything else is an error (raw files need dims and
-// type: load_raw).
+// A folder as a DICOM series, a file by its name's extension (loader_for); anything else is an
+// error (raw files need dims and type: load_raw).
 volume load_volume_file(const std::string& path, const volume_load_options& options = {});
 
 // Checks dims (1..options.max_side each) and converts file-order voxels of `type` (little-endian

@@ -20,6 +20,7 @@ namespace rv::host {
 using detail::file_bytes_of;
 using detail::gunzip;
 using detail::read_all;
+using detail::set_directions;
 using detail::trim;
 using detail::voxel_count;
 
@@ -88,28 +89,7 @@ void read_space_directions(const std::string& path, const std::string& text, vol
     }
     std::string rest;
     if (s >> rest) throw volume_error(what + " has more than three vectors");
-    bool aligned = true, orthogonal = true;
-    for (int i = 0; i < 3; ++i) {
-        const auto& d = v.directions[i];
-        v.spacing[i] = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-        for (int j = 0; j < 3; ++j) {
-            if (j != i && std::fabs(d[j]) > 1e-6 * v.spacing[i]) aligned = false;
-            if (j <= i) continue;
-            const auto& e = v.directions[j];
-            const double dot = d[0] * e[0] + d[1] * e[1] + d[2] * e[2];
-            if (std::fabs(dot) >
-                1e-6 * v.spacing[i] * (std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2])))
-                orthogonal = false;
-        }
-    }
-    v.has_directions = true;
-    if (!orthogonal)
-        v.directions_note = "the axes are not orthogonal (a sheared grid): rendered as if they "
-                            "were, each with its length as the spacing";
-    else if (!aligned)
-        v.directions_note = "the axes are not along the space's (a rotated or oblique scan): "
-                            "rendered in the file's index order, each with its length as the "
-                            "spacing, not rotated into the space";
+    set_directions(v, v.directions);
 }
 
 } // namespace

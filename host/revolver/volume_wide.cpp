@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Voxel types wider than the machine's 16 bits, or int8 (volume_file_support.h): read as numbers,
 // mapped linearly from their range onto 16 bits, with the slope and intercept keeping the data's
-// own units. NIfTI, NRRD and MetaImage use the same reading.
+// own units. NIfTI, NRRD, MetaImage and DICOM use the same reading. Also the axes' directions
+// (NRRD's space directions, DICOM's orientation) as spacing and a note.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -85,6 +86,13 @@ volume from_wide_bytes(const std::string& what, const std::array<uint32_t, 3>& d
         if (!std::isfinite(x[i]))
             throw volume_error(what + ": voxel " + std::to_string(i) + " is not a finite number");
     }
+    return from_values(what, dims, x, wide_name(t));
+}
+
+volume from_values(const std::string& what, const std::array<uint32_t, 3>& dims,
+                   const std::vector<double>& x, const char* stored_from)
+{
+    const size_t count = x.size();
     const double lo = *std::min_element(x.begin(), x.end()),
                  hi = *std::max_element(x.begin(), x.end());
     if (!std::isfinite(hi - lo))
@@ -103,8 +111,36 @@ volume from_wide_bytes(const std::string& what, const std::array<uint32_t, 3>& d
     }
     v.slope = step;
     v.intercept = lo;
-    v.stored_from = wide_name(t);
+    v.stored_from = stored_from;
     return v;
+}
+
+void set_directions(volume& v, const std::array<std::array<double, 3>, 3>& directions)
+{
+    v.directions = directions;
+    bool aligned = true, orthogonal = true;
+    for (int i = 0; i < 3; ++i) {
+        const auto& d = v.directions[i];
+        v.spacing[i] = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        for (int j = 0; j < 3; ++j) {
+            if (j != i && std::fabs(d[j]) > 1e-6 * v.spacing[i]) aligned = false;
+            if (j <= i) continue;
+            const auto& e = v.directions[j];
+            const double dot = d[0] * e[0] + d[1] * e[1] + d[2] * e[2];
+            if (std::fabs(dot) >
+                1e-6 * v.spacing[i] * (std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2])))
+                orthogonal = false;
+        }
+    }
+    v.has_directions = true;
+    v.directions_note.clear();
+    if (!orthogonal)
+        v.directions_note = "the axes are not orthogonal (a sheared grid): rendered as if they "
+                            "were, each with its length as the spacing";
+    else if (!aligned)
+        v.directions_note = "the axes are not along the space's (a rotated or oblique scan): "
+                            "rendered in the file's index order, each with its length as the "
+                            "spacing, not rotated into the space";
 }
 
 } // namespace rv::host::detail
