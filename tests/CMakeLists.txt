@@ -48,7 +48,7 @@ target_include_directories(rv_dicom_writer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(rv_dicom_writer SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
 target_link_libraries(rv_dicom_writer PRIVATE gdcmMSFF revolver_warnings)
 rv_add_test(host_files_test LABEL host SOURCES host/volume_io_test.cpp
-    host/volume_nrrd_space_test.cpp host/volume_wide_test.cpp host/volume_dicom_test.cpp host/scene_placement_test.cpp host/lut_import_test.cpp
+    host/volume_nrrd_space_test.cpp host/volume_wide_test.cpp host/volume_dicom_test.cpp host/scene_shading_test.cpp host/scene_placement_test.cpp host/lut_import_test.cpp
     host/scene_test.cpp
     host/compare_test.cpp host/phantom_test.cpp)
 target_link_libraries(host_files_test PRIVATE revolver_host rv_dicom_writer ZLIB::ZLIB glm::glm)
@@ -61,6 +61,8 @@ add_dependencies(host_cli_test revolver)
 rv_add_test(e2e_analytic_test LABEL e2e SOURCES e2e/analytic_test.cpp)
 rv_add_test(model_compositing_test LABEL model SOURCES model/compositing_test.cpp)
 rv_add_test(e2e_shading_test LABEL e2e SOURCES e2e/shading_test.cpp)
+rv_add_test(e2e_gradient_shading_test LABEL e2e SOURCES e2e/gradient_shading_test.cpp)
+target_link_libraries(e2e_gradient_shading_test PRIVATE revolver_reference)
 # The C example runs end to end through the driver (it exits non-zero on any driver error).
 add_test(NAME Example.OwnScMain COMMAND own_sc_main)
 set_tests_properties(Example.OwnScMain PROPERTIES LABELS host TIMEOUT 120

@@ -28,7 +28,8 @@ uint32_t rv_render_mode_word(const rv_mode *mode, rv_projection projection)
            ((mode->count_bank_loads ? 1u : 0u) << RV_MODE_ACCOUNT_SHIFT) |
            ((mode->opacity_correction ? 1u : 0u) << RV_MODE_OPACITY_CORRECT_SHIFT) |
            ((uint32_t)mode->precision << RV_MODE_PRECISION_SHIFT) |
-           ((mode->raytrace ? 1u : 0u) << RV_MODE_RAYTRACE_SHIFT);
+           ((mode->raytrace ? 1u : 0u) << RV_MODE_RAYTRACE_SHIFT) |
+           ((mode->gradient_shading ? 1u : 0u) << RV_MODE_GRADIENT_SHIFT);
 }
 
 /* Why ray tracing refuses each RENDER_MODE field of RV_MODE_RAYTRACE_EXCLUDES, in the order
@@ -49,6 +50,7 @@ static const struct {
     {RV_MODE_ACCOUNT_MASK, "count_bank_loads",
      "ray tracing runs on the machine's own memory and sampling: no bank-load counting"},
     {RV_MODE_PRECISION_MASK, "precision", "ray tracing composites in float"},
+    {RV_MODE_GRADIENT_MASK, "gradient_shading", "ray tracing does no shading (s.4.1)"},
 };
 
 static bool is_bit(int value)
@@ -88,6 +90,7 @@ static rv_status first_problem(const rv_mode *m, const rv_section *section, cons
              m->precision == RV_PRECISION_FIXED12 || m->precision == RV_PRECISION_FIXED16,
          "precision", "must be RV_PRECISION_FLOAT, _FIXED8, _FIXED12 or _FIXED16"},
         {is_bit(m->raytrace), "raytrace", "must be 0 or 1"},
+        {is_bit(m->gradient_shading), "gradient_shading", "must be 0 or 1"},
     };
     for (size_t i = 0; i < sizeof values / sizeof values[0]; ++i) {
         if (!values[i].ok) {
@@ -117,7 +120,36 @@ static rv_status first_problem(const rv_mode *m, const rv_section *section, cons
             return RV_ERR_UNSUPPORTED;
         }
     }
-    if (m->depth_gradient_shading) {
+    if (m->gradient_shading) {
+        if (m->depth_gradient_shading) {
+            *field = "gradient_shading";
+            *reason = "one shading at a time: depth-gradient or gradient";
+            return RV_ERR_UNSUPPORTED;
+        }
+        if (m->sampling != RV_SAMPLING_PRINCIPAL) {
+            *field = "gradient_shading";
+            *reason = "the gradient is read around a slice's point: principal-axis sampling only";
+            return RV_ERR_UNSUPPORTED;
+        }
+        if (!isfinite(m->shading_specular) || m->shading_specular < 0.0f) {
+            *field = "shading_specular";
+            *reason = "with gradient shading, must be finite and >= 0";
+            return RV_ERR_BAD_VALUE;
+        }
+        if (!isfinite(m->shading_shininess) || m->shading_shininess < 1.0f) {
+            *field = "shading_shininess";
+            *reason = "with gradient shading, must be finite and >= 1";
+            return RV_ERR_BAD_VALUE;
+        }
+        for (int i = 0; i < 3; ++i) {
+            if (!isfinite(m->light[i])) {
+                *field = "light";
+                *reason = "with gradient shading, must be finite (0, 0, 0: a headlight)";
+                return RV_ERR_BAD_VALUE;
+            }
+        }
+    }
+    if (m->depth_gradient_shading || m->gradient_shading) {
         if (!isfinite(m->shading_ambient) || m->shading_ambient < 0.0f) {
             *field = "shading_ambient";
             *reason = "with shading, must be finite and >= 0";
@@ -168,7 +200,18 @@ rv_status rv_set_mode(rv_device *dev, const rv_mode *mode)
     }
     rv_mode previous = dev->mode;
     dev->mode = *mode;
-    if (mode->depth_gradient_shading &&
+    if (mode->gradient_shading &&
+        ((st = rv_reg_write(dev, RV_SCU_SHADE_SPECULAR, rv_f32_bits(mode->shading_specular))) !=
+             RV_OK ||
+         (st = rv_reg_write(dev, RV_SCU_SHADE_SHININESS, rv_f32_bits(mode->shading_shininess))) !=
+             RV_OK ||
+         (st = rv_reg_write(dev, RV_SCU_LIGHT_X, rv_f32_bits(mode->light[0]))) != RV_OK ||
+         (st = rv_reg_write(dev, RV_SCU_LIGHT_Y, rv_f32_bits(mode->light[1]))) != RV_OK ||
+         (st = rv_reg_write(dev, RV_SCU_LIGHT_Z, rv_f32_bits(mode->light[2]))) != RV_OK)) {
+        dev->mode = previous;
+        return st;
+    }
+    if ((mode->depth_gradient_shading || mode->gradient_shading) &&
         ((st = rv_reg_write(dev, RV_SCU_SHADE_AMBIENT, rv_f32_bits(mode->shading_ambient))) !=
              RV_OK ||
          (st = rv_reg_write(dev, RV_SCU_SHADE_DIFFUSE, rv_f32_bits(mode->shading_diffuse))) !=

@@ -52,6 +52,22 @@ nlohmann::json simulator_report(const rv_vp_stats& stats)
             {"computed_samples", stats.computed_samples}};
 }
 
+// The gradient-shading what-if's terms and its cost: the machine cycles per ray, with the
+// stalls its extra reads cause (docs/design.md, "Gradient shading"); false when off.
+static nlohmann::json gradient_report(const rv_mode& m, const rv_frame_info& info)
+{
+    if (!m.gradient_shading) return false;
+    const bool headlight = m.light[0] == 0 && m.light[1] == 0 && m.light[2] == 0;
+    return {{"ambient", m.shading_ambient},
+            {"diffuse", m.shading_diffuse},
+            {"specular", m.shading_specular},
+            {"shininess", m.shading_shininess},
+            {"light", headlight ? nlohmann::json("headlight")
+                                : nlohmann::json{m.light[0], m.light[1], m.light[2]}},
+            {"cycles_per_ray",
+             info.rays ? static_cast<double>(info.rays + info.stall_cycles) / info.rays : 0.0}};
+}
+
 nlohmann::json render_report(const loaded_scene& l, const rv_frame_info& info,
                              const render_figures& figures)
 {
@@ -63,6 +79,7 @@ nlohmann::json render_report(const loaded_scene& l, const rv_frame_info& info,
         {"projection", l.s.projection},
         {"lut_index", l.s.index_name},
         {"depth_gradient_shading", l.s.mode.depth_gradient_shading != 0},
+        {"gradient_shading", gradient_report(l.s.mode, info)},
         {"volume",
          {{"dims", l.v.dims},
           {"type", rv::host::voxel_type_name(l.v.file_type)},

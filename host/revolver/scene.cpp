@@ -50,8 +50,25 @@ scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const 
     s.mode.lut_index = *value_of(k_lut_index_names, s.index_name);
     if (top.has("shading")) {
         const reader sh = top.child("shading");
-        sh.allow({"depth_gradient", "ambient", "diffuse"});
+        sh.allow(
+            {"depth_gradient", "gradient", "ambient", "diffuse", "specular", "shininess", "light"});
         s.mode.depth_gradient_shading = sh.boolean("depth_gradient", false) ? 1 : 0;
+        s.mode.gradient_shading = sh.boolean("gradient", false) ? 1 : 0;
+        if (!s.mode.gradient_shading) {
+            for (const char* key : {"specular", "shininess", "light"})
+                if (sh.has(key)) sh.fail("is a term of gradient shading (\"gradient\": true)", key);
+        }
+        const double specular = sh.number("specular", 0.2), shininess = sh.number("shininess", 20);
+        if (specular < 0) sh.fail("must be >= 0", "specular");
+        if (!(shininess >= 1)) sh.fail("must be >= 1", "shininess");
+        s.mode.shading_specular = static_cast<float>(specular);
+        s.mode.shading_shininess = static_cast<float>(shininess);
+        if (sh.has("light") && !(sh.at("light").is_string() && sh.text("light") == "headlight")) {
+            const auto l = sh.vec3("light");
+            for (int i = 0; i < 3; ++i) s.mode.light[i] = static_cast<float>(l[i]);
+            if (l[0] == 0 && l[1] == 0 && l[2] == 0)
+                sh.fail("a direction towards the light, not (0, 0, 0) (or \"headlight\")", "light");
+        }
         const double ambient = sh.number("ambient", 0.3), diffuse = sh.number("diffuse", 0.7);
         if (ambient < 0) sh.fail("must be >= 0", "ambient");
         if (diffuse < 0) sh.fail("must be >= 0", "diffuse");

@@ -87,6 +87,51 @@ inline float shade_factor(const surface_point* const window[3][3], float ambient
     return ambient + diffuse * static_cast<float>(cos_angle);
 }
 
+// ---------------------------------------------------------------------------------------------
+// Gradient (Phong) shading, a what-if unit (docs/design.md, "Gradient shading"): each sample's
+// leaf is shaded by the volume's gradient there, g = central differences of the sampled field
+// one voxel either side along each axis (per voxel index), before the tree composites it.
+// Two-sided, with a halfway vector (Blinn-Phong): with n = g / |g| in world space, l the
+// direction to the light and v the direction to the eye,
+//   K' = K (ambient + diffuse |n . l|) + specular |n . h|^shininess (1 - alpha),
+// h = (l + v) / |l + v|; alpha (the transparency) is unchanged. The highlight is weighted by the
+// sample's opacity so that a clear sample stays clear. A zero gradient (a flat region) has no
+// surface: K' = K (ambient + diffuse), no highlight.
+// ---------------------------------------------------------------------------------------------
+struct gradient_light {
+    float ambient = 0.3f, diffuse = 0.7f, specular = 0.2f, shininess = 20.0f;
+    float light[3] = {0.0f, 0.0f, 0.0f}; // towards the light, world space; 0: a headlight
+    double spacing[3] = {1.0, 1.0, 1.0}; // world units per voxel
+};
+
+// `g` the gradient per voxel index (x, y, z), `direction` the ray's in voxel-index space.
+inline ka gradient_shade(const gradient_light& p, const float g[3], const vec3& direction,
+                         const ka& leaf)
+{
+    // d/dworld = d/dindex / spacing; a direction's world components are index ones x spacing.
+    const vec3 n{g[0] / p.spacing[0], g[1] / p.spacing[1], g[2] / p.spacing[2]};
+    const double n_len = glm::length(n);
+    if (!(n_len > 0.0) || !std::isfinite(n_len)) {
+        const float f = p.ambient + p.diffuse;
+        return ka{leaf.r * f, leaf.g * f, leaf.b * f, leaf.alpha};
+    }
+    const vec3 to_eye = -glm::normalize(
+        vec3{direction.x * p.spacing[0], direction.y * p.spacing[1], direction.z * p.spacing[2]});
+    const vec3 light{p.light[0], p.light[1], p.light[2]};
+    const bool headlight = light.x == 0.0 && light.y == 0.0 && light.z == 0.0;
+    const vec3 to_light = headlight ? to_eye : glm::normalize(light);
+    const vec3 unit_n = n / n_len;
+    const double diffuse = std::fabs(glm::dot(unit_n, to_light));
+    const vec3 half = to_light + to_eye;
+    const double half_len = glm::length(half);
+    const double facing = half_len > 0.0 ? std::fabs(glm::dot(unit_n, half)) / half_len : 0.0;
+    const float f = p.ambient + p.diffuse * static_cast<float>(diffuse);
+    const float highlight = p.specular *
+                            static_cast<float>(std::pow(facing, static_cast<double>(p.shininess))) *
+                            (1.0f - leaf.alpha);
+    return ka{leaf.r * f + highlight, leaf.g * f + highlight, leaf.b * f + highlight, leaf.alpha};
+}
+
 // The pixel (s.4.1, docs/design.md): RGB = factor K + A background, alpha = 1 - A.
 inline void pixel_of(const ka& p, float factor, const float background[3], float out[4])
 {

@@ -45,6 +45,20 @@ uint32_t scu::render_error() const
         return RV_SCU_ERR_UNSUPPORTED;
     }
     const bool raytrace = (mode & RV_MODE_RAYTRACE_MASK) != 0;
+    // Gradient shading reads around a slice's point (principal-axis sampling), and one shading
+    // at a time; its terms as the driver checks them (rv_check_mode).
+    if ((mode & RV_MODE_GRADIENT_MASK) != 0) {
+        auto f = [this](uint32_t offset) { return bits_to_float(m_regs.get(offset)); };
+        if ((mode & (RV_MODE_SAMPLING_MASK | RV_MODE_SHADING_MASK)) != 0)
+            return RV_SCU_ERR_UNSUPPORTED;
+        bool finite = true;
+        for (uint32_t r : {RV_SCU_SHADE_AMBIENT, RV_SCU_SHADE_DIFFUSE, RV_SCU_SHADE_SPECULAR,
+                           RV_SCU_SHADE_SHININESS, RV_SCU_LIGHT_X, RV_SCU_LIGHT_Y, RV_SCU_LIGHT_Z})
+            finite = finite && std::isfinite(f(r));
+        if (!finite || !(f(RV_SCU_SHADE_AMBIENT) >= 0.0f) || !(f(RV_SCU_SHADE_DIFFUSE) >= 0.0f) ||
+            !(f(RV_SCU_SHADE_SPECULAR) >= 0.0f) || !(f(RV_SCU_SHADE_SHININESS) >= 1.0f))
+            return RV_SCU_ERR_BAD_VIEW;
+    }
     // Ray tracing reads the crossed voxel and its 4 neighbours (s.4.2.2 (3)) of the machine's
     // own memory and sampling, composites in float and does no shading (s.4.1).
     if (raytrace && ((mode & RV_MODE_RAYTRACE_EXCLUDES) != 0 ||
@@ -83,6 +97,7 @@ bool scu::pass_parameters(uint32_t cycle_ps)
     const uint32_t mode = reg(RV_SCU_RENDER_MODE);
     const bool shaded = (mode & RV_MODE_SHADING_MASK) != 0;
     const bool raytrace = (mode & RV_MODE_RAYTRACE_MASK) != 0;
+    const bool gradient = (mode & RV_MODE_GRADIENT_MASK) != 0;
     const uint32_t section = reg(RV_SCU_SECTION_CTRL);
     const uint32_t lut_mode = (mode & RV_LUT_MODE_FIELDS) |
                               ((section & RV_SECTION_OVER_VOLUME) ? RV_LUT_MODE_SECTION_OVER : 0u);
@@ -92,6 +107,13 @@ bool scu::pass_parameters(uint32_t cycle_ps)
            internal_write32s(RV_BEAM_BASE + RV_BEAM_MODE,
                              {mode & RV_BEAM_MODE_FIELDS, reg(RV_SCU_RT_DELTA), cycle_ps}) &&
            internal_write32s(RV_LUT_BASE + RV_LUT_MODE, {lut_mode, cycle_ps}) &&
+           // Gradient shading's terms, light and spacing only when it is on.
+           (!gradient || internal_write32s(RV_LUT_BASE + RV_LUT_SHADE_AMBIENT,
+                                           {reg(RV_SCU_SHADE_AMBIENT), reg(RV_SCU_SHADE_DIFFUSE),
+                                            reg(RV_SCU_SHADE_SPECULAR), reg(RV_SCU_SHADE_SHININESS),
+                                            reg(RV_SCU_LIGHT_X), reg(RV_SCU_LIGHT_Y),
+                                            reg(RV_SCU_LIGHT_Z), reg(RV_SCU_SPACING_X),
+                                            reg(RV_SCU_SPACING_Y), reg(RV_SCU_SPACING_Z)})) &&
            // The depth channel is composited only when the shading stage needs it.
            internal_write32s(
                RV_VCP_BASE + RV_VCP_CTRL,

@@ -60,6 +60,16 @@ void classify_dense(const lut_config& c, const lut_table& table, ray_batch& batc
     }
 }
 
+// The gradient-shading what-if: every leaf shaded by its sample's gradient (after the opacity
+// correction, which changes only the transparency the highlight is weighted by).
+void shade_leaves(const lut_config& c, ray_batch& batch, const ray_record& ray)
+{
+    eq::ka* leaf = batch.leaves.data() + ray.first_value;
+    const std::array<float, 3>* g = batch.gradients.data() + ray.first_value;
+    for (int j = 0; j < ray.slices.count; ++j)
+        leaf[j] = eq::gradient_shade(c.light, g[j].data(), ray.geom.direction, leaf[j]);
+}
+
 // eq::lut_lookup's colour and transparency (not the refractive index), the transparency first:
 // false, with nothing else computed, when it is exactly 1.
 inline bool lookup_visible(const lut_table& t, float index, eq::lut_entry& e)
@@ -141,7 +151,8 @@ void lut_classify(const lut_config& c, const lut_table& table, ray_batch& batch,
         batch.section_leaves[r] =
             eq::section_leaf(table.lookup(batch.section_values[r]), c.section_over);
     }
-    batch.compact = c.compact && !c.raytrace;
+    const bool shaded = c.gradient && !c.raytrace && batch.gradients.size() == batch.values.size();
+    batch.compact = c.compact && !c.raytrace && !c.gradient;
     if (c.raytrace) {
         batch.refraction.resize(batch.values.size());
         batch.candidates.assign(batch.values.size(), 0);
@@ -160,6 +171,7 @@ void lut_classify(const lut_config& c, const lut_table& table, ray_batch& batch,
                 classify_compact(c, table, batch, ray);
             else
                 classify_dense(c, table, batch, ray);
+            if (shaded) shade_leaves(c, batch, ray);
         }
     });
 }

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 
+#include "common/shading.h"
 #include "kernels/executor.h"
 #include "kernels/ray_batch.h"
 
@@ -20,6 +21,10 @@ struct lut_config {
     bool section_over = false;    // the section's leaf keeps the table's opacity
     bool raytrace = false;
     float rt_delta = 0.0f; // ray tracing: the surface-candidate threshold
+    // The gradient-shading what-if: each leaf shaded by its sample's gradient (ray_batch::
+    // gradients) with these terms (eq::gradient_shade); every leaf is kept (no compact).
+    bool gradient = false;
+    eq::gradient_light light;
     // The simulator's acceleration (docs/design.md, "Simulation speed"): keep only the leaves
     // that are not exactly clear (ray_batch::compact). Exact only for a clean table
     // (kernel::table_summary::clean); never with ray tracing, whose tree reads leaves by sample.

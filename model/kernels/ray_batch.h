@@ -8,6 +8,7 @@
 #ifndef RV_MODEL_KERNELS_RAY_BATCH_H
 #define RV_MODEL_KERNELS_RAY_BATCH_H
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -56,6 +57,8 @@ struct ray_batch {
     std::vector<float> values;
     std::vector<float> parallel_values;
     std::vector<float> section_values;
+    // VMU, gradient shading: each sample's gradient (x, y, z per voxel index), as values.
+    std::vector<std::array<float, 3>> gradients;
     // The simulator's acceleration (not the machine's): with `spans` the VMU computed only the
     // samples of each ray's spans; the others cannot change the image (their leaves are clear).
     bool spans_valid = false;

@@ -14,6 +14,7 @@
 #include <type_traits>
 
 #include "kernels/executor.h"
+#include "kernels/gradient_kernel.h"
 #include "kernels/occupancy.h"
 #include "kernels/ray_batch.h"
 #include "kernels/slice_walk.h"
@@ -28,6 +29,8 @@ struct vmu_config {
     uint32_t memory = RV_MODE_MEMORY_TRIPLE; // the what-if memory organisation (s.6.1)
     bool account = false; // count bank loads even for the machine's own organisation
     bool raytrace = false;
+    bool gradient =
+        false; // the gradient-shading what-if: each sample's gradient, its reads counted
     float rt_delta = 0.0f; // ray tracing: the surface threshold (s.5.1)
     // Ray tracing: read every sample of all 5 rays (the plain renderer's oracle reading) instead
     // of only what can change the result.
@@ -337,7 +340,11 @@ void vmu_read(const vmu_config& c, const Banks& banks, bank_load& load, unsigned
     // The machine itself (triple banks, principal-axis sampling) cannot conflict: every sample
     // is on another slice, so in another node. Only the what-ifs are accounted, unless ACCOUNT
     // asks to count (and so show) it.
-    const bool accounted = c.memory != RV_MODE_MEMORY_TRIPLE || c.account;
+    const bool accounted = c.memory != RV_MODE_MEMORY_TRIPLE || c.account || c.gradient;
+    if (c.gradient)
+        batch.gradients.resize(batch.values.size());
+    else
+        batch.gradients.clear();
     bool any_equal_step = false;
     for (const ray_record& ray : batch.rays) any_equal_step |= ray.slices.equal_step;
     if (!accounted && !any_equal_step) {
@@ -372,11 +379,16 @@ void vmu_read(const vmu_config& c, const Banks& banks, bank_load& load, unsigned
         auto log = [&](const uint32_t voxel[3]) {
             load.add(bank_of(c.memory, s.axis, voxel, bank_count));
         };
+        const uint32_t dims[3] = {banks.dim(0), banks.dim(1), banks.dim(2)};
         for (int j = 0; j < s.count; ++j) {
             out[j] = s.equal_step
                          ? detail::point_read(banks, ray, eq::sample_point(ray.geom, s, j),
                                               c.continuous, log)
                          : detail::slice_read(banks, ray, s.first + j * s.step, c.continuous, log);
+            if (c.gradient) // principal-axis sampling only (rv_check_mode)
+                batch.gradients[ray.first_value + j] =
+                    gradient_at(detail::logged_fetch(banks, s, log), ray, s.first + j * s.step,
+                                dims, c.continuous);
         }
         batch.stall_cycles += load.finish(capacity, batch.conflicts) - 1;
     }

@@ -31,7 +31,13 @@ settings settings_from(const rv_view& view, const rv_mode& mode, const float spa
     s.ambient = mode.shading_ambient;
     s.diffuse = mode.shading_diffuse;
     s.raytrace = mode.raytrace != 0;
-    for (int i = 0; i < 3; ++i) s.background[i] = view.background[i];
+    s.gradient = mode.gradient_shading != 0;
+    s.specular = mode.shading_specular;
+    s.shininess = mode.shading_shininess;
+    for (int i = 0; i < 3; ++i) {
+        s.background[i] = view.background[i];
+        s.light[i] = mode.light[i];
+    }
     return s;
 }
 
@@ -141,6 +147,16 @@ stage_configs configs_of(const volume_view& volume, const settings& s)
     c.lut.section_over = s.section_over;
     c.lut.raytrace = s.raytrace;
     c.lut.rt_delta = s.rt.delta;
+    c.vmu.gradient = c.lut.gradient = s.gradient;
+    c.lut.light.ambient = s.ambient;
+    c.lut.light.diffuse = s.diffuse;
+    c.lut.light.specular = s.specular;
+    c.lut.light.shininess = s.shininess;
+    for (int i = 0; i < 3; ++i) {
+        c.lut.light.light[i] = s.light[i];
+        // as the LUT's SPACING registers hold it: float32
+        c.lut.light.spacing[i] = static_cast<float>(s.spacing[i]);
+    }
     c.vcp.depth = s.depth_gradient;
     c.vcp.fixed_bits = s.fixed_bits;
     c.vcp.raytrace = s.raytrace;

@@ -11,6 +11,7 @@
 
 #include "common/equations.h"
 #include "common/raytrace.h"
+#include "common/shading.h"
 #include "common/simulation.h"
 #include "common/volume_view.h"
 #include "revolver/revolver.h"
@@ -32,6 +33,10 @@ struct settings {
     eq::plane section{{0, 0, 0}, {0, 0, 1}};
     unsigned fixed_bits = 0; // 0: float
     float ambient = 0.0f, diffuse = 0.0f;
+    // The gradient-shading what-if (rv_mode.gradient_shading): its terms and light; the
+    // spacing is the settings' own.
+    bool gradient = false;
+    float specular = 0.0f, shininess = 1.0f, light[3] = {0.0f, 0.0f, 0.0f};
     float background[3] = {0.0f, 0.0f, 0.0f};
     bool raytrace = false; // as rv_mode.raytrace, with the parameters of rv_set_raytrace
     rt::params rt;

@@ -30,6 +30,15 @@ settings settings_from(const rv_view& view, const rv_mode& mode, double step,
     s.step = step;
     for (int i = 0; i < 3; ++i) s.background[i] = view.background[i];
     for (int i = 0; i < 3 && spacing != nullptr; ++i) s.spacing[i] = spacing[i];
+    s.gradient = mode.gradient_shading != 0;
+    s.light.ambient = mode.shading_ambient;
+    s.light.diffuse = mode.shading_diffuse;
+    s.light.specular = mode.shading_specular;
+    s.light.shininess = mode.shading_shininess;
+    for (int i = 0; i < 3; ++i) {
+        s.light.light[i] = mode.light[i];
+        s.light.spacing[i] = s.spacing[i];
+    }
     return s;
 }
 
@@ -92,6 +101,37 @@ frame render(const volume_view& volume, const std::vector<rv_lut_entry>& lut, co
         }
         return v;
     };
+    // Gradient shading, as eq::gradient_shade but in double: K (ambient + diffuse |n.l|) plus the
+    // highlight times the opacity a; the gradient per voxel index, central over one voxel.
+    eq::ray_geometry current{};
+    auto shade = [&](const eq::vec3& p, double a, double rgb[3]) {
+        eq::vec3 n;
+        for (int axis = 0; axis < 3; ++axis) {
+            eq::vec3 step{0, 0, 0};
+            step[axis] = 1.0;
+            n[axis] = 0.5 * (value_at(p + step) - value_at(p - step)) / s.spacing[axis];
+        }
+        const double n_len = glm::length(n);
+        const eq::gradient_light& L = s.light;
+        if (!(n_len > 0.0)) {
+            for (int k = 0; k < 3; ++k) rgb[k] *= L.ambient + L.diffuse;
+            return;
+        }
+        const eq::vec3 to_eye = -glm::normalize(eq::vec3{current.direction.x * s.spacing[0],
+                                                         current.direction.y * s.spacing[1],
+                                                         current.direction.z * s.spacing[2]});
+        const eq::vec3 light{L.light[0], L.light[1], L.light[2]};
+        const bool headlight = light.x == 0.0 && light.y == 0.0 && light.z == 0.0;
+        const eq::vec3 to_light = headlight ? to_eye : glm::normalize(light);
+        const eq::vec3 unit_n = n / n_len;
+        const eq::vec3 half = to_light + to_eye;
+        const double half_len = glm::length(half);
+        const double facing = half_len > 0.0 ? std::fabs(glm::dot(unit_n, half)) / half_len : 0.0;
+        const double f = L.ambient + L.diffuse * std::fabs(glm::dot(unit_n, to_light));
+        const double highlight =
+            L.specular * std::pow(facing, static_cast<double>(L.shininess)) * a;
+        for (int k = 0; k < 3; ++k) rgb[k] = rgb[k] * f + highlight;
+    };
     const eq::camera& cam = s.camera;
     frame out;
     out.width = cam.width;
@@ -107,6 +147,7 @@ frame render(const volume_view& volume, const std::vector<rv_lut_entry>& lut, co
                 r.direction = eq::normalize(r.direction);
                 return r;
             }();
+            current = ray;
             ++out.rays;
             double col[3] = {0, 0, 0}, transparency = 1.0;
             double t_in, t_out;
@@ -134,11 +175,14 @@ frame render(const volume_view& volume, const std::vector<rv_lut_entry>& lut, co
                 out.samples += segments;
                 for (uint64_t i = 0; i < segments && transparency > 0.0; ++i) {
                     const double t = t_in + (static_cast<double>(i) + 0.5) * h;
-                    const lut_double e = lookup(lut, value_at(ray.origin + ray.direction * t));
+                    const eq::vec3 p = ray.origin + ray.direction * t;
+                    const lut_double e = lookup(lut, value_at(p));
                     const double a = e.opacity >= 1.0 ? 1.0 : 1.0 - std::pow(1.0 - e.opacity, h);
-                    col[0] += transparency * a * e.r;
-                    col[1] += transparency * a * e.g;
-                    col[2] += transparency * a * e.b;
+                    double rgb[3] = {a * e.r, a * e.g, a * e.b}; // K of the segment
+                    if (s.gradient && a > 0.0) shade(p, a, rgb);
+                    col[0] += transparency * rgb[0];
+                    col[1] += transparency * rgb[1];
+                    col[2] += transparency * rgb[2];
                     transparency *= 1.0 - a;
                 }
             }

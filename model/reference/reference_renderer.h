@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "common/equations.h"
+#include "common/shading.h"
 #include "common/volume_view.h"
 #include "revolver/revolver.h"
 
@@ -27,6 +28,11 @@ struct settings {
     double background[3] = {0, 0, 0};
     double spacing[3] = {1, 1, 1};     // world units per voxel
     std::vector<eq::plane> cut_planes; // each removes the side its normal points to
+    // Gradient shading (rv_mode.gradient_shading): each segment's colour shaded as the machine's
+    // what-if shades a sample (eq::gradient_shade), the gradient from central differences of
+    // the sampled field one voxel either side along each axis, in double.
+    bool gradient = false;
+    eq::gradient_light light;
 };
 
 struct frame {
@@ -36,7 +42,8 @@ struct frame {
 };
 
 // The settings for a view and mode as the driver would get them. Throws std::invalid_argument
-// for what has no reference: depth-gradient shading, the difference index mode.
+// for what has no reference: depth-gradient shading (gradient shading has one), the difference
+// index mode.
 settings settings_from(const rv_view& view, const rv_mode& mode, double step,
                        const float spacing[3] = nullptr);
 

@@ -14,6 +14,7 @@ c_alpha_lut::c_alpha_lut(sc_core::sc_module_name name)
       m_index(RV_REG_FIELD(uint32_t, m_regs, RV_LUT_MODE, MODE_INDEX)),
       m_opacity_correct(RV_REG_FIELD(bool, m_regs, RV_LUT_MODE, MODE_OPACITY_CORRECT)),
       m_raytrace(RV_REG_FIELD(bool, m_regs, RV_LUT_MODE, MODE_RAYTRACE)),
+      m_gradient(RV_REG_FIELD(bool, m_regs, RV_LUT_MODE, MODE_GRADIENT)),
       m_mode(m_regs, RV_LUT_MODE), m_cycle_ps(m_regs, RV_LUT_CYCLE_PS),
       m_latency(m_regs, RV_LUT_LATENCY), m_rt_delta(m_regs, RV_LUT_RT_DELTA)
 {
@@ -45,6 +46,18 @@ kernel::lut_config c_alpha_lut::config() const
     c.section_over = (m_mode & RV_LUT_MODE_SECTION_OVER) != 0;
     c.raytrace = m_raytrace;
     c.rt_delta = m_rt_delta;
+    c.gradient = m_gradient;
+    if (c.gradient) {
+        auto f = [this](uint32_t offset) { return bits_to_float(m_regs.get(offset)); };
+        c.light.ambient = f(RV_LUT_SHADE_AMBIENT);
+        c.light.diffuse = f(RV_LUT_SHADE_DIFFUSE);
+        c.light.specular = f(RV_LUT_SHADE_SPECULAR);
+        c.light.shininess = f(RV_LUT_SHADE_SHININESS);
+        for (unsigned i = 0; i < 3; ++i) {
+            c.light.light[i] = f(RV_LUT_LIGHT_X + 4 * i);
+            c.light.spacing[i] = f(RV_LUT_SPACING_X + 4 * i);
+        }
+    }
     return c;
 }
 

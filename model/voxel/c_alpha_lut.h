@@ -43,7 +43,7 @@ private:
     tlm::tlm_response_status serve_memory(bool is_write, uint64_t offset, unsigned char* data,
                                           unsigned len, bool debug) override;
     const reg_field<uint32_t> m_index;
-    const reg_field<bool> m_opacity_correct, m_raytrace;
+    const reg_field<bool> m_opacity_correct, m_raytrace, m_gradient;
     const reg_value<uint32_t> m_mode, m_cycle_ps, m_latency;
     const reg_value<float> m_rt_delta;
     // Tells the simulator's acceleration the table and its index mode (it is no part of the

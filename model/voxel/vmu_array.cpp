@@ -13,6 +13,7 @@ vmu_array::vmu_array(sc_core::sc_module_name name, sc_core::sc_vector<vmu_node>&
       m_nodes(nodes), m_continuous(RV_REG_FIELD(bool, m_regs, RV_BEAM_MODE, MODE_MODEL)),
       m_account(RV_REG_FIELD(bool, m_regs, RV_BEAM_MODE, MODE_ACCOUNT)),
       m_raytrace(RV_REG_FIELD(bool, m_regs, RV_BEAM_MODE, MODE_RAYTRACE)),
+      m_gradient(RV_REG_FIELD(bool, m_regs, RV_BEAM_MODE, MODE_GRADIENT)),
       m_memory(RV_REG_FIELD(uint32_t, m_regs, RV_BEAM_MODE, MODE_MEMORY)),
       m_rt_delta(m_regs, RV_BEAM_RT_DELTA), m_cycle_ps(m_regs, RV_BEAM_CYCLE_PS),
       m_load(static_cast<unsigned>(nodes.size()))
@@ -34,6 +35,7 @@ kernel::vmu_config vmu_array::config() const
     c.memory = m_memory;
     c.account = m_account;
     c.raytrace = m_raytrace;
+    c.gradient = m_gradient;
     c.rt_delta = m_rt_delta;
     return c;
 }

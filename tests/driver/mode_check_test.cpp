@@ -29,6 +29,7 @@ const change k_excluded[] = {
     {"count_bank_loads", [](rv_mode& m) { m.count_bank_loads = 1; }},
     {"precision", [](rv_mode& m) { m.precision = RV_PRECISION_FIXED8; }},
     {"precision", [](rv_mode& m) { m.precision = RV_PRECISION_FIXED16; }},
+    {"gradient_shading", [](rv_mode& m) { m.gradient_shading = 1, m.shading_shininess = 20.0f; }},
 };
 
 // Out-of-range values: RV_ERR_BAD_VALUE on that field.

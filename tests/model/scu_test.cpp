@@ -399,8 +399,14 @@ TEST_F(Scu, RenderChecksItsParametersBeforeWritingAnything)
     EXPECT_EQ(error_after(RV_SCU_CMD_RENDER), RV_SCU_ERR_BAD_VIEW) << "no image size";
     set(RV_SCU_IMG_WIDTH, 2);
     set(RV_SCU_IMG_HEIGHT, 2);
-    set(RV_SCU_RENDER_MODE, 1u << 13);
+    set(RV_SCU_RENDER_MODE, 1u << 14);
     EXPECT_EQ(error_after(RV_SCU_CMD_RENDER), RV_SCU_ERR_UNSUPPORTED) << "an unknown mode bit";
+    set(RV_SCU_RENDER_MODE, RV_MODE_GRADIENT_MASK);
+    EXPECT_EQ(error_after(RV_SCU_CMD_RENDER), RV_SCU_ERR_BAD_VIEW) << "gradient shininess 0";
+    set(RV_SCU_SHADE_SHININESS, 0x41a00000u); // 20.0f
+    set(RV_SCU_RENDER_MODE, RV_MODE_GRADIENT_MASK | RV_MODE_SAMPLING_MASK);
+    EXPECT_EQ(error_after(RV_SCU_CMD_RENDER), RV_SCU_ERR_UNSUPPORTED)
+        << "gradient shading reads around a slice's point";
     set(RV_SCU_RENDER_MODE, RV_MODE_RAYTRACE_MASK | RV_MODE_SHADING_MASK);
     EXPECT_EQ(error_after(RV_SCU_CMD_RENDER), RV_SCU_ERR_UNSUPPORTED)
         << "ray tracing does not shade";

@@ -137,15 +137,30 @@ typedef struct rv_mode {
     int raytrace;               /**< 1: volume ray tracing (s.5; parameters from rv_set_raytrace);
                                      needs the discrete model, no shading, the machine's sampling,
                                      memory and float precision, no cross-section (rv_check_mode) */
+    /* Gradient (Phong) shading, a what-if unit (docs/design.md, "Gradient shading"): each sample
+     * is shaded by the volume's gradient (central differences the VMU nodes read), with
+     * shading_ambient and shading_diffuse as its ambient and diffuse terms. The extra reads cost
+     * machine cycles (the report's stall_cycles). Not with depth-gradient shading, equal-step
+     * sampling or ray tracing. */
+    int gradient_shading;   /**< 0 off, 1 on */
+    float shading_specular; /**< with gradient shading: specular term, finite, >= 0 (e.g. 0.2) */
+    float
+        shading_shininess; /**< with gradient shading: specular exponent, finite, >= 1 (e.g. 20) */
+    float light[3];        /**< with gradient shading: direction towards the light in world
+                                  space (any length); 0, 0, 0: a headlight along each ray */
 } rv_mode;
 
 /** An rv_mode of the defaults: the discrete model, the value as LUT index, no shading (its
- *  terms 0.3 and 0.7 when turned on), the machine's sampling and memory, no bank counting, no
- *  opacity correction, float precision, no ray tracing. `rv_mode m = RV_MODE_INIT;` */
+ *  terms 0.3 and 0.7 when turned on; gradient shading's specular 0.2 with exponent 20 and a
+ *  headlight), the machine's sampling and memory, no bank counting, no opacity correction,
+ *  float precision, no ray tracing. `rv_mode m = RV_MODE_INIT;` */
 #define RV_MODE_INIT                                                                               \
     {                                                                                              \
         RV_DISCRETE, RV_INDEX_VALUE, 0, 0.3f, 0.7f, RV_SAMPLING_PRINCIPAL, RV_MEMORY_TRIPLE, 0, 0, \
-            RV_PRECISION_FLOAT, 0                                                                  \
+            RV_PRECISION_FLOAT, 0, 0, 0.2f, 20.0f,                                                 \
+        {                                                                                          \
+            0.0f, 0.0f, 0.0f                                                                       \
+        }                                                                                          \
     }
 
 /** How the reflected and refracted rays weigh into the pixel (docs/design.md, "Ray tracing"). */

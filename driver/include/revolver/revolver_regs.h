@@ -20,7 +20,7 @@
  * Machine constants
  * ------------------------------------------------------------------------------------------- */
 #define RV_ID_VALUE 0x52564C56u   /* "RVLV" in every unit's ID register */
-#define RV_VERSION_VALUE 0x00010001u /* register-map version 1.1 */
+#define RV_VERSION_VALUE 0x00010002u /* register-map version 1.2 */
 #define RV_MAX_NODES 512u         /* VMU nodes in the full machine: one per slice (s.4.2.2) */
 #define RV_MAX_SIDE 512u          /* largest volume side: one node holds one slice */
 #define RV_MAX_IMAGE_SIDE 8192u   /* largest image side */
@@ -139,7 +139,7 @@ RV_STATIC_ASSERT(RV_CUT_PLANE_STRIDE == 4u * RV_CUT_PLANE_WORDS, "a plane's word
     X(SCU, STREAM_LEFT, 0x044u, RO, 0, "Bytes the active stream still expects")                    \
     X(SCU, IMG_WIDTH, 0x050u, RW, 0, "Image width in pixels, 1..8192")                             \
     X(SCU, IMG_HEIGHT, 0x054u, RW, 0, "Image height in pixels, 1..8192")                           \
-    X(SCU, RENDER_MODE, 0x058u, RW, 0, "bit 0 model, 1 projection, 2-3 LUT index, 4 shading, 5 sampling, 6-7 memory, 8 account, 9 opacity correction, 10-11 precision, 12 ray tracing") \
+    X(SCU, RENDER_MODE, 0x058u, RW, 0, "bit 0 model, 1 projection, 2-3 LUT index, 4 shading, 5 sampling, 6-7 memory, 8 account, 9 opacity correction, 10-11 precision, 12 ray tracing, 13 gradient shading") \
     X(SCU, EYE_X, 0x060u, RW, 0, "Eye x, float32 bits")                                            \
     X(SCU, EYE_Y, 0x064u, RW, 0, "Eye y, float32 bits")                                            \
     X(SCU, EYE_Z, 0x068u, RW, 0, "Eye z, float32 bits")                                            \
@@ -154,8 +154,8 @@ RV_STATIC_ASSERT(RV_CUT_PLANE_STRIDE == 4u * RV_CUT_PLANE_WORDS, "a plane's word
     X(SCU, BG_R, 0x08Cu, RW, 0, "Background red, float32 bits")                                    \
     X(SCU, BG_G, 0x090u, RW, 0, "Background green, float32 bits")                                  \
     X(SCU, BG_B, 0x094u, RW, 0, "Background blue, float32 bits")                                   \
-    X(SCU, SHADE_AMBIENT, 0x098u, RW, 0, "Depth-gradient shading: ambient term, float32 bits")     \
-    X(SCU, SHADE_DIFFUSE, 0x09Cu, RW, 0, "Depth-gradient shading: diffuse term, float32 bits")     \
+    X(SCU, SHADE_AMBIENT, 0x098u, RW, 0, "Depth-gradient or gradient shading: ambient term, float32 bits") \
+    X(SCU, SHADE_DIFFUSE, 0x09Cu, RW, 0, "Depth-gradient or gradient shading: diffuse term, float32 bits") \
     X(SCU, FRAME_NS_LO, 0x0A0u, RO, 0, "Simulated time of the last frame in ns, low word")         \
     X(SCU, FRAME_NS_HI, 0x0A4u, RO, 0, "Simulated time of the last frame in ns, high word")        \
     X(SCU, FRAME_RAYS, 0x0A8u, RO, 0, "Rays issued for the last frame")                            \
@@ -189,6 +189,11 @@ RV_STATIC_ASSERT(RV_CUT_PLANE_STRIDE == 4u * RV_CUT_PLANE_WORDS, "a plane's word
     X(SCU, SECTION_NX, 0x210u, RW, 0, "Section plane normal x, float32 bits")                      \
     X(SCU, SECTION_NY, 0x214u, RW, 0, "Section plane normal y, float32 bits")                      \
     X(SCU, SECTION_NZ, 0x218u, RW, 0, "Section plane normal z, float32 bits")                      \
+    X(SCU, SHADE_SPECULAR, 0x220u, RW, 0, "Gradient shading: specular term, float32 bits")         \
+    X(SCU, SHADE_SHININESS, 0x224u, RW, 0, "Gradient shading: specular exponent, float32 bits")    \
+    X(SCU, LIGHT_X, 0x228u, RW, 0, "Gradient shading: direction to the light x (world; 0,0,0: headlight), float32 bits") \
+    X(SCU, LIGHT_Y, 0x22Cu, RW, 0, "Gradient shading: direction to the light y, float32 bits")     \
+    X(SCU, LIGHT_Z, 0x230u, RW, 0, "Gradient shading: direction to the light z, float32 bits")     \
     X(VMU, ID, 0x000u, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                        \
     X(VMU, INDEX, 0x004u, RO, 0, "This node's number i: it holds slice i of each axis")            \
     X(VMU, DIM_X, 0x008u, RW, 0, "Volume size along x")                                            \
@@ -199,15 +204,25 @@ RV_STATIC_ASSERT(RV_CUT_PLANE_STRIDE == 4u * RV_CUT_PLANE_WORDS, "a plane's word
     X(VMU, BANK_STATUS, 0x01Cu, RO, 0, "bit 0/1/2: X/Y/Z bank present")                            \
     X(VMU, LATENCY, 0x020u, RO, RV_VMU_LATENCY_CYCLES, "Stage latency in machine cycles")          \
     X(BEAM, ID, 0x000u, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                       \
-    X(BEAM, MODE, 0x004u, RW, 0, "As RENDER_MODE bits 0 model, 6-7 memory, 8 account, 12 ray tracing") \
+    X(BEAM, MODE, 0x004u, RW, 0, "As RENDER_MODE bits 0 model, 6-7 memory, 8 account, 12 ray tracing, 13 gradient") \
     X(BEAM, RT_DELTA, 0x008u, RW, 0, "Ray tracing: surface threshold delta, float32 bits")         \
     X(BEAM, CYCLE_PS, 0x00Cu, RW, 0, "Machine cycle in picoseconds")                               \
     X(LUT, ID, 0x000u, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                        \
     X(LUT, ENTRIES, 0x004u, RW, 0, "Entries in the table: 256 or 65536")                           \
-    X(LUT, MODE, 0x008u, RW, 0, "As RENDER_MODE bits 2-3 index, 9 opacity correction, 12 ray tracing; bit 16 SECTION_OVER") \
+    X(LUT, MODE, 0x008u, RW, 0, "As RENDER_MODE bits 2-3 index, 9 opacity correction, 12 ray tracing, 13 gradient; bit 16 SECTION_OVER") \
     X(LUT, CYCLE_PS, 0x00Cu, RW, 0, "Machine cycle in picoseconds")                                \
     X(LUT, RT_DELTA, 0x010u, RW, 0, "Ray tracing: surface-candidate threshold delta, float32 bits") \
     X(LUT, LATENCY, 0x014u, RO, RV_LUT_LATENCY_CYCLES, "Stage latency in machine cycles")          \
+    X(LUT, SHADE_AMBIENT, 0x018u, RW, 0, "Gradient shading: ambient term, float32 bits")           \
+    X(LUT, SHADE_DIFFUSE, 0x01Cu, RW, 0, "Gradient shading: diffuse term, float32 bits")           \
+    X(LUT, SHADE_SPECULAR, 0x020u, RW, 0, "Gradient shading: specular term, float32 bits")         \
+    X(LUT, SHADE_SHININESS, 0x024u, RW, 0, "Gradient shading: specular exponent, float32 bits")    \
+    X(LUT, LIGHT_X, 0x028u, RW, 0, "Gradient shading: direction to the light x (0,0,0: headlight), float32 bits") \
+    X(LUT, LIGHT_Y, 0x02Cu, RW, 0, "Gradient shading: direction to the light y, float32 bits")     \
+    X(LUT, LIGHT_Z, 0x030u, RW, 0, "Gradient shading: direction to the light z, float32 bits")     \
+    X(LUT, SPACING_X, 0x034u, RW, RV_SPACING_ONE, "Gradient shading: voxel spacing along x, float32 bits") \
+    X(LUT, SPACING_Y, 0x038u, RW, RV_SPACING_ONE, "Gradient shading: voxel spacing along y, float32 bits") \
+    X(LUT, SPACING_Z, 0x03Cu, RW, RV_SPACING_ONE, "Gradient shading: voxel spacing along z, float32 bits") \
     X(RAYGEN, ID, 0x000u, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                     \
     X(RAYGEN, CTRL, 0x004u, RW, 0, "bit 0 START: generate the frame's rays")                       \
     X(RAYGEN, STATUS, 0x008u, RO, 0, "bit 0 BUSY")                                                 \
@@ -320,6 +335,20 @@ RV_ASSERT_NEXT_(RV_SHADE_DIM_Y, RV_SHADE_DIM_Z);
 RV_ASSERT_NEXT_(RV_BEAM_MODE, RV_BEAM_RT_DELTA);
 RV_ASSERT_NEXT_(RV_BEAM_RT_DELTA, RV_BEAM_CYCLE_PS);
 RV_ASSERT_NEXT_(RV_LUT_MODE, RV_LUT_CYCLE_PS);
+/* LUT, gradient shading: SHADE_AMBIENT .. SPACING_Z; SCU: SHADE_SPECULAR .. LIGHT_Z. */
+RV_ASSERT_NEXT_(RV_LUT_SHADE_AMBIENT, RV_LUT_SHADE_DIFFUSE);
+RV_ASSERT_NEXT_(RV_LUT_SHADE_DIFFUSE, RV_LUT_SHADE_SPECULAR);
+RV_ASSERT_NEXT_(RV_LUT_SHADE_SPECULAR, RV_LUT_SHADE_SHININESS);
+RV_ASSERT_NEXT_(RV_LUT_SHADE_SHININESS, RV_LUT_LIGHT_X);
+RV_ASSERT_NEXT_(RV_LUT_LIGHT_X, RV_LUT_LIGHT_Y);
+RV_ASSERT_NEXT_(RV_LUT_LIGHT_Y, RV_LUT_LIGHT_Z);
+RV_ASSERT_NEXT_(RV_LUT_LIGHT_Z, RV_LUT_SPACING_X);
+RV_ASSERT_NEXT_(RV_LUT_SPACING_X, RV_LUT_SPACING_Y);
+RV_ASSERT_NEXT_(RV_LUT_SPACING_Y, RV_LUT_SPACING_Z);
+RV_ASSERT_NEXT_(RV_SCU_SHADE_SPECULAR, RV_SCU_SHADE_SHININESS);
+RV_ASSERT_NEXT_(RV_SCU_SHADE_SHININESS, RV_SCU_LIGHT_X);
+RV_ASSERT_NEXT_(RV_SCU_LIGHT_X, RV_SCU_LIGHT_Y);
+RV_ASSERT_NEXT_(RV_SCU_LIGHT_Y, RV_SCU_LIGHT_Z);
 RV_ASSERT_NEXT_(RV_VCP_CTRL, RV_VCP_CYCLE_PS);
 /* Ray generator: RT_BOUNCES, RT_SKIP. */
 RV_ASSERT_NEXT_(RV_RAYGEN_RT_BOUNCES, RV_RAYGEN_RT_SKIP);
@@ -480,13 +509,18 @@ static inline uint32_t rv_precision_code(uint32_t fraction_bits)
 /* Bit 12: volume ray tracing (s.5): surfaces, reflected and refracted rays. */
 #define RV_MODE_RAYTRACE_SHIFT 12u
 #define RV_MODE_RAYTRACE_MASK (0x1u << RV_MODE_RAYTRACE_SHIFT)
+/* Bit 13: gradient (Phong) shading, a what-if unit (docs/design.md, "Gradient shading"): each
+ * VMU node also reads its sample's neighbours for the central differences (the extra reads
+ * are bank loads and cost cycles), and the LUT shades each leaf by the gradient. */
+#define RV_MODE_GRADIENT_SHIFT 13u
+#define RV_MODE_GRADIENT_MASK (0x1u << RV_MODE_GRADIENT_SHIFT)
 /* The RENDER_MODE fields ray tracing excludes (s.4.1, s.4.2.2): with RAYTRACE set each must be 0,
- * that is the discrete model, no shading, principal-axis sampling, triple memory, no bank
- * accounting and the float datapath. Ray tracing also excludes the cross-section (RV_SECTION_ON).
+ * that is the discrete model, no shading of either kind, principal-axis sampling, triple memory,
+ * no bank accounting and the float datapath. Ray tracing also excludes the cross-section (RV_SECTION_ON).
  * The driver's rv_check_mode and the SCU's RENDER check both test this mask. */
 #define RV_MODE_RAYTRACE_EXCLUDES                                                                 \
     (RV_MODE_MODEL_MASK | RV_MODE_SHADING_MASK | RV_MODE_SAMPLING_MASK | RV_MODE_MEMORY_MASK |    \
-     RV_MODE_ACCOUNT_MASK | RV_MODE_PRECISION_MASK)
+     RV_MODE_ACCOUNT_MASK | RV_MODE_PRECISION_MASK | RV_MODE_GRADIENT_MASK)
 RV_STATIC_ASSERT(RV_MODE_MODEL_DISCRETE == 0u && RV_MODE_SAMPLING_PRINCIPAL == 0u &&
                      RV_MODE_MEMORY_TRIPLE == 0u && RV_MODE_PRECISION_FLOAT == 0u,
                  "what ray tracing runs on is the 0 of each field it excludes");
@@ -501,8 +535,9 @@ RV_STATIC_ASSERT(RV_MODE_MODEL_DISCRETE == 0u && RV_MODE_SAMPLING_PRINCIPAL == 0
 /* --- Each unit's own mode register: the RENDER_MODE fields it uses, at their RENDER_MODE
  * positions, plus its own bits. The SCU writes them when a frame starts (docs/design.md). --- */
 #define RV_BEAM_MODE_FIELDS (RV_MODE_MODEL_MASK | RV_MODE_MEMORY_MASK | RV_MODE_ACCOUNT_MASK | \
-                             RV_MODE_RAYTRACE_MASK)
-#define RV_LUT_MODE_FIELDS (RV_MODE_INDEX_MASK | RV_MODE_OPACITY_CORRECT_MASK | RV_MODE_RAYTRACE_MASK)
+                             RV_MODE_RAYTRACE_MASK | RV_MODE_GRADIENT_MASK)
+#define RV_LUT_MODE_FIELDS (RV_MODE_INDEX_MASK | RV_MODE_OPACITY_CORRECT_MASK | RV_MODE_RAYTRACE_MASK | \
+                            RV_MODE_GRADIENT_MASK)
 #define RV_LUT_MODE_SECTION_OVER (1u << 16) /* the section's leaf keeps the table's opacity */
 #define RV_LUT_INDEX_MODE RV_LUT_MODE       /* the register's name before register-map 1.1 */
 #define RV_VCP_CTRL_FIELDS (RV_MODE_PRECISION_MASK | RV_MODE_RAYTRACE_MASK)
@@ -513,7 +548,8 @@ RV_STATIC_ASSERT(RV_MODE_MODEL_DISCRETE == 0u && RV_MODE_SAMPLING_PRINCIPAL == 0
 #define RV_MODE_KNOWN_FIELDS                                                                       \
     (RV_MODE_MODEL_MASK | RV_MODE_PROJ_MASK | RV_MODE_INDEX_MASK | RV_MODE_SHADING_MASK |         \
      RV_MODE_SAMPLING_MASK | RV_MODE_MEMORY_MASK | RV_MODE_ACCOUNT_MASK |                          \
-     RV_MODE_OPACITY_CORRECT_MASK | RV_MODE_PRECISION_MASK | RV_MODE_RAYTRACE_MASK)
+     RV_MODE_OPACITY_CORRECT_MASK | RV_MODE_PRECISION_MASK | RV_MODE_RAYTRACE_MASK |             \
+     RV_MODE_GRADIENT_MASK)
 /* A unit's own bits lie outside the RENDER_MODE fields its mode register also holds. */
 RV_STATIC_ASSERT((RV_LUT_MODE_SECTION_OVER & RV_MODE_KNOWN_FIELDS) == 0, "LUT_MODE bits overlap");
 RV_STATIC_ASSERT((RV_VCP_CTRL_DEPTH & RV_VCP_CTRL_FIELDS) == 0, "VCP_CTRL bits overlap");
