@@ -37,7 +37,7 @@ PY
         if [ "$shading" = gradient ]; then
             "$rv" reference "$json" --size 256 -o "$work/$name-reference.exr" > /dev/null
             rmse=$("$rv" compare "$work/$name-$shading.exr" "$work/$name-reference.exr" |
-                python3 -c 'import json,sys; print(f"{json.load(sys.stdin)[\"overall\"][\"rmse\"]:.5f}")')
+                python3 -c 'import json,sys; print("%.5f" % json.load(sys.stdin)["overall"]["rmse"])')
         fi
         python3 - "$work/$name-$shading.report.json" "$name" "$shading" "$rmse" >> "$csv" <<'PY'
 import json, sys

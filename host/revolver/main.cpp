@@ -118,8 +118,11 @@ int main(int argc, char** argv)
         "render", "Render a scene (default: the built-in 256^3 Shepp-Logan phantom, translucent) "
                   "through the virtual platform");
     add_scene_options(render, rd.scene);
-    render->add_option("-o,--output", rd.exr_path, "OpenEXR output (32-bit float RGBA)");
-    render->add_option("--png", rd.png_path, "Also write an 8-bit sRGB PNG preview");
+    CLI::Option* render_output =
+        render->add_option("-o,--output", rd.exr_path, "OpenEXR output (32-bit float RGBA)");
+    CLI::Option* render_png = render->add_option(
+        "--png", rd.png_path,
+        "Also write an 8-bit sRGB PNG preview (default without -o: out/default.png)");
     render->add_option("--report", rd.report_path, "Also write the report JSON here");
     render->add_option("--trace", rd.trace_path,
                        "Write the frame's bus and link trace (Perfetto JSON)");
@@ -325,7 +328,13 @@ int main(int argc, char** argv)
     }
     set_simulator_options(sim);
     try {
-        if (render->parsed()) return run_render(rd);
+        if (render->parsed()) {
+            // The default output is a pair: an earlier run's preview beside a new EXR would
+            // show another picture than the EXR holds.
+            if (render_output->count() == 0 && render_png->count() == 0)
+                rd.png_path = "out/default.png";
+            return run_render(rd);
+        }
         if (bench_frame->parsed()) return run_bench(bn);
         if (bench_conflicts->parsed()) return run_conflicts(cf);
         if (bench_error->parsed()) return run_speed_vs_error(se);

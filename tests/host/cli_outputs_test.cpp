@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The commands' outputs (issue 15, defects 1, 4 and 7): every output path is checked before
+// The commands' outputs (issue 15, defects 1, 4, 7 and 9): every output path is checked before
 // anything is written, so a bad one (a folder, a file given twice, an EXR named .png) fails with
 // the user's path in the message and leaves every earlier file as it was; a missing folder is
 // created.
@@ -86,6 +86,24 @@ TEST_F(CliOutputs, AMissingOutputFolderIsCreated)
     std::ofstream(path("file")) << "x";
     EXPECT_EQ(run("render " + scene + " -o " + path("file/c.exr")), 1);
     EXPECT_NE(m_err.find("is not a folder"), std::string::npos) << m_err;
+}
+
+// Defect 9: the default output is the pair out/default.exr and out/default.png, so an earlier
+// run's preview is never left beside a new EXR (it was: the PNG showed another picture).
+TEST_F(CliOutputs, TheDefaultOutputReplacesThePreviewToo)
+{
+    const std::string scene = write_scene("s.json", small_scene().dump());
+    fs::create_directories(m_dir / "out");
+    std::ofstream(m_dir / "out" / "default.png") << "an earlier run's preview";
+    const std::string cmd = "cd " + m_dir.string() + " && " + RV_REVOLVER_EXE + " render " + scene +
+                            " > /dev/null 2> err.txt";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << read_text(m_dir / "err.txt");
+    const std::string png = read_text(m_dir / "out" / "default.png");
+    EXPECT_EQ(png.substr(1, 3), "PNG") << "the preview of this render";
+    // An output of the user's own keeps its meaning: -o alone writes the EXR alone.
+    std::ofstream(path("mine.png")) << "mine";
+    EXPECT_EQ(run("render " + scene + " -o " + path("mine.exr")), 0) << m_err;
+    EXPECT_EQ(read_text(path("mine.png")), "mine");
 }
 
 } // namespace
