@@ -28,6 +28,8 @@ find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(TBB CONFIG REQUIRED) # the simulator's threads (model/kernels/executor.h)
 find_package(GDCM 3 CONFIG REQUIRED) # DICOM series (host/revolver/volume_dicom.cpp)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib) # revolver serve
+pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg) # the viewer's previews
 
 # Project code builds warning-free; dependencies come in as system headers.
 add_library(revolver_warnings INTERFACE)
@@ -38,6 +40,7 @@ if(REVOLVER_SANITIZE)
     add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs) # before the units' install rules
 add_subdirectory(driver)
 add_subdirectory(model)
 add_subdirectory(host)
@@ -45,7 +48,6 @@ add_subdirectory(host)
 # cmake --install: the driver and the virtual platform (static libraries, headers), the
 # revolver program, a CMake package (find_package(revolver): revolver::driver, revolver::vp)
 # and a pkg-config file (revolver.pc).
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 # Two export sets: the driver alone (C11, no SystemC: find_package(revolver COMPONENTS driver))
 # and the platform on top of it.

@@ -6,6 +6,7 @@ packages=(
     libsystemc-dev libglm-dev libopenexr-dev libimath-dev
     libgtest-dev nlohmann-json3-dev libpng-dev zlib1g-dev libcli11-dev libgif-dev libtbb-dev clang-format
     libgdcm-dev libgdcm-tools # GDCM; its CMake package names the tools' binaries too
+    libcpp-httplib-dev libturbojpeg0-dev chromium # the viewer: server, previews, tested browser
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -11,7 +11,8 @@ add_library(revolver_host STATIC revolver/phantom.cpp revolver/phantom_shepp_log
 target_include_directories(revolver_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/revolver)
 target_link_libraries(revolver_host
     PUBLIC revolver_regs revolver_driver nlohmann_json::nlohmann_json
-    PRIVATE revolver_warnings OpenEXR::OpenEXR PNG::PNG ZLIB::ZLIB GIF::GIF glm::glm gdcmMSFF)
+    PRIVATE revolver_warnings OpenEXR::OpenEXR PNG::PNG ZLIB::ZLIB GIF::GIF glm::glm gdcmMSFF
+    PkgConfig::TURBOJPEG)
 # GDCM's imported targets carry no include folder.
 target_include_directories(revolver_host SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
 
@@ -21,11 +22,16 @@ add_executable(revolver revolver/main.cpp revolver/session.cpp revolver/atomic_o
     revolver/report.cpp revolver/scene_frames.cpp revolver/render_commands.cpp
     revolver/bench_commands.cpp revolver/paper_table_command.cpp revolver/reference_commands.cpp
     revolver/data_commands.cpp revolver/export_command.cpp revolver/vp_runner.cpp
-    revolver/vp_connection.cpp)
+    revolver/vp_connection.cpp revolver/viewer_platform.cpp revolver/serve_command.cpp)
 target_link_libraries(revolver PRIVATE revolver_host revolver_driver revolver_vp
     revolver_plain revolver_reference revolver_warnings CLI11::CLI11 nlohmann_json::nlohmann_json
     glm::glm)
-target_compile_definitions(revolver PRIVATE REVOLVER_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(revolver PRIVATE REVOLVER_VERSION="${PROJECT_VERSION}"
+    REVOLVER_WEB_DIR="${CMAKE_CURRENT_SOURCE_DIR}/web")
+# The viewer's server (revolver serve): Debian's cpp-httplib, a compiled library.
+target_link_libraries(revolver PRIVATE PkgConfig::HTTPLIB)
+install(FILES web/index.html web/viewer.js web/viewer.css
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/revolver/web)
 # The runner parses its --listen address as the driver's socket HAL does (one address form).
 target_include_directories(revolver PRIVATE ${PROJECT_SOURCE_DIR}/driver/src)
 

@@ -4,8 +4,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash .ci/deps.sh
+bash scripts/ensure-browser-venv.sh # the viewer's browser tests (tests/browser)
 build_dir=${BUILD_DIR:-build}
 # shellcheck disable=SC2086
 cmake -S . -B "$build_dir" -G Ninja ${CMAKE_ARGS:--DCMAKE_BUILD_TYPE=Release}
 cmake --build "$build_dir"
-ctest --test-dir "$build_dir" --output-on-failure -LE bench -j 2
+# CTEST_EXCLUDE: the labels left out (the sanitizer pass also leaves out the browser tests).
+ctest --test-dir "$build_dir" --output-on-failure -LE "${CTEST_EXCLUDE:-bench}" -j 2

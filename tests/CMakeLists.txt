@@ -63,6 +63,11 @@ rv_add_test(model_compositing_test LABEL model SOURCES model/compositing_test.cp
 rv_add_test(e2e_shading_test LABEL e2e SOURCES e2e/shading_test.cpp)
 rv_add_test(e2e_gradient_shading_test LABEL e2e SOURCES e2e/gradient_shading_test.cpp)
 target_link_libraries(e2e_gradient_shading_test PRIVATE revolver_reference)
+# The viewer (revolver serve) in Debian's chromium through Playwright, and its JSON API; skipped
+# (77) without build/venv-browser (scripts/ensure-browser-venv.sh, run by scripts/test.sh).
+add_test(NAME Browser.Viewer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh $<TARGET_FILE:revolver>)
+set_tests_properties(Browser.Viewer PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 600
+    ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
 # The C example runs end to end through the driver (it exits non-zero on any driver error).
 add_test(NAME Example.OwnScMain COMMAND own_sc_main)
 set_tests_properties(Example.OwnScMain PROPERTIES LABELS host TIMEOUT 120

@@ -118,6 +118,13 @@ struct vp_options {
 };
 int run_vp(const vp_options& opt);
 
+// The interactive viewer (serve_command.cpp, docs/viewer.md).
+struct serve_options {
+    scene_options scene;
+    std::string listen = "127.0.0.1:8080";
+};
+int run_serve(const serve_options& opt);
+
 } // namespace rv::cli
 
 #endif

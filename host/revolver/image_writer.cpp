@@ -15,6 +15,7 @@
 #include <ImfStringAttribute.h>
 #include <gif_lib.h>
 #include <png.h>
+#include <turbojpeg.h>
 
 namespace rv::host {
 
@@ -81,14 +82,39 @@ static uint8_t srgb8(float linear)
     return static_cast<uint8_t>(std::lround(s * 255.0f));
 }
 
-void write_png(const std::string& path, const std::vector<float>& rgba, uint32_t width,
-               uint32_t height)
+static std::vector<uint8_t> srgb_pixels(const std::vector<float>& rgba, uint32_t width,
+                                        uint32_t height)
 {
     std::vector<uint8_t> pixels(static_cast<size_t>(width) * height * 3);
     for (size_t i = 0; i < pixels.size() / 3; ++i) {
         for (int c = 0; c < 3; ++c) pixels[3 * i + c] = srgb8(rgba[4 * i + c]);
     }
-    write_png_rgb8(path, pixels, width, height);
+    return pixels;
+}
+
+void write_png(const std::string& path, const std::vector<float>& rgba, uint32_t width,
+               uint32_t height)
+{
+    write_png_rgb8(path, srgb_pixels(rgba, width, height), width, height);
+}
+
+std::vector<uint8_t> encode_png(const std::vector<float>& rgba, uint32_t width, uint32_t height)
+{
+    const std::vector<uint8_t> pixels = srgb_pixels(rgba, width, height);
+    png_image image{};
+    image.version = PNG_IMAGE_VERSION;
+    image.width = width;
+    image.height = height;
+    image.format = PNG_FORMAT_RGB;
+    png_alloc_size_t size = 0;
+    // The size first (no memory given), then the bytes.
+    if (!png_image_write_to_memory(&image, nullptr, &size, 0, pixels.data(), 0, nullptr))
+        throw std::runtime_error(std::string("cannot encode a PNG: ") + image.message);
+    std::vector<uint8_t> out(size);
+    if (!png_image_write_to_memory(&image, out.data(), &size, 0, pixels.data(), 0, nullptr))
+        throw std::runtime_error(std::string("cannot encode a PNG: ") + image.message);
+    out.resize(size);
+    return out;
 }
 
 void write_png_rgb8(const std::string& path, const std::vector<uint8_t>& pixels, uint32_t width,
@@ -102,6 +128,26 @@ void write_png_rgb8(const std::string& path, const std::vector<uint8_t>& pixels,
     if (!png_image_write_to_file(&image, path.c_str(), 0, pixels.data(), 0, nullptr)) {
         throw std::runtime_error("cannot write " + path + ": " + image.message);
     }
+}
+
+std::vector<uint8_t> encode_jpeg(const std::vector<float>& rgba, uint32_t width, uint32_t height,
+                                 int quality)
+{
+    const std::vector<uint8_t> pixels = srgb_pixels(rgba, width, height);
+    tjhandle tj = tjInitCompress();
+    if (tj == nullptr) throw std::runtime_error("cannot encode a JPEG: no compressor");
+    unsigned char* jpeg = nullptr;
+    unsigned long size = 0;
+    const int failed = tjCompress2(tj, pixels.data(), static_cast<int>(width), 0,
+                                   static_cast<int>(height), TJPF_RGB, &jpeg, &size, TJSAMP_420,
+                                   std::clamp(quality, 1, 100), TJFLAG_FASTDCT);
+    std::vector<uint8_t> out;
+    if (!failed) out.assign(jpeg, jpeg + size);
+    const std::string why = failed ? tjGetErrorStr2(tj) : "";
+    tjFree(jpeg);
+    tjDestroy(tj);
+    if (failed) throw std::runtime_error("cannot encode a JPEG: " + why);
+    return out;
 }
 
 void write_gif(const std::string& path, const std::vector<std::vector<float>>& frames,

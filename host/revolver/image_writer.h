@@ -15,6 +15,12 @@ void write_exr(const std::string& path, const std::vector<float>& rgba, uint32_t
                uint32_t height, const std::map<std::string, std::string>& attributes);
 void write_png(const std::string& path, const std::vector<float>& rgba, uint32_t width,
                uint32_t height);
+// The PNG preview's bytes, in memory (the viewer sends them).
+std::vector<uint8_t> encode_png(const std::vector<float>& rgba, uint32_t width, uint32_t height);
+// A JPEG of the same sRGB pixels (libturbojpeg), quality 1..100: the viewer's previews, a
+// fraction of the PNG's bytes and encoding time.
+std::vector<uint8_t> encode_jpeg(const std::vector<float>& rgba, uint32_t width, uint32_t height,
+                                 int quality);
 // 8-bit RGB as given (no colour conversion).
 void write_png_rgb8(const std::string& path, const std::vector<uint8_t>& pixels, uint32_t width,
                     uint32_t height);

@@ -271,6 +271,15 @@ int main(int argc, char** argv)
         ->check(CLI::Range(1u, 3600000u));
     add_simulator_options(vp, sim);
 
+    serve_options sv;
+    CLI::App* serve = app.add_subcommand(
+        "serve", "Serve the interactive viewer: a local web page that drives the virtual platform "
+                 "as the view moves (docs/viewer.md); Ctrl-C stops");
+    add_scene_options(serve, sv.scene);
+    serve->add_option("--listen", sv.listen, "127.0.0.1:PORT (PORT 0: any free one)")
+        ->capture_default_str();
+    add_simulator_options(serve, sim);
+
     CLI::App* default_scene = app.add_subcommand(
         "default-scene", "Print the built-in default scene as a scene file to start from");
 
@@ -348,6 +357,7 @@ int main(int argc, char** argv)
         if (default_scene->parsed()) return run_default_scene();
         if (exporter->parsed()) return run_export(ex);
         if (vp->parsed()) return run_vp(vo);
+        if (serve->parsed()) return run_serve(sv);
     } catch (const std::exception& e) {
         std::cerr << "revolver: " << e.what() << '\n';
         return 1;

@@ -39,6 +39,11 @@ void catch_interrupts()
     std::signal(SIGINT, on_interrupt);
 }
 
+bool interrupted()
+{
+    return g_interrupted != 0;
+}
+
 void check_interrupt()
 {
     if (!g_interrupted) return;

@@ -30,6 +30,8 @@ void check(rv_status st, const std::string& what);
 // the outputs still under their .partial names are removed and the program exits with 130.
 void catch_interrupts();
 void check_interrupt();
+// Whether Ctrl-C was pressed (for a loop that stops on its own: the viewer's server).
+bool interrupted();
 
 // Progress on a terminal (stderr), nothing otherwise.
 class progress {
