@@ -64,6 +64,9 @@ function render(scale) {
   if (viewer.inFlight) { viewer.pending = Math.max(viewer.pending || 0, scale); return; }
   viewer.inFlight = true;
   const seq = ++viewer.seq;
+  // A named view or a fit is placed by the server: its answer's camera replaces the scene's.
+  // Otherwise the page's camera is the truth (it may have moved on while this frame rendered).
+  const placed = ["view", "fit", "azimuth", "elevation", "distance"].some((k) => k in (viewer.scene.camera || {}));
   $("status").textContent = scale < 1 ? "rendering (preview)" : "rendering";
   // Previews as JPEG (a fifth of the bytes, faster to encode), the full frame as PNG.
   api("/api/render", {client: viewer.client, seq, scale, scene: viewer.scene,
@@ -71,7 +74,7 @@ function render(scale) {
     .then((r) => {
       if (r.superseded) return;
       showError("");
-      adoptCamera(r.camera);
+      if (placed) adoptCamera(r.camera);
       if (r.lut_points && !Array.isArray(viewer.scene.lut?.points)) {
         viewer.points = r.lut_points; drawTf();
       }
@@ -305,8 +308,15 @@ function setupControls() {
   on("size", (e) => { s().camera.width = s().camera.height = Number(e.value); });
   const raytrace = () => {
     if ($("raytrace").checked) {
+      // What ray tracing runs on (s.4.2.2): the discrete model, no shading, float, no section.
       s().mode = "raytrace";
+      s().model = "discrete";
+      s().shading = {depth_gradient: false};
+      s().datapath = {...(s().datapath || {}), precision: "float"};
+      delete s().cross_section;
+      $("section").checked = false;
       s().raytrace = {...(s().raytrace || {delta: 40}), max_bounces: Number($("bounces").value)};
+      syncControls();
     } else { s().mode = "volume"; delete s().raytrace; }
   };
   on("raytrace", raytrace);

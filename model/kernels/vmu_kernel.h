@@ -315,7 +315,7 @@ inline uint64_t computed_samples(const ray_batch& batch)
 
 // Every ray's samples into batch.values, the section's sample into batch.section_values, and
 // the bank accounting of the what-ifs into batch.conflicts and batch.stall_cycles. `load` has
-// one counter per bank (node). The rays spread over `exec` except where the banks are counted.
+// one counter per bank (node). The rays spread over `exec`.
 template <class Banks>
 void vmu_read(const vmu_config& c, const Banks& banks, bank_load& load, unsigned bank_count,
               ray_batch& batch, const executor& exec = serial_executor())
@@ -372,25 +372,40 @@ void vmu_read(const vmu_config& c, const Banks& banks, bank_load& load, unsigned
         });
         return;
     }
-    for (ray_record& ray : batch.rays) {
-        const eq::slice_range& s = ray.slices;
-        float* out = batch.values.data() + ray.first_value;
-        ray.computed = static_cast<uint32_t>(s.count);
-        auto log = [&](const uint32_t voxel[3]) {
-            load.add(bank_of(c.memory, s.axis, voxel, bank_count));
-        };
-        const uint32_t dims[3] = {banks.dim(0), banks.dim(1), banks.dim(2)};
-        for (int j = 0; j < s.count; ++j) {
-            out[j] = s.equal_step
-                         ? detail::point_read(banks, ray, eq::sample_point(ray.geom, s, j),
-                                              c.continuous, log)
-                         : detail::slice_read(banks, ray, s.first + j * s.step, c.continuous, log);
-            if (c.gradient) // principal-axis sampling only (rv_check_mode)
-                batch.gradients[ray.first_value + j] =
-                    gradient_at(detail::logged_fetch(banks, s, log), ray, s.first + j * s.step,
-                                dims, c.continuous);
+    // Each ray's reads counted on its own (a bank load per task): the rays spread over `exec`,
+    // and the integer sums below do not depend on the split. `load` is the serial case's.
+    std::vector<uint32_t> cycles(batch.rays.size());
+    std::vector<uint64_t> conflicts(batch.rays.size(), 0);
+    const uint64_t work = batch.values.size() * (c.gradient ? 7 : 1);
+    exec.for_each(batch.rays.size(), 8, work, [&](size_t r0, size_t r1) {
+        bank_load own(r0 == 0 && r1 == batch.rays.size() ? 0 : bank_count);
+        bank_load& counts = r0 == 0 && r1 == batch.rays.size() ? load : own;
+        for (size_t r = r0; r < r1; ++r) {
+            ray_record& ray = batch.rays[r];
+            const eq::slice_range& s = ray.slices;
+            float* out = batch.values.data() + ray.first_value;
+            ray.computed = static_cast<uint32_t>(s.count);
+            auto log = [&](const uint32_t voxel[3]) {
+                counts.add(bank_of(c.memory, s.axis, voxel, bank_count));
+            };
+            const uint32_t dims[3] = {banks.dim(0), banks.dim(1), banks.dim(2)};
+            for (int j = 0; j < s.count; ++j) {
+                out[j] =
+                    s.equal_step
+                        ? detail::point_read(banks, ray, eq::sample_point(ray.geom, s, j),
+                                             c.continuous, log)
+                        : detail::slice_read(banks, ray, s.first + j * s.step, c.continuous, log);
+                if (c.gradient) // principal-axis sampling only (rv_check_mode)
+                    batch.gradients[ray.first_value + j] =
+                        gradient_at(detail::logged_fetch(banks, s, log), ray, s.first + j * s.step,
+                                    dims, c.continuous);
+            }
+            cycles[r] = counts.finish(capacity, conflicts[r]);
         }
-        batch.stall_cycles += load.finish(capacity, batch.conflicts) - 1;
+    });
+    for (size_t r = 0; r < batch.rays.size(); ++r) {
+        batch.stall_cycles += cycles[r] - 1;
+        batch.conflicts += conflicts[r];
     }
 }
 

@@ -74,3 +74,22 @@ def test_a_bad_value_shows_the_error_and_the_server_keeps_serving(page):
     # The 400 itself is logged by the browser; nothing else is.
     assert [e for e in page.errors if "status of 400" not in e] == []
     assert page.failed == []
+
+
+def test_two_tabs_keep_their_own_settings(browser, server):
+    from conftest import Page
+    first, second = Page(browser, server.url), Page(browser, server.url)
+    try:
+        shown = second.frames()
+        second.page.select_option("#model", "discrete")
+        second.settle(shown + 1)
+        shown = first.frames()
+        first.page.select_option("#size", "256")
+        first.settle(shown + 1)
+        assert first.page.text_content("#sim-ms") == "31.5 ms", "continuous, 256 x 256: its own model"
+        assert second.page.text_content("#sim-ms") == "41.9 ms"
+        assert first.page.evaluate("window.viewer.client") != second.page.evaluate("window.viewer.client")
+        assert first.errors == [] and second.errors == [] and first.failed == [] and second.failed == []
+    finally:
+        first.page.close()
+        second.page.close()
