@@ -121,6 +121,7 @@ public:
     void note(const std::string& client, uint64_t seq)
     {
         std::lock_guard<std::mutex> hold(m_lock);
+        if (m_newest.size() >= 4096 && m_newest.count(client) == 0) m_newest.clear(); // bounded
         uint64_t& newest = m_newest[client];
         newest = std::max(newest, seq);
     }
@@ -161,6 +162,23 @@ int run_serve(const serve_options& opt)
     // Small answers at once: without it Nagle's algorithm and the browser's delayed ACKs add
     // about 100 ms to every frame over a kept-alive connection.
     server.set_tcp_nodelay(true);
+    server.set_payload_max_length(8u << 20); // a scene is a few kilobytes: 413 beyond 8 MiB
+    // Only requests for the loopback address, and POSTs only from its own page: another web
+    // page (or a DNS name rebound to 127.0.0.1) cannot drive the platform.
+    int bound = -1;
+    server.set_pre_routing_handler([&](const httplib::Request& req, httplib::Response& res) {
+        const std::string port_text = ":" + std::to_string(bound);
+        const std::string host_header = req.get_header_value("Host");
+        bool ok = false;
+        for (const char* name : {"127.0.0.1", "localhost", "[::1]", static_cast<const char*>(host)})
+            ok = ok || host_header == std::string(name) + port_text;
+        const std::string origin = req.get_header_value("Origin");
+        if (ok && req.method == "POST" && !origin.empty()) ok = origin == "http://" + host_header;
+        if (ok) return httplib::Server::HandlerResponse::Unhandled;
+        reply(res, 403,
+              {{"error", "the viewer answers only its own page on the loopback address"}});
+        return httplib::Server::HandlerResponse::Handled;
+    });
     server.Get(R"(/[a-z.]*)", [&](const httplib::Request& req, httplib::Response& res) {
         const auto it = assets.find(req.path);
         if (it == assets.end()) {
@@ -244,7 +262,7 @@ int run_serve(const serve_options& opt)
         });
     });
 
-    const int bound =
+    bound =
         port == 0 ? server.bind_to_any_port(host) : (server.bind_to_port(host, port) ? port : -1);
     if (bound < 0) throw run_error("serve: cannot listen on " + opt.listen + " (in use?)");
     std::printf("revolver serve: http://%s:%d/ (Ctrl-C stops)\n", host, bound);

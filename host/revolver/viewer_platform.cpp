@@ -48,7 +48,7 @@ viewer_platform::viewer_platform(const scene_options& options) : m_base(load(opt
     if (options.size != 0) camera["width"] = camera["height"] = options.size;
     double upload_ns = 0, lut_ns = 0;
     prepare(m_session, m_base, upload_ns, lut_ns);
-    m_loaded_lut = m_base.lut;
+    m_loaded_lut = m_document_lut = m_base.lut;
 }
 
 namespace {
@@ -72,7 +72,11 @@ void data_range(const rv::host::volume& v, double& lo, double& hi)
 json points_of(const json& lut_section, const rv::host::volume& v,
                const std::vector<rv_lut_entry>& table)
 {
-    if (lut_section.is_object() && lut_section.contains("points")) return lut_section["points"];
+    // Points as the scene gives them, unless rescaled onto the data's range: then, as for the
+    // other forms, the table sampled (the editor works in the data's units).
+    if (lut_section.is_object() && lut_section.contains("points") &&
+        !lut_section.value("rescale", false))
+        return lut_section["points"];
     double lo, hi;
     data_range(v, lo, hi);
     json points = json::array();
@@ -91,7 +95,7 @@ json viewer_platform::scene_document() const
 {
     std::lock_guard<std::mutex> hold(m_lock);
     json doc = m_document;
-    doc["lut_points"] = points_of(doc.value("lut", json()), m_base.v, m_base.lut);
+    doc["lut_points"] = points_of(doc.value("lut", json()), m_base.v, m_document_lut);
     json presets = json::array();
     for (const rv::host::lut_preset& p : rv::host::lut_presets()) presets.push_back(p.name);
     doc["presets"] = presets;
@@ -100,6 +104,7 @@ json viewer_platform::scene_document() const
 
 json viewer_platform::volume_summary() const
 {
+    std::lock_guard<std::mutex> hold(m_lock);
     const rv::host::volume& v = m_base.v;
     double lo, hi;
     data_range(v, lo, hi);
@@ -126,6 +131,13 @@ rv::host::scene viewer_platform::scene_of_request(const json& request) const
         throw bad_request("volume: the server's volume is fixed (" +
                           m_document.value("volume", json()).dump() +
                           "); start `revolver serve` with another scene to view another");
+    // A request reads no file of the server's: a transfer function imported from a file is the
+    // server's scene's own, or none.
+    const json lut = doc.value("lut", json());
+    if (lut.is_object() && (lut.contains("paraview") || lut.contains("slicer")) &&
+        lut != m_document.value("lut", json()))
+        throw bad_request("lut: the viewer reads no files for a request; give \"points\" or a "
+                          "preset (or start `revolver serve` with a scene that imports the file)");
     rv::host::scene s;
     try {
         s = rv::host::parse_scene(doc, m_base_dir, "scene");
@@ -180,8 +192,6 @@ viewer_frame viewer_platform::render(const json& request)
         figures.lut_ns = m_session.now_ns() - t0;
         m_loaded_lut = lut;
     }
-    m_base.s = s;
-    m_base.lut = lut;
     auto set = [](rv_status st, const char* what) {
         if (st != RV_OK) throw bad_request(std::string(what) + ": " + rv_status_str(st));
     };
@@ -193,6 +203,8 @@ viewer_frame viewer_platform::render(const json& request)
         "cut_planes");
     set(rv_set_section(dev, &s.section), "cross_section");
     if (s.mode.raytrace) set(rv_set_raytrace(dev, &s.raytrace), "raytrace");
+    m_base.s = s; // what the machine now holds
+    m_base.lut = lut;
     figures.counts_before = unit_counts(m_session.vp());
     const auto render_start = clock_type::now();
     rv_frame_info info{};
@@ -208,7 +220,8 @@ viewer_frame viewer_platform::render(const json& request)
     rv_vp_stats_get(m_session.vp(), &figures.simulator);
     out.report = render_report(m_base, info, figures);
     const json& lut_section = request["scene"].value("lut", json());
-    if (!(lut_section.is_object() && lut_section.contains("points")))
+    if (!(lut_section.is_object() && lut_section.contains("points") &&
+          !lut_section.value("rescale", false)))
         out.lut_points = points_of(lut_section, m_base.v, lut);
     m_last_report = out.report;
     return out;

@@ -64,7 +64,8 @@ private:
     loaded_scene m_base; // the server's scene; its s and lut are replaced by each request's
     nlohmann::json m_document;
     std::string m_base_dir;
-    std::vector<rv_lut_entry> m_loaded_lut; // what the machine's LUT holds
+    std::vector<rv_lut_entry> m_loaded_lut;   // what the machine's LUT holds
+    std::vector<rv_lut_entry> m_document_lut; // the server's scene's
     nlohmann::json m_last_report;
 };
 

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include <gdcmAttribute.h>
+#include <gdcmImageHelper.h>
 #include <gdcmImageReader.h>
 #include <gdcmReader.h>
 #include <gdcmTrace.h>
@@ -300,11 +301,20 @@ volume load_dicom_series(const std::string& folder, const volume_load_options& o
     gdcm::Trace::WarningOff(); // GDCM's own chatter: the errors below name what went wrong
     gdcm::Trace::ErrorOff();
     gdcm::Trace::DebugOff();
-    std::error_code ec;
+    // GDCM's ImageHelper may leave Rescale Slope/Intercept out for some SOP classes unless
+    // forced: the data's units are the rescaled values whatever the modality.
+    gdcm::ImageHelper::SetForceRescaleInterceptSlope(true);
     std::vector<fs::path> files;
-    for (const fs::directory_entry& e : fs::directory_iterator(folder, ec))
-        if (e.is_regular_file(ec)) files.push_back(e.path());
-    if (ec) throw volume_error(folder + ": cannot list the folder (" + ec.message() + ")");
+    try {
+        std::error_code ec;
+        for (const fs::directory_entry& e : fs::directory_iterator(folder, ec)) {
+            std::error_code kind; // a dangling link is not a file, and not an error
+            if (e.is_regular_file(kind)) files.push_back(e.path());
+        }
+        if (ec) throw volume_error(folder + ": cannot list the folder (" + ec.message() + ")");
+    } catch (const fs::filesystem_error& e) {
+        throw volume_error(folder + ": cannot list the folder (" + e.code().message() + ")");
+    }
     std::sort(files.begin(), files.end()); // the same order on every file system
     std::map<std::string, std::vector<slice_header>> series;
     for (const fs::path& f : files) {
@@ -321,6 +331,13 @@ volume load_dicom_series(const std::string& folder, const volume_load_options& o
         first.columns, first.rows,
         static_cast<uint32_t>(std::min<size_t>(slices.size(), UINT32_MAX))};
     const uint64_t count = detail::voxel_count(folder, dims, options); // before any allocation
+    // The loader holds the slices, their joined bytes and the machine's copy (or 10 bytes a voxel
+    // for values): a bound on the whole, not only on each side.
+    constexpr uint64_t k_max_voxels = uint64_t{1} << 30;
+    if (count > k_max_voxels)
+        throw volume_error(folder + ": " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) +
+                           "x" + std::to_string(dims[2]) +
+                           " is more than the 2^30 voxels read at once");
     const vec3 slice_step = order_slices(folder, slices);
 
     const size_t per_slice = static_cast<size_t>(dims[0]) * dims[1];

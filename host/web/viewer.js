@@ -125,8 +125,10 @@ function setupCamera() {
     try { img.setPointerCapture(e.pointerId); } catch (_) { /* a synthetic pointer */ }
     img.classList.add("dragging");
   });
+  // A named view is placed by the server: until its answer the camera has no eye to move.
+  const movable = () => Array.isArray(viewer.scene.camera?.eye) && Array.isArray(viewer.scene.camera?.center);
   img.addEventListener("pointermove", (e) => {
-    if (!last) return;
+    if (!last || !movable()) return;
     const dx = e.clientX - last.x, dy = e.clientY - last.y;
     last.x = e.clientX; last.y = e.clientY;
     if (dx === 0 && dy === 0) return;
@@ -138,7 +140,8 @@ function setupCamera() {
       const distance = Math.hypot(...forward);
       const half = c.projection === "parallel" ? c.view_height / 2
                                                : distance * Math.tan((c.fov_deg || 30) * Math.PI / 360);
-      const shift = add(mul(right, -dx * 2 * half / 512), mul(up, dy * 2 * half / 512));
+      const px = 2 * half / (img.clientHeight || 512); // world units a pixel of the frame
+      const shift = add(mul(right, -dx * px), mul(up, dy * px));
       c.eye = add(c.eye, shift); c.center = add(c.center, shift);
     } else {
       let offset = sub(c.eye, c.center);
@@ -160,6 +163,7 @@ function setupCamera() {
   img.addEventListener("pointercancel", release);
   img.addEventListener("wheel", (e) => {
     e.preventDefault();
+    if (!movable()) return;
     const c = viewer.scene.camera, f = Math.exp(e.deltaY * 0.001);
     if (c.projection === "parallel") c.view_height *= f;
     else c.eye = add(c.center, mul(sub(c.eye, c.center), f));
@@ -248,7 +252,10 @@ function setupTf() {
   canvas.addEventListener("pointermove", (e) => {
     if (dragging < 0) return;
     const q = at(e), g = tfGeometry(), pts = viewer.points, p = pts[dragging];
-    const lo = dragging > 0 ? pts[dragging - 1][0] : g.lo, hi = dragging < pts.length - 1 ? pts[dragging + 1][0] : g.hi;
+    // Strictly between the neighbours: the scene's point values must increase.
+    const eps = (g.hi - g.lo) * 1e-4;
+    const lo = dragging > 0 ? pts[dragging - 1][0] + eps : g.lo;
+    const hi = dragging < pts.length - 1 ? pts[dragging + 1][0] - eps : g.hi;
     p[0] = Math.min(hi, Math.max(lo, g.value(q.x)));
     p[4] = g.opacity(q.y);
     changed(0.5);
@@ -352,15 +359,17 @@ function download(name, blob) {
 const bytes = (b64) => Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
 
 function setupFiles() {
+  // Each download its own client: a second click does not supersede the first.
+  const once = () => `${viewer.client}-file-${Date.now()}-${Math.random()}`;
   $("dl-png").addEventListener("click", () => {
-    api("/api/render", {client: viewer.client + "-file", seq: Date.now(), scale: 1, scene: viewer.scene})
+    api("/api/render", {client: once(), seq: 1, scale: 1, scene: viewer.scene})
       .then((r) => download("frame.png", new Blob([bytes(r.image)], {type: "image/png"})))
       .catch((e) => showError(e.message));
   });
   $("dl-report").addEventListener("click", () => viewer.report && download("report.json", new Blob([JSON.stringify(viewer.report, null, 2)])));
   $("dl-scene").addEventListener("click", () => download("scene.json", new Blob([JSON.stringify(viewer.scene, null, 2)])));
   $("dl-exr").addEventListener("click", () => {
-    api("/api/render", {client: viewer.client + "-file", seq: Date.now(), scale: 1, scene: viewer.scene, exr: true})
+    api("/api/render", {client: once(), seq: 1, scale: 1, scene: viewer.scene, exr: true})
       .then((r) => download("frame.exr", new Blob([bytes(r.exr)], {type: "image/x-exr"})))
       .catch((e) => showError(e.message));
   });

@@ -19,11 +19,11 @@ class Server:
     def __init__(self, url, process):
         self.url, self.process = url, process
 
-    def request(self, path, body=None):
+    def request(self, path, body=None, headers=None):
         """(HTTP status, JSON) of GET path, or of POST path with the JSON body."""
         data = None if body is None else (body if isinstance(body, bytes) else json.dumps(body).encode())
         req = urllib.request.Request(self.url + path.lstrip("/"), data=data,
-                                     headers={"Content-Type": "application/json"})
+                                     headers={"Content-Type": "application/json", **(headers or {})})
         try:
             with urllib.request.urlopen(req, timeout=120) as r:
                 return r.status, json.loads(r.read())

@@ -65,3 +65,26 @@ def test_only_the_pages_files_are_served(server):
         assert status in (400, 404), (path, status)
     status, r = server.request("/api/volume")
     assert status == 200 and r["dims"] == [256, 256, 256] and len(r["histogram"]["counts"]) == 64
+
+
+def test_other_hosts_and_other_pages_are_refused(server):
+    port = server.url.rstrip("/").rsplit(":", 1)[1]
+    status, r = server.request("/api/scene", headers={"Host": f"attacker.example:{port}"})
+    assert status == 403 and "loopback" in r["error"], "a DNS name rebound to 127.0.0.1"
+    status, r = server.request("/api/render", {"scene": scene_of(server)},
+                               headers={"Origin": "http://attacker.example"})
+    assert status == 403, "another web page's POST"
+    status, r = server.request("/api/scene", headers={"Host": f"localhost:{port}"})
+    assert status == 200
+
+
+def test_a_request_reads_no_files(server):
+    scene = scene_of(server)
+    scene["lut"] = {"slicer": "/etc/passwd"}
+    status, r = server.request("/api/render", {"scene": scene})
+    assert status == 400 and "reads no files" in r["error"], r
+    try:
+        status, r = server.request("/api/render", b"x" * (9 << 20))
+    except OSError:  # the server may close before the client has sent it all
+        status = 413
+    assert status == 413, "a body beyond 8 MiB"

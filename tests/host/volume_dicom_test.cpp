@@ -208,6 +208,25 @@ TEST_F(DicomSeries, UnsignedSlicesAndATiltedStack)
     EXPECT_NE(v.directions_note.find("not orthogonal"), std::string::npos) << v.directions_note;
 }
 
+// An MR series with a Rescale Slope/Intercept (as Philips scanners write them) keeps its units.
+// (GDCM 3.0.21 reads it for MR Image Storage even unforced; the loader forces it regardless, for
+// the SOP classes an ImageHelper version may leave out.)
+TEST_F(DicomSeries, AnMrSeriesKeepsItsRescale)
+{
+    series_spec s;
+    s.slope = 2.5;
+    s.intercept = 10.0;
+    const std::string dir = write_series("mr", s, [](uint32_t, dicom_slice& d) {
+        d.modality = "MR";
+        d.sop_class = "1.2.840.10008.5.1.4.1.1.4"; // MR Image Storage
+    });
+    const volume v = rv::host::load_volume_file(dir);
+    EXPECT_DOUBLE_EQ(v.slope, 2.5);
+    EXPECT_DOUBLE_EQ(v.intercept, 10.0);
+    EXPECT_DOUBLE_EQ(rv::host::data_value(v, rv::host::stored_value(v, 0)),
+                     2.5 * stored_at(0, 0, 0) + 10.0);
+}
+
 TEST_F(DicomSeries, AFolderWithoutDicomFilesIsNamed)
 {
     write("x.txt", "hello");

@@ -8,6 +8,7 @@
 
 #include <gdcmAttribute.h>
 #include <gdcmImageChangeTransferSyntax.h>
+#include <gdcmImageHelper.h>
 #include <gdcmImageWriter.h>
 #include <gdcmSequenceOfFragments.h>
 #include <gdcmTrace.h>
@@ -53,6 +54,8 @@ void write_dicom_slice(const std::string& path, const dicom_slice& slice)
     }
     image->SetDataElement(pixel_data);
 
+    // GDCM writes Rescale Slope/Intercept for some SOP classes only unless told (MR: not).
+    gdcm::ImageHelper::SetForceRescaleInterceptSlope(true);
     gdcm::ImageWriter writer;
     if (slice.jpeg_lossless) {
         gdcm::ImageChangeTransferSyntax change;
@@ -64,14 +67,17 @@ void write_dicom_slice(const std::string& path, const dicom_slice& slice)
         writer.SetImage(*image);
     }
     gdcm::DataSet& ds = writer.GetFile().GetDataSet();
-    gdcm::Attribute<0x0008, 0x0016> sop_class = {"1.2.840.10008.5.1.4.1.1.2"}; // CT Image Storage
+    gdcm::Attribute<0x0008, 0x0016> sop_class = {slice.sop_class.c_str()};
     ds.Replace(sop_class.GetAsDataElement());
     gdcm::Attribute<0x0008, 0x0060> modality = {slice.modality.c_str()};
     ds.Replace(modality.GetAsDataElement());
     gdcm::Attribute<0x0020, 0x000e> series = {slice.series_uid.c_str()};
     ds.Replace(series.GetAsDataElement());
     writer.SetFileName(path.c_str());
-    if (!writer.Write()) throw std::runtime_error("write_dicom_slice: GDCM cannot write " + path);
+    const bool written = writer.Write();
+    gdcm::ImageHelper::SetForceRescaleInterceptSlope(false); // GDCM's default again: the loader
+                                                             // must ask for it itself
+    if (!written) throw std::runtime_error("write_dicom_slice: GDCM cannot write " + path);
 }
 
 } // namespace rv::test

@@ -20,6 +20,7 @@ struct dicom_slice {
     double slope = 1.0, intercept = 0.0;                 // Rescale Slope, Intercept
     std::string series_uid = "1.2.826.0.1.3680043.2.1125.1";
     std::string modality = "CT";
+    std::string sop_class = "1.2.840.10008.5.1.4.1.1.2"; // CT Image Storage (MR: ...1.1.4)
     bool unsigned_pixels = false; // uint16 instead of int16 (values must be >= 0)
     // Compressed with JPEG lossless (GDCM's codec) instead of explicit little endian.
     bool jpeg_lossless = false;
