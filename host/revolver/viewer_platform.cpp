@@ -126,7 +126,8 @@ rv::host::scene viewer_platform::scene_of_request(const json& request) const
     if (!request.is_object() || !request.contains("scene") || !request["scene"].is_object())
         throw bad_request("the request needs \"scene\": a scene document (docs/scene-format.md)");
     json doc = request["scene"];
-    doc.erase("lut_points");
+    doc.erase("lut_points"); // what /api/scene adds to the document
+    doc.erase("presets");
     if (doc.value("volume", json()) != m_document.value("volume", json()))
         throw bad_request("volume: the server's volume is fixed (" +
                           m_document.value("volume", json()).dump() +

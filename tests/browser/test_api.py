@@ -88,3 +88,11 @@ def test_a_request_reads_no_files(server):
     except OSError:  # the server may close before the client has sent it all
         status = 413
     assert status == 413, "a body beyond 8 MiB"
+
+
+def test_the_scene_document_renders_as_it_is(server):
+    """docs/viewer.md's curl example: /api/scene's answer sent back whole (with its extra keys)."""
+    status, doc = server.request("/api/scene")
+    assert status == 200 and "presets" in doc and "lut_points" in doc
+    status, r = server.request("/api/render", {"scene": doc, "scale": 0.125})
+    assert status == 200, r
