@@ -19,12 +19,8 @@
 
 namespace rv::cli {
 
-int run_reference(const reference_options& opt)
+rv::reference::frame render_reference(const loaded_scene& l, double step)
 {
-    const auto wall_start = clock_type::now();
-    check_exr_path(opt.exr_path);
-    output_set::check({opt.exr_path, opt.png_path, opt.report_path});
-    const loaded_scene l = load(opt.scene);
     if (l.s.section.enabled)
         throw run_error("reference: the cross-section has no reference; remove it");
     if (l.s.mode.raytrace) {
@@ -34,14 +30,23 @@ int run_reference(const reference_options& opt)
     }
     rv::reference::settings settings;
     try {
-        settings = rv::reference::settings_from(l.s.view, l.s.mode, opt.step, l.s.spacing);
+        settings = rv::reference::settings_from(l.s.view, l.s.mode, step, l.s.spacing);
         settings.cut_planes = rv::plain::planes_from(l.s.cut_planes.data(), l.s.cut_planes.size());
     } catch (const std::invalid_argument& e) {
         throw run_error(std::string("reference: ") + e.what());
     }
     const rv::reference::volume_view view{
         {l.v.dims[0], l.v.dims[1], l.v.dims[2]}, l.v.voxel_bytes, l.v.voxels.data()};
-    const rv::reference::frame f = rv::reference::render(view, l.lut, settings);
+    return rv::reference::render(view, l.lut, settings);
+}
+
+int run_reference(const reference_options& opt)
+{
+    const auto wall_start = clock_type::now();
+    check_exr_path(opt.exr_path);
+    output_set::check({opt.exr_path, opt.png_path, opt.report_path});
+    const loaded_scene l = load(opt.scene);
+    const rv::reference::frame f = render_reference(l, opt.step);
     output_set out;
     rv::host::write_exr(out.temp_for(opt.exr_path), f.rgba, f.width, f.height,
                         {{"revolver:scene", l.s.name},

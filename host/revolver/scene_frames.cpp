@@ -52,15 +52,20 @@ void prepare(session& m, const loaded_scene& l, double& upload_ns, double& lut_n
     t0 = m.now_ns();
     check(rv_load_lut(m.dev(), l.lut.data(), l.lut.size()), "LUT load");
     lut_ns = m.now_ns() - t0;
-    check(rv_set_view(m.dev(), &l.s.view), "view");
-    check(rv_set_mode(m.dev(), &l.s.mode), "mode");
-    check(rv_set_timing(m.dev(), &l.s.timing), "timing");
-    check(rv_set_spacing(m.dev(), l.s.spacing), "spacing");
-    check(rv_set_cut_planes(m.dev(), l.s.cut_planes.data(),
-                            static_cast<uint32_t>(l.s.cut_planes.size())),
-          "cut planes");
-    check(rv_set_section(m.dev(), &l.s.section), "cross-section");
-    if (l.s.mode.raytrace) check(rv_set_raytrace(m.dev(), &l.s.raytrace), "ray tracing");
+    set_scene_settings(m, l.s);
+}
+
+void set_scene_settings(session& m, const rv::host::scene& s)
+{
+    check(rv_set_view(m.dev(), &s.view), "view");
+    check(rv_set_mode(m.dev(), &s.mode), "mode");
+    check(rv_set_timing(m.dev(), &s.timing), "timing");
+    check(rv_set_spacing(m.dev(), s.spacing), "spacing");
+    check(
+        rv_set_cut_planes(m.dev(), s.cut_planes.data(), static_cast<uint32_t>(s.cut_planes.size())),
+        "cut planes");
+    check(rv_set_section(m.dev(), &s.section), "cross-section");
+    if (s.mode.raytrace) check(rv_set_raytrace(m.dev(), &s.raytrace), "ray tracing");
 }
 
 namespace {

@@ -38,6 +38,10 @@ loaded_scene load(const scene_options& o);
 // Upload, LUT, view and mode through the driver; returns the simulated upload and LUT times.
 void prepare(session& m, const loaded_scene& l, double& upload_ns, double& lut_ns);
 
+// View, mode, timing, spacing, cut planes, section and ray tracing through the driver (what
+// prepare sends after the upload and the LUT); run_error naming the setting refused.
+void set_scene_settings(session& m, const rv::host::scene& s);
+
 // Renders one frame with the machine's current settings; its RGBA floats, `info` its figures.
 std::vector<float> render_frame(session& m, const loaded_scene& l, rv_frame_info& info);
 

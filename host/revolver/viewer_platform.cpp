@@ -8,48 +8,14 @@
 #include <filesystem>
 #include <fstream>
 
+#include "commands.h"
 #include "image_compare.h"
 #include "lut_presets.h"
-#include "plain/plain_renderer.h"
-#include "reference/reference_renderer.h"
 #include "report.h"
 
 namespace rv::cli {
 
 using nlohmann::json;
-
-viewer_platform::viewer_platform(const scene_options& options) : m_base(load(options))
-{
-    if (options.path.empty()) {
-        m_document = rv::host::default_scene_json();
-        m_base_dir = ".";
-    } else {
-        std::ifstream in(options.path);
-        m_document = json::parse(in); // load() read it already: it is JSON
-        m_base_dir = std::filesystem::path(options.path).parent_path().string();
-        if (m_base_dir.empty()) m_base_dir = ".";
-    }
-    // The command line's overrides, as load() applied them: the page starts from what the
-    // server shows.
-    json& camera = m_document["camera"];
-    if (!options.model.empty()) m_document["model"] = options.model;
-    if (!options.view.empty()) {
-        for (const char* key : {"eye", "up", "azimuth", "elevation", "distance"}) camera.erase(key);
-        camera["view"] = options.view;
-    }
-    if (options.fit) camera["fit"] = true;
-    if (!options.projection.empty()) {
-        camera["projection"] = options.projection;
-        if (options.projection == "parallel" && !camera.contains("view_height"))
-            camera["view_height"] = m_base.s.view.view_height;
-        if (options.projection == "perspective" && !camera.contains("fov_deg"))
-            camera["fov_deg"] = m_base.s.view.fov_deg;
-    }
-    if (options.size != 0) camera["width"] = camera["height"] = options.size;
-    double upload_ns = 0, lut_ns = 0;
-    prepare(m_session, m_base, upload_ns, lut_ns);
-    m_loaded_lut = m_document_lut = m_base.lut;
-}
 
 namespace {
 
@@ -89,7 +55,59 @@ json points_of(const json& lut_section, const rv::host::volume& v,
     return points;
 }
 
+// dims, spacing, the data's value range and a 64-bin histogram over it.
+json summary_of(const rv::host::volume& v, const float spacing[3])
+{
+    double lo, hi;
+    data_range(v, lo, hi);
+    constexpr int bins = 64;
+    std::vector<uint64_t> counts(bins, 0);
+    const size_t n = static_cast<size_t>(v.dims[0]) * v.dims[1] * v.dims[2];
+    for (size_t i = 0; i < n; ++i) {
+        const double x = rv::host::data_value(v, rv::host::stored_value(v, i));
+        ++counts[static_cast<size_t>(std::clamp((x - lo) / (hi - lo) * bins, 0.0, bins - 1.0))];
+    }
+    return {{"dims", v.dims},
+            {"spacing", {spacing[0], spacing[1], spacing[2]}},
+            {"value_range", {lo, hi}},
+            {"histogram", {{"bins", bins}, {"counts", counts}}}};
+}
+
 } // namespace
+
+viewer_platform::viewer_platform(const scene_options& options) : m_base(load(options))
+{
+    if (options.path.empty()) {
+        m_document = rv::host::default_scene_json();
+        m_base_dir = ".";
+    } else {
+        std::ifstream in(options.path);
+        m_document = json::parse(in); // load() read it already: it is JSON
+        m_base_dir = std::filesystem::path(options.path).parent_path().string();
+        if (m_base_dir.empty()) m_base_dir = ".";
+    }
+    // The command line's overrides, as load() applied them: the page starts from what the
+    // server shows.
+    json& camera = m_document["camera"];
+    if (!options.model.empty()) m_document["model"] = options.model;
+    if (!options.view.empty()) {
+        for (const char* key : {"eye", "up", "azimuth", "elevation", "distance"}) camera.erase(key);
+        camera["view"] = options.view;
+    }
+    if (options.fit) camera["fit"] = true;
+    if (!options.projection.empty()) {
+        camera["projection"] = options.projection;
+        if (options.projection == "parallel" && !camera.contains("view_height"))
+            camera["view_height"] = m_base.s.view.view_height;
+        if (options.projection == "perspective" && !camera.contains("fov_deg"))
+            camera["fov_deg"] = m_base.s.view.fov_deg;
+    }
+    if (options.size != 0) camera["width"] = camera["height"] = options.size;
+    double upload_ns = 0, lut_ns = 0;
+    prepare(m_session, m_base, upload_ns, lut_ns);
+    m_loaded_lut = m_document_lut = m_base.lut;
+    m_volume_summary = summary_of(m_base.v, m_base.s.spacing);
+}
 
 json viewer_platform::scene_document() const
 {
@@ -104,21 +122,7 @@ json viewer_platform::scene_document() const
 
 json viewer_platform::volume_summary() const
 {
-    std::lock_guard<std::mutex> hold(m_lock);
-    const rv::host::volume& v = m_base.v;
-    double lo, hi;
-    data_range(v, lo, hi);
-    constexpr int bins = 64;
-    std::vector<uint64_t> counts(bins, 0);
-    const size_t n = static_cast<size_t>(v.dims[0]) * v.dims[1] * v.dims[2];
-    for (size_t i = 0; i < n; ++i) {
-        const double x = rv::host::data_value(v, rv::host::stored_value(v, i));
-        ++counts[static_cast<size_t>(std::clamp((x - lo) / (hi - lo) * bins, 0.0, bins - 1.0))];
-    }
-    return {{"dims", v.dims},
-            {"spacing", {m_base.s.spacing[0], m_base.s.spacing[1], m_base.s.spacing[2]}},
-            {"value_range", {lo, hi}},
-            {"histogram", {{"bins", bins}, {"counts", counts}}}};
+    return m_volume_summary; // made once: the volume does not change
 }
 
 rv::host::scene viewer_platform::scene_of_request(const json& request) const
@@ -193,23 +197,19 @@ viewer_frame viewer_platform::render(const json& request)
         figures.lut_ns = m_session.now_ns() - t0;
         m_loaded_lut = lut;
     }
-    auto set = [](rv_status st, const char* what) {
-        if (st != RV_OK) throw bad_request(std::string(what) + ": " + rv_status_str(st));
-    };
-    set(rv_set_view(dev, &s.view), "camera");
-    set(rv_set_mode(dev, &s.mode), "mode");
-    set(rv_set_timing(dev, &s.timing), "timing");
-    set(rv_set_spacing(dev, s.spacing), "spacing");
-    set(rv_set_cut_planes(dev, s.cut_planes.data(), static_cast<uint32_t>(s.cut_planes.size())),
-        "cut_planes");
-    set(rv_set_section(dev, &s.section), "cross_section");
-    if (s.mode.raytrace) set(rv_set_raytrace(dev, &s.raytrace), "raytrace");
+    try {
+        set_scene_settings(m_session, s);
+    } catch (const run_error& e) {
+        throw bad_request(e.what());
+    }
     m_base.s = s; // what the machine now holds
     m_base.lut = lut;
     figures.counts_before = unit_counts(m_session.vp());
     const auto render_start = clock_type::now();
     rv_frame_info info{};
-    set(rv_render_start(dev), "render");
+    // The start checks the mode with the section (ray tracing has none): the request's too.
+    if (const rv_status st = rv_render_start(dev); st != RV_OK)
+        throw bad_request(std::string("render: ") + rv_status_str(st));
     check(rv_wait(dev, 0xFFFFFFFFu), "render");
     out.width = s.view.width;
     out.height = s.view.height;
@@ -234,21 +234,14 @@ json viewer_platform::reference_error(const json& request)
     r["scale"] = request.value("scale", 1.0);
     const viewer_frame machine = render(r);
     std::lock_guard<std::mutex> hold(m_lock);
-    const rv::host::scene& s = m_base.s; // the scene just rendered, at the frame's size
-    if (s.section.enabled) throw bad_request("reference: the cross-section has no reference");
-    if (s.mode.raytrace) throw bad_request("reference: ray tracing has no reference renderer");
-    rv::reference::settings settings;
-    try {
-        settings = rv::reference::settings_from(s.view, s.mode, 0.125, s.spacing);
-        settings.cut_planes = rv::plain::planes_from(s.cut_planes.data(), s.cut_planes.size());
-    } catch (const std::invalid_argument& e) {
-        throw bad_request(std::string("reference: ") + e.what());
-    }
+    // The scene just rendered, at the frame's size; the reference's messages are the CLI's.
     const auto start = clock_type::now();
-    const rv::reference::volume_view view{{m_base.v.dims[0], m_base.v.dims[1], m_base.v.dims[2]},
-                                          m_base.v.voxel_bytes,
-                                          m_base.v.voxels.data()};
-    const rv::reference::frame f = rv::reference::render(view, m_base.lut, settings);
+    rv::reference::frame f;
+    try {
+        f = render_reference(m_base, 0.125);
+    } catch (const run_error& e) {
+        throw bad_request(e.what());
+    }
     const rv::host::image a{machine.width, machine.height, machine.rgba};
     const rv::host::image b{f.width, f.height, f.rgba};
     json error = rv::host::compare_images(a, b).at("overall");

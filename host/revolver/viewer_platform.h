@@ -66,6 +66,7 @@ private:
     std::string m_base_dir;
     std::vector<rv_lut_entry> m_loaded_lut;   // what the machine's LUT holds
     std::vector<rv_lut_entry> m_document_lut; // the server's scene's
+    nlohmann::json m_volume_summary;          // volume_summary, made once
     nlohmann::json m_last_report;
 };
 
