@@ -15,6 +15,9 @@ endif()
 
 option(REVOLVER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(REVOLVER_BUILD_TESTS "Build the tests" ON)
+# The Python package (host/python): on where pybind11 and Python's headers are found, never in
+# the sanitizer build (an extension with ASan needs its runtime preloaded into Python).
+option(REVOLVER_PYTHON "Build the Python package's extension module" ON)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SystemC REQUIRED IMPORTED_TARGET GLOBAL systemc>=2.3.4)
@@ -30,6 +33,35 @@ find_package(TBB CONFIG REQUIRED) # the simulator's threads (model/kernels/execu
 find_package(GDCM 3 CONFIG REQUIRED) # DICOM series (host/revolver/volume_dicom.cpp)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib) # revolver serve
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg) # the viewer's previews
+if(REVOLVER_PYTHON AND NOT REVOLVER_SANITIZE)
+    # The package's virtual environment (scripts/ensure-python-venv.sh): Debian's Python, whose
+    # headers python3-dev installs, and pybind11 from PyPI (2.12 and later know numpy 2).
+    set(revolver_venv ${PROJECT_SOURCE_DIR}/build/venv-python)
+    if(NOT DEFINED Python_EXECUTABLE AND EXISTS ${revolver_venv}/bin/python)
+        set(Python_EXECUTABLE ${revolver_venv}/bin/python)
+    endif()
+    find_package(Python 3.11 COMPONENTS Interpreter Development.Module)
+    if(Python_FOUND AND NOT DEFINED pybind11_DIR)
+        execute_process(COMMAND ${Python_EXECUTABLE} -m pybind11 --cmakedir
+            OUTPUT_VARIABLE revolver_pybind11_dir OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+        if(revolver_pybind11_dir)
+            set(pybind11_DIR ${revolver_pybind11_dir} CACHE PATH "pybind11's CMake package")
+        endif()
+    endif()
+    find_package(pybind11 2.12 CONFIG)
+    if(NOT Python_FOUND OR NOT pybind11_FOUND)
+        message(STATUS "Python package: off (no Python 3.11 with pybind11 >= 2.12: run "
+                       "scripts/ensure-python-venv.sh)")
+        set(REVOLVER_PYTHON OFF)
+    else()
+        # The static libraries go into the extension module: position-independent code, without
+        # the interposition that would keep GCC from inlining across the model's functions.
+        set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+        add_compile_options(-fno-semantic-interposition)
+    endif()
+else()
+    set(REVOLVER_PYTHON OFF)
+endif()
 
 # Project code builds warning-free; dependencies come in as system headers.
 add_library(revolver_warnings INTERFACE)

@@ -7,6 +7,7 @@ packages=(
     libgtest-dev nlohmann-json3-dev libpng-dev zlib1g-dev libcli11-dev libgif-dev libtbb-dev clang-format
     libgdcm-dev libgdcm-tools # GDCM; its CMake package names the tools' binaries too
     libcpp-httplib-dev libturbojpeg0-dev chromium # the viewer: server, previews, tested browser
+    python3-dev python3-venv # the Python package: Debian's Python headers, its environment
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -16,14 +16,20 @@ target_link_libraries(revolver_host
 # GDCM's imported targets carry no include folder.
 target_include_directories(revolver_host SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
 
-# The revolver program: main.cpp wires the command line; one source per subcommand group, and
-# the session, atomic outputs, reports and scene frames they share.
-add_executable(revolver revolver/main.cpp revolver/session.cpp revolver/atomic_outputs.cpp
-    revolver/report.cpp revolver/scene_frames.cpp revolver/render_commands.cpp
+# What the revolver program and the Python package share: the session with the machine, atomic
+# outputs, reports, and a scene loaded, put into the machine and rendered (also by the reference).
+add_library(revolver_frontend STATIC revolver/session.cpp revolver/atomic_outputs.cpp
+    revolver/report.cpp revolver/scene_frames.cpp)
+target_include_directories(revolver_frontend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/revolver)
+target_link_libraries(revolver_frontend PUBLIC revolver_host revolver_driver revolver_vp
+    revolver_plain revolver_reference nlohmann_json::nlohmann_json PRIVATE revolver_warnings)
+
+# The revolver program: main.cpp wires the command line; one source per subcommand group.
+add_executable(revolver revolver/main.cpp revolver/render_commands.cpp
     revolver/bench_commands.cpp revolver/paper_table_command.cpp revolver/reference_commands.cpp
     revolver/data_commands.cpp revolver/export_command.cpp revolver/vp_runner.cpp
     revolver/vp_connection.cpp revolver/viewer_platform.cpp revolver/serve_command.cpp)
-target_link_libraries(revolver PRIVATE revolver_host revolver_driver revolver_vp
+target_link_libraries(revolver PRIVATE revolver_frontend revolver_host revolver_driver revolver_vp
     revolver_plain revolver_reference revolver_warnings CLI11::CLI11 nlohmann_json::nlohmann_json
     glm::glm)
 target_compile_definitions(revolver PRIVATE REVOLVER_VERSION="${PROJECT_VERSION}"
@@ -48,3 +54,8 @@ target_link_libraries(own_sc_main PRIVATE revolver_model revolver_driver revolve
 # driver library only, no SystemC.
 add_executable(firmware_over_socket examples/firmware_over_socket.c)
 target_link_libraries(firmware_over_socket PRIVATE revolver_driver revolver_warnings)
+
+# The Python package (docs/python.md).
+if(REVOLVER_PYTHON)
+    add_subdirectory(python)
+endif()

@@ -5,6 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash .ci/deps.sh
 bash scripts/ensure-browser-venv.sh # the viewer's browser tests (tests/browser)
+bash scripts/ensure-python-venv.sh  # the Python package: pybind11 for the build, its tests' modules
 build_dir=${BUILD_DIR:-build}
 # shellcheck disable=SC2086
 cmake -S . -B "$build_dir" -G Ninja ${CMAKE_ARGS:--DCMAKE_BUILD_TYPE=Release}

@@ -69,9 +69,6 @@ struct reference_options {
     double step = 0.125;
 };
 int run_reference(const reference_options& opt);
-// The scene's frame through the reference renderer (`step` voxels at most); run_error for what
-// has no reference (the cross-section, ray tracing, depth-gradient shading, the difference index).
-rv::reference::frame render_reference(const loaded_scene& l, double step);
 
 struct compare_options {
     std::string a, b, diff_path;

@@ -19,27 +19,6 @@
 
 namespace rv::cli {
 
-rv::reference::frame render_reference(const loaded_scene& l, double step)
-{
-    if (l.s.section.enabled)
-        throw run_error("reference: the cross-section has no reference; remove it");
-    if (l.s.mode.raytrace) {
-        throw run_error(
-            "reference: ray tracing has no reference renderer (its surfaces and normals are "
-            "the machine's own definition); use \"mode\": \"volume\"");
-    }
-    rv::reference::settings settings;
-    try {
-        settings = rv::reference::settings_from(l.s.view, l.s.mode, step, l.s.spacing);
-        settings.cut_planes = rv::plain::planes_from(l.s.cut_planes.data(), l.s.cut_planes.size());
-    } catch (const std::invalid_argument& e) {
-        throw run_error(std::string("reference: ") + e.what());
-    }
-    const rv::reference::volume_view view{
-        {l.v.dims[0], l.v.dims[1], l.v.dims[2]}, l.v.voxel_bytes, l.v.voxels.data()};
-    return rv::reference::render(view, l.lut, settings);
-}
-
 int run_reference(const reference_options& opt)
 {
     const auto wall_start = clock_type::now();

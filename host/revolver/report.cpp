@@ -42,9 +42,8 @@ nlohmann::json count_difference(const transaction_counts& before, const transact
     return out;
 }
 
-nlohmann::json simulator_report(const rv_vp_stats& stats)
+nlohmann::json simulator_report(const rv_vp_stats& stats, const simulator_options& o)
 {
-    const simulator_options& o = current_simulator_options();
     return {{"threads", stats.threads},
             {"exhaustive", o.exhaustive},
             {"early_termination", o.early_termination > 0 ? nlohmann::json(o.early_termination)
@@ -107,7 +106,7 @@ nlohmann::json render_report(const loaded_scene& l, const rv_frame_info& info,
           {"stall_cycles", info.stall_cycles}}},
         {"transactions", count_difference(figures.counts_before, figures.counts_after)},
         {"transactions_total", count_difference({}, figures.counts_after)},
-        {"simulator", simulator_report(figures.simulator)},
+        {"simulator", simulator_report(figures.simulator, figures.options)},
         {"render_wall_seconds", figures.render_wall_seconds},
         {"wall_phases_seconds",
          {{"load", figures.load_wall_seconds},

@@ -37,9 +37,11 @@ struct render_figures {
            output_wall_seconds = 0;
     clock_type::time_point wall_start; // of the whole run
     rv_vp_stats simulator{};           // what the simulator did for the frame
+    // The options the frame's session was made with (the command's, unless a caller's own).
+    simulator_options options = current_simulator_options();
 };
 // The simulator's part of a report: its options and what it computed (not the machine's).
-nlohmann::json simulator_report(const rv_vp_stats& stats);
+nlohmann::json simulator_report(const rv_vp_stats& stats, const simulator_options& o);
 // The render report; its "wall_seconds" is the time since figures.wall_start.
 nlohmann::json render_report(const loaded_scene& l, const rv_frame_info& info,
                              const render_figures& figures);

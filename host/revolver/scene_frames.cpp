@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "plain/plain_renderer.h"
 #include "revolver/revolver_regs.h"
 
 namespace rv::cli {
@@ -14,6 +15,12 @@ rv::host::scene scene_of(const scene_options& o)
     rv::host::scene s =
         o.path.empty() ? rv::host::parse_scene(rv::host::default_scene_json(), ".", "default scene")
                        : rv::host::load_scene(o.path);
+    apply_overrides(s, o);
+    return s;
+}
+
+void apply_overrides(rv::host::scene& s, const scene_options& o)
+{
     if (!o.model.empty()) {
         rv::host::set_model(s, o.model);
         rv::host::check_overridden_mode(s, "--model " + o.model);
@@ -26,14 +33,20 @@ rv::host::scene scene_of(const scene_options& o)
     if (o.fit) s.placement.fit = true;
     if (!o.projection.empty()) rv::host::set_projection(s, o.projection);
     if (o.size != 0) s.view.width = s.view.height = o.size;
-    return s;
 }
 
 loaded_scene load(const scene_options& o)
 {
+    rv::host::scene s = scene_of(o);
+    rv::host::volume v = rv::host::load_volume(s);
+    return load_with_volume(std::move(s), std::move(v));
+}
+
+loaded_scene load_with_volume(rv::host::scene s, rv::host::volume v)
+{
     loaded_scene l;
-    l.s = scene_of(o);
-    l.v = rv::host::load_volume(l.s);
+    l.s = std::move(s);
+    l.v = std::move(v);
     l.lut = rv::host::build_lut(l.s, l.v);
     if (!l.s.spacing_given) {
         for (int i = 0; i < 3; ++i) l.s.spacing[i] = static_cast<float>(l.v.spacing[i]);
@@ -89,7 +102,8 @@ double expected_frame_ns(const loaded_scene& l)
 
 } // namespace
 
-std::vector<float> render_frame(session& m, const loaded_scene& l, rv_frame_info& info)
+std::vector<float> render_frame(session& m, const loaded_scene& l, rv_frame_info& info,
+                                const frame_wait& wait)
 {
     check(rv_render_start(m.dev()), "render");
     // Wait in slices of device time, for the progress display and Ctrl-C.
@@ -101,7 +115,8 @@ std::vector<float> render_frame(session& m, const loaded_scene& l, rv_frame_info
         const rv_status st = rv_wait(m.dev(), slice_us);
         if (st == RV_OK) break;
         if (st != RV_ERR_TIMEOUT) check(st, "render");
-        check_interrupt();
+        if (wait.between) wait.between();
+        if (!wait.progress) continue;
         const double done = m.now_ns() - start;
         char detail[64];
         std::snprintf(detail, sizeof detail, "device %.1f / %.1f ms", done / 1e6, expected / 1e6);
@@ -111,6 +126,27 @@ std::vector<float> render_frame(session& m, const loaded_scene& l, rv_frame_info
     check(rv_read_frame(m.dev(), frame.data(), frame.size()), "frame read");
     check(rv_frame_info_get(m.dev(), &info), "frame info");
     return frame;
+}
+
+rv::reference::frame render_reference(const loaded_scene& l, double step)
+{
+    if (l.s.section.enabled)
+        throw run_error("reference: the cross-section has no reference; remove it");
+    if (l.s.mode.raytrace) {
+        throw run_error(
+            "reference: ray tracing has no reference renderer (its surfaces and normals are "
+            "the machine's own definition); use \"mode\": \"volume\"");
+    }
+    rv::reference::settings settings;
+    try {
+        settings = rv::reference::settings_from(l.s.view, l.s.mode, step, l.s.spacing);
+        settings.cut_planes = rv::plain::planes_from(l.s.cut_planes.data(), l.s.cut_planes.size());
+    } catch (const std::invalid_argument& e) {
+        throw run_error(std::string("reference: ") + e.what());
+    }
+    const rv::reference::volume_view view{
+        {l.v.dims[0], l.v.dims[1], l.v.dims[2]}, l.v.voxel_bytes, l.v.voxels.data()};
+    return rv::reference::render(view, l.lut, settings);
 }
 
 } // namespace rv::cli

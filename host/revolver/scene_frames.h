@@ -6,9 +6,11 @@
 #define RV_CLI_SCENE_FRAMES_H
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "reference/reference_renderer.h"
 #include "revolver/revolver.h"
 #include "scene.h"
 #include "session.h"
@@ -32,8 +34,13 @@ struct loaded_scene {
 
 // The scene with the options' overrides, its volume not loaded.
 rv::host::scene scene_of(const scene_options& o);
+// The options' overrides (all but the path) applied to a scene; scene_error as the CLI's.
+void apply_overrides(rv::host::scene& s, const scene_options& o);
 // The scene, its volume and LUT; the file's spacing unless the scene gives one.
 loaded_scene load(const scene_options& o);
+// The same for a scene whose volume is given (the Python package's numpy arrays): its LUT, the
+// volume's spacing unless the scene gives one, the camera placed.
+loaded_scene load_with_volume(rv::host::scene s, rv::host::volume v);
 
 // Upload, LUT, view and mode through the driver; returns the simulated upload and LUT times.
 void prepare(session& m, const loaded_scene& l, double& upload_ns, double& lut_ns);
@@ -42,8 +49,21 @@ void prepare(session& m, const loaded_scene& l, double& upload_ns, double& lut_n
 // prepare sends after the upload and the LUT); run_error naming the setting refused.
 void set_scene_settings(session& m, const rv::host::scene& s);
 
+// How render_frame waits for the device: in slices of device time, each followed by
+// `between` (the CLI's Ctrl-C check by default; it may throw to abandon the frame, the device
+// left with the frame started), with a progress bar on a terminal unless `progress` is false.
+struct frame_wait {
+    bool progress = true;
+    std::function<void()> between = check_interrupt;
+};
+
 // Renders one frame with the machine's current settings; its RGBA floats, `info` its figures.
-std::vector<float> render_frame(session& m, const loaded_scene& l, rv_frame_info& info);
+std::vector<float> render_frame(session& m, const loaded_scene& l, rv_frame_info& info,
+                                const frame_wait& wait = {});
+
+// The scene's frame through the reference renderer (`step` voxels at most); run_error for what
+// has no reference (the cross-section, ray tracing, depth-gradient shading, the difference index).
+rv::reference::frame render_reference(const loaded_scene& l, double step);
 
 } // namespace rv::cli
 

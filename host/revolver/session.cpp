@@ -21,7 +21,7 @@ double seconds_since(clock_type::time_point t)
 
 void check(rv_status st, const std::string& what)
 {
-    if (st != RV_OK) throw run_error(what + ": " + rv_status_str(st));
+    if (st != RV_OK) throw driver_error(st, what + ": " + rv_status_str(st));
 }
 
 // The program exits directly rather than unwinding: an exception thrown after the SystemC
@@ -85,21 +85,21 @@ const simulator_options& current_simulator_options()
     return g_simulator;
 }
 
-session::session()
+session::session(const simulator_options& options)
 {
     char error[256] = "";
     rv_vp_config config;
     rv_vp_config_default(&config);
-    config.threads = g_simulator.threads;
-    config.exhaustive = g_simulator.exhaustive ? 1 : 0;
-    config.early_termination = g_simulator.early_termination;
+    config.threads = options.threads;
+    config.exhaustive = options.exhaustive ? 1 : 0;
+    config.early_termination = options.early_termination;
     m_vp = rv_vp_create(&config, error, sizeof error);
     if (m_vp == nullptr)
         throw run_error(std::string("cannot build the virtual platform: ") + error);
     const rv_status st = rv_open(&m_dev, rv_vp_hal(m_vp));
     if (st != RV_OK) {
         rv_vp_destroy(m_vp);
-        throw run_error(std::string("open: ") + rv_status_str(st));
+        throw driver_error(st, std::string("open: ") + rv_status_str(st));
     }
 }
 

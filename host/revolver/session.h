@@ -23,7 +23,14 @@ struct run_error : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// Throws run_error("what: <status>") unless st is RV_OK.
+// A driver call that did not return RV_OK: its status, for callers that tell them apart (the
+// Python package names it).
+struct driver_error : run_error {
+    driver_error(rv_status st, const std::string& message) : run_error(message), status(st) {}
+    rv_status status;
+};
+
+// Throws driver_error("what: <status>") unless st is RV_OK.
 void check(rv_status st, const std::string& what);
 
 // Ctrl-C: the handler only sets a flag; long loops call check_interrupt(), which stops cleanly:
@@ -58,7 +65,8 @@ const simulator_options& current_simulator_options();
 // A platform with an opened driver handle; closes both on scope exit.
 class session {
 public:
-    session();
+    session() : session(current_simulator_options()) {}
+    explicit session(const simulator_options& options);
     ~session();
     session(const session&) = delete;
     session& operator=(const session&) = delete;

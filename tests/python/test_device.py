@@ -1,0 +1,208 @@
+# SPDX-License-Identifier: MIT
+"""revolver.Device: the driver call by call, every status it can return as a DriverError naming
+it, the device usable after each; two devices from two threads; Ctrl-C; the trace."""
+import _thread
+import threading
+
+import numpy as np
+import pytest
+
+import revolver
+from conftest import small_volume
+
+LUT = np.array([[i / 255, 0.5, 1 - i / 255, i / 255 * 0.3, 1.0] for i in range(256)], np.float32)
+
+
+def view(size=32):
+    v = revolver.View()
+    v.eye, v.center, v.up = (70, -40, 50), (12, 10, 8), (0, 0, 1)
+    v.width = v.height = size
+    return v
+
+
+def ready_device(size=32, **options):
+    d = revolver.Device(**options)
+    d.upload_volume(small_volume())
+    d.load_lut(LUT)
+    d.set_view(view(size))
+    d.set_mode(revolver.Mode())
+    return d
+
+
+def raises(status, call, *args):
+    with pytest.raises(revolver.DriverError) as e:
+        call(*args)
+    assert e.value.status == status, str(e.value)
+    assert status in str(e.value) and e.value.code == revolver.STATUS_NAMES.index(status)
+    return e.value
+
+
+def test_every_status_the_driver_gives_from_python_is_named():
+    with revolver.Device() as d:
+        raises("RV_ERR_NO_VOLUME", d.render_start)
+        d.upload_volume(small_volume())
+        d.load_lut(LUT)
+        raises("RV_ERR_NO_VIEW", d.render_start)
+        d.reset()
+        raises("RV_ERR_NO_FRAME", d.read_frame)
+        raises("RV_ERR_NOT_STARTED", d.wait)
+        raises("RV_ERR_BAD_DIMS", d.upload_volume, np.zeros((513, 1, 1), np.uint8))
+        raises("RV_ERR_BAD_DIMS", d.upload_volume, np.zeros((0, 4, 4), np.uint8))
+        d.upload_volume(small_volume())
+        raises("RV_ERR_NO_LUT", d.render_start)
+        raises("RV_ERR_LUT_SIZE", d.load_lut, LUT[:100])
+        d.load_lut(np.tile(LUT, (256, 1)))  # 65536 entries for an 8-bit volume: refused at render
+        d.set_view(view())
+        raises("RV_ERR_LUT_MISMATCH", d.render_start)
+        bad = LUT.copy()
+        bad[7, 3] = 2.0  # opacity above 1
+        raises("RV_ERR_BAD_VALUE", d.load_lut, bad)
+        d.load_lut(LUT)
+        raises("RV_ERR_BAD_VIEW", d.set_view, view(0))
+        raises("RV_ERR_BAD_VALUE", d.set_spacing, (1, 0, 1))
+        raytrace_continuous = revolver.Mode()
+        raytrace_continuous.raytrace = 1
+        raytrace_continuous.model = revolver.Model.CONTINUOUS
+        raises("RV_ERR_UNSUPPORTED", d.set_mode, raytrace_continuous)
+        d.set_view(view())
+        traced = revolver.Mode()
+        traced.raytrace = 1
+        d.set_mode(traced)
+        raises("RV_ERR_NO_RAYTRACE", d.render_start)
+        d.set_mode(revolver.Mode())
+        d.render_start()
+        raises("RV_ERR_BUSY", d.render_start)
+        raises("RV_ERR_BUSY", d.frame_info_get)
+        d.wait()
+        frame = d.read_frame()
+        assert frame.shape == (32, 32, 4) and frame[..., 3].max() > 0.1
+        raises("RV_ERR_BAD_VALUE", d.set_cut_planes, [revolver.Plane((0, 0, 0), (0, 0, 0))])
+        raises("RV_ERR_BAD_VALUE", d.set_cut_planes, [revolver.Plane()] * 7)
+        t = revolver.Timing()
+        t.dram_access_ps = 0
+        raises("RV_ERR_BAD_VALUE", d.set_timing, t)
+        # After every refusal the device renders the same frame again.
+        assert np.array_equal(d.render(), frame)
+
+
+def test_a_wait_shorter_than_the_frame_times_out_and_the_frame_goes_on():
+    with ready_device(size=96) as d:
+        d.render_start()
+        raises("RV_ERR_TIMEOUT", d.wait, 1)
+        d.wait()
+        assert d.frame_info_get().rays == 96 * 96
+
+
+def test_closed_device_and_bad_arguments_are_refused():
+    d = revolver.Device()
+    d.close()
+    with pytest.raises(ValueError, match="closed"):
+        d.render_start()
+    d.close()  # twice is fine
+    with revolver.Device() as d:
+        with pytest.raises(ValueError, match="uint8, uint16 or int16"):
+            d.upload_volume(np.zeros((4, 4, 4), np.float32))
+        with pytest.raises(ValueError, match="N x 5"):
+            d.load_lut(np.zeros((256, 4), np.float32))
+    with pytest.raises(ValueError, match="nodes|virtual platform"):
+        revolver.Device(nodes=0)
+
+
+def test_int16_is_stored_plus_32768_and_orders_agree():
+    signed = (small_volume().astype(np.int16) - 100) * 3
+    lut = np.tile(LUT, (256, 1))  # 65536 entries, indexed by value + 32768
+    images = []
+    for volume in (signed, np.ascontiguousarray(signed),
+                   np.asfortranarray((signed.astype(np.int32) + 32768).astype(np.uint16))):
+        with revolver.Device() as d:
+            d.upload_volume(volume, spacing=(1, 1.5, 2))
+            d.load_lut(lut)
+            d.set_view(view())
+            d.set_mode(revolver.Mode())
+            images.append(d.render())
+    big_endian = signed.astype(">i2")  # a file's byte order, as nibabel may give it
+    with revolver.Device() as d:
+        d.upload_volume(big_endian, spacing=(1, 1.5, 2))
+        d.load_lut(lut)
+        d.set_view(view())
+        d.set_mode(revolver.Mode())
+        images.append(d.render())
+    assert all(np.array_equal(images[0], i) for i in images[1:])
+
+
+def test_two_devices_on_two_threads_give_their_own_frames():
+    alone = []
+    for size in (40, 56):
+        with ready_device(size) as d:
+            alone.append(d.render())
+    results = {}
+
+    def run(i, size):
+        with ready_device(size, threads=1) as d:
+            for _ in range(3):
+                results[i] = d.render()
+
+    threads = [threading.Thread(target=run, args=(i, s)) for i, s in enumerate((40, 56))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert np.array_equal(results[0], alone[0]) and np.array_equal(results[1], alone[1])
+
+
+def big_device():
+    d = revolver.Device()
+    x, y, z = np.meshgrid(*(np.arange(160),) * 3, indexing="ij")
+    d.upload_volume(np.asfortranarray(((x * 3 + y * 5 + z * 7) % 251).astype(np.uint8)))
+    d.load_lut(LUT)
+    v = view(512)
+    v.center = (80, 80, 80)
+    v.eye = (500, -300, 350)
+    d.set_view(v)
+    continuous = revolver.Mode()
+    continuous.model = revolver.Model.CONTINUOUS
+    d.set_mode(continuous)
+    return d
+
+
+def test_ctrl_c_interrupts_a_wait_and_the_device_recovers():
+    with big_device() as d:
+        expected = d.render()
+        timer = threading.Timer(0.05, _thread.interrupt_main)
+        d.render_start()
+        timer.start()
+        with pytest.raises(KeyboardInterrupt):
+            d.wait()
+        timer.join()
+        raises("RV_ERR_BUSY", d.render_start)  # the frame is still started
+        d.wait()  # and finishes
+        assert np.array_equal(d.read_frame(), expected)
+        d.render_start()
+        threading.Timer(0.05, _thread.interrupt_main).start()
+        with pytest.raises(KeyboardInterrupt):
+            d.wait()
+        d.reset()  # or the device is reset: then everything is set again
+        raises("RV_ERR_NO_VOLUME", d.render_start)
+
+
+def test_scene_render_is_interrupted_too():
+    scene = revolver.Scene(model="continuous")  # the default scene: about half a second a frame
+    threading.Timer(0.15, _thread.interrupt_main).start()
+    with pytest.raises(KeyboardInterrupt):
+        scene.render()
+
+
+def test_trace_records_the_frames_transactions():
+    with ready_device() as d:
+        d.trace_set_filter(target="lut")
+        d.trace_start()
+        d.render()
+        d.trace_stop()
+        events = d.trace_events()
+        assert events and len(events) == d.trace_count()
+        assert all(e["target"] == "lut" and e["ok"] for e in events)
+        beam = [e for e in events if e["initiator"] == "vmu_beam"]
+        assert sum(e["length"] for e in beam) == 32 * 32  # a link's length is its rays
+        counts = d.transaction_counts()
+        assert counts["lut"] >= len(events) and counts["scu"] > 0
+        assert d.stats_get()["computed_samples"] > 0 and d.time_ps > 0

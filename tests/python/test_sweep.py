@@ -1,0 +1,99 @@
+# SPDX-License-Identifier: MIT
+"""revolver.sweep on a LocalCluster of 2 workers: `revolver bench speed-vs-error` row for row,
+the result cache, a failed task among good ones, an existing scheduler, the spec's errors."""
+import io
+import json
+
+import pandas as pd
+import pytest
+
+import revolver
+from revolver import sweep
+
+# The CLI's formats (host/revolver/bench_commands.cpp, run_speed_vs_error).
+CLI_FORMATS = {"simulated_ms": "%.4f", "rmse": "%.6g", "psnr_db": "%.3f", "max_abs": "%.6g"}
+
+
+def cli_row_of(row):
+    out = [row["scene"], str(row["side"]), str(row["image"]), row["model"],
+           str(int(row["opacity_correction"])), row["precision"]]
+    return out + [CLI_FORMATS[k] % row[k] for k in CLI_FORMATS]
+
+
+def test_sweep_reproduces_bench_speed_vs_error_row_for_row(cli, tmp_path):
+    args = ["--side", "128", "--image", "256"]
+    cli_csv = cli.run("bench", "speed-vs-error", *args).stdout
+    theirs = pd.read_csv(io.StringIO(cli_csv), dtype=str)
+    out = tmp_path / "sweep.csv"
+    assert sweep.main(["--preset", "speed-vs-error", *args, "--workers", "2", "-o", str(out)]) == 0
+    mine = pd.read_csv(out)
+    assert (mine["error"].isna()).all()
+    assert len(mine) == len(theirs) == 32
+    columns = ["scene", "side", "image", "model", "opacity_correction", "precision",
+               *CLI_FORMATS]
+    for (_, a), (_, b) in zip(mine.iterrows(), theirs.iterrows()):
+        assert cli_row_of(a) == [b[c] for c in columns]
+    parquet = pd.read_parquet(tmp_path / "sweep.parquet")
+    assert parquet.drop(columns="error").equals(mine.drop(columns="error"))
+    # A rerun finds every task in the cache: nothing is computed (a task would fail here).
+    spec = sweep.speed_vs_error_spec(128, 256)
+    again = sweep.run_sweep(spec, output=str(out), serial=True, threads=1)
+    assert again.drop(columns=["error"]).equals(mine.drop(columns=["error"]))
+
+
+def small_spec(**extra):
+    return {"scenes": [{"name": "ball", "scene": "default",
+                        "set": {"volume": {"phantom": "radial-ball", "dims": [32, 32, 32]},
+                                "camera.center": [16, 16, 16], "camera.eye": [90, -60, 50],
+                                "size": 32}}],
+            "axes": {"datapath.precision": ["float", "fixed7", "fixed8"]},
+            "measures": ["simulated_ms", "rays", "samples"], **extra}
+
+
+def test_a_failed_task_is_its_row_and_the_others_finish(tmp_path):
+    table = sweep.run_sweep(small_spec(), workers=2, output=str(tmp_path / "s.csv"))
+    assert list(table["precision"]) == ["float", "fixed7", "fixed8"]
+    assert table["error"][0] == "" and table["error"][2] == ""
+    assert "fixed7" in table["error"][1] and "SceneError" in table["error"][1]
+    assert table["rays"][0] == table["rays"][2] == 32 * 32
+    # Its result is not cached: a rerun runs it again (and fails again); the others come back.
+    again = sweep.run_sweep(small_spec(), serial=True, output=str(tmp_path / "s.csv"))
+    assert again["error"][1] == table["error"][1]
+
+
+def test_an_existing_scheduler_is_used(tmp_path):
+    from distributed import LocalCluster
+    spec = small_spec(axes={"size": [16, 24]})
+    with LocalCluster(n_workers=1, threads_per_worker=1, dashboard_address=None) as cluster:
+        table = sweep.run_sweep(spec, scheduler=cluster.scheduler_address, use_cache=False)
+    assert list(table["rays"]) == [256, 576]
+    serial = sweep.run_sweep(spec, serial=True, use_cache=False)
+    assert table.drop(columns=["wall_seconds"], errors="ignore").equals(
+        serial.drop(columns=["wall_seconds"], errors="ignore"))
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"scenes": []}, "scenes: a non-empty list"),
+    ({"axes": {"model": []}}, "axes.model: a non-empty list"),
+    ({"measures": ["speed"]}, "unknown 'speed'"),
+    ({"measures": ["rmse"]}, "rmse needs a \"reference\""),
+    ({"colour": 1}, "unknown key 'colour'"),
+    ({"reference": {"step": 5}}, "reference.step"),
+])
+def test_bad_specs_are_refused_by_key(change, message):
+    with pytest.raises(sweep.SpecError, match=message.replace("(", r"\(")):
+        sweep.load_spec({**small_spec(), **change})
+
+
+def test_spec_file_and_command_line(tmp_path, capsys):
+    path = tmp_path / "spec.json"
+    path.write_text(json.dumps(small_spec(axes={"model": ["discrete", "continuous"]},
+                                          output="results/out.csv")))
+    assert sweep.main([str(path), "--serial"]) == 0
+    table = pd.read_csv(tmp_path / "results" / "out.csv")
+    assert list(table["model"]) == ["discrete", "continuous"]
+    assert sweep.main([str(tmp_path / "missing.json")]) == 1
+    assert "cannot read" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        sweep.main(["--workers", "0", str(path)])
+    assert isinstance(revolver.Error("x"), Exception)
