@@ -41,6 +41,35 @@ def test_sweep_reproduces_bench_speed_vs_error_row_for_row(cli, tmp_path):
     assert again.drop(columns=["error"]).equals(mine.drop(columns=["error"]))
 
 
+def test_sweep_reproduces_bench_conflicts_row_for_row(cli):
+    # Two sizes, both sweeps, 0/45/90 degrees, the six organisations: 72 frames with bank loads.
+    cli_csv = cli.run("bench", "conflicts", "--sizes", "24", "33", "--step", "45",
+                      "--image", "40").stdout
+    theirs = pd.read_csv(io.StringIO(cli_csv), dtype=str)
+    mine = sweep.run_sweep(sweep.conflicts_spec([24, 33], 45, 40), workers=2, use_cache=False)
+    assert (mine["error"] == "").all()
+    assert len(mine) == len(theirs) == 72
+    assert mine["bank_conflicts"].sum() > 0  # the comparison is of something
+    for (_, a), (_, b) in zip(mine.iterrows(), theirs.iterrows()):
+        row = [str(a["size"]), a["sweep"], "%.1f" % a["angle_deg"], a["memory"], a["sampling"],
+               a["model"], str(a["rays"]), str(a["samples"]), str(a["bank_conflicts"]),
+               "%.4f" % a["conflicts_per_ray"], str(a["stall_cycles"]), "%.4f" % a["simulated_ms"]]
+        assert row == list(b), f"sweep {row} against the CLI's {list(b)}"
+
+
+def test_linked_axes_set_keys_together_and_scene_axes_sweep_that_scene():
+    spec = sweep.load_spec(small_spec(scenes=[
+        {**small_spec()["scenes"][0],
+         "axes": {"view": [{"set": {"camera.eye": [90, -60, 50]}, "labels": {"v": "a"}},
+                           {"set": {"camera.eye": [16, 16, 90], "camera.up": [0, 1, 0]},
+                            "labels": {"v": "top"}}]}}]))
+    tasks = spec.tasks()
+    assert [t.columns for t in tasks] == [{"v": v, "precision": p} for v in ("a", "top")
+                                          for p in ("float", "fixed7", "fixed8")]
+    assert tasks[3].doc["camera"]["eye"] == [16, 16, 90]
+    assert tasks[3].doc["camera"]["up"] == [0, 1, 0]
+
+
 def small_spec(**extra):
     return {"scenes": [{"name": "ball", "scene": "default",
                         "set": {"volume": {"phantom": "radial-ball", "dims": [32, 32, 32]},
@@ -79,6 +108,15 @@ def test_an_existing_scheduler_is_used(tmp_path):
     ({"measures": ["rmse"]}, "rmse needs a \"reference\""),
     ({"colour": 1}, "unknown key 'colour'"),
     ({"reference": {"step": 5}}, "reference.step"),
+    ({"axes": {"volume.dims": [[8, 8, 8]]}}, "a volume is swept as scenes"),
+    ({"axes": {"v": [{"set": {"model": "discrete"}}]}}, "both non-empty"),
+    ({"axes": {"v": [{"set": {"model": "discrete"}, "labels": {"m": 1}}, "continuous"]}},
+     "either every value"),
+    ({"axes": {"v": [{"set": {"model": "discrete"}, "labels": {"m": 1}},
+                     {"set": {"model": "continuous"}, "labels": {"n": 1}}]}}, "the same columns"),
+    ({"axes": {"datapath.precision": ["float"], "other.precision": ["float"]}}, "same column"),
+    ({"scenes": [{"scene": "default", "axes": {"datapath.precision": ["float"]}}]},
+     "also an axis of the spec"),
 ])
 def test_bad_specs_are_refused_by_key(change, message):
     with pytest.raises(sweep.SpecError, match=message.replace("(", r"\(")):

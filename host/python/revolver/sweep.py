@@ -3,6 +3,7 @@
 
     python -m revolver.sweep SPEC.json [--scheduler tcp://HOST:8786] [-o out/sweep.csv]
     python -m revolver.sweep --preset speed-vs-error --side 128 --image 256
+    python -m revolver.sweep --preset conflicts --sizes 256 512 --step 10 --image 512
 
 A LocalCluster on this machine by default (workers x threads per task at most the cores), an
 existing cluster with --scheduler, or --serial without Dask. Each scene's volume is loaded once
@@ -21,10 +22,11 @@ import time
 from typing import Any, Callable
 
 from ._errors import Error
-from .sweep_spec import (MEASURES, Spec, SpecError, Task, column_of, load_spec,
+from .sweep_spec import (MEASURES, Spec, SpecError, Task, conflicts_spec, load_spec,
                          speed_vs_error_spec)
 
-__all__ = ["run_sweep", "load_spec", "speed_vs_error_spec", "SpecError", "MEASURES", "main"]
+__all__ = ["run_sweep", "load_spec", "speed_vs_error_spec", "conflicts_spec", "SpecError",
+           "MEASURES", "main"]
 
 
 def _task_scene(doc: dict, base_dir: str, volume: Any, spacing: Any):
@@ -98,7 +100,7 @@ def _table(spec: Spec, tasks: list[Task], results: dict[int, dict]):
     for t in tasks:
         entry = spec.scenes[t.scene]
         row = {"scene": entry.name, **entry.labels}
-        row.update({column_of(k): v for k, v in t.values.items()})
+        row.update(t.columns)
         r = results[t.index]
         row.update({m: r.get(m) for m in spec.measures})
         row["error"] = r.get("error", "")
@@ -190,7 +192,7 @@ def run_sweep(spec: str | os.PathLike | dict | Spec, *, scheduler: str | None = 
         results[t.index] = r
         _store(cache, t, r)
         if progress:
-            print(f"sweep: {len(results)}/{len(tasks)} {spec.scenes[t.scene].name} {t.values}"
+            print(f"sweep: {len(results)}/{len(tasks)} {spec.scenes[t.scene].name} {t.columns}"
                   + (f" ERROR {r['error']}" if "error" in r else ""), file=sys.stderr)
 
     if todo and serial:
@@ -226,11 +228,15 @@ def _write(table, output: str) -> None:
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m revolver.sweep", description=__doc__.split("\n")[0])
     p.add_argument("spec", nargs="?", help="the sweep's JSON file (docs/python.md)")
-    p.add_argument("--preset", choices=["speed-vs-error"],
-                   help="a built-in spec instead: that of `revolver bench speed-vs-error`")
-    p.add_argument("--side", type=int, default=128, help="preset: volume side")
-    p.add_argument("--image", type=int, default=256, help="preset: image side")
-    p.add_argument("--step", type=float, default=0.125, help="preset: reference step in voxels")
+    p.add_argument("--preset", choices=["speed-vs-error", "conflicts"],
+                   help="a built-in spec instead: that of `revolver bench PRESET`")
+    p.add_argument("--side", type=int, default=128, help="speed-vs-error: volume side")
+    p.add_argument("--sizes", type=int, nargs="+", default=[256, 512],
+                   help="conflicts: volume sides")
+    p.add_argument("--model", default="discrete", help="conflicts: volume model")
+    p.add_argument("--image", type=int, help="preset: image side (256; conflicts: 512)")
+    p.add_argument("--step", type=float, help="speed-vs-error: reference step in voxels "
+                   "(0.125); conflicts: angle step in degrees (10)")
     p.add_argument("--write-spec", metavar="FILE", help="write the preset's spec and stop")
     p.add_argument("-o", "--output", help="the results' CSV (Parquet beside it)")
     p.add_argument("--scheduler", help="a Dask scheduler's address, e.g. tcp://HOST:8786")
@@ -245,8 +251,15 @@ def main(argv: list[str] | None = None) -> int:
         if getattr(a, name) is not None and getattr(a, name) < 1:
             p.error(f"--{name} must be at least 1")
     spec: Any = a.spec
+    if a.preset == "speed-vs-error":
+        spec = speed_vs_error_spec(a.side, a.image or 256, 0.125 if a.step is None else a.step)
+    elif a.preset == "conflicts":
+        try:
+            spec = conflicts_spec(a.sizes, 10.0 if a.step is None else a.step, a.image or 512,
+                                  a.model)
+        except SpecError as e:
+            p.error(str(e))
     if a.preset:
-        spec = speed_vs_error_spec(a.side, a.image, a.step)
         if a.write_spec:
             with open(a.write_spec, "w", encoding="utf-8") as f:
                 json.dump(spec, f, indent=2)

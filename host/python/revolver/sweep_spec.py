@@ -9,6 +9,7 @@ import copy
 import hashlib
 import itertools
 import json
+import math
 import os
 from dataclasses import dataclass, field
 from typing import Any
@@ -59,12 +60,35 @@ def column_of(key: str) -> str:
     return key.split(".")[-1]
 
 
+def is_linked(value: Any) -> bool:
+    """An axis value that sets several keys together: {"set": {key: value}, "labels": {column:
+    value}} (a view: an eye, a centre and an up vector, labelled by its angle)."""
+    return isinstance(value, dict) and "set" in value
+
+
+def apply_value(doc: dict, key: str, value: Any, columns: dict | None = None,
+                skip: tuple = ()) -> None:
+    """Sets an axis value in a scene dict (the keys in `skip` left out) and its columns."""
+    if is_linked(value):
+        for k, v in value["set"].items():
+            if k not in skip:
+                set_key(doc, k, v)
+        if columns is not None:
+            columns.update(value["labels"])
+        return
+    if key not in skip:
+        set_key(doc, key, value)
+    if columns is not None:
+        columns[column_of(key)] = value
+
+
 @dataclass
 class SceneEntry:
     name: str
     doc: dict  # the scene's keys, its volume section included
     base_dir: str
     labels: dict = field(default_factory=dict)
+    axes: dict = field(default_factory=dict)  # swept for this scene only, outside the spec's
 
 
 @dataclass
@@ -72,6 +96,7 @@ class Task:
     index: int
     scene: int  # into Spec.scenes
     values: dict  # swept key -> value
+    columns: dict  # the values' columns (a linked value's labels)
     doc: dict  # the scene with the values set
     reference_doc: dict | None  # what the reference renders (None: no error measures)
     key: str  # identifies the result: the scene, the values, the measures, the reference
@@ -89,25 +114,26 @@ class Spec:
 
     def tasks(self) -> list[Task]:
         out = []
-        keys = list(self.axes)
         for si, entry in enumerate(self.scenes):
-            for combo in itertools.product(*(self.axes[k] for k in keys)):
+            axes = {**entry.axes, **self.axes}
+            keys = list(axes)
+            for combo in itertools.product(*(axes[k] for k in keys)):
                 values = dict(zip(keys, combo))
                 doc = copy.deepcopy(entry.doc)
+                columns: dict = {}
                 for k, v in values.items():
-                    set_key(doc, k, v)
+                    apply_value(doc, k, v, columns)
                 ref_doc = None
                 if self.reference is not None:
                     ref_doc = copy.deepcopy(entry.doc)
                     for k, v in values.items():
-                        if k not in DATAPATH_KEYS:
-                            set_key(ref_doc, k, v)
+                        apply_value(ref_doc, k, v, skip=DATAPATH_KEYS)
                     for k, v in self.reference.get("set", {}).items():
                         set_key(ref_doc, k, v)
                 ident = {"scene": doc, "base_dir": entry.base_dir, "measures": self.measures,
                          "reference": ref_doc, "step": (self.reference or {}).get("step")}
                 key = hashlib.sha256(json.dumps(ident, sort_keys=True).encode()).hexdigest()[:20]
-                out.append(Task(len(out), si, values, doc, ref_doc, key))
+                out.append(Task(len(out), si, values, columns, doc, ref_doc, key))
         return out
 
 
@@ -137,12 +163,15 @@ def load_spec(source: str | os.PathLike | dict) -> Spec:
     scenes = doc.get("scenes")
     _require(isinstance(scenes, list) and scenes, f"{origin}: scenes: a non-empty list is needed")
     entries = [_scene_entry(s, i, base_dir, origin) for i, s in enumerate(scenes)]
-    axes = doc.get("axes", {})
-    _require(isinstance(axes, dict), f"{origin}: axes: an object of key: [values] is needed")
-    for k, v in axes.items():
-        _require(isinstance(v, list) and v, f"{origin}: axes.{k}: a non-empty list is needed")
-    columns = [column_of(k) for k in axes]
-    _require(len(set(columns)) == len(columns), f"{origin}: axes: two keys end in the same name")
+    axes = _axes(doc.get("axes", {}), f"{origin}: axes")
+    for i, entry in enumerate(entries):
+        where = f"{origin}: scenes[{i}].axes"
+        for k in entry.axes:
+            _require(k not in axes, f"{where}: {k!r} is also an axis of the spec")
+        columns = _columns({**entry.axes, **axes}) + list(entry.labels)
+        _require(len(set(columns)) == len(columns),
+                 f"{where}: two axes or labels give the same column "
+                 f"({', '.join(sorted({c for c in columns if columns.count(c) > 1}))})")
     measures = doc.get("measures", ["simulated_ms", "wall_seconds", "rays", "samples"])
     _require(isinstance(measures, list) and measures, f"{origin}: measures: a list is needed")
     for m in measures:
@@ -168,11 +197,45 @@ def load_spec(source: str | os.PathLike | dict) -> Spec:
     return Spec(doc.get("name", "sweep"), entries, axes, measures, reference, threads, output)
 
 
+def _axes(axes: Any, where: str) -> dict:
+    """Checks an "axes" object: each key a scene key (not the volume's: a volume is a scene of
+    its own, loaded once), each list of plain values or all of linked ones with the same
+    labels."""
+    _require(isinstance(axes, dict), f"{where}: an object of key: [values] is needed")
+    for k, v in axes.items():
+        _require(isinstance(v, list) and v, f"{where}.{k}: a non-empty list is needed")
+        keys = [k]
+        linked = [is_linked(x) for x in v]
+        if any(linked):
+            _require(all(linked), f"{where}.{k}: either every value is {{\"set\": ...}} or none")
+            labels = None
+            for j, x in enumerate(v):
+                _require(set(x) <= {"set", "labels"} and isinstance(x["set"], dict) and x["set"]
+                         and isinstance(x.get("labels"), dict) and x["labels"],
+                         f"{where}.{k}[{j}]: {{\"set\": {{key: value}}, \"labels\": "
+                         f"{{column: value}}}} is needed, both non-empty")
+                _require(labels is None or set(x["labels"]) == labels,
+                         f"{where}.{k}[{j}]: labels: the same columns as {k}[0] are needed")
+                labels = set(x["labels"])
+                keys += list(x["set"])
+        for key in keys[1:] if any(linked) else keys:
+            _require(key != "volume" and not key.startswith("volume."),
+                     f"{where}.{k}: {key}: a volume is swept as scenes, each loaded once")
+    return axes
+
+
+def _columns(axes: dict) -> list[str]:
+    out = []
+    for k, v in axes.items():
+        out += list(v[0]["labels"]) if is_linked(v[0]) else [column_of(k)]
+    return out
+
+
 def _scene_entry(s: Any, i: int, base_dir: str, origin: str) -> SceneEntry:
     where = f"{origin}: scenes[{i}]"
     _require(isinstance(s, dict), f"{where}: an object is needed")
-    for k in sorted(set(s) - {"name", "scene", "set", "labels"}):
-        raise SpecError(f"{where}: unknown key {k!r} (known: name, scene, set, labels)")
+    for k in sorted(set(s) - {"name", "scene", "set", "labels", "axes"}):
+        raise SpecError(f"{where}: unknown key {k!r} (known: name, scene, set, labels, axes)")
     scene = s.get("scene", "default")
     scene_dir = base_dir
     if scene == "default":
@@ -198,7 +261,8 @@ def _scene_entry(s: Any, i: int, base_dir: str, origin: str) -> SceneEntry:
     doc["name"] = name
     labels = s.get("labels", {})
     _require(isinstance(labels, dict), f"{where}.labels: an object is needed")
-    return SceneEntry(name, doc, scene_dir, labels)
+    axes = _axes(s.get("axes", {}), f"{where}.axes")
+    return SceneEntry(name, doc, scene_dir, labels, axes)
 
 
 def speed_vs_error_spec(side: int = 128, image: int = 256, step: float = 0.125) -> dict:
@@ -226,4 +290,50 @@ def speed_vs_error_spec(side: int = 128, image: int = 256, step: float = 0.125) 
         "measures": ["simulated_ms", "wall_seconds", "rmse", "psnr_db", "max_abs",
                      "reference_wall_seconds"],
         "reference": {"step": step, "set": {"model": "continuous"}},
+    }
+
+
+def conflicts_spec(sizes: list[int] = (256, 512), step_deg: float = 10.0, image: int = 512,
+                   model: str = "discrete") -> dict:
+    """The spec of `revolver bench conflicts --sizes ... --step STEP --image IMAGE --model MODEL`
+    (s.6.1): for each size, the radial ball seen in parallel projection along two sweeps of the
+    view angle (a linked axis: each angle's eye, centre and up, computed as the CLI does), each
+    under every memory organisation x sampling, with bank accounting on."""
+    _require(sizes and all(isinstance(n, int) and 1 <= n <= 512 for n in sizes),
+             "sizes: sides in 1..512 are needed")
+    _require(0 < step_deg <= 90, "step: an angle step in (0, 90] degrees is needed")
+    _require(1 <= image <= 4096, "image: a side in 1..4096 is needed")
+    _require(model in ("discrete", "continuous"), "model: discrete or continuous")
+    pi = 3.14159265358979323846
+    f32 = np.float32
+    scenes = []
+    for n in sizes:
+        views = []
+        for sweep in ("about-z", "oblique"):
+            angle = 0.0
+            while angle <= 90.0 + 1e-9:  # the CLI's loop: the same additions, the same angles
+                t, e = angle * pi / 180.0, 30.0 * pi / 180.0
+                # about-z: the eye turns from +x to -y in the xy plane; oblique: 30 degrees above
+                # it, turning from +x to +y (bench_commands.cpp, run_conflicts).
+                d = ((math.cos(t), -math.sin(t), 0.0) if sweep == "about-z" else
+                     (math.cos(t) * math.cos(e), math.sin(t) * math.cos(e), math.sin(e)))
+                eye = [float(f32(n / 2.0 + 2.0 * n * x)) for x in d]
+                centre = [float(f32(n) / f32(2))] * 3
+                views.append({"set": {"camera.eye": eye, "camera.center": centre,
+                                      "camera.up": [0.0, 0.0, 1.0]},
+                              "labels": {"sweep": sweep, "angle_deg": round(angle, 1)}})
+                angle += step_deg
+        sets = {"volume": {"phantom": "radial-ball", "dims": [n, n, n]}, "model": model,
+                "camera.projection": "parallel", "size": image,
+                "camera.view_height": float(f32(1.8) * f32(n)),  # the cube's diagonal is 1.73 n
+                "vmu.count_bank_loads": True}
+        scenes.append({"name": "bank conflicts", "scene": "default", "set": sets,
+                       "labels": {"size": n, "model": model}, "axes": {"view": views}})
+    return {
+        "name": "conflicts",
+        "scenes": scenes,
+        "axes": {"vmu.memory": ["triple", "skewed", "slices"],
+                 "vmu.sampling": ["principal-axis", "equal-step"]},
+        "measures": ["rays", "samples", "bank_conflicts", "conflicts_per_ray", "stall_cycles",
+                     "simulated_ms"],
     }
