@@ -33,6 +33,8 @@ cli = pd.read_csv(sys.argv[1], dtype=str)
 fmt = {"simulated_ms": "%.4f", "rmse": "%.6g", "psnr_db": "%.3f", "max_abs": "%.6g"}
 for path in sys.argv[2:]:
     t = pd.read_csv(path)
+    if len(t) != len(cli):
+        sys.exit(f"bench-sweep: {path} has {len(t)} rows, the CLI {len(cli)}")
     for (_, a), (_, b) in zip(t.iterrows(), cli.iterrows()):
         mine = [a["scene"], a["model"], str(int(a["opacity_correction"])), a["precision"]]
         mine += [fmt[k] % a[k] for k in fmt]

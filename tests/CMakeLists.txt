@@ -69,11 +69,11 @@ add_test(NAME Browser.Viewer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/ru
 set_tests_properties(Browser.Viewer PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 600
     ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
 # The Python package's tests (tests/python, pytest in build/venv-python against build/python and
-# the built revolver), in the release pass only; skipped (77) without the environment.
+# the built revolver), in the release pass only (REVOLVER_PYTHON: the environment was found).
 if(REVOLVER_PYTHON)
     add_test(NAME Python.Package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/run.sh
         ${PROJECT_BINARY_DIR}/python $<TARGET_FILE:revolver>)
-    set_tests_properties(Python.Package PROPERTIES LABELS python SKIP_RETURN_CODE 77 TIMEOUT 600
+    set_tests_properties(Python.Package PROPERTIES LABELS python TIMEOUT 600
         ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
 endif()
 # The C example runs end to end through the driver (it exits non-zero on any driver error).

@@ -108,6 +108,38 @@ def test_closed_device_and_bad_arguments_are_refused():
         revolver.Device(nodes=0)
 
 
+def test_a_bad_spacing_uploads_nothing_and_an_empty_lut_is_a_size_error():
+    with revolver.Device() as d:
+        before = d.transaction_counts()
+        with pytest.raises(ValueError, match="spacing must be 3 numbers"):
+            d.upload_volume(small_volume(), spacing=(1, 2))
+        assert d.transaction_counts() == before  # nothing went to the platform
+        raises("RV_ERR_LUT_SIZE", d.load_lut, np.zeros((0, 5), np.float32))
+
+
+def test_the_drivers_checks_without_a_device():
+    revolver.check_lut(LUT)
+    raises("RV_ERR_LUT_SIZE", revolver.check_lut, np.zeros((10, 5), np.float32))
+    bad = np.array(LUT, np.float32)
+    bad[7, 3] = 1.5
+    e = raises("RV_ERR_BAD_VALUE", revolver.check_lut, bad)
+    assert "entry 7.opacity" in e.text and e.call == "check_lut"
+    revolver.check_mode(revolver.Mode())
+    mode = revolver.Mode()
+    mode.model = revolver.Model.CONTINUOUS
+    mode.raytrace = True
+    e = raises("RV_ERR_UNSUPPORTED", revolver.check_mode, mode)
+    assert "model" in e.text or "raytrace" in e.text
+    mode.model = revolver.Model.DISCRETE
+    revolver.check_mode(mode)  # ray tracing of the discrete model: the machine can
+    section = revolver.Section()
+    section.enabled = True
+    section.plane = revolver.Plane((10, 10, 8), (0, 0, 1))
+    e = raises("RV_ERR_UNSUPPORTED", revolver.check_mode, mode, section)
+    assert "section" in e.text
+    assert revolver.status_str(0) and revolver.status_str(6) != revolver.status_str(0)
+
+
 def test_int16_is_stored_plus_32768_and_orders_agree():
     signed = (small_volume().astype(np.int16) - 100) * 3
     lut = np.tile(LUT, (256, 1))  # 65536 entries, indexed by value + 32768

@@ -99,6 +99,37 @@ def test_overrides_are_the_clis(cli, tmp_path):
     assert np.array_equal(image, expected)
     with pytest.raises(revolver.SceneError, match="projection"):
         revolver.Scene(str(path), projection="fisheye")
+    # --size and --view as the CLI checks them (it refuses these too).
+    for bad in (0, 100000):
+        with pytest.raises(revolver.SceneError, match=f"size: {bad} is not in 1..8192"):
+            revolver.Scene(str(path), size=bad)
+        assert cli.run("render", path, "--size", bad, check=False).returncode != 0
+    with pytest.raises(revolver.SceneError, match='view: "sideways" is not one of anterior'):
+        revolver.Scene(str(path), view="sideways")
+    assert cli.run("render", path, "--view", "sideways", check=False).returncode != 0
+
+
+def test_numpy_values_in_a_scene_dict_are_numbers_and_nan_is_refused():
+    doc = copy.deepcopy(PHANTOM_SCENE)
+    plain = revolver.Scene(doc).render()[0]
+    doc["camera"]["width"] = np.int64(doc["camera"]["width"])
+    doc["camera"]["eye"] = np.array(doc["camera"]["eye"], np.float64)
+    assert np.array_equal(revolver.Scene(doc).render()[0], plain)
+    doc["camera"]["fov_deg"] = float("nan")
+    with pytest.raises(revolver.SceneError, match="not a JSON document"):
+        revolver.Scene(doc)
+    doc["camera"]["fov_deg"] = object()
+    with pytest.raises(revolver.SceneError, match="object is not a JSON value"):
+        revolver.Scene(doc)
+
+
+def test_a_scenes_volume_is_its_own_memory_not_a_copy():
+    scene = revolver.Scene(PHANTOM_SCENE)
+    a, b = scene.volume.voxels, scene.volume.voxels
+    assert np.shares_memory(a, b)
+    volume = scene.volume
+    del scene  # the Volume keeps the scene's memory alive
+    assert volume.voxels.sum() == a.sum() > 0
 
 
 def test_reference_and_compare_are_the_clis(cli, tmp_path):
@@ -132,8 +163,24 @@ def test_bad_numpy_volumes_are_refused_by_name():
         revolver.Scene(SMALL_SCENE, volume=np.zeros((4, 4, 4)))
     with pytest.raises(revolver.SceneError, match="513"):
         revolver.Scene(SMALL_SCENE, volume=np.zeros((513, 2, 2), np.uint8))
+    # Refused before a byte is copied: a view of 2 bytes that claims 60000 x 60000 x 60000.
+    huge = np.lib.stride_tricks.as_strided(np.zeros(2, np.uint16), (60000,) * 3, (0, 0, 0))
+    with pytest.raises(revolver.SceneError, match="60000 along x is outside 1..512"):
+        revolver.Scene(SMALL_SCENE, volume=huge)
     with pytest.raises(ValueError, match="spacing"):
         revolver.Scene(SMALL_SCENE, volume=np.zeros((4, 4, 4), np.uint8), spacing=(1, 0, 1))
+
+
+def test_image_files_take_paths_and_say_what_is_wrong(tmp_path):
+    image = revolver.Scene(PHANTOM_SCENE).render()[0]
+    with pytest.raises(revolver.Error, match="cannot read"):
+        revolver.read_exr(tmp_path / "missing.exr")
+    with pytest.raises(revolver.Error, match="cannot read"):
+        revolver.compare(image, str(tmp_path / "missing.exr"))
+    revolver.write_png(tmp_path / "a.png", image)  # an os.PathLike
+    assert (tmp_path / "a.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    with pytest.raises(revolver.Error, match="cannot write"):
+        revolver.write_png(tmp_path / "no-such-folder" / "a.png", image)
 
 
 def test_default_scene_is_the_clis(cli):

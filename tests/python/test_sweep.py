@@ -7,7 +7,6 @@ import json
 import pandas as pd
 import pytest
 
-import revolver
 from revolver import sweep
 
 # The CLI's formats (host/revolver/bench_commands.cpp, run_speed_vs_error).
@@ -20,7 +19,7 @@ def cli_row_of(row):
     return out + [CLI_FORMATS[k] % row[k] for k in CLI_FORMATS]
 
 
-def test_sweep_reproduces_bench_speed_vs_error_row_for_row(cli, tmp_path):
+def test_sweep_reproduces_bench_speed_vs_error_row_for_row(cli, tmp_path, monkeypatch):
     args = ["--side", "128", "--image", "256"]
     cli_csv = cli.run("bench", "speed-vs-error", *args).stdout
     theirs = pd.read_csv(io.StringIO(cli_csv), dtype=str)
@@ -37,6 +36,11 @@ def test_sweep_reproduces_bench_speed_vs_error_row_for_row(cli, tmp_path):
     assert parquet.drop(columns="error").equals(mine.drop(columns="error"))
     # A rerun finds every task in the cache: nothing is computed (a task would fail here).
     spec = sweep.speed_vs_error_spec(128, 256)
+
+    def no_task(*args, **kwargs):
+        raise AssertionError("a cached task was computed again")
+    monkeypatch.setattr(sweep, "frame_task", no_task)
+    monkeypatch.setattr(sweep, "reference_task", no_task)
     again = sweep.run_sweep(spec, output=str(out), serial=True, threads=1)
     assert again.drop(columns=["error"]).equals(mine.drop(columns=["error"]))
 
@@ -134,4 +138,69 @@ def test_spec_file_and_command_line(tmp_path, capsys):
     assert "cannot read" in capsys.readouterr().err
     with pytest.raises(SystemExit):
         sweep.main(["--workers", "0", str(path)])
-    assert isinstance(revolver.Error("x"), Exception)
+
+
+def test_workers_times_threads_is_at_most_the_cores():
+    assert sweep.cluster_shape(2, 32, None, None) == (2, 1)
+    assert sweep.cluster_shape(2, 32, None, 2) == (1, 2)
+    assert sweep.cluster_shape(8, 32, None, 3) == (2, 3)
+    assert sweep.cluster_shape(8, 3, None, None) == (3, 2)
+    assert sweep.cluster_shape(2, 32, 1, None) == (1, 2)
+    assert sweep.cluster_shape(2, 32, 2, 2) == (2, 2)  # both given: as asked
+
+
+def raw_scene(folder, value):
+    """A scene in `folder` whose volume is its own v.raw (the same relative name everywhere)."""
+    folder.mkdir()
+    (folder / "v.raw").write_bytes(bytes([value]) * 16 ** 3)
+    doc = {"name": "raw", "volume": {"file": "v.raw", "dims": [16, 16, 16], "type": "uint8"},
+           "lut": {"points": [[0, 0, 0, 0, 0], [255, 1, 0.8, 0.6, 0.5]]},
+           "camera": {"eye": [60, -40, 30], "center": [8, 8, 8], "up": [0, 0, 1], "fov_deg": 30,
+                      "width": 16, "height": 16}}
+    path = folder / "s.json"
+    path.write_text(json.dumps(doc))
+    return str(path)
+
+
+def error_spec(*scenes, **extra):
+    return {"scenes": [{"scene": s} for s in scenes], "axes": {"model": ["discrete"]},
+            "measures": ["rmse", "computed_samples"], "reference": {"step": 0.25}, **extra}
+
+
+def test_scenes_of_the_same_names_in_two_folders_have_their_own_reference(tmp_path):
+    a, b = raw_scene(tmp_path / "a", 40), raw_scene(tmp_path / "b", 200)
+    both = sweep.run_sweep(error_spec(a, b), serial=True, use_cache=False)
+    alone = [sweep.run_sweep(error_spec(s), serial=True, use_cache=False)["rmse"][0] for s in (a, b)]
+    assert list(both["rmse"]) == alone and alone[0] != alone[1]
+
+
+def test_a_changed_volume_file_is_not_taken_from_the_cache(tmp_path):
+    a = raw_scene(tmp_path / "a", 200)
+    out = str(tmp_path / "s.csv")
+    first = sweep.run_sweep(error_spec(a), serial=True, output=out)
+    assert first["computed_samples"][0] > 0
+    (tmp_path / "a" / "v.raw").write_bytes(bytes(16 ** 3))  # now all zero: nothing to compute
+    again = sweep.run_sweep(error_spec(a), serial=True, output=out)
+    assert again["computed_samples"][0] == 0
+
+
+def test_a_failed_reference_is_its_frames_error_and_the_others_finish(tmp_path):
+    a = raw_scene(tmp_path / "a", 200)
+    cut = {"scene": a, "name": "cut",
+           "set": {"cross_section": {"point": [8, 8, 8], "normal": [0, 0, 1]}}}
+    for serial in (True, False):
+        spec = error_spec(a)
+        spec["scenes"].append(cut)
+        table = sweep.run_sweep(spec, serial=serial, workers=1, use_cache=False)
+        assert table["error"][0] == "" and table["rmse"][0] > 0
+        assert "cross-section has no reference" in table["error"][1]
+
+
+def test_an_axis_of_numbers_and_names_is_written_to_both_files(tmp_path):
+    spec = small_spec(axes={"camera.fov_deg": [30, "wide"]})
+    table = sweep.run_sweep(spec, serial=True, output=str(tmp_path / "m.csv"))
+    assert table["error"][0] == "" and "fov_deg" in table["error"][1]
+    parquet = pd.read_parquet(tmp_path / "m.parquet")
+    assert list(parquet["fov_deg"]) == ["30", "wide"]
+    assert not list(tmp_path.glob("*.partial"))
+

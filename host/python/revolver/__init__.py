@@ -31,10 +31,13 @@ from ._revolver import (
     View,
     Volume,
     Weighting,
+    check_lut,
+    check_mode,
     compare,
     default_scene,
     read_exr,
     reference,
+    status_str,
     write_png,
 )
 
@@ -42,5 +45,6 @@ __all__ = [
     "API_VERSION", "STATUS_NAMES", "Device", "DramLayout", "DriverError", "Error", "FrameInfo",
     "LutIndex", "Memory", "Mode", "Model", "Plane", "Precision", "Projection", "Raytrace",
     "Sampling", "Scene", "SceneError", "Section", "Timing", "View", "Volume", "Weighting",
-    "compare", "default_scene", "read_exr", "reference", "write_png",
+    "check_lut", "check_mode", "compare", "default_scene", "read_exr", "reference", "status_str",
+    "write_png",
 ]

@@ -28,3 +28,4 @@ class DriverError(Error):
 
 class SceneError(Error, ValueError):
     """A scene or volume the CLI would refuse, with the CLI's message (the key or file named)."""
+

@@ -14,38 +14,40 @@ STATUS_NAMES: list[str]
 
 Vec3 = Sequence[float]
 
-class Projection(enum.IntEnum):
+# The enums are pybind11 enums: .name, .value and int(x), compared by identity; not ints.
+
+class Projection(enum.Enum):
     PARALLEL = 0
     PERSPECTIVE = 1
 
-class Model(enum.IntEnum):
+class Model(enum.Enum):
     DISCRETE = 0
     CONTINUOUS = 1
 
-class LutIndex(enum.IntEnum):
+class LutIndex(enum.Enum):
     VALUE = 0
     DIFFERENCE = 1
 
-class Sampling(enum.IntEnum):
+class Sampling(enum.Enum):
     PRINCIPAL = 0
     EQUAL_STEP = 1
 
-class Memory(enum.IntEnum):
+class Memory(enum.Enum):
     TRIPLE = 0
     SKEWED = 1
     SLICES = 2
 
-class Precision(enum.IntEnum):
+class Precision(enum.Enum):
     FLOAT = 0
     FIXED8 = 1
     FIXED12 = 2
     FIXED16 = 3
 
-class Weighting(enum.IntEnum):
+class Weighting(enum.Enum):
     FRESNEL = 0
     FIXED = 1
 
-class DramLayout(enum.IntEnum):
+class DramLayout(enum.Enum):
     PAGE_PAIRS = 0
     RANDOM = 1
     PAGE_ROW = 2
@@ -53,14 +55,14 @@ class DramLayout(enum.IntEnum):
 class View:
     """rv_view, made with RV_VIEW_INIT's values."""
     projection: Projection
-    eye: tuple[float, float, float]
-    center: tuple[float, float, float]
-    up: tuple[float, float, float]
+    eye: Vec3
+    center: Vec3
+    up: Vec3
     fov_deg: float
     view_height: float
     width: int
     height: int
-    background: tuple[float, float, float]
+    background: Vec3
     def __init__(self) -> None: ...
 
 class Mode:
@@ -79,7 +81,7 @@ class Mode:
     gradient_shading: int
     shading_specular: float
     shading_shininess: float
-    light: tuple[float, float, float]
+    light: Vec3
     def __init__(self) -> None: ...
 
 class Timing:
@@ -98,8 +100,8 @@ class Raytrace:
     def __init__(self) -> None: ...
 
 class Plane:
-    point: tuple[float, float, float]
-    normal: tuple[float, float, float]
+    point: Vec3
+    normal: Vec3
     def __init__(self, point: Vec3 = ..., normal: Vec3 = ...) -> None: ...
 
 class Section:
@@ -183,22 +185,39 @@ class Scene:
                  fit: bool = False) -> None: ...
     def render(self, threads: int = 0, exhaustive: bool = False,
                early_termination: float = 0.0) -> tuple[npt.NDArray[np.float32], dict[str, Any]]: ...
-    name: str
-    model: str
-    width: int
-    height: int
-    spacing: tuple[float, float, float]
-    volume: Volume
-    lut: npt.NDArray[np.float32]
-    view: View
-    mode: Mode
-    timing: Timing
-    section: Section
-    raytrace: Raytrace
-    cut_planes: list[Plane]
+    @property
+    def name(self) -> str: ...
+    @property
+    def model(self) -> str: ...
+    @property
+    def width(self) -> int: ...
+    @property
+    def height(self) -> int: ...
+    @property
+    def spacing(self) -> list[float]: ...
+    @property
+    def volume(self) -> Volume: ...
+    @property
+    def lut(self) -> npt.NDArray[np.float32]: ...
+    @property
+    def view(self) -> View: ...
+    @property
+    def mode(self) -> Mode: ...
+    @property
+    def timing(self) -> Timing: ...
+    @property
+    def section(self) -> Section: ...
+    @property
+    def raytrace(self) -> Raytrace: ...
+    @property
+    def cut_planes(self) -> list[Plane]: ...
 
 def reference(scene: Scene, step: float = 0.125) -> npt.NDArray[np.float32]: ...
-def compare(a: npt.ArrayLike | str, b: npt.ArrayLike | str) -> dict[str, Any]: ...
-def read_exr(path: str) -> npt.NDArray[np.float32]: ...
-def write_png(path: str, image: npt.ArrayLike | str) -> None: ...
+def compare(a: npt.ArrayLike | str | os.PathLike[str],
+            b: npt.ArrayLike | str | os.PathLike[str]) -> dict[str, Any]: ...
+def read_exr(path: str | os.PathLike[str]) -> npt.NDArray[np.float32]: ...
+def write_png(path: str | os.PathLike[str], image: npt.ArrayLike | str) -> None: ...
+def check_lut(entries: npt.ArrayLike) -> None: ...
+def check_mode(mode: Mode, section: Section | None = None) -> None: ...
+def status_str(code: int) -> str: ...
 def default_scene() -> dict[str, Any]: ...

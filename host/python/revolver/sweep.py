@@ -31,7 +31,7 @@ __all__ = ["run_sweep", "load_spec", "speed_vs_error_spec", "conflicts_spec", "S
 
 def _task_scene(doc: dict, base_dir: str, volume: Any, spacing: Any):
     """The task's scene with the scattered volume (the scene's own volume section left out, so
-    that a worker reads no file)."""
+    that a worker reads no volume file)."""
     from . import Scene
     doc = dict(doc)
     doc.pop("volume", None)
@@ -43,6 +43,11 @@ def reference_task(doc: dict, base_dir: str, volume: Any, spacing: Any, step: fl
     t = time.perf_counter()
     image = reference(_task_scene(doc, base_dir, volume, spacing), step)
     return {"image": image, "wall_seconds": time.perf_counter() - t}
+
+
+def _reference_key(t: Task) -> str:
+    """A reference is shared by the tasks of one scene (its volume) that render the same."""
+    return json.dumps([t.scene, t.reference_doc], sort_keys=True)
 
 
 def frame_task(doc: dict, base_dir: str, volume: Any, spacing: Any, threads: int,
@@ -126,11 +131,17 @@ def _run_serial(spec: Spec, todo: list[Task], threads: int, done: Callable) -> N
         volume, spacing = volumes[t.scene]
         truth = None
         if t.reference_doc is not None:
-            rkey = json.dumps(t.reference_doc, sort_keys=True)
+            rkey = _reference_key(t)
             if rkey not in truths:
-                truths[rkey] = reference_task(t.reference_doc, entry.base_dir, volume, spacing,
-                                              spec.reference["step"])
+                try:
+                    truths[rkey] = reference_task(t.reference_doc, entry.base_dir, volume,
+                                                  spacing, spec.reference["step"])
+                except Exception as e:  # noqa: BLE001 - its frames' error, the others go on
+                    truths[rkey] = {"error": f"{type(e).__name__}: {e}"}
             truth = truths[rkey]
+            if "error" in truth:
+                done(t, {"error": truth["error"]})
+                continue
         done(t, frame_task(t.doc, entry.base_dir, volume, spacing, threads, spec.measures, truth))
 
 
@@ -146,7 +157,7 @@ def _run_dask(spec: Spec, todo: list[Task], client, threads: int, done: Callable
         entry = spec.scenes[t.scene]
         truth = None
         if t.reference_doc is not None:
-            rkey = json.dumps(t.reference_doc, sort_keys=True)
+            rkey = _reference_key(t)
             if rkey not in truths:
                 truths[rkey] = client.submit(reference_task, t.reference_doc, entry.base_dir,
                                              scattered[t.scene], volumes[t.scene][1],
@@ -162,6 +173,15 @@ def _run_dask(spec: Spec, todo: list[Task], client, threads: int, done: Callable
         except Exception as e:  # a reference that failed, a worker lost: this task's error
             result = {"error": f"{type(e).__name__}: {e}"}
         done(t, result)
+
+
+def cluster_shape(cores: int, tasks: int, workers: int | None,
+                  threads: int | None) -> tuple[int, int]:
+    """A LocalCluster's workers and each task's simulator threads: workers x threads at most the
+    cores unless both are given (the workers no more than the tasks)."""
+    n = workers or (max(1, cores // threads) if threads else cores)
+    n = max(1, min(n, tasks))
+    return n, threads or max(1, cores // n)
 
 
 def run_sweep(spec: str | os.PathLike | dict | Spec, *, scheduler: str | None = None,
@@ -203,8 +223,7 @@ def run_sweep(spec: str | os.PathLike | dict | Spec, *, scheduler: str | None = 
             with Client(scheduler) as client:
                 _run_dask(spec, todo, client, threads or spec.threads or 1, done)
         else:
-            n = max(1, min(workers or cores, len(todo)))
-            per_task = threads or spec.threads or max(1, cores // n)
+            n, per_task = cluster_shape(cores, len(todo), workers, threads or spec.threads)
             with LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
                               dashboard_address=None) as cluster, Client(cluster) as client:
                 _run_dask(spec, todo, client, per_task, done)
@@ -214,15 +233,35 @@ def run_sweep(spec: str | os.PathLike | dict | Spec, *, scheduler: str | None = 
     return table
 
 
+def _parquet_ready(table):
+    """The table with each column of mixed kinds (an axis of numbers and names) as text: Parquet
+    needs one type a column. The CSV is written from the table as it is."""
+    out = table.copy()
+    for c in out.columns:
+        if out[c].dtype == object:
+            kinds = {type(v) for v in out[c] if v is not None}
+            if len(kinds) > 1 or kinds & {list, dict}:
+                out[c] = [v if isinstance(v, str) else json.dumps(v) for v in out[c]]
+    return out
+
+
 def _write(table, output: str) -> None:
-    """CSV at `output` and Parquet beside it, each written whole before it replaces a file."""
+    """CSV at `output` and Parquet beside it, both written whole before either replaces a file
+    (a failure leaves the old ones and no partial file)."""
     folder = os.path.dirname(os.path.abspath(output))
     os.makedirs(folder, exist_ok=True)
     stem = os.path.splitext(output)[0]
-    table.to_csv(output + ".partial", index=False)
-    table.to_parquet(stem + ".parquet.partial", index=False)
-    os.replace(output + ".partial", output)
-    os.replace(stem + ".parquet.partial", stem + ".parquet")
+    partial = [output + ".partial", stem + ".parquet.partial"]
+    try:
+        table.to_csv(partial[0], index=False)
+        _parquet_ready(table).to_parquet(partial[1], index=False)
+    except Exception as e:
+        for p in partial:
+            if os.path.exists(p):
+                os.remove(p)
+        raise Error(f"cannot write {output}: {type(e).__name__}: {e}") from None
+    os.replace(partial[0], output)
+    os.replace(partial[1], stem + ".parquet")
 
 
 def main(argv: list[str] | None = None) -> int:

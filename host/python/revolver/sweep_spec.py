@@ -55,6 +55,37 @@ def set_key(doc: dict, key: str, value: Any) -> None:
     at[parts[-1]] = value
 
 
+def files_of(doc: Any, base_dir: str) -> list:
+    """Each file a scene names (its volume, a LUT file: any string that is a path to one), with
+    its size and modification time: a task's result is cached for these files as they are."""
+    out = []
+
+    def walk(x: Any) -> None:
+        if isinstance(x, dict):
+            for v in x.values():
+                walk(v)
+        elif isinstance(x, list):
+            for v in x:
+                walk(v)
+        elif isinstance(x, str) and x:
+            path = x if os.path.isabs(x) else os.path.join(base_dir, x)
+            try:
+                st = os.stat(path)
+            except (OSError, ValueError):
+                return
+            out.append([x, st.st_size, st.st_mtime_ns])
+    walk(doc)
+    return out
+
+
+def build_id() -> list:
+    """The package's version and its extension module's size and time: a rebuilt platform may
+    compute something else, so its results are not taken from an older build's cache."""
+    from . import _revolver, __version__
+    st = os.stat(_revolver.__file__)
+    return [__version__, st.st_size, st.st_mtime_ns]
+
+
 def column_of(key: str) -> str:
     """A swept key's column in the results: its last part ("datapath.precision" -> "precision")."""
     return key.split(".")[-1]
@@ -131,7 +162,9 @@ class Spec:
                     for k, v in self.reference.get("set", {}).items():
                         set_key(ref_doc, k, v)
                 ident = {"scene": doc, "base_dir": entry.base_dir, "measures": self.measures,
-                         "reference": ref_doc, "step": (self.reference or {}).get("step")}
+                         "reference": ref_doc, "step": (self.reference or {}).get("step"),
+                         "files": files_of(doc, entry.base_dir) + files_of(ref_doc, entry.base_dir),
+                         "build": build_id()}
                 key = hashlib.sha256(json.dumps(ident, sort_keys=True).encode()).hexdigest()[:20]
                 out.append(Task(len(out), si, values, columns, doc, ref_doc, key))
         return out

@@ -21,6 +21,9 @@ std::string status_name(rv_status st);
 
 // Raises revolver.DriverError ("call: RV_ERR_...: text", with .status and .call) unless RV_OK.
 void check_status(rv_status st, const char* call);
+// The same with what the call said of the error (rv_check_mode's field and reason) after the
+// status's text.
+void check_status(rv_status st, const char* call, const std::string& detail);
 
 // The exception classes (revolver.Error and its subclasses), made by the module's init.
 struct exceptions {

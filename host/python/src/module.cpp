@@ -62,10 +62,11 @@ void raise_python(const py::object& cls, const py::tuple& args)
     PyErr_SetObject(cls.ptr(), instance.ptr());
 }
 
-void raise_driver_error(rv_status st, const std::string& call)
+void raise_driver_error(rv_status st, const std::string& call, const std::string& detail = "")
 {
+    const std::string text = std::string(rv_status_str(st)) + (detail.empty() ? "" : ": " + detail);
     raise_python(g_errors.driver_error,
-                 py::make_tuple(call, status_name(st), static_cast<int>(st), rv_status_str(st)));
+                 py::make_tuple(call, status_name(st), static_cast<int>(st), text));
 }
 
 } // namespace
@@ -86,6 +87,13 @@ void check_status(rv_status st, const char* call)
 {
     if (st == RV_OK) return;
     raise_driver_error(st, call);
+    throw py::error_already_set();
+}
+
+void check_status(rv_status st, const char* call, const std::string& detail)
+{
+    if (st == RV_OK) return;
+    raise_driver_error(st, call, detail);
     throw py::error_already_set();
 }
 

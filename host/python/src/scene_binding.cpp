@@ -3,6 +3,7 @@
 // scene read as the CLI reads it (the same keys, the same messages), loaded with its volume
 // (or with a numpy array as its volume), put into a fresh virtual platform and rendered as
 // `revolver render` renders it: the same driver calls, so the same bits.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -20,6 +21,7 @@
 #include "report.h"
 #include "scene_frames.h"
 #include "session.h"
+#include "volume_file_support.h"
 
 namespace rv::python {
 
@@ -34,9 +36,19 @@ py::object json_loads(const nlohmann::json& j)
     return py::module_::import("json").attr("loads")(j.dump());
 }
 
+// A dict of scene keys as JSON: numpy scalars and arrays as the numbers and lists they hold; NaN
+// and infinities (which JSON has not) refused, as a scene file could not hold them.
 nlohmann::json json_of(const py::object& o)
 {
-    const std::string text = py::str(py::module_::import("json").attr("dumps")(o));
+    py::object plain = py::module_::import("revolver._json").attr("plain_json");
+    std::string text;
+    try {
+        text = py::str(py::module_::import("json").attr("dumps")(o, py::arg("default") = plain,
+                                                                 py::arg("allow_nan") = false));
+    } catch (py::error_already_set& e) {
+        if (!e.matches(PyExc_ValueError) && !e.matches(PyExc_TypeError)) throw;
+        throw rv::host::scene_error("scene: not a JSON document: " + std::string(e.what()));
+    }
     return nlohmann::json::parse(text);
 }
 
@@ -57,6 +69,14 @@ rv::host::volume volume_of_array(const py::array& array, py::object spacing)
     if (array.ndim() != 3)
         throw py::value_error("volume: a 3-D array indexed [x, y, z] is needed, not " +
                               std::to_string(array.ndim()) + "-D");
+    std::array<uint32_t, 3> dims{};
+    for (int a = 0; a < 3; ++a) {
+        if (array.shape(a) < 1 || array.shape(a) > 0xFFFF)
+            throw py::value_error("volume: side " + std::to_string(array.shape(a)) +
+                                  " is out of range (1..512)");
+        dims[a] = static_cast<uint32_t>(array.shape(a));
+    }
+    rv::host::detail::voxel_count("numpy array", dims, {}); // the CLI's refusal, before any copy
     const py::dtype dt = array.dtype();
     rv::host::voxel_type type;
     py::array data;
@@ -73,16 +93,18 @@ rv::host::volume volume_of_array(const py::array& array, py::object spacing)
         throw py::value_error("volume: voxels must be uint8, uint16 or int16, not " +
                               dt.attr("name").cast<std::string>());
     }
-    std::array<uint32_t, 3> dims{};
-    for (int a = 0; a < 3; ++a) {
-        if (array.shape(a) < 1 || array.shape(a) > 0xFFFF)
-            throw py::value_error("volume: side " + std::to_string(array.shape(a)) +
-                                  " is out of range (1..512)");
-        dims[a] = static_cast<uint32_t>(array.shape(a));
-    }
+    // Straight into the volume's memory, as from_file_bytes stores a little-endian file (this
+    // host's order): int16 + 32768, i.e. the sign bit flipped.
     const auto* p = static_cast<const uint8_t*>(data.data());
-    const std::vector<uint8_t> bytes(p, p + data.nbytes()); // little-endian: this host's order
-    rv::host::volume v = rv::host::from_file_bytes("numpy array", dims, type, false, bytes);
+    rv::host::volume v;
+    v.dims = dims;
+    v.file_type = type;
+    v.voxel_bytes = type == rv::host::voxel_type::u8 ? 1 : 2;
+    v.value_offset = type == rv::host::voxel_type::i16 ? 32768 : 0;
+    v.voxels.assign(p, p + data.nbytes());
+    if (type == rv::host::voxel_type::i16) {
+        for (size_t i = 1; i < v.voxels.size(); i += 2) v.voxels[i] ^= 0x80u;
+    }
     v.format = "numpy";
     if (!spacing.is_none()) v.spacing = spacing_of(spacing);
     return v;
@@ -107,9 +129,9 @@ struct volume_handle {
 };
 
 // A scene chosen and loaded (its volume, LUT and placed camera), ready to render.
+// Its volume is held once, in `l`: a Volume taken from it shares the scene (not a copy).
 struct scene_handle {
     rv::cli::loaded_scene l;
-    volume_ptr volume; // the same volume, shared with Volume objects
     double load_seconds = 0;
 };
 
@@ -119,13 +141,28 @@ rv::cli::scene_options options_of(py::object model, py::object projection, py::o
     rv::cli::scene_options o;
     if (!model.is_none()) o.model = model.cast<std::string>();
     if (!projection.is_none()) o.projection = projection.cast<std::string>();
-    if (!size.is_none()) o.size = size.cast<uint32_t>();
-    if (!view.is_none()) o.view = view.cast<std::string>();
+    // size and view as the CLI's --size and --view check them (CLI::Range, CLI::IsMember).
+    if (!size.is_none()) {
+        const long long n = size.cast<long long>();
+        if (n < 1 || n > RV_MAX_IMAGE_SIDE)
+            throw rv::host::scene_error("size: " + std::to_string(n) + " is not in 1.." +
+                                        std::to_string(RV_MAX_IMAGE_SIDE));
+        o.size = static_cast<uint32_t>(n);
+    }
+    if (!view.is_none()) {
+        o.view = view.cast<std::string>();
+        const auto& names = rv::host::view_names();
+        if (std::find(names.begin(), names.end(), o.view) == names.end()) {
+            std::string list;
+            for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+            throw rv::host::scene_error("view: \"" + o.view + "\" is not one of " + list);
+        }
+    }
     o.fit = fit;
     return o;
 }
 
-std::unique_ptr<scene_handle> make_scene(py::object source, py::object volume, py::object spacing,
+std::shared_ptr<scene_handle> make_scene(py::object source, py::object volume, py::object spacing,
                                          py::object base_dir, const rv::cli::scene_options& o)
 {
     const auto t0 = clock_type::now();
@@ -143,7 +180,7 @@ std::unique_ptr<scene_handle> make_scene(py::object source, py::object volume, p
         s = rv::host::load_scene(py::str(source).cast<std::string>());
     }
     rv::cli::apply_overrides(s, o);
-    auto h = std::make_unique<scene_handle>();
+    auto h = std::make_shared<scene_handle>();
     if (volume.is_none()) {
         py::gil_scoped_release release; // phantoms and files take a while
         h->l = rv::cli::load_with_volume(s, rv::host::load_volume(s));
@@ -154,7 +191,6 @@ std::unique_ptr<scene_handle> make_scene(py::object source, py::object volume, p
     } else {
         h->l = rv::cli::load_with_volume(s, volume_of_array(volume.cast<py::array>(), spacing));
     }
-    h->volume = std::make_shared<const rv::host::volume>(h->l.v);
     h->load_seconds = seconds_since(t0);
     return h;
 }
@@ -204,10 +240,26 @@ py::tuple render_scene(const scene_handle& h, unsigned threads, bool exhaustive,
     return py::make_tuple(image, json_loads(report));
 }
 
+// A path (str or os.PathLike) as a string.
+std::string path_of(const py::object& o)
+{
+    return py::module_::import("os").attr("fspath")(o).cast<std::string>();
+}
+
+// An EXR read, its failure (a missing file, no RGBA) a revolver.Error naming the file.
+rv::host::image read_exr_file(const std::string& path)
+{
+    try {
+        return rv::host::read_exr(path);
+    } catch (const std::runtime_error& e) {
+        throw rv::cli::run_error(e.what());
+    }
+}
+
 rv::host::image image_of(const py::object& o)
 {
     if (py::isinstance<py::str>(o) || py::hasattr(o, "__fspath__"))
-        return rv::host::read_exr(py::str(o).cast<std::string>());
+        return read_exr_file(path_of(o));
     const auto a = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(o);
     if (!a || a.ndim() != 3 || a.shape(2) != 4)
         throw py::value_error("an image is a height x width x 4 array (RGBA) or an EXR path");
@@ -270,17 +322,22 @@ sweep sends it to each Dask worker once.)doc")
                 v->intercept = t[7].cast<double>();
                 v->format = t[8].cast<std::string>();
                 v->stored_from = t[9].cast<std::string>();
+                const int type = t[1].cast<int>();
+                if (type < 0 || type > static_cast<int>(rv::host::voxel_type::i16) ||
+                    (v->voxel_bytes != 1 && v->voxel_bytes != 2))
+                    throw py::value_error("Volume: not a pickled Volume (voxel type)");
                 const size_t expected =
-                    static_cast<size_t>(v->dims[0]) * v->dims[1] * v->dims[2] * v->voxel_bytes;
+                    rv::host::detail::voxel_count("Volume", v->dims, {}) * v->voxel_bytes;
                 if (v->voxels.size() != expected) throw py::value_error("Volume: truncated voxels");
                 return volume_handle{v};
             }));
 
-    py::class_<scene_handle>(m, "Scene", R"doc(
+    py::class_<scene_handle, std::shared_ptr<scene_handle>>(m, "Scene", R"doc(
 A scene as `revolver render` reads it (docs/scene-format.md), loaded and ready to render.
 
 source: a scene file's path, a dict of the same keys, or None for the built-in default
-scene. volume: a numpy array indexed [x, y, z] (uint8, uint16, int16; copied once) or a
+scene. volume: a numpy array indexed [x, y, z] (uint8, uint16, int16; copied once into the
+scene) or a
 revolver.Volume, instead of the scene's own volume (whose section may then be left out);
 spacing: its (sx, sy, sz). model, projection, size, view, fit: the CLI's overrides
 (--model, --projection, --size, --view, --fit). Bad keys raise revolver.SceneError with the
@@ -321,8 +378,11 @@ is released while the platform runs; Ctrl-C raises KeyboardInterrupt.)doc")
         .def_property_readonly("width", [](const scene_handle& h) { return h.l.s.view.width; })
         .def_property_readonly("height", [](const scene_handle& h) { return h.l.s.view.height; })
         .def_property_readonly(
-            "volume", [](const scene_handle& h) { return volume_handle{h.volume}; },
-            "The scene's volume as loaded (a revolver.Volume; not copied).")
+            "volume",
+            [](const std::shared_ptr<scene_handle>& h) {
+                return volume_handle{volume_ptr(h, &h->l.v)}; // keeps the scene alive
+            },
+            "The scene's volume as loaded (a revolver.Volume sharing the scene's; not copied).")
         .def_property_readonly(
             "lut",
             [](const scene_handle& h) {
@@ -362,18 +422,24 @@ is released while the platform runs; Ctrl-C raises KeyboardInterrupt.)doc")
         "The error between two images (arrays or EXR paths), as `revolver compare` reports it.");
     m.def(
         "read_exr",
-        [](const std::string& path) {
-            const rv::host::image img = rv::host::read_exr(path);
+        [](py::object path) {
+            const rv::host::image img = read_exr_file(path_of(path));
             return array_of(img.rgba, img.width, img.height);
         },
-        py::arg("path"), "An EXR's RGBA as height x width x 4 float32.");
+        py::arg("path"),
+        "An EXR's RGBA as height x width x 4 float32 (revolver.Error if it cannot be read).");
     m.def(
         "write_png",
-        [](const std::string& path, py::object image) {
+        [](py::object path, py::object image) {
             const rv::host::image img = image_of(image);
-            rv::host::write_png(path, img.rgba, img.width, img.height);
+            try {
+                rv::host::write_png(path_of(path), img.rgba, img.width, img.height);
+            } catch (const std::runtime_error& e) {
+                throw rv::cli::run_error(e.what());
+            }
         },
-        py::arg("path"), py::arg("image"), "An image as the CLI's --png writes it.");
+        py::arg("path"), py::arg("image"),
+        "An image as the CLI's --png writes it (revolver.Error if it cannot be written).");
     m.def(
         "default_scene", [] { return json_loads(rv::host::default_scene_json()); },
         "The built-in default scene, as a dict of scene keys.");
