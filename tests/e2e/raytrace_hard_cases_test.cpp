@@ -166,21 +166,37 @@ TEST(RaytraceHardCases, NestedShellsGiveFifteenRaysAPixel)
 
 // The paper's ray-tracing row (s.5.3): 512^3 on all 512 nodes, a 512^2 screen, 160 / 80 ns
 // DRAM, 3 intersections per pixel: 512^2 x 15 rays of 640 ns = 2516.58 ms (printed: 2520 ms).
+// Under the sanitizers (ten times slower: 220-300 s at full size, against the tests' 300 s
+// limit) the same scene at 128^3 and 128^2, whose frame time is the same formula of its rays;
+// the release pass checks the paper's own size.
+#if defined(__SANITIZE_ADDRESS__)
+#define RV_TEST_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define RV_TEST_SANITIZED 1
+#endif
+#endif
 TEST(PaperTable, RayTracingFrameTimeWithinOnePercent)
 {
+#ifdef RV_TEST_SANITIZED
+    constexpr uint32_t n = 128;
+    const float at[3] = {64.3f, 128, 67};
+#else
+    constexpr uint32_t n = 512;
     const float at[3] = {256.3f, 512, 270};
-    const scene s = shells_from_inside(512, 512, 0.02f, at);
+#endif
+    const scene s = shells_from_inside(n, n, 0.02f, at);
     rv::test::vp_device d;
     const rv_raytrace rt{100, 3, 1, RV_WEIGHT_FIXED, 0.3f, 0.7f};
     rv::test::check(rv_set_raytrace(d.dev(), &rt), "raytrace");
     rv_frame_info info{};
     rv::test::render_vp(d, s, &info);
-    const double expected_ns = 512.0 * 512 * 15 * 640;
-    EXPECT_EQ(info.rays, 15u * 512 * 512);
+    const double expected_ns = double(n) * n * 15 * 640;
+    EXPECT_EQ(info.rays, 15u * n * n);
     EXPECT_EQ(info.machine_cycle_ps, 640000u);
     EXPECT_NEAR(static_cast<double>(info.simulated_ns), expected_ns, 0.01 * expected_ns)
         << "paper: 2520 ms";
-    std::printf("ray tracing 512^3, 512^2: %u rays, %.2f ms simulated\n", info.rays,
+    std::printf("ray tracing %u^3, %u^2: %u rays, %.2f ms simulated\n", n, n, info.rays,
                 info.simulated_ns / 1e6);
 }
 
