@@ -3,7 +3,10 @@
 #include "scene_frames.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+
+#include <nlohmann/json.hpp>
 
 #include "plain/plain_renderer.h"
 #include "revolver/revolver_regs.h"
@@ -49,7 +52,18 @@ loaded_scene load_with_volume(rv::host::scene s, rv::host::volume v)
     l.v = std::move(v);
     l.lut = rv::host::build_lut(l.s, l.v);
     if (!l.s.spacing_given) {
-        for (int i = 0; i < 3; ++i) l.s.spacing[i] = static_cast<float>(l.v.spacing[i]);
+        // The file's spacing as the driver takes it (float32, finite, > 0), checked here where
+        // it enters, with the file's name, not after the upload (rv_set_spacing's refusal).
+        for (int i = 0; i < 3; ++i) {
+            const float f = static_cast<float>(l.v.spacing[i]);
+            if (!std::isfinite(f) || !(f > 0.0f)) {
+                throw rv::host::volume_error(
+                    (l.s.volume_path.empty() ? std::string("volume") : l.s.volume_path) +
+                    ": spacing " + nlohmann::json(l.v.spacing[i]).dump() + " along " + "xyz"[i] +
+                    " is not a float32 > 0 (set \"volume\": {\"spacing\": [...]} in the scene)");
+            }
+            l.s.spacing[i] = f;
+        }
     }
     rv::host::place_camera(l.s, l.v.dims); // the volume's size and spacing known now
     return l;

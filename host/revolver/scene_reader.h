@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
+#include <limits>
 #include <set>
 #include <string>
 #include <utility>
@@ -73,6 +74,11 @@ public:
         if (!v.is_number()) fail("must be a number", key);
         const double d = v.get<double>();
         if (!std::isfinite(d)) fail("must be a finite number", key);
+        // Every value goes to the machine as a float32 (its registers, the LUT's entries): one
+        // beyond float's range would reach the driver as infinity, refused there after the
+        // upload and without the key (issue: validate where values enter).
+        if (std::fabs(d) > std::numeric_limits<float>::max())
+            fail("must be within float's range (|x| <= 3.4e38), got " + json(d).dump(), key);
         return d;
     }
     uint32_t integer(const char* key, uint32_t lo, uint32_t hi) const

@@ -33,7 +33,9 @@ void read_volume(const reader& r, const std::string& base_dir, scene& s)
     if (r.has("spacing")) {
         const auto sp = r.vec3("spacing");
         for (int i = 0; i < 3; ++i) {
-            if (!(sp[i] > 0)) r.fail("components must be > 0", "spacing");
+            // > 0 also as the float32 the driver takes (1e-50 would be 0).
+            if (!(sp[i] > 0) || !(static_cast<float>(sp[i]) > 0.0f))
+                r.fail("components must be > 0 (as float32)", "spacing");
             s.spacing[i] = static_cast<float>(sp[i]);
         }
         s.spacing_given = true;

@@ -207,6 +207,13 @@ TEST_F(Cli, CorruptVolumeFilesFailAndLeaveEarlierOutputAlone)
         << std::string(60, 'x');
     d["volume"] = {{"file", "v.nrrd"}};
     expect_failure(write_scene("nrrd.json", d.dump()), "truncated");
+    // A file's spacing beyond float32: named with the file before anything is uploaded.
+    std::ofstream(path("v.mha"), std::ios::binary)
+        << "ObjectType = Image\nNDims = 3\nDimSize = 4 4 4\nElementType = MET_UCHAR\n"
+        << "ElementSpacing = 1 1e308 1.5\nElementDataFile = LOCAL\n"
+        << std::string(64, 'x');
+    d["volume"] = {{"file", "v.mha"}};
+    expect_failure(write_scene("mha.json", d.dump()), "v.mha: spacing 1e+308 along y");
     // An output from an earlier run stays as it was.
     std::ofstream(path("keep.exr")) << "earlier";
     EXPECT_EQ(run("render " + path("nrrd.json") + " -o " + path("keep.exr")), 1);

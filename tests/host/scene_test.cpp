@@ -176,6 +176,27 @@ TEST(Scene, NonFiniteNumbersAreErrors)
     expect_error(d, {"background[1]", "finite"});
 }
 
+// Finite in double but not in the float32 the machine takes: refused where read, with the key
+// and the value (it used to reach the driver as infinity, refused after the upload unnamed).
+TEST(Scene, NumbersBeyondFloatAreErrorsNamingKeyAndValue)
+{
+    json d = minimal();
+    d["lut"]["points"][1][1] = 1e300;
+    expect_error(d, {"lut.points[1][1]", "float's range", "1e+300"});
+    d = minimal();
+    d["camera"]["eye"][0] = -1e39;
+    expect_error(d, {"camera.eye[0]", "float's range"});
+    d = minimal();
+    d["volume"]["spacing"] = {1, 1e308, 1.5};
+    expect_error(d, {"volume.spacing[1]", "float's range"});
+    d = minimal();
+    d["volume"]["spacing"] = {1, 1e-50, 1.5}; // 0 as float32
+    expect_error(d, {"volume.spacing", "> 0 (as float32)"});
+    d = minimal();
+    d["lut"]["points"][1][1] = 3e38; // the largest floats stay numbers
+    EXPECT_NO_THROW(rv::host::parse_scene(d, ".", "scene"));
+}
+
 TEST(Scene, NaNInTheFileTextIsAParseErrorWithItsPosition)
 {
     const std::filesystem::path dir = std::filesystem::temp_directory_path();
