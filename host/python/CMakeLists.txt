@@ -3,7 +3,8 @@
 # build/python/revolver with the package's Python files, so the tests import the build's own copy
 # (PYTHONPATH=build/python); `pip install host/python` (scikit-build-core) installs it.
 pybind11_add_module(revolver_python MODULE NO_EXTRAS src/module.cpp src/driver_types.cpp
-    src/device_binding.cpp src/scene_binding.cpp)
+    src/device_binding.cpp src/driver_checks.cpp src/scene_binding.cpp
+    src/image_binding.cpp)
 target_link_libraries(revolver_python PRIVATE revolver_frontend revolver_warnings)
 set(revolver_python_dir ${PROJECT_BINARY_DIR}/python/revolver)
 set_target_properties(revolver_python PROPERTIES OUTPUT_NAME _revolver

@@ -144,21 +144,16 @@ def test_int16_is_stored_plus_32768_and_orders_agree():
     signed = (small_volume().astype(np.int16) - 100) * 3
     lut = np.tile(LUT, (256, 1))  # 65536 entries, indexed by value + 32768
     images = []
+    big_endian = signed.astype(">i2")  # a file's byte order, as nibabel may give it
     for volume in (signed, np.ascontiguousarray(signed),
-                   np.asfortranarray((signed.astype(np.int32) + 32768).astype(np.uint16))):
+                   np.asfortranarray((signed.astype(np.int32) + 32768).astype(np.uint16)),
+                   big_endian):
         with revolver.Device() as d:
             d.upload_volume(volume, spacing=(1, 1.5, 2))
             d.load_lut(lut)
             d.set_view(view())
             d.set_mode(revolver.Mode())
             images.append(d.render())
-    big_endian = signed.astype(">i2")  # a file's byte order, as nibabel may give it
-    with revolver.Device() as d:
-        d.upload_volume(big_endian, spacing=(1, 1.5, 2))
-        d.load_lut(lut)
-        d.set_view(view())
-        d.set_mode(revolver.Mode())
-        images.append(d.render())
     assert all(np.array_equal(images[0], i) for i in images[1:])
 
 

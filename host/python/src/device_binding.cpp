@@ -9,7 +9,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -166,22 +165,14 @@ void upload_volume(device& d, const py::array& array, py::object spacing)
 }
 
 // entries: N x 5 (r, g, b, opacity, refractive_index), N 256 or 65536.
-void load_lut(device& d, const py::array_t<float, py::array::c_style | py::array::forcecast>& t)
+void load_lut(device& d, const lut_array& t)
 {
-    if (t.ndim() != 2 || t.shape(1) != 5) {
-        throw py::value_error("load_lut: the table must be N x 5 (r, g, b, opacity, "
-                              "refractive_index)");
-    }
-    static_assert(sizeof(rv_lut_entry) == 5 * sizeof(float), "rv_lut_entry is 5 floats");
-    std::vector<rv_lut_entry> entries(static_cast<size_t>(t.shape(0)));
-    std::memcpy(entries.data(), t.data(), entries.size() * sizeof(rv_lut_entry));
+    const std::vector<rv_lut_entry> entries = lut_entries_of(t, "load_lut");
     rv_device* handle = d.dev();
     rv_status st;
     {
         py::gil_scoped_release release;
-        // An empty table is the driver's RV_ERR_LUT_SIZE, not a null pointer's RV_ERR_NULL.
-        const rv_lut_entry none{};
-        st = rv_load_lut(handle, entries.empty() ? &none : entries.data(), entries.size());
+        st = rv_load_lut(handle, lut_pointer(entries), entries.size());
     }
     check_status(st, "load_lut");
 }
@@ -246,54 +237,10 @@ py::dict transaction_counts(device& d)
 
 } // namespace
 
-// rv_check_lut and rv_check_mode (no device): what they say of an error after the status's text.
-void check_lut(const py::array_t<float, py::array::c_style | py::array::forcecast>& t)
-{
-    if (t.ndim() != 2 || t.shape(1) != 5) {
-        throw py::value_error("check_lut: the table must be N x 5 (r, g, b, opacity, "
-                              "refractive_index)");
-    }
-    std::vector<rv_lut_entry> entries(static_cast<size_t>(t.shape(0)));
-    std::memcpy(entries.data(), t.data(), entries.size() * sizeof(rv_lut_entry));
-    const rv_lut_entry none{};
-    size_t entry = 0;
-    const char* field = nullptr;
-    const char* reason = nullptr;
-    const rv_status st = rv_check_lut(entries.empty() ? &none : entries.data(), entries.size(),
-                                      &entry, &field, &reason);
-    if (st == RV_OK) return;
-    const std::string what =
-        field != nullptr && std::string(field) != "count" && std::string(field) != "entries"
-            ? "entry " + std::to_string(entry) + "." + field
-            : std::string(field != nullptr ? field : "");
-    check_status(st, "check_lut", what + (reason != nullptr ? std::string(": ") + reason : ""));
-}
-
-void check_mode(const rv_mode& mode, const std::optional<rv_section>& section)
-{
-    const char* field = nullptr;
-    const char* reason = nullptr;
-    const rv_status st = rv_check_mode(&mode, section ? &*section : nullptr, &field, &reason);
-    check_status(st, "check_mode",
-                 std::string(field != nullptr ? field : "") +
-                     (reason != nullptr ? std::string(": ") + reason : ""));
-}
-
 void bind_device(py::module_& m)
 {
     bind_driver_types(m);
-    m.def("check_lut", &check_lut, py::arg("entries"), R"doc(
-The check load_lut makes, with no device (rv_check_lut): N 256 or 65536, every entry's r, g, b
-finite and >= 0, opacity in [0, 1], refractive_index finite and > 0. Raises DriverError
-(RV_ERR_LUT_SIZE, RV_ERR_BAD_VALUE) whose text names the first bad entry's field and why.)doc");
-    m.def("check_mode", &check_mode, py::arg("mode"), py::arg("section") = py::none(), R"doc(
-A mode checked without a device (rv_check_mode): every value in range and a combination the
-machine can do (with `section`, the cross-section too). Raises DriverError (RV_ERR_BAD_VALUE,
-RV_ERR_UNSUPPORTED) whose text names the Mode member and why.)doc");
-    m.def(
-        "status_str",
-        [](int code) { return std::string(rv_status_str(static_cast<rv_status>(code))); },
-        py::arg("code"), "A status's text (rv_status_str), e.g. status_str(6).");
+    bind_driver_checks(m);
     py::class_<device>(m, "Device", R"doc(
 A virtual platform with the driver opened on it (rv_vp_create + rv_open).
 

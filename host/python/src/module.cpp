@@ -134,4 +134,5 @@ PYBIND11_MODULE(_revolver, m)
     });
     bind_device(m);
     bind_scene(m);
+    bind_images(m);
 }

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// revolver.Scene, revolver.Volume, reference(), compare() (docs/python.md, "Scene level"): a
+// revolver.Scene, revolver.Volume, reference() (docs/python.md, "Scene level"): a
 // scene read as the CLI reads it (the same keys, the same messages), loaded with its volume
 // (or with a numpy array as its volume), put into a fresh virtual platform and rendered as
 // `revolver render` renders it: the same driver calls, so the same bits.
@@ -16,8 +16,6 @@
 #include <pybind11/stl.h>
 
 #include "binding_support.h"
-#include "image_compare.h"
-#include "image_writer.h"
 #include "report.h"
 #include "scene_frames.h"
 #include "session.h"
@@ -30,11 +28,6 @@ namespace {
 using rv::cli::clock_type;
 using rv::cli::seconds_since;
 using volume_ptr = std::shared_ptr<const rv::host::volume>;
-
-py::object json_loads(const nlohmann::json& j)
-{
-    return py::module_::import("json").attr("loads")(j.dump());
-}
 
 // A dict of scene keys as JSON: numpy scalars and arrays as the numbers and lists they hold; NaN
 // and infinities (which JSON has not) refused, as a scene file could not hold them.
@@ -235,46 +228,7 @@ py::tuple render_scene(const scene_handle& h, unsigned threads, bool exhaustive,
         throw py::error_already_set(); // KeyboardInterrupt, the platform released
     }
     const uint32_t w = h.l.s.view.width, hh = h.l.s.view.height;
-    py::array_t<float> image(std::vector<py::ssize_t>{hh, w, 4});
-    std::copy(frame.begin(), frame.end(), image.mutable_data());
-    return py::make_tuple(image, json_loads(report));
-}
-
-// A path (str or os.PathLike) as a string.
-std::string path_of(const py::object& o)
-{
-    return py::module_::import("os").attr("fspath")(o).cast<std::string>();
-}
-
-// An EXR read, its failure (a missing file, no RGBA) a revolver.Error naming the file.
-rv::host::image read_exr_file(const std::string& path)
-{
-    try {
-        return rv::host::read_exr(path);
-    } catch (const std::runtime_error& e) {
-        throw rv::cli::run_error(e.what());
-    }
-}
-
-rv::host::image image_of(const py::object& o)
-{
-    if (py::isinstance<py::str>(o) || py::hasattr(o, "__fspath__"))
-        return read_exr_file(path_of(o));
-    const auto a = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(o);
-    if (!a || a.ndim() != 3 || a.shape(2) != 4)
-        throw py::value_error("an image is a height x width x 4 array (RGBA) or an EXR path");
-    rv::host::image img;
-    img.height = static_cast<uint32_t>(a.shape(0));
-    img.width = static_cast<uint32_t>(a.shape(1));
-    img.rgba.assign(a.data(), a.data() + a.size());
-    return img;
-}
-
-py::array_t<float> array_of(const std::vector<float>& rgba, uint32_t w, uint32_t h)
-{
-    py::array_t<float> out(std::vector<py::ssize_t>{h, w, 4});
-    std::copy(rgba.begin(), rgba.end(), out.mutable_data());
-    return out;
+    return py::make_tuple(image_array(frame, w, hh), json_to_python(report));
 }
 
 } // namespace
@@ -402,46 +356,13 @@ is released while the platform runs; Ctrl-C raises KeyboardInterrupt.)doc")
                 py::gil_scoped_release release;
                 f = rv::cli::render_reference(h.l, step);
             }
-            return array_of(f.rgba, f.width, f.height);
+            return image_array(f.rgba, f.width, f.height);
         },
         py::arg("scene"), py::arg("step") = 0.125,
         "The scene through the high-accuracy reference renderer (`revolver reference`): "
         "height x width x 4 float32.");
     m.def(
-        "compare",
-        [](py::object a, py::object b) {
-            nlohmann::json r;
-            try {
-                r = rv::host::compare_images(image_of(a), image_of(b));
-            } catch (const std::invalid_argument& e) {
-                throw py::value_error(std::string("compare: ") + e.what());
-            }
-            return json_loads(r);
-        },
-        py::arg("a"), py::arg("b"),
-        "The error between two images (arrays or EXR paths), as `revolver compare` reports it.");
-    m.def(
-        "read_exr",
-        [](py::object path) {
-            const rv::host::image img = read_exr_file(path_of(path));
-            return array_of(img.rgba, img.width, img.height);
-        },
-        py::arg("path"),
-        "An EXR's RGBA as height x width x 4 float32 (revolver.Error if it cannot be read).");
-    m.def(
-        "write_png",
-        [](py::object path, py::object image) {
-            const rv::host::image img = image_of(image);
-            try {
-                rv::host::write_png(path_of(path), img.rgba, img.width, img.height);
-            } catch (const std::runtime_error& e) {
-                throw rv::cli::run_error(e.what());
-            }
-        },
-        py::arg("path"), py::arg("image"),
-        "An image as the CLI's --png writes it (revolver.Error if it cannot be written).");
-    m.def(
-        "default_scene", [] { return json_loads(rv::host::default_scene_json()); },
+        "default_scene", [] { return json_to_python(rv::host::default_scene_json()); },
         "The built-in default scene, as a dict of scene keys.");
 }
 
