@@ -15,6 +15,14 @@ endif()
 
 option(REVOLVER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(REVOLVER_BUILD_TESTS "Build the tests" ON)
+# The libFuzzer harnesses (tests/fuzz, docs/reliability.md): clang only, with the sanitizers.
+option(REVOLVER_FUZZ "Build the libFuzzer harnesses (clang, implies REVOLVER_SANITIZE)" OFF)
+if(REVOLVER_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "REVOLVER_FUZZ needs clang (libFuzzer): CC=clang CXX=clang++ cmake ...")
+    endif()
+    set(REVOLVER_SANITIZE ON)
+endif()
 # The Python package (host/python): on where pybind11 and Python's headers are found, never in
 # the sanitizer build (an extension with ASan needs its runtime preloaded into Python).
 option(REVOLVER_PYTHON "Build the Python package's extension module" ON)

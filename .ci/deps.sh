@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the build needs; idempotent (does nothing when all are present).
+# `deps.sh fuzz` adds the clang toolchain of the sanitizer and fuzzing build.
 set -euo pipefail
 packages=(
     build-essential cmake ninja-build pkg-config
@@ -9,6 +10,11 @@ packages=(
     libcpp-httplib-dev libturbojpeg0-dev chromium # the viewer: server, previews, tested browser
     python3-dev python3-venv # the Python package: Debian's Python headers, its environment
 )
+# `deps.sh fuzz`: also clang and its sanitizer runtimes (libFuzzer), for the sanitizer pass of
+# .ci/run and scripts/fuzz.sh.
+if [[ ${1:-} == fuzz ]]; then
+    packages+=(clang libclang-rt-14-dev)
+fi
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -4,14 +4,14 @@ add_library(revolver_host STATIC revolver/phantom.cpp revolver/phantom_shepp_log
     revolver/image_writer.cpp
     revolver/volume_io.cpp revolver/volume_file_support.cpp revolver/volume_raw.cpp
     revolver/volume_nrrd.cpp revolver/volume_nifti.cpp revolver/volume_metaimage.cpp revolver/volume_wide.cpp
-    revolver/volume_dicom.cpp
+    revolver/volume_dicom.cpp revolver/dicom_checks.cpp
     revolver/volume_transforms.cpp revolver/scene.cpp revolver/scene_volume.cpp
     revolver/scene_camera.cpp revolver/scene_placement.cpp revolver/lut_presets.cpp revolver/lut_import.cpp
     revolver/image_compare.cpp)
 target_include_directories(revolver_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/revolver)
 target_link_libraries(revolver_host
     PUBLIC revolver_regs revolver_driver nlohmann_json::nlohmann_json
-    PRIVATE revolver_warnings OpenEXR::OpenEXR PNG::PNG ZLIB::ZLIB GIF::GIF glm::glm gdcmMSFF
+    PRIVATE revolver_warnings OpenEXR::OpenEXR OpenEXR::OpenEXRCore PNG::PNG ZLIB::ZLIB GIF::GIF glm::glm gdcmMSFF
     PkgConfig::TURBOJPEG)
 # GDCM's imported targets carry no include folder.
 target_include_directories(revolver_host SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})

@@ -50,7 +50,7 @@ target_link_libraries(rv_dicom_writer PRIVATE gdcmMSFF revolver_warnings)
 rv_add_test(host_files_test LABEL host SOURCES host/volume_io_test.cpp
     host/volume_nrrd_space_test.cpp host/volume_wide_test.cpp host/volume_dicom_test.cpp host/scene_shading_test.cpp host/scene_placement_test.cpp host/lut_import_test.cpp
     host/scene_test.cpp
-    host/compare_test.cpp host/phantom_test.cpp)
+    host/compare_test.cpp host/phantom_test.cpp host/fuzz_findings_test.cpp)
 target_link_libraries(host_files_test PRIVATE revolver_host rv_dicom_writer ZLIB::ZLIB glm::glm)
 rv_add_test(host_cli_test LABEL host SOURCES host/cli_test.cpp host/cli_export_test.cpp
     host/cli_outputs_test.cpp host/cli_overrides_test.cpp host/cli_help_test.cpp
@@ -105,6 +105,7 @@ endif()
 add_test(NAME Install.OutOfTreeExample COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test -DC_COMPILER=${CMAKE_C_COMPILER}
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
     "-DSANITIZE_FLAGS=${rv_sanitize_flags}" -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)
 set_tests_properties(Install.OutOfTreeExample PROPERTIES LABELS host TIMEOUT 300
     ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
@@ -154,3 +155,8 @@ foreach(t e2e_driver_device_test host_vp_runner_test)
     target_compile_definitions(${t} PRIVATE RV_REVOLVER_EXE="$<TARGET_FILE:revolver>")
     add_dependencies(${t} revolver)
 endforeach()
+
+# The libFuzzer harnesses and their corpora (clang builds with REVOLVER_FUZZ).
+if(REVOLVER_FUZZ)
+    add_subdirectory(fuzz)
+endif()

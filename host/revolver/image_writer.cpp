@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
@@ -14,8 +15,11 @@
 #include <ImfOutputFile.h>
 #include <ImfStringAttribute.h>
 #include <gif_lib.h>
+#include <openexr.h>
 #include <png.h>
 #include <turbojpeg.h>
+
+#include "revolver/revolver_regs.h"
 
 namespace rv::host {
 
@@ -45,26 +49,87 @@ void write_exr(const std::string& path, const std::vector<float>& rgba, uint32_t
     }
 }
 
+namespace {
+
+// OpenEXR 3.1's C++ reader trusts the header: a string attribute's claimed size is allocated
+// before it is read (a 1 KB file asked for 1.9 GB), and its channel list is read past the
+// size it declares. Its C core (OpenEXRCore) checks every attribute against its size and the
+// file, and allocates through the context's functions: the header is first read there, with
+// every allocation capped and the image sizes bounded, and a file it refuses is refused here.
+constexpr size_t k_max_header_allocation = 64u << 20;
+
+void* capped_alloc(size_t bytes)
+{
+    return bytes <= k_max_header_allocation ? std::malloc(bytes) : nullptr;
+}
+
+// The core's last message on this thread (its handler has no user data).
+std::string& core_message()
+{
+    static thread_local std::string message;
+    return message;
+}
+
+void core_error(exr_const_context_t, exr_result_t, const char* msg)
+{
+    core_message() = msg != nullptr ? msg : "";
+}
+
+void check_exr_header(const std::string& path)
+{
+    exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+    init.error_handler_fn = core_error;
+    init.alloc_fn = capped_alloc;
+    init.free_fn = std::free;
+    init.max_image_width = init.max_image_height = static_cast<int>(RV_MAX_IMAGE_SIDE);
+    init.max_tile_width = init.max_tile_height = static_cast<int>(RV_MAX_IMAGE_SIDE);
+    // Strict: the core otherwise reports a bad attribute (an impossible size, a duplicate)
+    // and goes on, and the C++ reader would trust that attribute.
+    init.flags |= EXR_CONTEXT_FLAG_STRICT_HEADER;
+    core_message().clear();
+    exr_context_t ctx = nullptr;
+    const exr_result_t rc = exr_start_read(&ctx, path.c_str(), &init);
+    exr_finish(&ctx);
+    if (rc != EXR_ERR_SUCCESS || !core_message().empty()) { // any complaint refuses it
+        throw std::runtime_error(core_message().empty() ? exr_get_default_error_message(rc)
+                                                        : core_message());
+    }
+}
+
+} // namespace
+
 image read_exr(const std::string& path)
 {
     try {
+        check_exr_header(path);
+        // OpenEXR's own check of the header's sizes, before it allocates for them.
+        Imf::Header::setMaxImageSize(RV_MAX_IMAGE_SIDE, RV_MAX_IMAGE_SIDE);
+        Imf::Header::setMaxTileSize(RV_MAX_IMAGE_SIDE, RV_MAX_IMAGE_SIDE);
         Imf::InputFile file(path.c_str());
         const Imath::Box2i win = file.header().dataWindow();
+        // The size checked before anything is allocated for it (the header says what it
+        // likes): no larger than the images the machine makes.
+        const int64_t w = static_cast<int64_t>(win.max.x) - win.min.x + 1;
+        const int64_t h = static_cast<int64_t>(win.max.y) - win.min.y + 1;
+        if (w < 1 || h < 1 || w > RV_MAX_IMAGE_SIDE || h > RV_MAX_IMAGE_SIDE) {
+            throw std::runtime_error("its data window is " + std::to_string(w) + " x " +
+                                     std::to_string(h) + " pixels (1.." +
+                                     std::to_string(RV_MAX_IMAGE_SIDE) + " a side)");
+        }
         image img;
-        img.width = static_cast<uint32_t>(win.max.x - win.min.x + 1);
-        img.height = static_cast<uint32_t>(win.max.y - win.min.y + 1);
+        img.width = static_cast<uint32_t>(w);
+        img.height = static_cast<uint32_t>(h);
         img.rgba.assign(4 * static_cast<size_t>(img.width) * img.height, 0.0f);
         Imf::FrameBuffer fb;
         const size_t xs = 4 * sizeof(float), ys = xs * img.width;
-        char* base =
-            reinterpret_cast<char*>(img.rgba.data()) -
-            (static_cast<ptrdiff_t>(win.min.x) * xs + static_cast<ptrdiff_t>(win.min.y) * ys);
         const char* names[4] = {"R", "G", "B", "A"};
         for (int c = 0; c < 4; ++c) {
             if (file.header().channels().findChannel(names[c]) == nullptr) {
                 throw std::runtime_error(std::string("no ") + names[c] + " channel");
             }
-            fb.insert(names[c], Imf::Slice(Imf::FLOAT, base + c * sizeof(float), xs, ys));
+            // Slice::Make places the window's origin at the pixel (a base pointer moved back
+            // by the origin, as the plain constructor wants, is undefined for a far window).
+            fb.insert(names[c], Imf::Slice::Make(Imf::FLOAT, img.rgba.data() + c, win, xs, ys));
         }
         file.setFrameBuffer(fb);
         file.readPixels(win.min.y, win.max.y);

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -16,6 +17,18 @@
 #include "scene.h"
 
 namespace rv::host {
+
+namespace {
+
+// A folder opens as a stream on Linux and fails on its first read (an exception, not a
+// message): only regular files are read.
+bool regular_file(const std::string& path)
+{
+    std::error_code ec;
+    return std::filesystem::is_regular_file(path, ec);
+}
+
+} // namespace
 
 namespace {
 
@@ -94,7 +107,8 @@ std::vector<double> vp_list(const std::string& line, size_t width, const std::st
 std::vector<lut_point> import_slicer_vp(const std::string& path)
 {
     std::ifstream in(path);
-    if (!in) throw scene_error(path + ": cannot open the Slicer volume property");
+    if (!in || !regular_file(path))
+        throw scene_error(path + ": cannot open the Slicer volume property");
     std::vector<std::string> lines;
     for (std::string line; std::getline(in, line);)
         if (line.find_first_not_of(" \t\r") != std::string::npos) lines.push_back(line);
@@ -114,11 +128,13 @@ std::vector<lut_point> import_slicer_vp(const std::string& path)
 std::vector<lut_point> import_paraview(const std::string& path, const std::string& name)
 {
     std::ifstream in(path);
-    if (!in) throw scene_error(path + ": cannot open the ParaView transfer function");
+    if (!in || !regular_file(path))
+        throw scene_error(path + ": cannot open the ParaView transfer function");
     nlohmann::json doc;
     try {
         doc = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {
+        // Not JSON, or a number beyond a double (out_of_range 406: "1e3000").
         throw scene_error(path + ": not valid JSON: " + e.what());
     }
     if (doc.is_object()) doc = nlohmann::json::array({doc}); // one preset, not in a list

@@ -153,12 +153,15 @@ scene load_scene(const std::string& path)
 {
     std::ifstream in(path);
     if (!in) throw scene_error(path + ": cannot open");
+    std::error_code ec; // a folder opens as a stream and fails on its first read
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw scene_error(path + ": cannot open (not a file)");
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     nlohmann::json doc;
     try {
         doc = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-        // The hint only where it can be the cause: a NaN or an Infinity in the file.
+    } catch (const nlohmann::json::exception& e) {
+        // Not JSON, or a number beyond a double ("1e3000"). The hint only where it can be the cause: a NaN or an Infinity in the file.
         const bool non_finite =
             text.find("NaN") != std::string::npos || text.find("Infinity") != std::string::npos;
         throw scene_error(path + ": not valid JSON" +

@@ -110,7 +110,7 @@ json parse_body(const httplib::Request& req)
 {
     try {
         return json::parse(req.body);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) { // not JSON, or a number beyond a double
         throw bad_request(std::string("the request is not JSON: ") + e.what());
     }
 }

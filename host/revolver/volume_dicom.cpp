@@ -19,6 +19,7 @@
 #include <gdcmTrace.h>
 #include <gdcmUIDs.h>
 
+#include "dicom_checks.h"
 #include "volume_file_support.h"
 
 namespace rv::host {
@@ -33,6 +34,9 @@ struct slice_header {
     std::string path, name;
     std::string series, modality, description;
     uint32_t rows = 0, columns = 0, frames = 1;
+    // The image pixel module (PS3.3 C.7.6.3), 0 where absent: checked before GDCM decodes the
+    // pixels (GDCM asserts, and so aborts, on values no image can have: 7 samples a pixel).
+    uint32_t samples = 0, bits_allocated = 0, bits_stored = 0, high_bit = 0, representation = 0;
     bool has_position = false, has_orientation = false;
     vec3 position{}, row{}, column{};
     double row_spacing = 1.0, column_spacing = 1.0; // Pixel Spacing: between rows, columns
@@ -86,6 +90,8 @@ double dot(const vec3& a, const vec3& b)
 // DICOMDIR, a report).
 bool read_header(const fs::path& file, slice_header& h)
 {
+    // Every length checked first: GDCM would allocate what a corrupt one claims.
+    if (!detail::dicom_lengths_fit(detail::read_all(file.string()))) return false;
     gdcm::Reader reader;
     reader.SetFileName(file.string().c_str());
     if (!reader.ReadUpToTag(gdcm::Tag(0x7fe0, 0x0010))) return false;
@@ -96,6 +102,11 @@ bool read_header(const fs::path& file, slice_header& h)
     h.rows = unsigned_of<0x0028, 0x0010>(ds);
     h.columns = unsigned_of<0x0028, 0x0011>(ds);
     if (h.series.empty() || h.rows == 0 || h.columns == 0) return false;
+    h.samples = unsigned_of<0x0028, 0x0002>(ds);
+    h.bits_allocated = unsigned_of<0x0028, 0x0100>(ds);
+    h.bits_stored = unsigned_of<0x0028, 0x0101>(ds);
+    h.high_bit = unsigned_of<0x0028, 0x0102>(ds);
+    h.representation = unsigned_of<0x0028, 0x0103>(ds);
     h.modality = text_of(ds, 0x0008, 0x0060);
     h.description = text_of(ds, 0x0008, 0x103e);
     std::vector<double> n;
@@ -234,6 +245,12 @@ struct slice_pixels {
 
 slice_pixels read_pixels(const std::string& folder, const slice_header& h)
 {
+    if (h.samples > 1)
+        throw volume_error(folder + ": " + h.name + " has " + std::to_string(h.samples) +
+                           " samples per pixel (colour); a volume is one value per voxel");
+    const std::string problem =
+        detail::pixel_module_problem(h.bits_allocated, h.bits_stored, h.high_bit, h.representation);
+    if (!problem.empty()) throw volume_error(folder + ": " + h.name + ": " + problem);
     gdcm::ImageReader reader;
     reader.SetFileName(h.path.c_str());
     if (!reader.Read()) throw volume_error(folder + ": " + h.name + ": GDCM cannot read its image");

@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <iterator>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
 
 #include <zlib.h>
 
@@ -33,18 +35,51 @@ uint64_t voxel_count(const std::string& what, const std::array<uint32_t, 3>& dim
     return static_cast<uint64_t>(dims[0]) * dims[1] * dims[2];
 }
 
+// No volume file the machine takes is larger (512^3 voxels of 8-byte doubles, with a header).
+constexpr uint64_t k_max_file_bytes = 2ull << 30;
+
+// A file to read: a regular file under the size limit, named without control characters (a
+// header's data file name is the header's text: a NUL would cut the name short).
+static uint64_t readable_file_size(const std::string& path)
+{
+    for (const char c : path) {
+        if (static_cast<unsigned char>(c) < 0x20) {
+            // Quoted with the controls escaped (and bytes that are not UTF-8 replaced).
+            throw volume_error(nlohmann::json(path).dump(-1, ' ', false,
+                                                         nlohmann::json::error_handler_t::replace) +
+                               ": not a file name (it holds control characters)");
+        }
+    }
+    std::error_code ec;
+    const std::filesystem::file_status st = std::filesystem::status(path, ec);
+    if (ec || !std::filesystem::exists(st)) {
+        throw volume_error(path + ": cannot open (" +
+                           (ec ? ec.message() : std::string(std::strerror(ENOENT))) + ")");
+    }
+    if (!std::filesystem::is_regular_file(st)) throw volume_error(path + ": not a regular file");
+    const uint64_t size = std::filesystem::file_size(path, ec);
+    if (ec) throw volume_error(path + ": cannot open (" + ec.message() + ")");
+    if (size > k_max_file_bytes) throw volume_error(path + ": larger than 2 GiB");
+    return size;
+}
+
 std::vector<uint8_t> read_all(const std::string& path)
 {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw volume_error(path + ": cannot open (" + std::strerror(errno) + ")");
-    std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)),
-                               std::istreambuf_iterator<char>());
-    if (in.bad()) throw volume_error(path + ": read error");
+    const uint64_t size = readable_file_size(path);
+    FILE* f = std::fopen(path.c_str(), "rb");
+    if (f == nullptr) throw volume_error(path + ": cannot open (" + std::strerror(errno) + ")");
+    std::vector<uint8_t> bytes(static_cast<size_t>(size));
+    const size_t got = size > 0 ? std::fread(bytes.data(), 1, bytes.size(), f) : 0;
+    const bool failed = std::ferror(f) != 0;
+    std::fclose(f);
+    if (failed) throw volume_error(path + ": read error");
+    bytes.resize(got); // a file that shrank while read is read as it is now
     return bytes;
 }
 
 std::vector<uint8_t> read_maybe_gzip(const std::string& path)
 {
+    readable_file_size(path);
     gzFile f = gzopen(path.c_str(), "rb");
     if (f == nullptr) throw volume_error(path + ": cannot open (" + std::strerror(errno) + ")");
     std::vector<uint8_t> out;
@@ -70,7 +105,11 @@ std::vector<uint8_t> read_maybe_gzip(const std::string& path)
 std::vector<uint8_t> gunzip(const std::string& path, const uint8_t* data, size_t size,
                             uint64_t expected)
 {
-    std::vector<uint8_t> out(static_cast<size_t>(expected) + 1); // one more: detects excess
+    // One more than expected detects excess. But never more than the stream can give: deflate
+    // expands at most 1032:1 (zlib's technical notes), so a short stream whose header claims
+    // a large volume allocates no more than its data could fill.
+    const uint64_t most = static_cast<uint64_t>(size) * 1032u + 4096u;
+    std::vector<uint8_t> out(static_cast<size_t>(std::min<uint64_t>(expected + 1, most)));
     z_stream z{};
     if (inflateInit2(&z, 15 + 32) != Z_OK) throw volume_error(path + ": zlib init failed");
     z.next_in = const_cast<Bytef*>(data);

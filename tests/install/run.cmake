@@ -1,6 +1,7 @@
 # ctest's Install.OutOfTreeExample: cmake --install into a scratch prefix, build host/examples/
 # render_minimal.c against it twice (find_package and pkg-config) and run both.
-# -D BUILD_DIR, SOURCE_DIR, WORK_DIR, C_COMPILER, SANITIZE_FLAGS (may be empty).
+# -D BUILD_DIR, SOURCE_DIR, WORK_DIR, C_COMPILER, CXX_COMPILER, SANITIZE_FLAGS (may be empty).
+# The consumer is built with the build's own compilers: a sanitizer runtime is the compiler's.
 file(REMOVE_RECURSE ${WORK_DIR})
 function(run)
     execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -17,6 +18,7 @@ foreach(doc driver-api.md design.md coordinates.md tracing.md vp-protocol.md)
     endif()
 endforeach()
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/install -B ${WORK_DIR}/consumer -G Ninja
+    -DCMAKE_C_COMPILER=${C_COMPILER} -DCMAKE_CXX_COMPILER=${CXX_COMPILER}
     -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DREVOLVER_EXAMPLE=${SOURCE_DIR}/host/examples/render_minimal.c
     -DREVOLVER_OWN_SC_MAIN=${SOURCE_DIR}/host/examples/own_sc_main.cpp
     # The package must not need the build's header-only dependencies.

@@ -1,0 +1,144 @@
+#!/usr/bin/env python3
+"""Writes the fuzz harnesses' seed corpora (tests/fuzz/corpus/<harness>/): small valid files of
+every format and form the readers take, each prefixed with the harness's form byte where it has
+one (fuzz_volume.cpp, fuzz_lut_import.cpp). EXR seeds come from the built `revolver`, DICOM ones
+from GDCM's gdcmimg. Run from the repository root after a build; the corpora are committed, so
+this is how they were made, not a build step. Inputs that once crashed are added by hand
+(crash-*), never by this script."""
+import gzip
+import json
+import os
+import shutil
+import struct
+import subprocess
+import sys
+import tempfile
+
+root = os.path.dirname(os.path.abspath(__file__))
+corpus = os.path.join(root, "corpus")
+
+
+def put(harness, name, data):
+    d = os.path.join(corpus, harness)
+    os.makedirs(d, exist_ok=True)
+    with open(os.path.join(d, name), "wb") as f:
+        f.write(data)
+
+
+def voxels(n, wide=False):
+    if wide:
+        return b"".join(struct.pack("<H", (i * 257) & 0xFFFF) for i in range(n))
+    return bytes((i * 37) & 0xFF for i in range(n))
+
+
+# NRRD: attached raw and gzip, three types, spacings and space directions, a detached header.
+def nrrd(kind, enc, extra="", data=None, dims=(4, 3, 2)):
+    n = dims[0] * dims[1] * dims[2]
+    wide = kind in ("ushort", "short")
+    raw = data if data is not None else voxels(n, wide)
+    body = gzip.compress(raw) if enc == "gzip" else raw
+    head = (f"NRRD0004\ntype: {kind}\ndimension: 3\nsizes: {dims[0]} {dims[1]} {dims[2]}\n"
+            f"encoding: {enc}\nendian: little\n{extra}\n")
+    return head.encode() + body
+
+
+put("fuzz_nrrd", "raw-uchar", b"\0" + nrrd("uchar", "raw", "spacings: 1 1 1.5\n"))
+put("fuzz_nrrd", "gzip-ushort", b"\0" + nrrd("ushort", "gzip"))
+put("fuzz_nrrd", "raw-short-directions", b"\0" + nrrd(
+    "short", "raw", "space: left-posterior-superior\n"
+    "space directions: (0.9,0,0) (0,0.9,0) (0,0,2)\nspace origin: (0,0,0)\n"))
+put("fuzz_nrrd", "raw-float", b"\0" + nrrd("float", "raw", data=struct.pack("<24f", *range(24))))
+put("fuzz_nrrd", "detached", b"\1" + b"NRRD0004\ntype: uchar\ndimension: 3\nsizes: 16 16 16\n"
+    b"encoding: raw\ndata file: data.raw\n\n")
+
+# NIfTI-1: a 348-byte header, 4 bytes of extension flag, the data (vox_offset 352).
+def nifti(datatype, bitpix, data, dims=(4, 3, 2), pixdim=(1.0, 1.0, 1.5), slope=0.0, inter=0.0,
+          magic=b"n+1\0"):
+    h = bytearray(348)
+    struct.pack_into("<i", h, 0, 348)
+    struct.pack_into("<8h", h, 40, 3, dims[0], dims[1], dims[2], 1, 1, 1, 1)
+    struct.pack_into("<hh", h, 70, datatype, bitpix)
+    struct.pack_into("<8f", h, 76, 1.0, *pixdim, 0, 0, 0, 0)
+    struct.pack_into("<f", h, 108, 352.0)
+    struct.pack_into("<ff", h, 112, slope, inter)
+    h[344:348] = magic
+    return bytes(h) + b"\0\0\0\0" + data
+
+
+n = 24
+put("fuzz_nifti", "nii-uint8", b"\0" + nifti(2, 8, voxels(n)))
+put("fuzz_nifti", "nii-int16-scaled", b"\0" + nifti(4, 16, voxels(n, True), slope=2.0, inter=-1024))
+put("fuzz_nifti", "nii-gz-uint16", b"\1" + nifti(512, 16, voxels(n, True)))
+put("fuzz_nifti", "nii-gz-as-is", b"\2" + gzip.compress(nifti(2, 8, voxels(n))))
+put("fuzz_nifti", "nii-float", b"\0" + nifti(16, 32, struct.pack("<24f", *range(24))))
+hdr = nifti(2, 8, b"", magic=b"ni1\0")[:348]
+put("fuzz_nifti", "hdr-img", b"\3" + hdr + voxels(n))
+
+# MetaImage: .mha with the data inside (raw, zlib), .mhd with data.raw.
+def mha(etype, data, extra=""):
+    return (f"ObjectType = Image\nNDims = 3\nDimSize = 4 3 2\nElementSpacing = 1 1 1.5\n"
+            f"ElementType = {etype}\n{extra}ElementDataFile = LOCAL\n").encode() + data
+
+
+import zlib
+put("fuzz_metaimage", "mha-uchar", b"\0" + mha("MET_UCHAR", voxels(n)))
+put("fuzz_metaimage", "mha-short", b"\0" + mha("MET_SHORT", voxels(n, True),
+                                               "BinaryDataByteOrderMSB = False\n"))
+put("fuzz_metaimage", "mha-zlib", b"\0" + mha("MET_USHORT", zlib.compress(voxels(n, True)),
+                                              "CompressedData = True\n"))
+put("fuzz_metaimage", "mhd-detached", b"\1" + b"ObjectType = Image\nNDims = 3\n"
+    b"DimSize = 16 16 16\nElementType = MET_UCHAR\nElementDataFile = data.raw\n")
+
+# raw: dims (each byte % 70), the type (byte % 3: uint8, uint16, int16), the voxels.
+put("fuzz_raw", "uint8-4x3x2", b"\0" + bytes([4, 3, 2, 0]) + voxels(24))
+put("fuzz_raw", "uint16-4x3x2", b"\0" + bytes([4, 3, 2, 1]) + voxels(24, True))
+put("fuzz_raw", "int16-2x2x2", b"\0" + bytes([2, 2, 2, 2]) + voxels(8, True))
+
+# Scenes: the examples, the docs' keys (every section), and small ones of each mode.
+scenes = os.path.join(root, "..", "..", "host", "examples", "scenes")
+for name in sorted(os.listdir(scenes)):
+    with open(os.path.join(scenes, name), "rb") as f:
+        put("fuzz_scene", name, f.read())
+extra = {
+    "raytrace": {"volume": {"phantom": "ball", "dims": [32, 32, 32]}, "mode": "raytrace",
+                 "raytrace": {"max_bounces": 2}},
+    "sections": {"cross_section": {"point": [16, 16, 16], "normal": [0, 0, 1], "over_volume": True},
+                 "cut_planes": [{"point": [16, 16, 16], "normal": [1, 0, 0]}]},
+    "parallel-view": {"camera": {"projection": "parallel", "view": "anterior", "fit": True}},
+    "window": {"volume": {"file": "ct.nrrd", "window": [-100, 300]}},
+}
+for name, doc in extra.items():
+    put("fuzz_scene", name + ".json", json.dumps(doc).encode())
+
+# Transfer functions: byte 0 even ParaView JSON, odd 3D Slicer .vp.
+tfs = os.path.join(root, "..", "data", "transfer_functions")
+for name in sorted(os.listdir(tfs)):
+    with open(os.path.join(tfs, name), "rb") as f:
+        put("fuzz_lut_import", name, (b"\0" if name.endswith(".json") else b"\1") + f.read())
+
+# EXR: the renderer's own outputs (float RGBA), two sizes.
+rv = os.path.join(root, "..", "..", "build", "host", "revolver")
+with tempfile.TemporaryDirectory() as tmp:
+    if os.access(rv, os.X_OK):
+        for size in (4, 16):
+            out = os.path.join(tmp, f"frame-{size}.exr")
+            subprocess.run([rv, "render", "--size", str(size), "-o", out], check=True,
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            with open(out, "rb") as f:
+                put("fuzz_exr", f"frame-{size}.exr", f.read())
+    else:
+        print("make_seeds: no build/host/revolver: EXR seeds not made", file=sys.stderr)
+    # DICOM: one CT slice each of int16 and uint16 (gdcmimg from libgdcm-tools).
+    if shutil.which("gdcmimg"):
+        for depth, sign, name in ((16, 1, "int16"), (16, 0, "uint16"), (8, 0, "uint8")):
+            raw = os.path.join(tmp, "slice.raw")
+            with open(raw, "wb") as f:
+                f.write(voxels(16, depth == 16) if depth == 16 else voxels(16))
+            out = os.path.join(tmp, name + ".dcm")
+            subprocess.run(["gdcmimg", "--size", "4,4", "--depth", str(depth), "--sign", str(sign),
+                            raw, out], check=True)
+            with open(out, "rb") as f:
+                put("fuzz_dicom", name + ".dcm", f.read())
+    else:
+        print("make_seeds: no gdcmimg: DICOM seeds not made", file=sys.stderr)
+print("make_seeds: corpora in", corpus)

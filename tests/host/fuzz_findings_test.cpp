@@ -1,0 +1,131 @@
+// SPDX-License-Identifier: MIT
+// What the fuzz harnesses found (docs/reliability.md), as tests of the release build too: each
+// input that once crashed a reader or made it allocate gigabytes is refused with an error that
+// names the file, and the DICOM length check passes every file GDCM writes (plain and JPEG
+// lossless) and refuses one whose element claims more bytes than the file holds.
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "support/dicom_writer.h"
+#include "support/temp_folder.h"
+
+#include "dicom_checks.h"
+#include "image_writer.h"
+#include "lut_import.h"
+#include "scene.h"
+#include "volume_io.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using rv::host::volume_error;
+
+std::string corpus(const std::string& harness, const std::string& name)
+{
+    return std::string(RV_SOURCE_DIR) + "/tests/fuzz/corpus/" + harness + "/" + name;
+}
+
+std::string bytes_of(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+class FuzzFindings : public rv::test::temp_folder_test {
+protected:
+    // The corpus input without its form byte, as the file `name` (fuzz_volume.cpp's layout).
+    std::string as_file(const std::string& harness, const std::string& input,
+                        const std::string& name) const
+    {
+        return write(name, bytes_of(corpus(harness, input)).substr(1));
+    }
+};
+
+template <class F>
+std::string error_of(F&& f)
+{
+    try {
+        f();
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+TEST_F(FuzzFindings, ADataFileNamedWithANulIsRefusedNotReadAsTheFolder)
+{
+    write("data.raw", std::string(4096, '\x01'));
+    const std::string path = as_file("fuzz_nrrd", "crash-data-file-name-with-nul", "v.nhdr");
+    const std::string e = error_of([&] { rv::host::load_nrrd(path); });
+    EXPECT_NE(e.find("not a file name (it holds control characters)"), std::string::npos) << e;
+}
+
+TEST_F(FuzzFindings, DataFileNamesThatAreNotUtf8AreRefusedWithTheirBytesReplaced)
+{
+    const std::string nrrd = as_file("fuzz_nrrd", "crash-data-file-name-not-utf8", "v.nhdr");
+    const std::string e1 = error_of([&] { rv::host::load_nrrd(nrrd); });
+    EXPECT_NE(e1.find("not a file name"), std::string::npos) << e1;
+    const std::string mha = as_file("fuzz_metaimage", "crash-data-file-name-not-utf8", "v.mhd");
+    const std::string e2 = error_of([&] { rv::host::load_metaimage(mha); });
+    EXPECT_NE(e2.find("not a file name"), std::string::npos) << e2;
+}
+
+TEST_F(FuzzFindings, AFolderIsNotReadAsAVolumeOrASceneOrATransferFunction)
+{
+    const std::string dir = m_dir.string();
+    EXPECT_NE(error_of([&] { rv::host::load_nrrd(dir); }).find("not a regular file"),
+              std::string::npos);
+    EXPECT_NE(error_of([&] { rv::host::load_scene(dir); }).find("not a file"), std::string::npos);
+    EXPECT_NE(error_of([&] { rv::host::import_slicer_vp(dir); }).find("cannot open"),
+              std::string::npos);
+}
+
+TEST_F(FuzzFindings, AnExrWhoseHeaderClaimsGigabytesIsRefusedBeforeOpenExrAllocates)
+{
+    const std::string path = write("big.exr", bytes_of(corpus("fuzz_exr", "oom-string-attribute")));
+    const std::string e = error_of([&] { rv::host::read_exr(path); });
+    EXPECT_EQ(e.rfind("cannot read " + path + ": ", 0), 0u) << e;
+}
+
+TEST_F(FuzzFindings, ANumberBeyondADoubleInAParaViewFileIsAnErrorNamingTheFile)
+{
+    const std::string path =
+        write("tf.json", bytes_of(corpus("fuzz_lut_import", "crash-number-overflow")).substr(1));
+    const std::string e = error_of([&] { rv::host::import_paraview(path, ""); });
+    EXPECT_NE(e.find(path + ": not valid JSON"), std::string::npos) << e;
+    const std::string scene = write("s.json", R"({"camera": {"fov_deg": 1e3000}})");
+    const std::string s = error_of([&] { rv::host::load_scene(scene); });
+    EXPECT_NE(s.find(scene + ": not valid JSON"), std::string::npos) << s;
+}
+
+TEST_F(FuzzFindings, DicomLengthsFitInEveryFileGdcmWritesAndNotInACorruptOne)
+{
+    for (bool jpeg : {false, true}) {
+        rv::test::dicom_slice d;
+        d.pixels.assign(12, 100);
+        d.jpeg_lossless = jpeg;
+        const std::string path = (m_dir / (jpeg ? "j.dcm" : "p.dcm")).string();
+        rv::test::write_dicom_slice(path, d);
+        const std::string file = bytes_of(path);
+        std::vector<uint8_t> b(file.begin(), file.end());
+        EXPECT_TRUE(rv::host::detail::dicom_lengths_fit(b)) << (jpeg ? "JPEG lossless" : "plain");
+        // Cut short: the last element runs past the end.
+        std::vector<uint8_t> cut(b.begin(), b.end() - 5);
+        EXPECT_FALSE(rv::host::detail::dicom_lengths_fit(cut));
+    }
+    // The fuzzer's file: an element of ~4 GB in a small file; GDCM would allocate it.
+    const std::string oom = bytes_of(corpus("fuzz_dicom", "oom-4gib-frame"));
+    EXPECT_FALSE(rv::host::detail::dicom_lengths_fit(std::vector<uint8_t>(oom.begin(), oom.end())));
+    fs::create_directories(m_dir / "series");
+    write("series/slice.dcm", oom);
+    const std::string e =
+        error_of([&] { rv::host::load_dicom_series((m_dir / "series").string()); });
+    EXPECT_NE(e.find("none of its 1 files is a DICOM image"), std::string::npos) << e;
+}
+
+} // namespace
