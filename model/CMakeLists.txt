@@ -12,6 +12,9 @@ target_include_directories(revolver_kernels PUBLIC $<BUILD_INTERFACE:${CMAKE_CUR
 # requirements only, so that find_package(revolver) needs neither (docs/driver-api.md).
 target_link_libraries(revolver_kernels PUBLIC revolver_regs $<BUILD_INTERFACE:glm::glm> TBB::tbb
     PRIVATE revolver_warnings)
+# The installed headers are C++17 (std::clamp, and Debian's SystemC is built so): a consumer
+# gets the requirement from the package, whatever its compiler's default (clang 14's is C++14).
+target_compile_features(revolver_kernels PUBLIC cxx_std_17)
 
 # The SystemC TLM-2.0 model: one file pair per hardware unit, folders by stage (Fig. 2).
 add_library(revolver_model STATIC

@@ -54,7 +54,8 @@ rv_add_test(host_files_test LABEL host SOURCES host/volume_io_test.cpp
 target_link_libraries(host_files_test PRIVATE revolver_host rv_dicom_writer ZLIB::ZLIB glm::glm)
 rv_add_test(host_cli_test LABEL host SOURCES host/cli_test.cpp host/cli_export_test.cpp
     host/cli_outputs_test.cpp host/cli_overrides_test.cpp host/cli_help_test.cpp
-    host/cli_volume_hints_test.cpp host/cli_presets_test.cpp host/cli_dicom_test.cpp)
+    host/cli_volume_hints_test.cpp host/cli_presets_test.cpp host/cli_dicom_test.cpp
+    host/cli_memory_test.cpp)
 target_link_libraries(host_cli_test PRIVATE rv_dicom_writer nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
 target_compile_definitions(host_cli_test PRIVATE RV_REVOLVER_EXE="$<TARGET_FILE:revolver>")
 add_dependencies(host_cli_test revolver)
@@ -99,6 +100,12 @@ rv_add_test(e2e_cross_section_test LABEL e2e SOURCES e2e/cross_section_test.cpp)
 # cmake --install, then the C example built out of tree against the installed package.
 if(REVOLVER_SANITIZE)
     set(rv_sanitize_flags "-fsanitize=address,undefined")
+    set(rv_c_link_flags "")
+    # The pkg-config line links the C++ libraries with the C compiler: clang's then needs the
+    # C++ part of UBSan's runtime asked for (GCC's libubsan holds it).
+    if(CMAKE_C_COMPILER_ID STREQUAL "Clang")
+        set(rv_c_link_flags "-fsanitize-link-c++-runtime")
+    endif()
 else()
     set(rv_sanitize_flags "")
 endif()
@@ -106,7 +113,8 @@ add_test(NAME Install.OutOfTreeExample COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test -DC_COMPILER=${CMAKE_C_COMPILER}
     -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
-    "-DSANITIZE_FLAGS=${rv_sanitize_flags}" -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)
+    "-DSANITIZE_FLAGS=${rv_sanitize_flags}" "-DC_LINK_FLAGS=${rv_c_link_flags}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)
 set_tests_properties(Install.OutOfTreeExample PROPERTIES LABELS host TIMEOUT 300
     ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
 # Ray tracing: the pure functions and the normals (plain renderer) without the platform; the

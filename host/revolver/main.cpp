@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+#include "memory_budget.h"
 #include "revolver/revolver.h"
 #include "revolver/revolver_regs.h"
 #include "session.h"
@@ -37,6 +38,25 @@ void add_scene_options(CLI::App* cmd, scene_options& o)
                     "posterior, left, right, superior, inferior")
         ->check(CLI::IsMember(rv::host::view_names()));
     cmd->add_flag("--fit", o.fit, "Frame the volume (its bounding sphere fills the view)");
+    // Process-wide (memory_budget.h): what the volume and image need is checked against it
+    // before anything is allocated for them.
+    cmd->add_option_function<std::string>(
+           "--max-memory",
+           [](const std::string& text) {
+               rv::host::set_memory_budget(rv::host::parse_memory_size(text));
+           },
+           "Memory the run may use, e.g. 512M or 4G (default: half the machine's, at most 3/4 "
+           "of an address-space limit)")
+        ->check(CLI::Validator(
+            [](std::string& text) {
+                try {
+                    rv::host::parse_memory_size(text);
+                    return std::string();
+                } catch (const std::exception& e) {
+                    return std::string(e.what());
+                }
+            },
+            "SIZE"));
 }
 
 // The simulator's options (session.h) on a subcommand that renders.

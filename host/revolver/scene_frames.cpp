@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "memory_budget.h"
 #include "plain/plain_renderer.h"
 #include "revolver/revolver_regs.h"
 
@@ -38,9 +39,32 @@ void apply_overrides(rv::host::scene& s, const scene_options& o)
     if (o.size != 0) s.view.width = s.view.height = o.size;
 }
 
+namespace {
+
+// What the scene's volume and image need together, against the memory budget, before the
+// platform allocates its banks and frame buffer (memory_budget.h).
+void check_scene_memory(const rv::host::scene& s, const std::array<uint32_t, 3>& dims,
+                        unsigned voxel_bytes)
+{
+    const uint64_t voxels = static_cast<uint64_t>(dims[0]) * dims[1] * dims[2];
+    const std::string image =
+        std::to_string(s.view.width) + " x " + std::to_string(s.view.height) + " pixels";
+    rv::host::check_memory("the image of " + image,
+                           rv::host::image_memory(s.view.width, s.view.height));
+    rv::host::check_memory("a volume of " + std::to_string(dims[0]) + " x " +
+                               std::to_string(dims[1]) + " x " + std::to_string(dims[2]) +
+                               " voxels with an image of " + image,
+                           rv::host::volume_memory(voxels, voxel_bytes, 0) +
+                               rv::host::image_memory(s.view.width, s.view.height));
+}
+
+} // namespace
+
 loaded_scene load(const scene_options& o)
 {
     rv::host::scene s = scene_of(o);
+    // The image first: its size is known before the volume is read.
+    check_scene_memory(s, {0, 0, 0}, 1);
     rv::host::volume v = rv::host::load_volume(s);
     return load_with_volume(std::move(s), std::move(v));
 }
@@ -65,6 +89,7 @@ loaded_scene load_with_volume(rv::host::scene s, rv::host::volume v)
             l.s.spacing[i] = f;
         }
     }
+    check_scene_memory(l.s, l.v.dims, l.v.voxel_bytes);
     rv::host::place_camera(l.s, l.v.dims); // the volume's size and spacing known now
     return l;
 }

@@ -7,6 +7,7 @@
 
 #include "lut_import.h"
 #include "lut_presets.h"
+#include "memory_budget.h"
 #include "phantom.h"
 #include "scene.h"
 #include "scene_reader.h"
@@ -170,6 +171,9 @@ static volume load_unwindowed(const scene& s)
     }
     case scene::source::phantom: break;
     }
+    check_memory("a phantom of " + std::to_string(s.dims[0]) + " x " + std::to_string(s.dims[1]) +
+                     " x " + std::to_string(s.dims[2]) + " voxels",
+                 volume_memory(static_cast<uint64_t>(s.dims[0]) * s.dims[1] * s.dims[2], 1, 0));
     volume v;
     v.dims = s.dims;
     v.voxels = s.phantom == "radial-ball"      ? radial_ball(s.dims[0], s.dims[1], s.dims[2])

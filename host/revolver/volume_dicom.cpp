@@ -20,6 +20,7 @@
 #include <gdcmUIDs.h>
 
 #include "dicom_checks.h"
+#include "dicom_fields.h"
 #include "volume_file_support.h"
 
 namespace rv::host {
@@ -28,6 +29,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using vec3 = std::array<double, 3>;
+using detail::numbers_of;
+using detail::text_of;
+using detail::unsigned_of;
 
 // What the header of one file says (read up to the pixel data, not decoded).
 struct slice_header {
@@ -43,43 +47,6 @@ struct slice_header {
     double between_slices = 0.0;                    // Spacing Between Slices, else Slice Thickness
     double along_normal = 0.0;                      // position . normal, for ordering
 };
-
-std::string text_of(const gdcm::DataSet& ds, uint16_t group, uint16_t element)
-{
-    const gdcm::Tag tag(group, element);
-    if (!ds.FindDataElement(tag)) return {};
-    const gdcm::ByteValue* bv = ds.GetDataElement(tag).GetByteValue();
-    if (bv == nullptr) return {};
-    std::string s(bv->GetPointer(), bv->GetLength());
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\0')) s.pop_back();
-    while (!s.empty() && s.front() == ' ') s.erase(s.begin());
-    return s;
-}
-
-// A decimal string's numbers (DS values separated by backslashes); false if any is not a number.
-bool numbers_of(const std::string& s, std::vector<double>& out)
-{
-    out.clear();
-    std::stringstream in(s);
-    std::string part;
-    while (std::getline(in, part, '\\')) {
-        char* end = nullptr;
-        const double x = std::strtod(part.c_str(), &end);
-        if (end == part.c_str() || !std::isfinite(x)) return false;
-        out.push_back(x);
-    }
-    return true;
-}
-
-template <uint16_t G, uint16_t E>
-uint32_t unsigned_of(const gdcm::DataSet& ds)
-{
-    if (!ds.FindDataElement(gdcm::Tag(G, E)) || ds.GetDataElement(gdcm::Tag(G, E)).IsEmpty())
-        return 0;
-    gdcm::Attribute<G, E> a;
-    a.SetFromDataSet(ds);
-    return static_cast<uint32_t>(a.GetValue());
-}
 
 double dot(const vec3& a, const vec3& b)
 {

@@ -14,6 +14,8 @@
 
 #include <zlib.h>
 
+#include "memory_budget.h"
+
 namespace rv::host::detail {
 
 uint64_t voxel_count(const std::string& what, const std::array<uint32_t, 3>& dims,
@@ -32,7 +34,17 @@ uint64_t voxel_count(const std::string& what, const std::array<uint32_t, 3>& dim
             throw volume_error(why);
         }
     }
-    return static_cast<uint64_t>(dims[0]) * dims[1] * dims[2];
+    const uint64_t count = static_cast<uint64_t>(dims[0]) * dims[1] * dims[2];
+    // The least such a volume needs (8-bit, read from a file of 8-bit data), before the loader
+    // allocates anything for it; the scene's whole need is checked once it is loaded.
+    try {
+        check_memory("a volume of " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
+                         " x " + std::to_string(dims[2]) + " voxels",
+                     volume_memory(count, 1, 1));
+    } catch (const budget_error& e) {
+        throw volume_error(what + ": " + e.what());
+    }
+    return count;
 }
 
 // No volume file the machine takes is larger (512^3 voxels of 8-byte doubles, with a header).

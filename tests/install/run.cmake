@@ -1,6 +1,7 @@
 # ctest's Install.OutOfTreeExample: cmake --install into a scratch prefix, build host/examples/
 # render_minimal.c against it twice (find_package and pkg-config) and run both.
-# -D BUILD_DIR, SOURCE_DIR, WORK_DIR, C_COMPILER, CXX_COMPILER, SANITIZE_FLAGS (may be empty).
+# -D BUILD_DIR, SOURCE_DIR, WORK_DIR, C_COMPILER, CXX_COMPILER, SANITIZE_FLAGS and C_LINK_FLAGS
+# (may be empty).
 # The consumer is built with the build's own compilers: a sanitizer runtime is the compiler's.
 file(REMOVE_RECURSE ${WORK_DIR})
 function(run)
@@ -45,7 +46,9 @@ run(pkg-config --cflags --libs revolver)
 string(STRIP "${last_output}" flags)
 separate_arguments(flags UNIX_COMMAND "${flags}")
 separate_arguments(san UNIX_COMMAND "${SANITIZE_FLAGS}")
-run(${C_COMPILER} ${san} ${SOURCE_DIR}/host/examples/render_minimal.c ${flags} -o ${WORK_DIR}/pc_example)
+separate_arguments(c_link UNIX_COMMAND "${C_LINK_FLAGS}")
+run(${C_COMPILER} ${san} ${c_link} ${SOURCE_DIR}/host/examples/render_minimal.c ${flags}
+    -o ${WORK_DIR}/pc_example)
 run(${WORK_DIR}/pc_example)
 if(NOT last_output MATCHES "render_minimal: ok")
     message(FATAL_ERROR "the pkg-config build did not say ok: ${last_output}")

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: MIT
+// The memory a run may use (issue 18, item 4): what a volume, an image and a trace would need is
+// checked against it before anything is allocated for them, so an absurd header or size gives a
+// message that says what would be needed instead of an allocation failure. The budget is
+// process-wide: `--max-memory`, else half the machine's memory (and at most three quarters of
+// an address-space limit, RLIMIT_AS, when one is set).
+#ifndef RV_HOST_MEMORY_BUDGET_H
+#define RV_HOST_MEMORY_BUDGET_H
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace rv::host {
+
+class budget_error : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// The budget in bytes (the default until set).
+uint64_t memory_budget();
+// Sets it; 0 restores the default.
+void set_memory_budget(uint64_t bytes);
+// The default: half the physical memory, at most 3/4 of RLIMIT_AS.
+uint64_t default_memory_budget();
+
+// "512M", "4G", "1.5G", "2000000" (bytes; K, M, G, T are powers of 1024); throws
+// std::invalid_argument naming the text.
+uint64_t parse_memory_size(const std::string& text);
+// "1.5 GiB", "300 MiB", "12 KiB".
+std::string memory_size_text(uint64_t bytes);
+
+// Throws budget_error if `bytes` is over the budget: "WHAT needs about X, more than the memory
+// budget of Y (--max-memory)".
+void check_memory(const std::string& what, uint64_t bytes);
+
+// What a volume of `voxels` voxels of `bytes_per_voxel` stored bytes needs: the host's copy, the
+// VMU's three banks (s.4.2.2) and the file's data as read.
+constexpr uint64_t volume_memory(uint64_t voxels, unsigned bytes_per_voxel, unsigned file_bytes)
+{
+    return voxels * (4u * bytes_per_voxel + file_bytes);
+}
+// What an image of width x height needs: the frame buffer's and the host's RGBA floats, the
+// PNG preview's bytes.
+constexpr uint64_t image_memory(uint64_t width, uint64_t height)
+{
+    return width * height * (16u + 16u + 4u);
+}
+
+} // namespace rv::host
+
+#endif
