@@ -43,9 +43,10 @@ echo "| harness | seconds | executions | exec/s | coverage (edges) | crashes |"
 echo "|---|---|---|---|---|---|"
 for h in "${harnesses[@]}"; do
     log=$build/$h.log
-    runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
-    rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
-    cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
+    # (A harness that crashed before its first report has no coverage line: `|| true`.)
+    runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1 || true)
+    rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1 || true)
+    cov=$( (grep -o 'cov: [0-9]*' "$log" || true) | tail -1 | cut -d' ' -f2)
     crashes=$(find "$build/artifacts/$h" -type f | wc -l)
     ((crashes == 0)) || status=1
     echo "| $h | $seconds | ${runs:-?} | ${rate:-?} | ${cov:-?} | $crashes |"

@@ -60,7 +60,9 @@ struct walker {
     {
         if (++depth > 64) return false; // nesting deeper than any real file: refuse
         while (at < end) {
-            if (end - at < 8) return false;
+            // Fewer bytes than an element header: padding after the last element of the file
+            // (GDCM does not read it), or a cut element inside a sequence or an item.
+            if (end - at < 8) return depth == 1 && until == 0;
             const uint32_t group = u16(at), element = u16(at + 2);
             const uint32_t tag = group << 16 | element;
             uint32_t length = 0;
@@ -131,7 +133,7 @@ bool dicom_lengths_fit(const std::vector<uint8_t>& file)
     // The file meta group (0002,xxxx): explicit VR little endian; its transfer syntax says how
     // the rest is encoded.
     std::string syntax;
-    size_t group_end = 0; // where (0002,0000), the group's length, says the group ends
+    uint64_t group_end = 0; // where (0002,0000), the group's length, says the group ends
     while (at + 8 <= file.size() && (file[at] | file[at + 1] << 8) == 0x0002) {
         const size_t start = at;
         const uint8_t* vr = file.data() + at + 4;
@@ -148,10 +150,7 @@ bool dicom_lengths_fit(const std::vector<uint8_t>& file)
         if (length > file.size() - at - header) return false;
         at += header;
         const uint32_t element = file[start + 2] | file[start + 3] << 8;
-        if (element == 0x0000) {
-            if (length != 4) return false;
-            group_end = at + 4 + w.u32(at); // may be past the end: checked below
-        }
+        if (element == 0x0000 && length == 4) group_end = at + 4 + uint64_t{w.u32(at)};
         if (element == 0x0010) {
             syntax.assign(reinterpret_cast<const char*>(file.data() + at), length);
             while (!syntax.empty() && (syntax.back() == '\0' || syntax.back() == ' '))
@@ -159,10 +158,13 @@ bool dicom_lengths_fit(const std::vector<uint8_t>& file)
         }
         at += length;
     }
-    // GDCM reads the group up to its stated length, and asserts where that is not an
-    // element's end.
-    if (group_end != 0 && group_end != at) return false;
+    // A file that ends inside or right after its meta group (GDCM asserts reading on): no data
+    // set, or a group length past the end. A stale length within the file is not refused (GDCM
+    // does not trust it; anonymisers leave it so).
+    if (at >= file.size() || group_end > file.size()) return false;
     if (syntax == "1.2.840.10008.1.2.1.99") return true; // deflated: GDCM inflates it
+    // A private transfer syntax: its encoding is not known here; GDCM's to read or refuse.
+    if (!syntax.empty() && syntax.rfind("1.2.840.10008.1.2", 0) != 0) return true;
     w.explicit_vr = syntax != "1.2.840.10008.1.2" && !(syntax.empty() && at == 0);
     w.big_endian = syntax == "1.2.840.10008.1.2.2";
     if (syntax.empty() && at == 0 && file.size() >= 6) {
@@ -175,9 +177,10 @@ bool dicom_lengths_fit(const std::vector<uint8_t>& file)
 std::string pixel_module_problem(uint32_t bits_allocated, uint32_t bits_stored, uint32_t high_bit,
                                  uint32_t representation)
 {
+    // Only what no image can have (old files with 12 bits allocated, or a high bit other than
+    // stored - 1, are GDCM's to read or refuse).
     const uint32_t a = bits_allocated;
-    if ((a != 0 && a != 8 && a != 16 && a != 32 && a != 64) || bits_stored > a ||
-        (bits_stored != 0 && high_bit != 0 && high_bit + 1 != bits_stored) || representation > 1) {
+    if ((a != 0 && (bits_stored > a || high_bit >= a)) || a > 64 || representation > 1) {
         return "its pixel module is not an image's (bits allocated " + std::to_string(a) +
                ", stored " + std::to_string(bits_stored) + ", high bit " +
                std::to_string(high_bit) + ", pixel representation " +

@@ -83,9 +83,10 @@ void check_exr_header(const std::string& path)
     init.free_fn = std::free;
     init.max_image_width = init.max_image_height = static_cast<int>(RV_MAX_IMAGE_SIDE);
     init.max_tile_width = init.max_tile_height = static_cast<int>(RV_MAX_IMAGE_SIDE);
-    // Strict: the core otherwise reports a bad attribute (an impossible size, a duplicate)
+    // Not strict (that would also refuse long names without their flag, or a missing
+    // optional-in-practice attribute, which the C++ reader takes), but any error the core
+    // reports refuses the file: it reports a bad attribute (an impossible size, a duplicate)
     // and goes on, and the C++ reader would trust that attribute.
-    init.flags |= EXR_CONTEXT_FLAG_STRICT_HEADER;
     core_message().clear();
     exr_context_t ctx = nullptr;
     const exr_result_t rc = exr_start_read(&ctx, path.c_str(), &init);
@@ -102,9 +103,14 @@ image read_exr(const std::string& path)
 {
     try {
         check_exr_header(path);
-        // OpenEXR's own check of the header's sizes, before it allocates for them.
-        Imf::Header::setMaxImageSize(RV_MAX_IMAGE_SIDE, RV_MAX_IMAGE_SIDE);
-        Imf::Header::setMaxTileSize(RV_MAX_IMAGE_SIDE, RV_MAX_IMAGE_SIDE);
+        // OpenEXR's own check of the header's sizes, before it allocates for them (set once:
+        // process-wide state, and the viewer reads from several threads).
+        static const bool limited = [] {
+            Imf::Header::setMaxImageSize(RV_MAX_IMAGE_SIDE, RV_MAX_IMAGE_SIDE);
+            Imf::Header::setMaxTileSize(RV_MAX_IMAGE_SIDE, RV_MAX_IMAGE_SIDE);
+            return true;
+        }();
+        (void)limited;
         Imf::InputFile file(path.c_str());
         const Imath::Box2i win = file.header().dataWindow();
         // The size checked before anything is allocated for it (the header says what it

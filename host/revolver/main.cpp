@@ -45,8 +45,8 @@ void add_scene_options(CLI::App* cmd, scene_options& o)
            [](const std::string& text) {
                rv::host::set_memory_budget(rv::host::parse_memory_size(text));
            },
-           "Memory the run may use, e.g. 512M or 4G (default: half the machine's, at most 3/4 "
-           "of an address-space limit)")
+           "Memory the run may use, e.g. 512M or 4G (default: 3/4 of the machine's, a "
+           "container's or an address-space limit's, whichever is least)")
         ->check(CLI::Validator(
             [](std::string& text) {
                 try {

@@ -2,8 +2,9 @@
 // The memory a run may use (issue 18, item 4): what a volume, an image and a trace would need is
 // checked against it before anything is allocated for them, so an absurd header or size gives a
 // message that says what would be needed instead of an allocation failure. The budget is
-// process-wide: `--max-memory`, else half the machine's memory (and at most three quarters of
-// an address-space limit, RLIMIT_AS, when one is set).
+// process-wide: `--max-memory`, else three quarters of the memory the process can have: the
+// machine's, a container's (cgroup v2 memory.max) or an address-space limit's (RLIMIT_AS),
+// whichever is least.
 #ifndef RV_HOST_MEMORY_BUDGET_H
 #define RV_HOST_MEMORY_BUDGET_H
 
@@ -22,10 +23,10 @@ public:
 uint64_t memory_budget();
 // Sets it; 0 restores the default.
 void set_memory_budget(uint64_t bytes);
-// The default: half the physical memory, at most 3/4 of RLIMIT_AS.
+// The default: 3/4 of the least of the physical memory, memory.max and RLIMIT_AS.
 uint64_t default_memory_budget();
 
-// "512M", "4G", "1.5G", "2000000" (bytes; K, M, G, T are powers of 1024); throws
+// "512M", "4G", "1.5GiB", "8gb", "2000000" (bytes; K, M, G, T are powers of 1024); throws
 // std::invalid_argument naming the text.
 uint64_t parse_memory_size(const std::string& text);
 // "1.5 GiB", "300 MiB", "12 KiB".

@@ -57,8 +57,13 @@ double dot(const vec3& a, const vec3& b)
 // DICOMDIR, a report).
 bool read_header(const fs::path& file, slice_header& h)
 {
-    // Every length checked first: GDCM would allocate what a corrupt one claims.
-    if (!detail::dicom_lengths_fit(detail::read_all(file.string()))) return false;
+    // Every length checked first: GDCM would allocate what a corrupt one claims. A file that
+    // cannot be read (no permission, not a regular file, over 2 GiB) is not a slice, as before.
+    try {
+        if (!detail::dicom_lengths_fit(detail::read_all(file.string()))) return false;
+    } catch (const volume_error&) {
+        return false;
+    }
     gdcm::Reader reader;
     reader.SetFileName(file.string().c_str());
     if (!reader.ReadUpToTag(gdcm::Tag(0x7fe0, 0x0010))) return false;

@@ -35,8 +35,11 @@ uint64_t voxel_count(const std::string& what, const std::array<uint32_t, 3>& dim
         }
     }
     const uint64_t count = static_cast<uint64_t>(dims[0]) * dims[1] * dims[2];
-    // The least such a volume needs (8-bit, read from a file of 8-bit data), before the loader
-    // allocates anything for it; the scene's whole need is checked once it is loaded.
+    // The least such a volume needs on the machine (8-bit, read from a file of 8-bit data: the
+    // host's copy, the three banks, the data), before the loader allocates anything for it; the
+    // scene's whole need is checked once it is loaded. Not for a volume read only to be halved
+    // or described (resample, info: a larger max_side), which never reaches the banks.
+    if (max_side != k_max_side) return count;
     try {
         check_memory("a volume of " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
                          " x " + std::to_string(dims[2]) + " voxels",

@@ -26,6 +26,12 @@ TEST_F(Cli, AnImageOverTheBudgetIsRefusedSayingWhatItNeeds)
     EXPECT_EQ(content, "earlier");
     // The same image within a budget that holds it is not refused for its size.
     EXPECT_EQ(run("render --size 64 --max-memory 100M -o " + path("small.exr")), 0) << m_err;
+    // The unit's other spellings.
+    for (const char* size : {"100MB", "100mib", "0.1G", "104857600"})
+        EXPECT_EQ(
+            run(std::string("render --size 64 --max-memory ") + size + " -o " + path("small.exr")),
+            0)
+            << size << ": " << m_err;
 }
 
 TEST_F(Cli, AVolumeHeaderClaimingMoreThanTheBudgetIsRefusedBeforeReading)
@@ -42,14 +48,14 @@ TEST_F(Cli, AVolumeHeaderClaimingMoreThanTheBudgetIsRefusedBeforeReading)
               std::string::npos)
         << m_err;
     // Within the budget the same file is refused for what it is: too short.
-    EXPECT_EQ(run("render " + scene + " -o " + path("a.exr")), 1);
+    EXPECT_EQ(run("render " + scene + " --max-memory 2G -o " + path("a.exr")), 1);
     EXPECT_NE(m_err.find("truncated"), std::string::npos) << m_err;
     EXPECT_FALSE(fs::exists(path("a.exr")));
 }
 
 TEST_F(Cli, AMemorySizeThatIsNotOneIsAUsageError)
 {
-    for (const char* bad : {"12X", "-1G", "0", "G", "1e30G"}) {
+    for (const char* bad : {"12X", "-1G", "0", "G", "1e30G", "0x10G", "4GG", "1.2.3M"}) {
         EXPECT_EQ(run(std::string("render --max-memory ") + bad), 2) << bad;
         EXPECT_NE(m_err.find("is not a memory size"), std::string::npos) << bad << ": " << m_err;
     }

@@ -87,9 +87,15 @@ TEST_F(FuzzFindings, AFolderIsNotReadAsAVolumeOrASceneOrATransferFunction)
 
 TEST_F(FuzzFindings, AnExrWhoseHeaderClaimsGigabytesIsRefusedBeforeOpenExrAllocates)
 {
-    const std::string path = write("big.exr", bytes_of(corpus("fuzz_exr", "oom-string-attribute")));
-    const std::string e = error_of([&] { rv::host::read_exr(path); });
-    EXPECT_EQ(e.rfind("cannot read " + path + ": ", 0), 0u) << e;
+    // Refused by OpenEXRCore's reading of the header (its message), not by the C++ reader after
+    // it allocated (which ends "Early end of file").
+    for (const char* name : {"oom-string-attribute", "oom-string-attribute-after-duplicates"}) {
+        const std::string path = write("big.exr", bytes_of(corpus("fuzz_exr", name)));
+        const std::string e = error_of([&] { rv::host::read_exr(path); });
+        EXPECT_EQ(e.rfind("cannot read " + path + ": ", 0), 0u) << e;
+        EXPECT_NE(e.find("ttribute"), std::string::npos) << name << ": " << e;
+        EXPECT_EQ(e.find("Early end of file"), std::string::npos) << name << ": " << e;
+    }
 }
 
 TEST_F(FuzzFindings, ANumberBeyondADoubleInAParaViewFileIsAnErrorNamingTheFile)
@@ -118,6 +124,40 @@ TEST_F(FuzzFindings, DicomLengthsFitInEveryFileGdcmWritesAndNotInACorruptOne)
         std::vector<uint8_t> cut(b.begin(), b.end() - 5);
         EXPECT_FALSE(rv::host::detail::dicom_lengths_fit(cut));
     }
+    // Synthetic data sets (no preamble, no meta group): implicit VR little endian, and explicit
+    // VR with a sequence of undefined length holding an item of undefined length.
+    auto le16 = [](std::vector<uint8_t>& b, uint32_t v) {
+        b.push_back(static_cast<uint8_t>(v));
+        b.push_back(static_cast<uint8_t>(v >> 8));
+    };
+    auto le32 = [&](std::vector<uint8_t>& b, uint32_t v) {
+        le16(b, v & 0xFFFF);
+        le16(b, v >> 16);
+    };
+    std::vector<uint8_t> implicit;
+    le16(implicit, 0x0008), le16(implicit, 0x0060), le32(implicit, 2);
+    implicit.push_back('C'), implicit.push_back('T');
+    le16(implicit, 0x0028), le16(implicit, 0x0010), le32(implicit, 2), le16(implicit, 4);
+    EXPECT_TRUE(rv::host::detail::dicom_lengths_fit(implicit));
+    implicit[4] = 200; // the first element's length now past the end
+    EXPECT_FALSE(rv::host::detail::dicom_lengths_fit(implicit));
+    auto nested = [&](uint16_t inner_length) {
+        std::vector<uint8_t> b;
+        le16(b, 0x0008), le16(b, 0x0060), b.push_back('C'), b.push_back('S'), le16(b, 2);
+        b.push_back('C'), b.push_back('T');
+        le16(b, 0x0008), le16(b, 0x1140), b.push_back('S'), b.push_back('Q'), le16(b, 0);
+        le32(b, 0xFFFFFFFFu);                                   // sequence, undefined length
+        le16(b, 0xFFFE), le16(b, 0xE000), le32(b, 0xFFFFFFFFu); // item, undefined length
+        le16(b, 0x0008), le16(b, 0x1150), b.push_back('U'), b.push_back('I');
+        le16(b, inner_length);
+        for (int i = 0; i < 4; ++i) b.push_back('1');
+        le16(b, 0xFFFE), le16(b, 0xE00D), le32(b, 0); // item delimiter
+        le16(b, 0xFFFE), le16(b, 0xE0DD), le32(b, 0); // sequence delimiter
+        return b;
+    };
+    EXPECT_TRUE(rv::host::detail::dicom_lengths_fit(nested(4)));
+    EXPECT_FALSE(rv::host::detail::dicom_lengths_fit(nested(400))); // past everything
+    EXPECT_FALSE(rv::host::detail::dicom_lengths_fit(nested(6)));   // eats the item delimiter
     // The fuzzer's file: an element of ~4 GB in a small file; GDCM would allocate it.
     const std::string oom = bytes_of(corpus("fuzz_dicom", "oom-4gib-frame"));
     EXPECT_FALSE(rv::host::detail::dicom_lengths_fit(std::vector<uint8_t>(oom.begin(), oom.end())));
