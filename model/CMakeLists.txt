@@ -20,6 +20,7 @@ target_compile_features(revolver_kernels PUBLIC cxx_std_17)
 add_library(revolver_model STATIC
     common/reg.cpp
     common/mmio_unit.cpp
+    common/protocol_checker.cpp
     common/trace.cpp
     common/perfetto_writer.cpp
     bus/system_bus.cpp

@@ -47,35 +47,31 @@ platform::platform(sc_core::sc_module_name name, const platform_config& config)
       frames_aborted_line("frames_aborted_line"), debug_port("debug_port"), m_config(config)
 {
     // Host bus: the host sees only the SCU.
-    host.out.bind(host_bus.in);
+    connect(host.out, host_bus.in, "host_out", {});
     host_bus.name_initiator(0, "host");
-    host_bus.out.bind(control.host_in);
-    host_bus.map(0, RV_HOST_SCU_REGS_BASE, RV_HOST_FRAME_BASE + RV_HOST_FRAME_SIZE, "scu");
+    attach(host_bus, 0, RV_HOST_SCU_REGS_BASE, RV_HOST_FRAME_BASE + RV_HOST_FRAME_SIZE, "scu",
+           control.host_in);
     control.irq.bind(irq_line); // the host interrupt
     host.irq.bind(irq_line);
 
     // Internal bus, in the order of Fig. 2: ray generation, VMU, LUT, VCP tree, shading, frame.
-    control.bus_out.bind(internal_bus.in);
+    connect(control.bus_out, internal_bus.in, "scu_bus_out", {});
     internal_bus.name_initiator(0, "scu");
-    debug_port.bind(internal_bus.in);
+    connect(debug_port, internal_bus.in, "debug_port", {});
     internal_bus.name_initiator(1, "debug");
     unsigned t = 0;
-    internal_bus.out.bind(raygen.in);
-    internal_bus.map(t++, RV_RAYGEN_BASE, RV_RAYGEN_SIZE, "raygen");
+    attach(internal_bus, t++, RV_RAYGEN_BASE, RV_RAYGEN_SIZE, "raygen", raygen.in);
     for (unsigned i = 0; i < config.nodes; ++i) {
-        internal_bus.out.bind(nodes[i].in);
-        internal_bus.map(t++, RV_VMU_NODE_BASE(i), RV_VMU_NODE_STRIDE, "vmu" + std::to_string(i));
+        attach(internal_bus, t++, RV_VMU_NODE_BASE(i), RV_VMU_NODE_STRIDE,
+               "vmu" + std::to_string(i), nodes[i].in);
     }
-    internal_bus.out.bind(vmu.in);
-    internal_bus.map(t++, RV_BEAM_BASE, RV_BEAM_SIZE, "vmu_beam");
-    internal_bus.out.bind(lut.in);
-    internal_bus.map(t++, RV_LUT_BASE, RV_LUT_TABLE_BASE + RV_LUT_TABLE_SIZE - RV_LUT_BASE, "lut");
-    internal_bus.out.bind(vcp.in);
-    internal_bus.map(t++, RV_VCP_BASE, RV_VCP_SIZE, "vcp");
-    internal_bus.out.bind(shading.in);
-    internal_bus.map(t++, RV_SHADE_BASE, RV_SHADE_SIZE, "shading");
-    internal_bus.out.bind(frame.in);
-    internal_bus.map(t++, RV_FB_BASE, RV_FB_MEM_BASE + RV_FB_MEM_SIZE - RV_FB_BASE, "frame");
+    attach(internal_bus, t++, RV_BEAM_BASE, RV_BEAM_SIZE, "vmu_beam", vmu.in);
+    attach(internal_bus, t++, RV_LUT_BASE, RV_LUT_TABLE_BASE + RV_LUT_TABLE_SIZE - RV_LUT_BASE,
+           "lut", lut.in);
+    attach(internal_bus, t++, RV_VCP_BASE, RV_VCP_SIZE, "vcp", vcp.in);
+    attach(internal_bus, t++, RV_SHADE_BASE, RV_SHADE_SIZE, "shading", shading.in);
+    attach(internal_bus, t++, RV_FB_BASE, RV_FB_MEM_BASE + RV_FB_MEM_SIZE - RV_FB_BASE, "frame",
+           frame.in);
 
     // The pipeline's links (s.4.1, Fig. 2): one transaction per batch of rays.
     // The units whose kernels the simulator accelerates share its state.
@@ -83,20 +79,45 @@ platform::platform(sc_core::sc_module_name name, const platform_config& config)
     vmu.attach(simulation);
     lut.attach(simulation);
     vcp.attach(simulation);
-    raygen.out.bind(link_rays.in); // rays -> every node reads its slice
-    link_rays.out.bind(vmu.rays_in);
-    vmu.values_out.bind(link_values.in); // voxel values -> colour and transparency
-    link_values.out.bind(lut.values_in);
-    lut.leaves_out.bind(link_leaves.in); // (K, alpha) leaves -> eq. (4) tree
-    link_leaves.out.bind(vcp.leaves_in);
-    vcp.pixels_out.bind(link_pixels.in); // composited rays -> pixels
-    link_pixels.out.bind(shading.pixels_in);
-    shading.frame_out.bind(link_frame.in); // shaded rows -> frame memory
-    link_frame.out.bind(frame.pixels_in);
+    const protocol_target link{k_link_payload_bytes, false}; // one word: the ray count
+    connect(raygen.out, link_rays.in, "raygen_out", link);   // rays -> every node reads its slice
+    connect(link_rays.out, vmu.rays_in, "vmu_rays_in", link);
+    connect(vmu.values_out, link_values.in, "vmu_values_out", link); // values -> c, transparency
+    connect(link_values.out, lut.values_in, "lut_values_in", link);
+    connect(lut.leaves_out, link_leaves.in, "lut_leaves_out", link); // (K, alpha) -> eq. (4) tree
+    connect(link_leaves.out, vcp.leaves_in, "vcp_leaves_in", link);
+    connect(vcp.pixels_out, link_pixels.in, "vcp_pixels_out", link); // composited rays -> pixels
+    connect(link_pixels.out, shading.pixels_in, "shading_pixels_in", link);
+    const protocol_target rows{RV_FB_MEM_SIZE, false}; // shaded rows -> the frame memory
+    connect(shading.frame_out, link_frame.in, "shading_frame_out", rows);
+    connect(link_frame.out, frame.pixels_in, "frame_pixels_in", rows);
     shading.frame_done.bind(frame_done_line); // the frame-done wire to the SCU
     control.frame_done_in.bind(frame_done_line);
     raygen.frames_aborted.bind(frames_aborted_line); // a frame a stage's error ended
     control.frames_aborted_in.bind(frames_aborted_line);
+}
+
+template <class From, class To>
+void platform::connect(From& from, To& to, const std::string& what, const protocol_target& target)
+{
+    if (!m_config.check_protocol) {
+        from.bind(to);
+        return;
+    }
+    const std::string name = "check_" + what;
+    protocol_checker& c = *m_checkers.emplace_back(
+        std::make_unique<protocol_checker>(name.c_str(), m_protocol, target));
+    from.bind(c.in);
+    c.out.bind(to);
+}
+
+template <class To>
+void platform::attach(system_bus& bus, unsigned index, uint64_t base, uint64_t size,
+                      const std::string& name, To& socket)
+{
+    // Every target here serves plain memory-mapped reads: a debug read must see the same.
+    connect(bus.out, socket, name, protocol_target{size, true});
+    bus.map(index, base, size, name);
 }
 
 unsigned platform::debug_access(tlm::tlm_command command, uint64_t address, void* data,

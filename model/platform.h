@@ -4,7 +4,9 @@
 #define RV_MODEL_PLATFORM_H
 
 #include <map>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include <systemc>
 #include <tlm_utils/simple_initiator_socket.h>
@@ -12,6 +14,7 @@
 #include "bus/system_bus.h"
 #include "common/bus_config.h"
 #include "common/link_monitor.h"
+#include "common/protocol_checker.h"
 #include "common/simulation.h"
 #include "common/trace.h"
 #include "control/scu.h"
@@ -31,6 +34,10 @@ struct platform_config {
     bus_config host_bus{};                       // default: 32-bit, 33 MHz, 4 KiB bursts
     bus_config internal_bus{8, 66.0e6, 1, 4096}; // 64-bit, 66 MHz
     simulation_config simulation{};              // the simulator's threads and approximations
+    // A TLM-2.0 base-protocol checker in every socket binding (protocol_checker.h); a broken
+    // rule aborts with the binding and the transaction named. Test builds set it through the
+    // environment (REVOLVER_PROTOCOL_CHECK=1); off, the bindings are direct.
+    bool check_protocol = protocol_check_requested();
     void validate() const;
 };
 
@@ -73,9 +80,24 @@ public:
     // Both address maps, as printed at start.
     std::string describe_address_map() const;
     const platform_config& config() const { return m_config; }
+    // The checkers spliced into the bindings (none unless config().check_protocol).
+    const std::vector<std::unique_ptr<protocol_checker>>& protocol_checkers() const
+    {
+        return m_checkers;
+    }
 
 private:
+    // Binds `from` to `to`, through a checker named check_<what> when asked for.
+    template <class From, class To>
+    void connect(From& from, To& to, const std::string& what, const protocol_target& target);
+    // Maps [base, base + size) of `bus` to out[index] and binds `socket` there.
+    template <class To>
+    void attach(system_bus& bus, unsigned index, uint64_t base, uint64_t size,
+                const std::string& name, To& socket);
+
     const platform_config m_config;
+    protocol_log m_protocol{protocol_log::policy::abort};
+    std::vector<std::unique_ptr<protocol_checker>> m_checkers;
 };
 
 } // namespace rv

@@ -9,6 +9,10 @@ target_link_libraries(rv_test_support PUBLIC GTest::gtest revolver_driver revolv
     PRIVATE revolver_warnings)
 
 set(RV_SOURCE_DIR ${PROJECT_SOURCE_DIR})
+# Every test runs the platform with a TLM-2.0 base-protocol checker in each socket binding
+# (model/common/protocol_checker.h): a broken rule aborts the test that broke it. This is the
+# environment of the tests that are not GoogleTest programs.
+set(RV_TEST_ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE;REVOLVER_PROTOCOL_CHECK=1")
 
 # rv_add_test(<name> LABEL <label> SOURCES <files...>)
 function(rv_add_test name)
@@ -19,6 +23,8 @@ function(rv_add_test name)
     gtest_discover_tests(${name}
         DISCOVERY_TIMEOUT 60
         PROPERTIES LABELS ${T_LABEL} TIMEOUT 300 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+    # (gtest_discover_tests splits a list value: support/test_main.cpp sets the checker's
+    # REVOLVER_PROTOCOL_CHECK=1 for these programs and what they run.)
 endfunction()
 
 # The register header compiles as C11 and as C++17, and the docs are generated from it.
@@ -55,7 +61,7 @@ target_link_libraries(host_files_test PRIVATE revolver_host rv_dicom_writer ZLIB
 rv_add_test(host_cli_test LABEL host SOURCES host/cli_test.cpp host/cli_export_test.cpp
     host/cli_outputs_test.cpp host/cli_overrides_test.cpp host/cli_help_test.cpp
     host/cli_volume_hints_test.cpp host/cli_presets_test.cpp host/cli_dicom_test.cpp
-    host/cli_memory_test.cpp)
+    host/cli_memory_test.cpp host/cli_determinism_test.cpp)
 target_link_libraries(host_cli_test PRIVATE rv_dicom_writer nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
 target_compile_definitions(host_cli_test PRIVATE RV_REVOLVER_EXE="$<TARGET_FILE:revolver>")
 add_dependencies(host_cli_test revolver)
@@ -68,22 +74,22 @@ target_link_libraries(e2e_gradient_shading_test PRIVATE revolver_reference)
 # (77) without build/venv-browser (scripts/ensure-browser-venv.sh, run by scripts/test.sh).
 add_test(NAME Browser.Viewer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh $<TARGET_FILE:revolver>)
 set_tests_properties(Browser.Viewer PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 600
-    ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+    ENVIRONMENT "${RV_TEST_ENVIRONMENT}")
 # The Python package's tests (tests/python, pytest in build/venv-python against build/python and
 # the built revolver), in the release pass only (REVOLVER_PYTHON: the environment was found).
 if(REVOLVER_PYTHON)
     add_test(NAME Python.Package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/run.sh
         ${PROJECT_BINARY_DIR}/python $<TARGET_FILE:revolver>)
     set_tests_properties(Python.Package PROPERTIES LABELS python TIMEOUT 600
-        ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+        ENVIRONMENT "${RV_TEST_ENVIRONMENT}")
 endif()
 # The C example runs end to end through the driver (it exits non-zero on any driver error).
 add_test(NAME Example.OwnScMain COMMAND own_sc_main)
 set_tests_properties(Example.OwnScMain PROPERTIES LABELS host TIMEOUT 120
-    ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE" PASS_REGULAR_EXPRESSION "own_sc_main: ok")
+    ENVIRONMENT "${RV_TEST_ENVIRONMENT}" PASS_REGULAR_EXPRESSION "own_sc_main: ok")
 add_test(NAME Example.RenderMinimal COMMAND render_minimal)
 set_tests_properties(Example.RenderMinimal PROPERTIES LABELS host TIMEOUT 120
-    ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE" PASS_REGULAR_EXPRESSION "render_minimal: ok")
+    ENVIRONMENT "${RV_TEST_ENVIRONMENT}" PASS_REGULAR_EXPRESSION "render_minimal: ok")
 rv_add_test(e2e_timing_test LABEL e2e SOURCES e2e/timing_test.cpp)
 rv_add_test(e2e_bank_conflict_test LABEL e2e SOURCES e2e/bank_conflict_test.cpp)
 rv_add_test(model_reference_test LABEL model SOURCES model/reference_test.cpp)
@@ -116,7 +122,7 @@ add_test(NAME Install.OutOfTreeExample COMMAND ${CMAKE_COMMAND}
     "-DSANITIZE_FLAGS=${rv_sanitize_flags}" "-DC_LINK_FLAGS=${rv_c_link_flags}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)
 set_tests_properties(Install.OutOfTreeExample PROPERTIES LABELS host TIMEOUT 300
-    ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+    ENVIRONMENT "${RV_TEST_ENVIRONMENT}")
 # Ray tracing: the pure functions and the normals (plain renderer) without the platform; the
 # platform against the plain renderer, its hard cases, and the driver's refusals.
 rv_add_test(model_raytrace_equations_test LABEL model SOURCES model/raytrace_equations_test.cpp)
@@ -130,6 +136,9 @@ rv_add_test(e2e_raytrace_driver_test LABEL e2e SOURCES e2e/raytrace_driver_test.
 # of support/unit_bench.h.
 rv_add_test(model_reg_test LABEL model SOURCES model/reg_test.cpp)
 rv_add_test(model_link_monitor_test LABEL model SOURCES model/link_monitor_test.cpp)
+rv_add_test(model_protocol_checker_test LABEL model SOURCES model/protocol_checker_test.cpp)
+rv_add_test(e2e_protocol_check_test LABEL e2e SOURCES e2e/protocol_check_test.cpp)
+rv_add_test(e2e_determinism_test LABEL e2e SOURCES e2e/determinism_test.cpp)
 rv_add_test(model_frame_buffer_test LABEL model SOURCES model/frame_buffer_test.cpp)
 rv_add_test(model_ray_generator_test LABEL model SOURCES model/ray_generator_test.cpp)
 rv_add_test(model_vmu_array_test LABEL model SOURCES model/vmu_array_test.cpp)

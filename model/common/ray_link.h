@@ -5,6 +5,8 @@
 #ifndef RV_MODEL_COMMON_RAY_LINK_H
 #define RV_MODEL_COMMON_RAY_LINK_H
 
+#include <cstdint>
+
 #include <tlm>
 
 #include "kernels/ray_batch.h"
@@ -35,16 +37,26 @@ inline ray_batch* batch_of(tlm::tlm_generic_payload& gp)
     return ext != nullptr ? ext->batch() : nullptr;
 }
 
+// The bytes a link transaction's payload carries (its ray count).
+constexpr uint64_t k_link_payload_bytes = 4;
+
 // Sends `batch` over `socket` as one write; returns the next hop's response.
 template <class Socket>
 tlm::tlm_response_status send_batch(Socket& socket, ray_batch& batch, sc_core::sc_time& delay)
 {
     ray_batch_extension ext(&batch);
+    // The base protocol wants data (IEEE 1666-2011, 14.13-14.15): the payload's one data word
+    // is the batch's ray count, little-endian; the rays themselves travel in the extension.
+    const auto rays = static_cast<uint32_t>(batch.rays.size());
+    unsigned char count[4] = {
+        static_cast<unsigned char>(rays), static_cast<unsigned char>(rays >> 8),
+        static_cast<unsigned char>(rays >> 16), static_cast<unsigned char>(rays >> 24)};
     tlm::tlm_generic_payload gp;
     gp.set_command(tlm::TLM_WRITE_COMMAND);
-    gp.set_data_ptr(nullptr);
-    gp.set_data_length(0);
-    gp.set_streaming_width(0);
+    gp.set_address(0);
+    gp.set_data_ptr(count);
+    gp.set_data_length(sizeof count);
+    gp.set_streaming_width(sizeof count);
     gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
     gp.set_extension(&ext);
     socket->b_transport(gp, delay);

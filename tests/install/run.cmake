@@ -71,7 +71,8 @@ endif()
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/install/c_vp -B ${WORK_DIR}/c_vp -G Ninja
     -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DREVOLVER_EXAMPLE=${SOURCE_DIR}/host/examples/render_minimal.c
     -DCMAKE_DISABLE_FIND_PACKAGE_glm=ON -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON
-    "-DCMAKE_C_FLAGS=${SANITIZE_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${SANITIZE_FLAGS}")
+    # The C linker links the C++ libraries: clang's needs UBSan's C++ part asked for.
+    "-DCMAKE_C_FLAGS=${SANITIZE_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${SANITIZE_FLAGS} ${C_LINK_FLAGS}")
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/c_vp)
 run(${WORK_DIR}/c_vp/render_minimal_c)
 if(NOT last_output MATCHES "render_minimal: ok")

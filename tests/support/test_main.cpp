@@ -8,6 +8,9 @@
 int main(int argc, char** argv)
 {
     setenv("SC_COPYRIGHT_MESSAGE", "DISABLE", 1);
+    // Every platform a test builds (and every revolver it runs) checks the TLM-2.0 base
+    // protocol in each binding, unless the caller says REVOLVER_PROTOCOL_CHECK=0.
+    setenv("REVOLVER_PROTOCOL_CHECK", "1", 0);
     ::testing::InitGoogleTest(&argc, argv);
     return RUN_ALL_TESTS();
 }
