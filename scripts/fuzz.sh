@@ -21,7 +21,7 @@ cmake --build "$build" --target fuzz_harnesses
 harnesses=("$@")
 if ((${#harnesses[@]} == 0)); then
     harnesses=(fuzz_nrrd fuzz_nifti fuzz_metaimage fuzz_raw fuzz_scene fuzz_exr fuzz_lut_import
-        fuzz_dicom)
+        fuzz_dicom fuzz_driver)
 fi
 run_one() {
     local h=$1 dict=tests/fuzz/dict/$1.dict
@@ -29,8 +29,14 @@ run_one() {
         -artifact_prefix="$build/artifacts/$h/")
     [[ -f $dict ]] && args+=(-dict="$dict")
     [[ -n ${FUZZ_RUNS:-} ]] && args+=(-runs="$FUZZ_RUNS")
+    local asan=detect_leaks=1
+    # The driver's harness runs SystemC: no LeakSanitizer on its coroutine stacks.
+    if [[ $h == fuzz_driver ]]; then
+        asan=detect_leaks=0:detect_stack_use_after_return=0
+        args+=(-detect_leaks=0)
+    fi
     mkdir -p "$build/corpus-work/$h" "$build/artifacts/$h"
-    ASAN_OPTIONS=detect_leaks=1 "$build/tests/fuzz/$h" "${args[@]}" "$build/corpus-work/$h" \
+    ASAN_OPTIONS=$asan "$build/tests/fuzz/$h" "${args[@]}" "$build/corpus-work/$h" \
         "tests/fuzz/corpus/$h" > "$build/$h.log" 2>&1 || true
 }
 for ((i = 0; i < ${#harnesses[@]}; i += 2)); do

@@ -139,6 +139,7 @@ rv_add_test(model_link_monitor_test LABEL model SOURCES model/link_monitor_test.
 rv_add_test(model_protocol_checker_test LABEL model SOURCES model/protocol_checker_test.cpp)
 rv_add_test(e2e_protocol_check_test LABEL e2e SOURCES e2e/protocol_check_test.cpp)
 rv_add_test(e2e_determinism_test LABEL e2e SOURCES e2e/determinism_test.cpp)
+rv_add_test(e2e_frame_abort_test LABEL e2e SOURCES e2e/frame_abort_test.cpp)
 rv_add_test(model_frame_buffer_test LABEL model SOURCES model/frame_buffer_test.cpp)
 rv_add_test(model_ray_generator_test LABEL model SOURCES model/ray_generator_test.cpp)
 rv_add_test(model_vmu_array_test LABEL model SOURCES model/vmu_array_test.cpp)

@@ -74,6 +74,7 @@ void scu::update_irq()
 
 void scu::reset()
 {
+    stop_frame();
     ++m_generation;
     m_complete_event.cancel();
     m_regs.reset();
@@ -171,9 +172,21 @@ void scu::start_next()
     }
 }
 
+// A frame still in the pipeline when the SCU resets or a command fails: the ray generator
+// issues no further row, so no row reads the banks of a volume uploaded after it (the SCU, idle
+// again, takes the next command at once).
+void scu::stop_frame()
+{
+    if (!m_rendering) return;
+    m_rendering = false;
+    m_frame_valid = false;
+    (void)internal_write32s(RV_RAYGEN_BASE + RV_RAYGEN_CTRL, {RV_RAYGEN_CTRL_ABORT});
+}
+
 void scu::fail(uint32_t error)
 {
-    // A failed command flushes the FIFO: later commands depended on it.
+    // A failed command flushes the FIFO: later commands depended on it; a frame running ends.
+    stop_frame();
     m_fifo.clear();
     m_activity = activity::idle;
     m_stream_left = 0;

@@ -54,6 +54,7 @@ private:
     uint32_t frame_cycle_ps() const;
     bool pass_parameters(uint32_t cycle_ps);
     void fail(uint32_t error);
+    void stop_frame();
     void complete_at(const sc_core::sc_time& when);
     void on_complete();
     void reset();

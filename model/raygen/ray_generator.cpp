@@ -19,9 +19,24 @@ ray_generator::ray_generator(sc_core::sc_module_name name)
       m_section_ctrl(m_regs, RV_RAYGEN_SECTION_CTRL)
 {
     m_regs.on_write(RV_RAYGEN_CTRL, [this](uint32_t v) {
+        const sc_core::sc_time after = m_access_time - sc_core::sc_time_stamp();
+        if ((v & RV_RAYGEN_CTRL_ABORT) && m_busy) {
+            // A frame in the pipeline stops before its next row: the SCU resets, or a command
+            // failed, and a later upload may reconfigure the banks the rows would read.
+            m_busy = false;
+            if (m_in_frame) {
+                m_abort = true;
+                m_abort_event.notify(after);
+            } else {
+                m_pending = false; // asked for, not begun
+                m_start.cancel();
+            }
+        }
         if ((v & RV_RAYGEN_CTRL_START) && !m_busy) {
             m_busy = true;
-            m_start.notify(m_access_time - sc_core::sc_time_stamp());
+            m_pending = true;
+            m_start_at = m_access_time;
+            m_start.notify(after);
         }
         m_regs.set(RV_RAYGEN_CTRL, 0);
     });
@@ -68,15 +83,23 @@ kernel::raygen_config ray_generator::config() const
 void ray_generator::run()
 {
     for (;;) {
-        sc_core::wait(m_start);
+        while (!m_pending) sc_core::wait(m_start);
+        m_pending = false;
+        // A START taken late: while an aborted frame wound down.
+        if (m_start_at > sc_core::sc_time_stamp())
+            sc_core::wait(m_start_at - sc_core::sc_time_stamp());
+        m_in_frame = true;
         generate_frame();
-        m_busy = false;
+        m_in_frame = false;
+        m_abort = false;
+        if (!m_pending) m_busy = false; // else the next frame was asked for meanwhile
     }
 }
 
 bool ray_generator::issue(ray_batch& batch, const sc_core::sc_time& cycle)
 {
-    sc_core::wait(cycle * static_cast<double>(batch.rays.size()));
+    sc_core::wait(cycle * static_cast<double>(batch.rays.size()), m_abort_event);
+    if (m_abort) return false;
     sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
     return send_batch(out, batch, delay) == tlm::TLM_OK_RESPONSE;
 }
@@ -99,6 +122,7 @@ void ray_generator::generate_frame()
         // Then the row's higher-order rays: the shading stage returned them in the batch (s.4.1).
         do {
             if (!issue(batch, cycle)) {
+                if (m_abort) return; // the SCU stopped it: it knows
                 m_failed = true;
                 frames_aborted.write(++m_aborted);
                 return;

@@ -40,8 +40,12 @@ private:
     const reg_field<uint32_t> m_projection, m_sampling;
     const reg_field<bool> m_raytrace;
     const reg_value<uint32_t> m_cycle_ps, m_bounces, m_skip, m_cut_count, m_section_ctrl;
-    sc_core::sc_event m_start;
-    bool m_busy = false;
+    sc_core::sc_event m_start, m_abort_event;
+    sc_core::sc_time m_start_at; // when the frame asked for starts
+    bool m_busy = false;         // a frame asked for and not aborted (STATUS.BUSY)
+    bool m_pending = false;      // a START the thread has not taken yet
+    bool m_in_frame = false;     // the thread is issuing a frame's rows
+    bool m_abort = false;        // that frame is to stop: it issues no further row
     bool m_failed = false;
     uint64_t m_aborted = 0;
     simulation m_own_sim{simulation_config{1}}; // alone (a unit test): serial

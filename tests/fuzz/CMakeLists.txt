@@ -10,7 +10,15 @@ target_compile_options(revolver_driver PRIVATE -fsanitize=fuzzer-no-link)
 add_custom_target(fuzz_harnesses)
 
 function(rv_add_fuzzer name)
-    cmake_parse_arguments(F "NO_SHORT" "FORMAT" "SOURCES" ${ARGN})
+    cmake_parse_arguments(F "NO_SHORT;SYSTEMC" "FORMAT" "SOURCES" ${ARGN})
+    # A harness that runs the platform: LeakSanitizer and stack-use-after-return do not work
+    # on SystemC's coroutine stacks (docs/design.md, "Build facts").
+    set(asan "ASAN_OPTIONS=detect_leaks=1")
+    set(leaks "")
+    if(F_SYSTEMC)
+        set(asan "ASAN_OPTIONS=detect_leaks=0:detect_stack_use_after_return=0")
+        set(leaks -detect_leaks=0)
+    endif()
     add_executable(${name} ${F_SOURCES})
     target_link_libraries(${name} PRIVATE revolver_host revolver_driver revolver_warnings)
     target_include_directories(${name} PRIVATE ${rv_fuzz_dir})
@@ -29,7 +37,7 @@ function(rv_add_fuzzer name)
     add_test(NAME Fuzz.${name}.Corpus COMMAND ${CMAKE_COMMAND} -DHARNESS=$<TARGET_FILE:${name}>
         -DCORPUS=${corpus} -P ${rv_fuzz_dir}/run_corpus.cmake)
     set_tests_properties(Fuzz.${name}.Corpus PROPERTIES LABELS fuzz TIMEOUT 300
-        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1")
+        ENVIRONMENT "${asan}")
     file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/new-${name})
     if(F_NO_SHORT)
         return()
@@ -37,11 +45,11 @@ function(rv_add_fuzzer name)
     # New inputs for a bounded time, into a scratch corpus (the repo's is read, not written),
     # from a fixed seed: the same inputs on every run of one build.
     add_test(NAME Fuzz.${name}.Short COMMAND $<TARGET_FILE:${name}> ${dict_arg}
-        -max_total_time=${REVOLVER_FUZZ_SECONDS} -seed=1 -rss_limit_mb=2048 -timeout=10
+        -max_total_time=${REVOLVER_FUZZ_SECONDS} -seed=1 -rss_limit_mb=2048 -timeout=10 ${leaks}
         -print_final_stats=1 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/artifacts-${name}-
         ${CMAKE_CURRENT_BINARY_DIR}/new-${name} ${corpus})
     set_tests_properties(Fuzz.${name}.Short PROPERTIES LABELS fuzz TIMEOUT 300
-        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1")
+        ENVIRONMENT "${asan}")
 endfunction()
 
 set(REVOLVER_FUZZ_SECONDS 7 CACHE STRING "Seconds of new inputs per harness in CTest")
@@ -52,6 +60,9 @@ rv_add_fuzzer(fuzz_raw FORMAT raw SOURCES fuzz_volume.cpp)
 rv_add_fuzzer(fuzz_scene SOURCES fuzz_scene.cpp)
 rv_add_fuzzer(fuzz_exr SOURCES fuzz_exr.cpp)
 rv_add_fuzzer(fuzz_lut_import SOURCES fuzz_lut_import.cpp)
+# The driver against the virtual platform (16 nodes, built once per process).
+rv_add_fuzzer(fuzz_driver SYSTEMC SOURCES fuzz_driver.cpp)
+target_link_libraries(fuzz_driver PRIVATE revolver_vp)
 # GDCM 3.0.21 (Debian) aborts on assertions of its own for some malformed files that the checks
 # of dicom_checks.cpp do not catch yet (docs/reliability.md, "Open"): its corpus, every input
 # that is fixed, runs in CI; fuzzing it for new inputs is scripts/fuzz.sh's.

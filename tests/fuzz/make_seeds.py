@@ -110,6 +110,24 @@ extra = {
 for name, doc in extra.items():
     put("fuzz_scene", name + ".json", json.dumps(doc).encode())
 
+# Driver programs (fuzz_driver.cpp's opcodes): a frame end to end in each mode, raw register
+# and window accesses, a reset in the middle.
+frame = bytes([9, 10, 255, 11, 0, 12])  # start, wait, read the frame, its figures
+upload8 = bytes([0, 15, 15, 15, 0, 200])  # 16^3, 8-bit, the right size
+driver = {
+    "frame": upload8 + bytes([1, 0, 0, 2, 0, 3, 0]) + frame,
+    "frame-16bit": bytes([0, 7, 7, 7, 1, 200, 1, 1, 0, 2, 0, 3, 0]) + frame,
+    "raytrace": upload8 + bytes([1, 0, 0, 2, 0, 3, 1, 10, 0, 1, 7, 0]) + frame,
+    "cut-section-spacing": upload8 + bytes([1, 0, 0, 2, 0, 5, 2, 0, 0, 6, 1, 0, 4, 1, 1, 1]) + frame,
+    "timing": upload8 + bytes([1, 0, 0, 8, 1, 0, 0, 5]) + frame,
+    "raw": bytes([13, 0, 0, 0, 0, 1, 0, 0, 0, 14, 4, 0, 0, 0, 15, 10]) + bytes(range(1, 12))
+    + bytes([0, 16, 0, 17, 5]),
+    "reset-midway": upload8 + bytes([18, 0]) + frame,
+    "nulls": bytes([0x80, 0, 0x81, 0, 0x82, 0, 0x83, 0, 0x8B, 0, 0x8C, 0]),
+}
+for name, program in driver.items():
+    put("fuzz_driver", name, program)
+
 # Transfer functions: byte 0 even ParaView JSON, odd 3D Slicer .vp.
 tfs = os.path.join(root, "..", "data", "transfer_functions")
 for name in sorted(os.listdir(tfs)):

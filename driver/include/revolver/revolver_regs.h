@@ -224,7 +224,7 @@ RV_STATIC_ASSERT(RV_CUT_PLANE_STRIDE == 4u * RV_CUT_PLANE_WORDS, "a plane's word
     X(LUT, SPACING_Y, 0x038u, RW, RV_SPACING_ONE, "Gradient shading: voxel spacing along y, float32 bits") \
     X(LUT, SPACING_Z, 0x03Cu, RW, RV_SPACING_ONE, "Gradient shading: voxel spacing along z, float32 bits") \
     X(RAYGEN, ID, 0x000u, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                     \
-    X(RAYGEN, CTRL, 0x004u, RW, 0, "bit 0 START: generate the frame's rays")                       \
+    X(RAYGEN, CTRL, 0x004u, RW, 0, "bit 0 START: generate the frame's rays; bit 1 ABORT: issue no further row") \
     X(RAYGEN, STATUS, 0x008u, RO, 0, "bit 0 BUSY")                                                 \
     X(RAYGEN, MODE, 0x00Cu, RW, 0, "As RV_SCU_RENDER_MODE")                                        \
     X(RAYGEN, WIDTH, 0x010u, RW, 0, "Image width")                                                 \
@@ -557,6 +557,8 @@ RV_STATIC_ASSERT((RV_SHADE_CTRL_DEPTH_GRADIENT & RV_SHADE_CTRL_FIELDS) == 0, "SH
 
 /* --- RV_RAYGEN_CTRL / STATUS values --- */
 #define RV_RAYGEN_CTRL_START (1u << 0) /* write 1: generate the frame's rays */
+#define RV_RAYGEN_CTRL_ABORT (1u << 1) /* write 1: issue no further row of the frame (the SCU's
+                                          reset, or a command failing while a frame runs) */
 #define RV_RAYGEN_STATUS_BUSY (1u << 0)
 
 /* --- Machine cycle (s.4.4): the voxel read time of a VMU node's DRAM --- */
