@@ -172,7 +172,7 @@ void protocol_checker::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_tim
                   "the local time ran back from " + local_before.to_string() + " to " +
                       local_after.to_string());
     }
-    if (debug_bytes == len && gp.is_response_ok() &&
+    if (has_data && debug_bytes == len && gp.is_response_ok() &&
         std::memcmp(gp.get_data_ptr(), m_debug_copy.data(), len) != 0) {
         violation(protocol_rule::debug_consistent, gp,
                   "a debug read of the same bytes just before saw other data");

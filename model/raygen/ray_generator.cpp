@@ -85,11 +85,11 @@ void ray_generator::run()
     for (;;) {
         while (!m_pending) sc_core::wait(m_start);
         m_pending = false;
-        // A START taken late: while an aborted frame wound down.
+        m_in_frame = true; // from here an abort stops the frame
+        // A START taken late (it came while an aborted frame wound down) waits for its time.
         if (m_start_at > sc_core::sc_time_stamp())
-            sc_core::wait(m_start_at - sc_core::sc_time_stamp());
-        m_in_frame = true;
-        generate_frame();
+            sc_core::wait(m_start_at - sc_core::sc_time_stamp(), m_abort_event);
+        if (!m_abort) generate_frame();
         m_in_frame = false;
         m_abort = false;
         if (!m_pending) m_busy = false; // else the next frame was asked for meanwhile

@@ -55,7 +55,7 @@ if(NOT last_output MATCHES "render_minimal: ok")
 endif()
 # A C-only project: the driver with a HAL of its own, no C++ compiler enabled.
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/install/c_only -B ${WORK_DIR}/c_only -G Ninja
-    -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix
+    -DCMAKE_C_COMPILER=${C_COMPILER} -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix
     -DREVOLVER_FIRMWARE=${SOURCE_DIR}/host/examples/firmware_over_socket.c
     -DCMAKE_DISABLE_FIND_PACKAGE_glm=ON -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON
     # The driver component needs neither SystemC (found through pkg-config) nor oneTBB.
@@ -69,10 +69,12 @@ endif()
 # A C-only project (no C++ enabled) that links the platform itself: the package brings the C++
 # runtime.
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/install/c_vp -B ${WORK_DIR}/c_vp -G Ninja
-    -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DREVOLVER_EXAMPLE=${SOURCE_DIR}/host/examples/render_minimal.c
+    -DCMAKE_C_COMPILER=${C_COMPILER} -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DREVOLVER_EXAMPLE=${SOURCE_DIR}/host/examples/render_minimal.c
     -DCMAKE_DISABLE_FIND_PACKAGE_glm=ON -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON
-    # The C linker links the C++ libraries: clang's needs UBSan's C++ part asked for.
-    "-DCMAKE_C_FLAGS=${SANITIZE_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${SANITIZE_FLAGS} ${C_LINK_FLAGS}")
+    # The C linker links the C++ libraries: clang's needs UBSan's C++ part asked for (on the
+    # example only: CMake's check of the C compiler links no C++ runtime).
+    "-DREVOLVER_C_LINK_FLAGS=${C_LINK_FLAGS}"
+    "-DCMAKE_C_FLAGS=${SANITIZE_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${SANITIZE_FLAGS}")
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/c_vp)
 run(${WORK_DIR}/c_vp/render_minimal_c)
 if(NOT last_output MATCHES "render_minimal: ok")

@@ -184,7 +184,7 @@ std::vector<broken_case> broken_cases()
          }},
         {protocol_rule::command, false,
          [=](auto& b) {
-             send(b, W, 0, 4, [](gp_t& gp) { gp.set_command(static_cast<tlm::tlm_command>(7)); });
+             send(b, W, 0, 4, [](gp_t& gp) { gp.set_command(static_cast<tlm::tlm_command>(3)); });
          }},
         {protocol_rule::data_pointer, false,
          [=](auto& b) { send(b, R, 0, 4, [](gp_t& gp) { gp.set_data_ptr(nullptr); }); }},

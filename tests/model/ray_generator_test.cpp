@@ -305,3 +305,63 @@ TEST_F(RayGenerator, SpacingScalesTheRayIntoVoxelIndexSpace)
 }
 
 } // namespace
+
+namespace {
+
+// ABORT (the SCU's reset, or a command failing while a frame runs): no row after it.
+class RayGeneratorAbort : public RayGenerator {
+protected:
+    void write_ctrl(uint32_t v, const sc_time& delay = SC_ZERO_TIME)
+    {
+        sc_time d = delay;
+        ASSERT_EQ(bus->access(tlm::TLM_WRITE_COMMAND, RV_RAYGEN_CTRL, &v, 4, d),
+                  tlm::TLM_OK_RESPONSE);
+    }
+};
+
+TEST_F(RayGeneratorAbort, ARunningFrameIssuesNoFurtherRow)
+{
+    program(0, 2, 6);
+    start(SC_ZERO_TIME);
+    run(cycles(4) + ns(1)); // rows 0 and 1 are in
+    write_ctrl(RV_RAYGEN_CTRL_ABORT);
+    EXPECT_EQ(bus->read32(RV_RAYGEN_STATUS), 0u) << "not busy from the abort on";
+    run(ns(100000));
+    EXPECT_EQ(vmu->batches().size(), 2u) << "of 6 rows";
+    EXPECT_EQ(abort_probe->values.size(), 0u) << "the SCU asked: no frame-abort wire";
+    // The next frame runs whole, from its own START.
+    start(SC_ZERO_TIME);
+    run(ns(100000));
+    EXPECT_EQ(vmu->batches().size(), 2u + 6u);
+    EXPECT_TRUE(vmu->batches().back()->batch.last);
+}
+
+TEST_F(RayGeneratorAbort, AStartRightAfterTheAbortIsTakenAtItsTime)
+{
+    program(0, 2, 6);
+    start(SC_ZERO_TIME);
+    run(cycles(1)); // inside row 0's two cycles
+    write_ctrl(RV_RAYGEN_CTRL_ABORT);
+    start(ns(50)); // before the aborted frame has woken
+    run(ns(100000));
+    const auto rows = vmu->batches();
+    ASSERT_EQ(rows.size(), 6u) << "the aborted frame issued nothing, the new one all";
+    EXPECT_EQ(rows[0]->at(), cycles(1) + ns(50) + cycles(2)) << "from the START's own time";
+    EXPECT_TRUE(rows.back()->batch.last);
+}
+
+TEST_F(RayGeneratorAbort, AFrameAskedForButNotBegunNeverBegins)
+{
+    program(0, 2, 2);
+    start(ns(1000));
+    write_ctrl(RV_RAYGEN_CTRL_ABORT);
+    run(ns(100000));
+    EXPECT_TRUE(vmu->batches().empty());
+    EXPECT_EQ(bus->read32(RV_RAYGEN_STATUS), 0u);
+    write_ctrl(RV_RAYGEN_CTRL_ABORT); // idle: nothing to stop
+    start(SC_ZERO_TIME);
+    run(ns(100000));
+    EXPECT_EQ(vmu->batches().size(), 2u);
+}
+
+} // namespace

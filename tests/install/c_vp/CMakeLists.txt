@@ -6,3 +6,8 @@ find_package(revolver 0.2 CONFIG REQUIRED)
 add_executable(render_minimal_c ${REVOLVER_EXAMPLE})
 target_link_libraries(render_minimal_c PRIVATE revolver::vp revolver::driver)
 set_target_properties(render_minimal_c PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON)
+# A sanitizer build's consumer: what the C linker needs besides (clang's UBSan C++ runtime).
+if(REVOLVER_C_LINK_FLAGS)
+    separate_arguments(rv_c_link UNIX_COMMAND "${REVOLVER_C_LINK_FLAGS}")
+    target_link_options(render_minimal_c PRIVATE ${rv_c_link})
+endif()
