@@ -144,19 +144,20 @@ int run_upload(const upload_options& opt)
     output_set::check({opt.report_path, opt.trace_path});
     const auto wall_start = clock_type::now();
     session m;
-    rv_vp_trace_start(m.vp());
     loaded_scene l;
     l.s = scene_of(scene_options{});
     l.s.dims = {opt.side, opt.side, opt.side};
     l.v = rv::host::load_volume(l.s);
     l.lut = rv::host::build_lut(l.s, l.v);
     const rv_volume_desc desc{opt.side, opt.side, opt.side, RV_VOXEL_U8};
+    if (!opt.trace_path.empty()) start_trace(m.vp(), scene_memory(l));
     double t0 = m.now_ns();
     check(rv_upload_volume(m.dev(), &desc, l.v.voxels.data(), l.v.voxels.size()), "upload");
     const double upload_ns = m.now_ns() - t0;
     t0 = m.now_ns();
     check(rv_load_lut(m.dev(), l.lut.data(), l.lut.size()), "LUT load");
     const double lut_ns = m.now_ns() - t0;
+    if (!opt.trace_path.empty()) check_trace(m.vp(), opt.trace_path);
     output_set out;
     if (!opt.trace_path.empty() &&
         rv_vp_trace_write(m.vp(), out.temp_for(opt.trace_path).c_str()) != 0) {

@@ -104,4 +104,11 @@ void check_memory(const std::string& what, uint64_t bytes)
                        " (--max-memory)");
 }
 
+uint64_t trace_event_limit(uint64_t in_use)
+{
+    const uint64_t budget = memory_budget();
+    const uint64_t left = budget > in_use ? budget - in_use : 0;
+    return std::max<uint64_t>(1, left / k_trace_event_bytes);
+}
+
 } // namespace rv::host

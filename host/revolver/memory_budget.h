@@ -49,6 +49,14 @@ constexpr uint64_t image_memory(uint64_t width, uint64_t height)
     return width * height * (16u + 16u + 4u);
 }
 
+// What one recorded trace event may cost: the event itself (two unit names of at most 15
+// characters, kept in place; times, address, length: 112 bytes) three times over while the
+// recording grows (its vector doubles: the old and the new buffer at once). Writing the trace
+// takes one event at a time.
+constexpr uint64_t k_trace_event_bytes = 384;
+// The events a trace may record in what the budget leaves beside `in_use` bytes (at least 1).
+uint64_t trace_event_limit(uint64_t in_use);
+
 } // namespace rv::host
 
 #endif

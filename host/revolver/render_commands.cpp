@@ -32,11 +32,11 @@ int run_render(const render_options& opt)
     session m;
     figures.platform_wall_seconds = seconds_since(phase_start);
     // The trace holds the frame; with --trace-upload also the upload and the LUT load before it.
-    if (!opt.trace_path.empty() && opt.trace_upload) rv_vp_trace_start(m.vp());
+    if (!opt.trace_path.empty() && opt.trace_upload) start_trace(m.vp(), scene_memory(l));
     phase_start = clock_type::now();
     prepare(m, l, figures.upload_ns, figures.lut_ns);
     figures.upload_wall_seconds = seconds_since(phase_start);
-    if (!opt.trace_path.empty() && !opt.trace_upload) rv_vp_trace_start(m.vp());
+    if (!opt.trace_path.empty() && !opt.trace_upload) start_trace(m.vp(), scene_memory(l));
     figures.counts_before = unit_counts(m.vp());
     const auto render_start = clock_type::now();
     rv_frame_info info{};
@@ -45,6 +45,7 @@ int run_render(const render_options& opt)
     figures.counts_after = unit_counts(m.vp());
     rv_vp_stats_get(m.vp(), &figures.simulator);
 
+    if (!opt.trace_path.empty()) check_trace(m.vp(), opt.trace_path);
     phase_start = clock_type::now();
     output_set out;
     const uint32_t w = l.s.view.width, h = l.s.view.height;

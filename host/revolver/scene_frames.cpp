@@ -60,6 +60,13 @@ void check_scene_memory(const rv::host::scene& s, const std::array<uint32_t, 3>&
 
 } // namespace
 
+uint64_t scene_memory(const loaded_scene& l)
+{
+    const uint64_t voxels = static_cast<uint64_t>(l.v.dims[0]) * l.v.dims[1] * l.v.dims[2];
+    return rv::host::volume_memory(voxels, l.v.voxel_bytes, 0) +
+           rv::host::image_memory(l.s.view.width, l.s.view.height);
+}
+
 loaded_scene load(const scene_options& o)
 {
     rv::host::scene s = scene_of(o);

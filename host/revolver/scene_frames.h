@@ -32,6 +32,8 @@ struct loaded_scene {
     std::vector<rv_lut_entry> lut;
 };
 
+// What the loaded scene's volume and image need (memory_budget.h), checked already by load().
+uint64_t scene_memory(const loaded_scene& l);
 // The scene with the options' overrides, its volume not loaded.
 rv::host::scene scene_of(const scene_options& o);
 // The options' overrides (all but the path) applied to a scene; scene_error as the CLI's.

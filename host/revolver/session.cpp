@@ -11,6 +11,8 @@
 #include <unistd.h>
 
 #include "atomic_outputs.h"
+#include "common/trace.h"
+#include "memory_budget.h"
 
 namespace rv::cli {
 
@@ -33,6 +35,29 @@ extern "C" void on_interrupt(int)
     g_interrupted = 1;
 }
 } // namespace
+
+static_assert(3 * sizeof(rv::trace_event) <= rv::host::k_trace_event_bytes,
+              "a recorded event's share of the memory budget");
+
+void start_trace(rv_vp* vp, uint64_t in_use)
+{
+    const uint64_t limit = rv::host::trace_event_limit(in_use);
+    rv_vp_trace_set_limit(vp, static_cast<size_t>(std::min<uint64_t>(limit, SIZE_MAX)));
+    rv_vp_trace_start(vp);
+}
+
+void check_trace(rv_vp* vp, const std::string& path)
+{
+    if (rv_vp_trace_truncated(vp) != 1) return;
+    const uint64_t kept = rv_vp_trace_count(vp);
+    throw rv::host::budget_error(
+        "the trace " + path + " needs more than " + std::to_string(kept) + " transactions (about " +
+        rv::host::memory_size_text(kept * rv::host::k_trace_event_bytes) +
+        "), more than the memory budget of " +
+        rv::host::memory_size_text(rv::host::memory_budget()) +
+        " leaves beside the volume and the image (--max-memory; without --trace-upload the "
+        "trace holds the frame alone)");
+}
 
 void catch_interrupts()
 {

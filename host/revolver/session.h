@@ -6,6 +6,7 @@
 #define RV_CLI_SESSION_H
 
 #include <chrono>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -32,6 +33,13 @@ struct driver_error : run_error {
 
 // Throws driver_error("what: <status>") unless st is RV_OK.
 void check(rv_status st, const std::string& what);
+
+// A trace's memory, bounded before it is spent (issue 18, item 4): the recording starts with
+// room for what the memory budget leaves beside `in_use` bytes (the scene's volume and image);
+// check_trace then throws rv::host::budget_error, naming the trace's file and what it needed,
+// if the recording reached that limit and left transactions out (no output is written).
+void start_trace(rv_vp* vp, uint64_t in_use);
+void check_trace(rv_vp* vp, const std::string& path);
 
 // Ctrl-C: the handler only sets a flag; long loops call check_interrupt(), which stops cleanly:
 // the outputs still under their .partial names are removed and the program exits with 130.

@@ -21,6 +21,7 @@
 
 #include "atomic_outputs.h"
 #include "commands.h"
+#include "memory_budget.h"
 #include "report.h"
 #include "revolver/revolver_vp.h"
 #include "revolver/revolver_vp_protocol.h"
@@ -166,7 +167,8 @@ int run_vp(const vp_options& opt)
         if (where.is_unix) unlink(where.path);
         throw run_error(std::string("cannot build the platform: ") + error);
     }
-    if (!opt.trace_path.empty()) rv_vp_trace_start(vp);
+    // Its volumes come later, over the wire: the trace may take half the budget.
+    if (!opt.trace_path.empty()) start_trace(vp, rv::host::memory_budget() / 2);
     const rv_hal hal = *rv_vp_hal(vp);
     std::printf("revolver vp: listening on %s (protocol %u, %u nodes)\n", address.c_str(),
                 RV_VP_PROTOCOL_VERSION, opt.nodes);
@@ -222,6 +224,7 @@ int run_vp(const vp_options& opt)
 
     const nlohmann::json report = report_json(counts, vp, address);
     output_set out;
+    if (!opt.trace_path.empty()) check_trace(vp, opt.trace_path);
     if (!opt.trace_path.empty() && rv_vp_trace_write(vp, out.temp_for(opt.trace_path).c_str()) != 0)
         throw run_error("cannot write the trace to " + opt.trace_path);
     if (!opt.report_path.empty() &&

@@ -115,7 +115,11 @@ bool protocol_checker::check_request(const tlm::tlm_generic_payload& gp, const c
     if (!debug && gp.get_byte_enable_ptr() != nullptr && gp.get_byte_enable_length() == 0) {
         violation(protocol_rule::byte_enables, gp, "byte enables of length 0" + in_call);
     }
-    if (gp.get_address() > m_target.range_size || len > m_target.range_size - gp.get_address()) {
+    // A streaming transfer touches [address, address + width) only.
+    const uint64_t span = gp.get_streaming_width() != 0 && gp.get_streaming_width() < len
+                              ? gp.get_streaming_width()
+                              : len;
+    if (gp.get_address() > m_target.range_size || span > m_target.range_size - gp.get_address()) {
         violation(protocol_rule::address_range, gp,
                   "past the target's " + std::to_string(m_target.range_size) + " bytes" + in_call);
     }
@@ -137,14 +141,18 @@ void protocol_checker::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_tim
     const sc_core::sc_time local_before = sc_core::sc_time_stamp() + delay;
     const unsigned len = gp.get_data_length();
     const bool has_data = gp.get_data_ptr() != nullptr && len != 0;
-    if (gp.is_write() && has_data) m_write_copy.assign(gp.get_data_ptr(), gp.get_data_ptr() + len);
+    // Local copies: a target that waits may let another process through this checker.
+    std::vector<unsigned char> write_copy, debug_copy;
+    if (gp.is_write() && has_data) write_copy.assign(gp.get_data_ptr(), gp.get_data_ptr() + len);
     unsigned debug_bytes = 0;
-    if (m_target.compare_debug_reads && gp.is_read() && has_data) {
-        m_debug_copy.assign(len, 0);
+    // A plain read only: byte enables leave bytes untouched, streaming reads one place again.
+    const bool plain = gp.get_byte_enable_ptr() == nullptr && gp.get_streaming_width() >= len;
+    if (m_target.compare_debug_reads && gp.is_read() && has_data && plain) {
+        debug_copy.assign(len, 0);
         tlm::tlm_generic_payload d;
         d.set_command(tlm::TLM_READ_COMMAND);
         d.set_address(gp.get_address());
-        d.set_data_ptr(m_debug_copy.data());
+        d.set_data_ptr(debug_copy.data());
         d.set_data_length(len);
         d.set_streaming_width(len);
         d.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
@@ -159,8 +167,7 @@ void protocol_checker::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_tim
                   "enables or streaming width than it was sent");
         return; // the checks below would read what the target left
     }
-    if (gp.is_write() && has_data &&
-        std::memcmp(gp.get_data_ptr(), m_write_copy.data(), len) != 0) {
+    if (gp.is_write() && has_data && std::memcmp(gp.get_data_ptr(), write_copy.data(), len) != 0) {
         violation(protocol_rule::write_data_kept, gp, "the target changed the data of a write");
     }
     if (gp.get_response_status() == tlm::TLM_INCOMPLETE_RESPONSE) {
@@ -172,8 +179,8 @@ void protocol_checker::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_tim
                   "the local time ran back from " + local_before.to_string() + " to " +
                       local_after.to_string());
     }
-    if (has_data && debug_bytes == len && gp.is_response_ok() &&
-        std::memcmp(gp.get_data_ptr(), m_debug_copy.data(), len) != 0) {
+    if (!debug_copy.empty() && debug_bytes == len && gp.is_response_ok() &&
+        std::memcmp(gp.get_data_ptr(), debug_copy.data(), len) != 0) {
         violation(protocol_rule::debug_consistent, gp,
                   "a debug read of the same bytes just before saw other data");
     }
@@ -187,7 +194,9 @@ void protocol_checker::check_dmi_hint(tlm::tlm_generic_payload& gp)
     q.set_address(gp.get_address());
     tlm::tlm_dmi dmi;
     const bool granted = out->get_direct_mem_ptr(q, dmi);
-    const bool access = gp.is_read() ? dmi.is_read_allowed() : dmi.is_write_allowed();
+    const bool access = gp.is_read()    ? dmi.is_read_allowed()
+                        : gp.is_write() ? dmi.is_write_allowed()
+                                        : dmi.is_read_allowed() || dmi.is_write_allowed();
     if (!granted || !access || dmi.get_start_address() > gp.get_address() ||
         dmi.get_end_address() < gp.get_address()) {
         violation(protocol_rule::dmi_hint, gp,

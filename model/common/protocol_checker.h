@@ -118,7 +118,6 @@ private:
     protocol_log& m_log;
     const protocol_target m_target;
     uint64_t m_transactions = 0;
-    std::vector<unsigned char> m_write_copy, m_debug_copy;
 };
 
 // REVOLVER_PROTOCOL_CHECK is set in the environment to anything but "" or "0".

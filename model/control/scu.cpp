@@ -180,6 +180,8 @@ void scu::stop_frame()
     if (!m_rendering) return;
     m_rendering = false;
     m_frame_valid = false;
+    // The engine has been idle since the frame's parameters: it writes at the access's time.
+    m_engine_time = std::max(m_engine_time, m_now);
     (void)internal_write32s(RV_RAYGEN_BASE + RV_RAYGEN_CTRL, {RV_RAYGEN_CTRL_ABORT});
 }
 

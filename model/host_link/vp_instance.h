@@ -31,6 +31,15 @@ public:
         m_user = user;
     }
     bool admits(const trace_event& event) const;
+    // At most `max_events` recorded (0: no limit); past it, events are left out and counted.
+    void set_limit(size_t max_events) { m_limit = max_events; }
+    bool truncated() const { return m_truncated; }
+    // A new recording: nothing kept, nothing left out.
+    void restart()
+    {
+        clear();
+        m_truncated = false;
+    }
     // A trace event in the C API's form; its strings stay valid while the platform lives.
     rv_vp_trace_event c_event(const trace_event& event) const;
 
@@ -40,6 +49,8 @@ private:
         return m_names.insert(name).first->c_str();
     }
     mutable std::set<std::string> m_names; // the units' names, for the C events' strings
+    size_t m_limit = 0;
+    bool m_truncated = false;
     bool m_filtered = false;
     std::string m_target, m_initiator; // "" any; a trailing '*' matches a prefix
     uint64_t m_address_lo = 0, m_address_hi = 0;

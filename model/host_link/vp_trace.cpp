@@ -36,7 +36,12 @@ bool vp_trace::admits(const trace_event& e) const
 
 size_t vp_trace::begin(const trace_event& event)
 {
-    return admits(event) ? trace_recorder::begin(event) : k_dropped;
+    if (!admits(event)) return k_dropped;
+    if (m_limit != 0 && events().size() >= m_limit) {
+        m_truncated = true; // nothing allocated for it: the limit bounds the recording's memory
+        return k_dropped;
+    }
+    return trace_recorder::begin(event);
 }
 
 void vp_trace::end(size_t id, const sc_core::sc_time& end, tlm::tlm_response_status response)
@@ -83,7 +88,7 @@ void rv_vp_trace_start(rv_vp* vp)
 {
     const std::lock_guard<std::recursive_mutex> hold(systemc_lock());
     if (!is_live(vp)) return;
-    vp->recorder.clear();
+    vp->recorder.restart();
     vp->machine->set_trace(&vp->recorder);
 }
 
@@ -112,6 +117,21 @@ int rv_vp_trace_set_callback(rv_vp* vp, rv_vp_trace_fn fn, void* user)
     if (!is_live(vp)) return -1;
     vp->recorder.set_callback(fn, user);
     return 0;
+}
+
+int rv_vp_trace_set_limit(rv_vp* vp, size_t max_events)
+{
+    const std::lock_guard<std::recursive_mutex> hold(systemc_lock());
+    if (!is_live(vp)) return -1;
+    vp->recorder.set_limit(max_events);
+    return 0;
+}
+
+int rv_vp_trace_truncated(const rv_vp* vp)
+{
+    const std::lock_guard<std::recursive_mutex> hold(systemc_lock());
+    if (!is_live(vp)) return -1;
+    return vp->recorder.truncated() ? 1 : 0;
 }
 
 size_t rv_vp_trace_count(const rv_vp* vp)

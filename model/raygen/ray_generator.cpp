@@ -24,12 +24,11 @@ ray_generator::ray_generator(sc_core::sc_module_name name)
             // A frame in the pipeline stops before its next row: the SCU resets, or a command
             // failed, and a later upload may reconfigure the banks the rows would read.
             m_busy = false;
+            m_pending = false; // a frame asked for and not begun never begins
+            m_start.cancel();
             if (m_in_frame) {
                 m_abort = true;
                 m_abort_event.notify(after);
-            } else {
-                m_pending = false; // asked for, not begun
-                m_start.cancel();
             }
         }
         if ((v & RV_RAYGEN_CTRL_START) && !m_busy) {
@@ -92,6 +91,7 @@ void ray_generator::run()
         if (!m_abort) generate_frame();
         m_in_frame = false;
         m_abort = false;
+        m_abort_event.cancel(); // an abort due later than the frame's end wakes nothing next
         if (!m_pending) m_busy = false; // else the next frame was asked for meanwhile
     }
 }

@@ -140,6 +140,37 @@ TEST(TraceApi, ACallbackSeesEveryKeptTransactionOfARender)
     EXPECT_EQ(rv_vp_trace_count(d.vp()), 5u);
 }
 
+TEST(TraceApi, ALimitKeepsTheFirstEventsAndSaysItLeftOutTheRest)
+{
+    vp_device d;
+    rv_vp_trace_start(d.vp());
+    upload_4x4x4(d);
+    const std::vector<rv_vp_trace_event> whole = recorded(d.vp());
+    EXPECT_EQ(rv_vp_trace_truncated(d.vp()), 0);
+    ASSERT_GT(whole.size(), 40u);
+
+    vp_device limited;
+    ASSERT_EQ(rv_vp_trace_set_limit(limited.vp(), 10), 0);
+    rv_vp_trace_start(limited.vp());
+    upload_4x4x4(limited);
+    const std::vector<rv_vp_trace_event> first = recorded(limited.vp());
+    ASSERT_EQ(first.size(), 10u);
+    EXPECT_EQ(rv_vp_trace_truncated(limited.vp()), 1);
+    for (size_t i = 0; i < first.size(); ++i) {
+        EXPECT_STREQ(first[i].target, whole[i].target) << i;
+        EXPECT_EQ(first[i].start_ps, whole[i].start_ps) << i;
+        EXPECT_EQ(first[i].duration_ps, whole[i].duration_ps) << i << ": the ends are recorded";
+    }
+    // A new recording starts untruncated; a limit the recording stays under leaves nothing out.
+    ASSERT_EQ(rv_vp_trace_set_limit(limited.vp(), whole.size()), 0);
+    rv_vp_trace_start(limited.vp());
+    EXPECT_EQ(rv_vp_trace_truncated(limited.vp()), 0);
+    upload_4x4x4(limited);
+    EXPECT_EQ(rv_vp_trace_count(limited.vp()), whole.size());
+    EXPECT_EQ(rv_vp_trace_truncated(limited.vp()), 0);
+    ASSERT_EQ(rv_vp_trace_set_limit(limited.vp(), 0), 0) << "0: no limit";
+}
+
 TEST(TraceApi, ADestroyedPlatformsCallsFail)
 {
     char error[256] = "";
@@ -148,6 +179,8 @@ TEST(TraceApi, ADestroyedPlatformsCallsFail)
     rv_vp_destroy(vp);
     EXPECT_EQ(rv_vp_trace_set_filter(vp, nullptr), -1);
     EXPECT_EQ(rv_vp_trace_set_callback(vp, nullptr, nullptr), -1);
+    EXPECT_EQ(rv_vp_trace_set_limit(vp, 5), -1);
+    EXPECT_EQ(rv_vp_trace_truncated(vp), -1);
     EXPECT_EQ(rv_vp_trace_count(vp), 0u);
     rv_vp_trace_event e;
     EXPECT_EQ(rv_vp_trace_get(vp, 0, &e), -1);

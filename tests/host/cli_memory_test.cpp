@@ -34,6 +34,28 @@ TEST_F(Cli, AnImageOverTheBudgetIsRefusedSayingWhatItNeeds)
             << size << ": " << m_err;
 }
 
+TEST_F(Cli, ATraceOverWhatTheBudgetLeavesIsRefusedAndNothingIsWritten)
+{
+    // The small scene needs about 41 KB; its trace with the upload about 1000 events of 384
+    // bytes: 100 KB leave room for about 150 of them.
+    const std::string scene = write_scene("s.json", small_scene().dump());
+    std::ofstream(path("keep.exr")) << "earlier";
+    const std::string outputs =
+        " -o " + path("keep.exr") + " --trace " + path("t.json") + " --report " + path("r.json");
+    EXPECT_EQ(run("render " + scene + outputs + " --trace-upload --max-memory 100K"), 1);
+    EXPECT_NE(m_err.find("the trace " + path("t.json") + " needs more than "), std::string::npos)
+        << m_err;
+    EXPECT_NE(m_err.find("leaves beside the volume and the image (--max-memory"), std::string::npos)
+        << m_err;
+    EXPECT_EQ(read_text(path("keep.exr")), "earlier") << "no output replaced";
+    EXPECT_FALSE(fs::exists(path("t.json")));
+    EXPECT_FALSE(fs::exists(path("r.json")));
+    // With room for it, the same trace is written whole (the frame's alone is smaller still).
+    EXPECT_EQ(run("render " + scene + outputs + " --trace-upload --max-memory 2M"), 0) << m_err;
+    const json trace = json::parse(read_text(path("t.json")));
+    EXPECT_GT(trace["traceEvents"].size(), 300u);
+}
+
 TEST_F(Cli, AVolumeHeaderClaimingMoreThanTheBudgetIsRefusedBeforeReading)
 {
     // A 512^3 header over 10 bytes of data: refused for the budget, naming the file, not read.

@@ -350,6 +350,22 @@ TEST_F(RayGeneratorAbort, AStartRightAfterTheAbortIsTakenAtItsTime)
     EXPECT_TRUE(rows.back()->batch.last);
 }
 
+TEST_F(RayGeneratorAbort, AStartTakenDuringTheWindDownIsStoppedByTheNextAbort)
+{
+    program(0, 2, 6);
+    start(SC_ZERO_TIME);
+    run(cycles(1));
+    write_ctrl(RV_RAYGEN_CTRL_ABORT);
+    start(ns(50));
+    write_ctrl(RV_RAYGEN_CTRL_ABORT); // before the thread has run at all
+    run(ns(100000));
+    EXPECT_TRUE(vmu->batches().empty()) << "neither frame issued a row";
+    EXPECT_EQ(bus->read32(RV_RAYGEN_STATUS), 0u);
+    start(SC_ZERO_TIME);
+    run(ns(100000));
+    EXPECT_EQ(vmu->batches().size(), 6u);
+}
+
 TEST_F(RayGeneratorAbort, AFrameAskedForButNotBegunNeverBegins)
 {
     program(0, 2, 2);

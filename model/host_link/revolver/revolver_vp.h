@@ -89,6 +89,13 @@ void rv_vp_trace_stop(rv_vp *vp);
 int rv_vp_trace_set_filter(rv_vp *vp, const rv_vp_trace_filter *filter);
 /** Set a callback for each kept transaction as it ends (NULL: none); 0, or -1. */
 int rv_vp_trace_set_callback(rv_vp *vp, rv_vp_trace_fn fn, void *user);
+/** Keep at most max_events transactions in a recording (0: no limit, the default), so that a
+ *  recording's memory is bounded before it is spent: the transactions past the limit are not
+ *  recorded, and rv_vp_trace_truncated says so. 0, or -1 on a destroyed platform. */
+int rv_vp_trace_set_limit(rv_vp *vp, size_t max_events);
+/** 1 if the recording since rv_vp_trace_start left transactions out at its limit, 0 if not,
+ *  -1 on a destroyed platform. */
+int rv_vp_trace_truncated(const rv_vp *vp);
 /** Transactions recorded, in the order they started. */
 size_t rv_vp_trace_count(const rv_vp *vp);
 /** Recorded transaction `index` into *event; 0, or -1 (index out of range, NULL argument). */
