@@ -92,11 +92,11 @@ void protocol_checker::violation(protocol_rule rule, const tlm::tlm_generic_payl
     m_log.report(rule, name(), head + what);
 }
 
-bool protocol_checker::check_request(const tlm::tlm_generic_payload& gp, const char* call)
+bool protocol_checker::check_request(const tlm::tlm_generic_payload& gp, bool debug)
 {
-    const std::string in_call = std::string(" (") + call + ")";
+    // Named in a violation's message only: nothing is built for a call that keeps the rules.
+    const char* in_call = debug ? " (transport_dbg)" : " (b_transport)";
     const tlm::tlm_command cmd = gp.get_command();
-    const bool debug = std::strcmp(call, "transport_dbg") == 0;
     if (!debug && gp.get_response_status() != tlm::TLM_INCOMPLETE_RESPONSE) {
         violation(protocol_rule::response_preset, gp,
                   "sent with response " + gp.get_response_string() + in_call);
@@ -108,12 +108,14 @@ bool protocol_checker::check_request(const tlm::tlm_generic_payload& gp, const c
     }
     const unsigned len = gp.get_data_length();
     // Debug transport may ask for 0 bytes (11.3.4); b_transport may not.
-    if (!debug && len == 0) violation(protocol_rule::data_length, gp, "data length 0" + in_call);
+    if (!debug && len == 0)
+        violation(protocol_rule::data_length, gp, std::string("data length 0") + in_call);
     if (!debug && gp.get_streaming_width() == 0) {
-        violation(protocol_rule::streaming_width, gp, "streaming width 0" + in_call);
+        violation(protocol_rule::streaming_width, gp, std::string("streaming width 0") + in_call);
     }
     if (!debug && gp.get_byte_enable_ptr() != nullptr && gp.get_byte_enable_length() == 0) {
-        violation(protocol_rule::byte_enables, gp, "byte enables of length 0" + in_call);
+        violation(protocol_rule::byte_enables, gp,
+                  std::string("byte enables of length 0") + in_call);
     }
     // A streaming transfer touches [address, address + width) only.
     const uint64_t span = gp.get_streaming_width() != 0 && gp.get_streaming_width() < len
@@ -124,7 +126,7 @@ bool protocol_checker::check_request(const tlm::tlm_generic_payload& gp, const c
                   "past the target's " + std::to_string(m_target.range_size) + " bytes" + in_call);
     }
     if (cmd != tlm::TLM_IGNORE_COMMAND && len != 0 && gp.get_data_ptr() == nullptr) {
-        violation(protocol_rule::data_pointer, gp, "null data pointer" + in_call);
+        violation(protocol_rule::data_pointer, gp, std::string("null data pointer") + in_call);
         return false; // the target would dereference it
     }
     return true;
@@ -133,7 +135,7 @@ bool protocol_checker::check_request(const tlm::tlm_generic_payload& gp, const c
 void protocol_checker::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay)
 {
     ++m_transactions;
-    if (!check_request(gp, "b_transport")) {
+    if (!check_request(gp, false)) {
         gp.set_response_status(tlm::TLM_GENERIC_ERROR_RESPONSE);
         return;
     }
@@ -207,7 +209,7 @@ void protocol_checker::check_dmi_hint(tlm::tlm_generic_payload& gp)
 unsigned protocol_checker::transport_dbg(tlm::tlm_generic_payload& gp)
 {
     ++m_transactions;
-    if (!check_request(gp, "transport_dbg")) return 0;
+    if (!check_request(gp, true)) return 0;
     const attributes sent = attributes_of(gp);
     const unsigned n = out->transport_dbg(gp);
     if (!(attributes_of(gp) == sent)) {

@@ -111,7 +111,7 @@ private:
 
     // The initiator's obligations; false if the call should not reach the target at all
     // (a null data pointer would crash it).
-    bool check_request(const tlm::tlm_generic_payload& gp, const char* call);
+    bool check_request(const tlm::tlm_generic_payload& gp, bool debug);
     void check_dmi_hint(tlm::tlm_generic_payload& gp);
     void violation(protocol_rule rule, const tlm::tlm_generic_payload& gp, const std::string& what);
 

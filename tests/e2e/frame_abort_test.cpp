@@ -42,11 +42,7 @@ scene scene_of(uint32_t nx, uint32_t ny, uint32_t nz, uint32_t side)
 // Starts the big scene's frame and lets a few of its rows through the pipeline.
 void start_long_frame(vp_device& d)
 {
-    const scene big = scene_of(32, 32, 32, 96);
-    check(rv_upload_volume(d.dev(), &big.desc, big.voxels.data(), big.voxels.size()), "upload");
-    check(rv_load_lut(d.dev(), big.lut.data(), big.lut.size()), "lut");
-    check(rv_set_view(d.dev(), &big.view), "view");
-    check(rv_set_mode(d.dev(), &big.mode), "mode");
+    load_scene(d.dev(), scene_of(32, 32, 32, 96));
     check(rv_render_start(d.dev()), "start");
     ASSERT_EQ(rv_wait(d.dev(), 20), RV_ERR_TIMEOUT) << "20 us: the frame is still running";
 }
@@ -95,14 +91,7 @@ TEST(FrameAbort, AResetEndsTheFrameAndTheNextVolumeRendersRight)
     const scene small = scene_of(7, 3, 30, 24);
     vp_device fresh_for_reference(&c);
     const std::vector<float> want = render_vp(fresh_for_reference, small);
-    check(rv_upload_volume(again, &small.desc, small.voxels.data(), small.voxels.size()), "upload");
-    check(rv_load_lut(again, small.lut.data(), small.lut.size()), "lut");
-    check(rv_set_view(again, &small.view), "view");
-    check(rv_set_mode(again, &small.mode), "mode");
-    check(rv_render_start(again), "start");
-    check(rv_wait(again, 1000000), "wait");
-    std::vector<float> got(want.size());
-    check(rv_read_frame(again, got.data(), got.size()), "read");
+    const std::vector<float> got = render_on(again, small);
     rv_close(again);
     expect_same_bits(want, got);
 }

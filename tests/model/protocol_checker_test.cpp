@@ -76,20 +76,6 @@ public:
         protocol_checker& checker;
         memory_target& to;
     };
-
-protected:
-    protocol_log log;
-
-    bench build(bool compare_debug_reads = false)
-    {
-        bench b{make<test_initiator>("from"),
-                make<protocol_checker>("check", log, rv::protocol_target{64, compare_debug_reads}),
-                make<memory_target>("to")};
-        b.from.socket.bind(b.checker.in);
-        b.checker.out.bind(b.to.socket);
-        elaborate();
-        return b;
-    }
     // A correct payload the test may then break: `len` bytes at `address`.
     static void prepare(tlm::tlm_generic_payload& gp, tlm::tlm_command cmd, uint64_t address,
                         unsigned char* data, unsigned len)
@@ -103,6 +89,20 @@ protected:
         gp.set_byte_enable_length(0);
         gp.set_dmi_allowed(false);
         gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+    }
+
+protected:
+    protocol_log log;
+
+    bench build(bool compare_debug_reads = false)
+    {
+        bench b{make<test_initiator>("from"),
+                make<protocol_checker>("check", log, rv::protocol_target{64, compare_debug_reads}),
+                make<memory_target>("to")};
+        b.from.socket.bind(b.checker.in);
+        b.checker.out.bind(b.to.socket);
+        elaborate();
+        return b;
     }
 };
 
@@ -165,12 +165,7 @@ std::vector<broken_case> broken_cases()
                    const std::function<void(gp_t&)>& change) {
         static unsigned char data[64];
         gp_t gp;
-        gp.set_command(cmd);
-        gp.set_address(address);
-        gp.set_data_ptr(data);
-        gp.set_data_length(len);
-        gp.set_streaming_width(len);
-        gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+        ProtocolChecker::prepare(gp, cmd, address, data, len);
         if (change) change(gp);
         sc_time delay = ns(10);
         b.from.socket->b_transport(gp, delay);

@@ -21,19 +21,31 @@ inline void check(rv_status st, const char* what)
     if (st != RV_OK) throw std::runtime_error(std::string(what) + ": " + rv_status_str(st));
 }
 
-// The scene through the driver and the virtual platform; returns RGBA float, row 0 at the top.
+// The scene's volume, LUT, view and mode into the device behind `dev`.
+inline void load_scene(rv_device* dev, const scene& s)
+{
+    check(rv_upload_volume(dev, &s.desc, s.voxels.data(), s.voxels.size()), "upload");
+    check(rv_load_lut(dev, s.lut.data(), s.lut.size()), "lut");
+    check(rv_set_view(dev, &s.view), "view");
+    check(rv_set_mode(dev, &s.mode), "mode");
+}
+
+// The scene through the driver on an open handle; returns RGBA float, row 0 at the top.
+inline std::vector<float> render_on(rv_device* dev, const scene& s, rv_frame_info* info = nullptr)
+{
+    load_scene(dev, s);
+    check(rv_render_start(dev), "start");
+    check(rv_wait(dev, 0xFFFFFFFFu), "wait");
+    std::vector<float> frame(4 * static_cast<size_t>(s.view.width) * s.view.height);
+    check(rv_read_frame(dev, frame.data(), frame.size()), "read");
+    if (info != nullptr) check(rv_frame_info_get(dev, info), "info");
+    return frame;
+}
+
+// The scene through the driver and the virtual platform.
 inline std::vector<float> render_vp(vp_device& d, const scene& s, rv_frame_info* info = nullptr)
 {
-    check(rv_upload_volume(d.dev(), &s.desc, s.voxels.data(), s.voxels.size()), "upload");
-    check(rv_load_lut(d.dev(), s.lut.data(), s.lut.size()), "lut");
-    check(rv_set_view(d.dev(), &s.view), "view");
-    check(rv_set_mode(d.dev(), &s.mode), "mode");
-    check(rv_render_start(d.dev()), "start");
-    check(rv_wait(d.dev(), 0xFFFFFFFFu), "wait");
-    std::vector<float> frame(4 * static_cast<size_t>(s.view.width) * s.view.height);
-    check(rv_read_frame(d.dev(), frame.data(), frame.size()), "read");
-    if (info != nullptr) check(rv_frame_info_get(d.dev(), info), "info");
-    return frame;
+    return render_on(d.dev(), s, info);
 }
 
 inline plain::frame render_plain(const scene& s)
