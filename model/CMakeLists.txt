@@ -21,9 +21,11 @@ add_library(revolver_model STATIC
     common/reg.cpp
     common/mmio_unit.cpp
     common/protocol_checker.cpp
+    common/fault_plan.cpp
     common/trace.cpp
     common/perfetto_writer.cpp
     bus/system_bus.cpp
+    bus/fault_injector.cpp
     control/scu.cpp
     control/scu_render.cpp
     control/scu_stream.cpp
@@ -51,7 +53,8 @@ target_link_libraries(revolver_sc_main_stub PUBLIC SystemC::systemc PRIVATE revo
 target_link_options(revolver_sc_main_stub INTERFACE "LINKER:-u,sc_main")
 
 # The virtual platform's HAL port (C API in host_link/revolver/revolver_vp.h).
-add_library(revolver_vp STATIC host_link/vp_hal.cpp host_link/vp_trace.cpp)
+add_library(revolver_vp STATIC host_link/vp_hal.cpp host_link/vp_trace.cpp
+    host_link/vp_faults.cpp)
 target_include_directories(revolver_vp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/host_link>
     $<INSTALL_INTERFACE:include>)
 target_link_libraries(revolver_vp PUBLIC revolver_model revolver_sc_main_stub

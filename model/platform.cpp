@@ -28,6 +28,7 @@ platform::platform(sc_core::sc_module_name name, const platform_config& config)
     : sc_module(name), simulation(validated(config).simulation),
       host("host", config.host_bus),                     // the host computer's bus interface
       host_bus("host_bus", config.host_bus),             // host <-> SCU
+      host_faults("host_faults", faults),                // faults of the host bus, when armed
       control("scu", config.nodes, config.host_bus),     // System Control Unit (s.4.1)
       internal_bus("internal_bus", config.internal_bus), // SCU <-> units
       raygen("raygen"),                                  // ray generation stage
@@ -50,9 +51,13 @@ platform::platform(sc_core::sc_module_name name, const platform_config& config)
     connect(host.out, host_bus.in, "host_out", {});
     host_bus.name_initiator(0, "host");
     attach(host_bus, 0, RV_HOST_SCU_REGS_BASE, RV_HOST_FRAME_BASE + RV_HOST_FRAME_SIZE, "scu",
-           control.host_in);
+           host_faults.in);
+    host_faults.out.bind(control.host_in);
     control.irq.bind(irq_line); // the host interrupt
     host.irq.bind(irq_line);
+    // The other fault points: the host's interrupt input, the frame-done wire, the banks.
+    host.set_faults(faults);
+    shading.set_faults(faults);
 
     // Internal bus, in the order of Fig. 2: ray generation, VMU, LUT, VCP tree, shading, frame.
     connect(control.bus_out, internal_bus.in, "scu_bus_out", {});
@@ -64,6 +69,7 @@ platform::platform(sc_core::sc_module_name name, const platform_config& config)
     for (unsigned i = 0; i < config.nodes; ++i) {
         attach(internal_bus, t++, RV_VMU_NODE_BASE(i), RV_VMU_NODE_STRIDE,
                "vmu" + std::to_string(i), nodes[i].in);
+        nodes[i].set_faults(faults);
     }
     attach(internal_bus, t++, RV_BEAM_BASE, RV_BEAM_SIZE, "vmu_beam", vmu.in);
     attach(internal_bus, t++, RV_LUT_BASE, RV_LUT_TABLE_BASE + RV_LUT_TABLE_SIZE - RV_LUT_BASE,

@@ -11,8 +11,10 @@
 #include <systemc>
 #include <tlm_utils/simple_initiator_socket.h>
 
+#include "bus/fault_injector.h"
 #include "bus/system_bus.h"
 #include "common/bus_config.h"
+#include "common/fault_plan.h"
 #include "common/link_monitor.h"
 #include "common/protocol_checker.h"
 #include "common/simulation.h"
@@ -45,8 +47,11 @@ class platform : public sc_core::sc_module {
 public:
     // The simulator's own state (no part of the machine): built first, the units use it.
     rv::simulation simulation;
+    // The fault armed for injection (none unless a test or --inject arms one; fault_plan.h).
+    fault_plan faults;
     host_bridge host;
     system_bus host_bus;
+    fault_injector host_faults; // in front of the SCU: the host bus's faults
     scu control;
     system_bus internal_bus;
     ray_generator raygen;

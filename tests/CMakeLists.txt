@@ -61,7 +61,7 @@ target_link_libraries(host_files_test PRIVATE revolver_host rv_dicom_writer ZLIB
 rv_add_test(host_cli_test LABEL host SOURCES host/cli_test.cpp host/cli_export_test.cpp
     host/cli_outputs_test.cpp host/cli_overrides_test.cpp host/cli_help_test.cpp
     host/cli_volume_hints_test.cpp host/cli_presets_test.cpp host/cli_dicom_test.cpp
-    host/cli_memory_test.cpp host/cli_determinism_test.cpp)
+    host/cli_memory_test.cpp host/cli_determinism_test.cpp host/cli_faults_test.cpp)
 target_link_libraries(host_cli_test PRIVATE rv_dicom_writer nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
 target_compile_definitions(host_cli_test PRIVATE RV_REVOLVER_EXE="$<TARGET_FILE:revolver>")
 add_dependencies(host_cli_test revolver)
@@ -140,6 +140,7 @@ rv_add_test(model_protocol_checker_test LABEL model SOURCES model/protocol_check
 rv_add_test(e2e_protocol_check_test LABEL e2e SOURCES e2e/protocol_check_test.cpp)
 rv_add_test(e2e_determinism_test LABEL e2e SOURCES e2e/determinism_test.cpp)
 rv_add_test(e2e_frame_abort_test LABEL e2e SOURCES e2e/frame_abort_test.cpp)
+rv_add_test(e2e_fault_injection_test LABEL e2e SOURCES e2e/fault_injection_test.cpp)
 rv_add_test(model_frame_buffer_test LABEL model SOURCES model/frame_buffer_test.cpp)
 rv_add_test(model_ray_generator_test LABEL model SOURCES model/ray_generator_test.cpp)
 rv_add_test(model_vmu_array_test LABEL model SOURCES model/vmu_array_test.cpp)

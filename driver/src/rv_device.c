@@ -80,11 +80,31 @@ rv_status rv_stream(rv_device *dev, const void *data, size_t bytes)
     return RV_OK;
 }
 
+/* No interrupt within the timeout: still running, or finished with its interrupt lost on the
+ * way (the causes pending, the line never seen): the driver looks, as a polling driver would. */
+static rv_status after_timeout(rv_device *dev)
+{
+    uint32_t irq = 0;
+    rv_status st = rv_reg_read(dev, RV_SCU_IRQ_STATUS, &irq);
+    if (st != RV_OK) {
+        return st;
+    }
+    irq &= RV_SCU_IRQ_DONE | RV_SCU_IRQ_ERROR;
+    if (irq == 0) {
+        return RV_ERR_TIMEOUT;
+    }
+    if (irq & RV_SCU_IRQ_ERROR) {
+        (void)rv_reg_read(dev, RV_SCU_ERROR, &dev->device_error);
+    }
+    st = rv_reg_write(dev, RV_SCU_IRQ_STATUS, irq); /* the line falls: the next edge is seen */
+    return st != RV_OK ? st : RV_ERR_LOST_IRQ;
+}
+
 rv_status rv_wait_done(rv_device *dev, uint32_t timeout_us)
 {
     int r = dev->hal.wait_irq(dev->hal.ctx, timeout_us);
     if (r == RV_HAL_TIMEOUT) {
-        return RV_ERR_TIMEOUT;
+        return after_timeout(dev);
     }
     if (r != RV_HAL_OK) {
         return RV_ERR_BUS;
@@ -101,6 +121,41 @@ rv_status rv_wait_done(rv_device *dev, uint32_t timeout_us)
         return RV_ERR_DEVICE; /* an interrupt with no cause: the device is not behaving */
     }
     return rv_reg_write(dev, RV_SCU_IRQ_STATUS, RV_SCU_IRQ_DONE);
+}
+
+/* The device as after power-up and this handle's view of it as after open: reset, mask
+ * interrupts, clear stale causes, enable (Zephyr-style init). The view is forgotten first, so
+ * that a reset the bus cuts short leaves nothing the device may no longer hold. */
+static rv_status reset_device(rv_device *dev)
+{
+    dev->volume_valid = false;
+    memset(&dev->volume, 0, sizeof(dev->volume));
+    dev->lut_valid = false;
+    dev->lut_entries = 0;
+    dev->view_valid = false;
+    memset(&dev->view, 0, sizeof(dev->view));
+    memset(&dev->mode, 0, sizeof(dev->mode));
+    dev->mode.model = RV_DISCRETE;
+    dev->mode.lut_index = RV_INDEX_VALUE;
+    memset(&dev->section, 0, sizeof(dev->section));
+    dev->raytrace_valid = false;
+    dev->render_running = false;
+    dev->frame_valid = false;
+    dev->frame_width = dev->frame_height = 0;
+    memset(&dev->frame_info, 0, sizeof(dev->frame_info));
+    dev->device_error = RV_SCU_ERR_NONE;
+    dev->verify = false;
+    rv_status st = rv_reg_write(dev, RV_SCU_CTRL, RV_SCU_CTRL_RESET);
+    if (st == RV_OK) {
+        st = rv_reg_write(dev, RV_SCU_CTRL, 0);
+    }
+    if (st == RV_OK) {
+        st = rv_reg_write(dev, RV_SCU_IRQ_STATUS, RV_SCU_IRQ_DONE | RV_SCU_IRQ_ERROR);
+    }
+    if (st == RV_OK) {
+        st = rv_reg_write(dev, RV_SCU_CTRL, RV_SCU_CTRL_IRQ_EN);
+    }
+    return st;
 }
 
 rv_status rv_open(rv_device **out, const rv_hal *hal)
@@ -125,32 +180,44 @@ rv_status rv_open(rv_device **out, const rv_hal *hal)
     }
 
     /* Identify before touching anything: a device that does not answer, or is not a ReVolver,
-     * is left as it was. Then reset, mask interrupts, clear stale causes, enable (Zephyr-style
-     * init). */
+     * is left as it was. */
     uint32_t id = 0;
     rv_status st = rv_reg_read(dev, RV_SCU_ID, &id);
     if (st == RV_OK && id != RV_ID_VALUE) {
         st = RV_ERR_NO_DEVICE;
     }
     if (st == RV_OK) {
-        st = rv_reg_write(dev, RV_SCU_CTRL, RV_SCU_CTRL_RESET);
-    }
-    if (st == RV_OK) {
-        st = rv_reg_write(dev, RV_SCU_CTRL, 0);
-    }
-    if (st == RV_OK) {
-        st = rv_reg_write(dev, RV_SCU_IRQ_STATUS, RV_SCU_IRQ_DONE | RV_SCU_IRQ_ERROR);
-    }
-    if (st == RV_OK) {
-        st = rv_reg_write(dev, RV_SCU_CTRL, RV_SCU_CTRL_IRQ_EN);
+        st = reset_device(dev);
     }
     if (st != RV_OK) {
         (void)rv_handle_forget(dev);
         return st;
     }
-    dev->mode.model = RV_DISCRETE;
-    dev->mode.lut_index = RV_INDEX_VALUE;
     *out = dev;
+    return RV_OK;
+}
+
+rv_status rv_reset(rv_device *dev)
+{
+    RV_CHECK_HANDLE(dev);
+    return reset_device(dev);
+}
+
+rv_status rv_set_upload_verify(rv_device *dev, int on)
+{
+    RV_CHECK_HANDLE(dev);
+    if (dev->render_running) {
+        return RV_ERR_BUSY;
+    }
+    if (on != 0 && on != 1) {
+        return RV_ERR_BAD_VALUE;
+    }
+    rv_status st =
+        rv_reg_write(dev, RV_SCU_CTRL, RV_SCU_CTRL_IRQ_EN | (on ? RV_SCU_CTRL_VERIFY : 0u));
+    if (st != RV_OK) {
+        return st;
+    }
+    dev->verify = on != 0;
     return RV_OK;
 }
 

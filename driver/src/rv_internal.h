@@ -32,6 +32,7 @@ struct rv_device {
     uint32_t frame_width, frame_height;
     rv_frame_info frame_info;
     uint32_t device_error; /* RV_SCU_ERR_* of the last failed command */
+    bool verify;           /* rv_set_upload_verify: uploads are checked */
     rv_device *next_live;  /* rv_handles.c's list of open handles */
 };
 
@@ -60,7 +61,8 @@ rv_status rv_reg_write(rv_device *dev, uint32_t offset, uint32_t value);
 rv_status rv_command(rv_device *dev, uint32_t command);
 /* Stream bytes through the SCU's stream window. */
 rv_status rv_stream(rv_device *dev, const void *data, size_t bytes);
-/* Wait for the command in flight to finish; acknowledges the interrupt. */
+/* Wait for the command in flight to finish; acknowledges the interrupt. A timeout with the
+ * command's DONE or ERROR pending is a lost interrupt (RV_ERR_LOST_IRQ; acknowledged). */
 rv_status rv_wait_done(rv_device *dev, uint32_t timeout_us);
 /* The RENDER_MODE word of a mode (its values checked) and a projection. */
 uint32_t rv_render_mode_word(const rv_mode *mode, rv_projection projection);

@@ -29,6 +29,12 @@ const char *rv_status_str(rv_status status)
     case RV_ERR_NO_MEMORY: return "out of memory";
     case RV_ERR_NO_RAYTRACE: return "ray tracing is on but no ray-tracing parameters were set";
     case RV_ERR_BAD_HANDLE: return "the device handle is not open (closed, or never opened)";
+    case RV_ERR_LOST_IRQ:
+        return "the device finished but its interrupt never arrived (lost interrupt)";
+    case RV_ERR_UPLOAD_CORRUPT:
+        return "upload verification: the volume the device received differs from the one sent";
+    case RV_ERR_BANK_CORRUPT:
+        return "upload verification: a VMU bank does not hold the volume written to it";
     }
     return "unknown status";
 }

@@ -2,6 +2,54 @@
  * Volume upload: the host sends the volume once; the SCU stores it three times (s.4.2.2). */
 #include "rv_internal.h"
 
+/* The positional sum of the host's voxels (revolver_regs.h, "Upload verification"). */
+static uint64_t voxel_sum(const unsigned char *voxels, size_t count, size_t voxel_bytes)
+{
+    uint64_t sum = 0;
+    for (size_t i = 0; i < count; ++i) {
+        const uint32_t value = voxel_bytes == 2u
+                                   ? (uint32_t)voxels[2 * i] | ((uint32_t)voxels[2 * i + 1] << 8)
+                                   : voxels[i];
+        sum += rv_voxel_sum_term(i, value);
+    }
+    return sum;
+}
+
+static rv_status read_sum(rv_device *dev, uint32_t lo_register, uint64_t *sum)
+{
+    uint32_t lo = 0, hi = 0;
+    rv_status st = rv_reg_read(dev, lo_register, &lo);
+    if (st == RV_OK) {
+        st = rv_reg_read(dev, lo_register + 4u, &hi);
+    }
+    *sum = ((uint64_t)hi << 32) | lo;
+    return st;
+}
+
+/* What the SCU received, then each of the three copies the nodes read back. */
+static rv_status verify_upload(rv_device *dev, uint64_t sent)
+{
+    static const uint32_t copies[3] = {RV_SCU_BANK_SUM_X_LO, RV_SCU_BANK_SUM_Y_LO,
+                                       RV_SCU_BANK_SUM_Z_LO};
+    uint64_t sum = 0;
+    rv_status st = read_sum(dev, RV_SCU_STREAM_SUM_LO, &sum);
+    if (st != RV_OK) {
+        return st;
+    }
+    if (sum != sent) {
+        return RV_ERR_UPLOAD_CORRUPT;
+    }
+    for (int a = 0; a < 3; ++a) {
+        if ((st = read_sum(dev, copies[a], &sum)) != RV_OK) {
+            return st;
+        }
+        if (sum != sent) {
+            return RV_ERR_BANK_CORRUPT;
+        }
+    }
+    return RV_OK;
+}
+
 rv_status rv_upload_volume(rv_device *dev, const rv_volume_desc *desc, const void *voxels,
                            size_t bytes)
 {
@@ -42,6 +90,10 @@ rv_status rv_upload_volume(rv_device *dev, const rv_volume_desc *desc, const voi
         (st = rv_command(dev, RV_SCU_CMD_UPLOAD_VOLUME)) != RV_OK ||
         (st = rv_stream(dev, voxels, bytes)) != RV_OK ||
         (st = rv_wait_done(dev, RV_COMMAND_TIMEOUT_US)) != RV_OK) {
+        return st;
+    }
+    if (dev->verify && (st = verify_upload(dev, voxel_sum(voxels, expected / voxel_bytes,
+                                                          voxel_bytes))) != RV_OK) {
         return st;
     }
     dev->volume = *desc;

@@ -21,6 +21,8 @@ struct render_options {
     std::string exr_path = "out/default.exr";
     std::string png_path, report_path, trace_path;
     bool trace_upload = false;
+    std::string inject;         // a fault to inject, "NAME[@N]" (rv_vp_fault_parse)
+    bool verify_upload = false; // rv_set_upload_verify
 };
 int run_render(const render_options& opt);
 

@@ -148,6 +148,24 @@ int main(int argc, char** argv)
                        "Write the frame's bus and link trace (Perfetto JSON)");
     render->add_flag("--trace-upload", rd.trace_upload,
                      "The trace also records the volume upload and the LUT load");
+    render
+        ->add_option("--inject", rd.inject,
+                     "Inject a fault at its N-th occurrence (default 1): bus-error, no-answer, "
+                     "lost-irq, bank-flip or bad-burst (docs/reliability.md, \"Faults\")")
+        ->type_name("FAULT[@N]")
+        ->check(CLI::Validator(
+            [](std::string& text) {
+                uint32_t fault = 0;
+                uint64_t n = 0;
+                char error[160];
+                return rv_vp_fault_parse(text.c_str(), &fault, &n, error, sizeof error) == 0
+                           ? std::string()
+                           : std::string(error);
+            },
+            ""));
+    render->add_flag("--verify-upload", rd.verify_upload,
+                     "Check the upload: the SCU's sum of the volume it received and the VMU "
+                     "banks' sums read back against the driver's own");
     simulator_options sim;
     add_simulator_options(render, sim);
 

@@ -20,6 +20,32 @@
 
 namespace rv::cli {
 
+namespace {
+
+// --inject: armed once the platform is open (its own opening is not struck).
+void arm_fault(session& m, const std::string& spec)
+{
+    if (spec.empty()) return;
+    uint32_t fault = 0;
+    uint64_t n = 0;
+    char error[160] = "the platform refused it";
+    if (rv_vp_fault_parse(spec.c_str(), &fault, &n, error, sizeof error) != 0 ||
+        rv_vp_inject_fault(m.vp(), fault, n) != 0) {
+        throw run_error("--inject " + spec + ": " + error);
+    }
+}
+
+// A driver call that failed in a run with a fault injected: the message says whether it struck.
+driver_error with_fault(session& m, const std::string& spec, const driver_error& e)
+{
+    if (spec.empty()) return e;
+    const bool struck = rv_vp_fault_fired(m.vp()) == 1;
+    return driver_error(e.status, std::string(e.what()) + " [injected fault " + spec +
+                                      (struck ? " struck]" : " had not struck]"));
+}
+
+} // namespace
+
 int run_render(const render_options& opt)
 {
     check_exr_path(opt.exr_path);
@@ -31,17 +57,24 @@ int run_render(const render_options& opt)
     auto phase_start = clock_type::now();
     session m;
     figures.platform_wall_seconds = seconds_since(phase_start);
+    if (opt.verify_upload) check(rv_set_upload_verify(m.dev(), 1), "upload verification");
+    arm_fault(m, opt.inject);
     // The trace holds the frame; with --trace-upload also the upload and the LUT load before it.
     if (!opt.trace_path.empty() && opt.trace_upload) start_trace(m.vp(), scene_memory(l));
-    phase_start = clock_type::now();
-    prepare(m, l, figures.upload_ns, figures.lut_ns);
-    figures.upload_wall_seconds = seconds_since(phase_start);
-    if (!opt.trace_path.empty() && !opt.trace_upload) start_trace(m.vp(), scene_memory(l));
-    figures.counts_before = unit_counts(m.vp());
-    const auto render_start = clock_type::now();
     rv_frame_info info{};
-    const std::vector<float> frame = render_frame(m, l, info);
-    figures.render_wall_seconds = seconds_since(render_start);
+    std::vector<float> frame;
+    try {
+        phase_start = clock_type::now();
+        prepare(m, l, figures.upload_ns, figures.lut_ns);
+        figures.upload_wall_seconds = seconds_since(phase_start);
+        if (!opt.trace_path.empty() && !opt.trace_upload) start_trace(m.vp(), scene_memory(l));
+        figures.counts_before = unit_counts(m.vp());
+        const auto render_start = clock_type::now();
+        frame = render_frame(m, l, info);
+        figures.render_wall_seconds = seconds_since(render_start);
+    } catch (const driver_error& e) {
+        throw with_fault(m, opt.inject, e);
+    }
     figures.counts_after = unit_counts(m.vp());
     rv_vp_stats_get(m.vp(), &figures.simulator);
 
@@ -60,7 +93,13 @@ int run_render(const render_options& opt)
         throw run_error("cannot write the trace " + opt.trace_path);
     }
     figures.output_wall_seconds = seconds_since(phase_start);
-    write_report(out, render_report(l, info, figures), opt.report_path);
+    nlohmann::json report = render_report(l, info, figures);
+    if (opt.verify_upload) report["upload_verified"] = true; // else the keys of every report
+    if (!opt.inject.empty()) {
+        // A fault that struck and still let the run end well: the upload's, unverified.
+        report["fault"] = {{"injected", opt.inject}, {"struck", rv_vp_fault_fired(m.vp()) == 1}};
+    }
+    write_report(out, report, opt.report_path);
     return 0;
 }
 

@@ -154,7 +154,10 @@ std::vector<float> render_frame(session& m, const loaded_scene& l, rv_frame_info
     check(rv_render_start(m.dev()), "render");
     // Wait in slices of device time, for the progress display and Ctrl-C.
     const double expected = expected_frame_ns(l);
-    const uint32_t slice_us = static_cast<uint32_t>(std::clamp(expected / 1e3 / 40, 100.0, 1e6));
+    uint32_t slice_us = static_cast<uint32_t>(std::clamp(expected / 1e3 / 40, 100.0, 1e6));
+    // A device that never answers is given up on (issue 18, item 3): far beyond what the frame
+    // should take, as the bank-conflict what-ifs' stalls can make it take many times longer.
+    const double limit_ns = expected * k_frame_timeout_factor + 10e9;
     const double start = m.now_ns();
     progress bar("render");
     for (;;) {
@@ -162,8 +165,20 @@ std::vector<float> render_frame(session& m, const loaded_scene& l, rv_frame_info
         if (st == RV_OK) break;
         if (st != RV_ERR_TIMEOUT) check(st, "render");
         if (wait.between) wait.between();
-        if (!wait.progress) continue;
         const double done = m.now_ns() - start;
+        if (done > limit_ns) {
+            char text[160];
+            std::snprintf(text, sizeof text,
+                          "render: the device did not finish the frame in %.0f ms of device time "
+                          "(%.0f times what it should take): ",
+                          done / 1e6, done / expected);
+            throw driver_error(RV_ERR_TIMEOUT, text + std::string(rv_status_str(RV_ERR_TIMEOUT)));
+        }
+        // Past the expected time, longer slices: the limit is reached in a few dozen waits.
+        if (done > expected) {
+            slice_us = static_cast<uint32_t>(std::clamp(done / 1e3 / 8, double(slice_us), 1e6));
+        }
+        if (!wait.progress) continue;
         char detail[64];
         std::snprintf(detail, sizeof detail, "device %.1f / %.1f ms", done / 1e6, expected / 1e6);
         bar.show(done / expected, detail);

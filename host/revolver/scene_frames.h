@@ -60,6 +60,9 @@ struct frame_wait {
 };
 
 // Renders one frame with the machine's current settings; its RGBA floats, `info` its figures.
+// A frame not done within k_frame_timeout_factor times its expected device time (plus 10 s) is
+// given up on: driver_error(RV_ERR_TIMEOUT), the device still busy (rv_reset recovers it).
+constexpr double k_frame_timeout_factor = 1024;
 std::vector<float> render_frame(session& m, const loaded_scene& l, rv_frame_info& info,
                                 const frame_wait& wait = {});
 

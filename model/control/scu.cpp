@@ -23,7 +23,7 @@ scu::scu(sc_core::sc_module_name name, unsigned nodes, const bus_config& host_bu
         if (v & RV_SCU_CTRL_RESET) {
             reset();
         }
-        m_regs.set(RV_SCU_CTRL, v & RV_SCU_CTRL_IRQ_EN);
+        m_regs.set(RV_SCU_CTRL, v & (RV_SCU_CTRL_IRQ_EN | RV_SCU_CTRL_VERIFY));
         update_irq();
     });
     m_regs.on_read(RV_SCU_STATUS, [this] { return status(); });

@@ -67,6 +67,10 @@ private:
     tlm::tlm_response_status stream_in(const unsigned char* data, unsigned len,
                                        sc_core::sc_time& delay);
     void fan_out_plane();
+    // Upload verification (RV_SCU_CTRL_VERIFY): the nodes read their banks back and the SCU
+    // adds their sums per axis into BANK_SUM_X/Y/Z; false if a node did not answer.
+    bool read_back_sums();
+    void set_sum(uint32_t lo_register, uint64_t sum);
     void forward_lut_entries();
 
     // Internal bus access at absolute time m_engine_time, which it advances.
@@ -94,6 +98,8 @@ private:
     uint32_t m_plane_z = 0;
     std::vector<unsigned char> m_gather; // one x column of a plane, for node x's X bank
     unsigned m_configured_nodes = 0;     // nodes whose banks the last volume allocated
+    bool m_verify = false;               // this upload is verified (CTRL.VERIFY at its start)
+    uint64_t m_stream_sum = 0;           // positional sum of the planes so far
     bool m_volume_valid = false;
 
     // LUT stream: whole entries are forwarded; a partial entry waits in m_lut_carry.

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "common/volume_view.h"
 #include "revolver/revolver_regs.h"
 
 namespace rv {
@@ -42,6 +43,12 @@ void scu::start_upload()
         }
     }
     m_configured_nodes = used;
+    m_verify = (m_regs.get(RV_SCU_CTRL) & RV_SCU_CTRL_VERIFY) != 0;
+    m_stream_sum = 0;
+    for (uint32_t r :
+         {RV_SCU_STREAM_SUM_LO, RV_SCU_BANK_SUM_X_LO, RV_SCU_BANK_SUM_Y_LO, RV_SCU_BANK_SUM_Z_LO}) {
+        set_sum(r, 0);
+    }
     m_plane.assign(static_cast<size_t>(dims[0]) * dims[1] * m_voxel_bytes, 0);
     m_gather.assign(static_cast<size_t>(dims[1]) * m_voxel_bytes, 0);
     m_plane_fill = 0;
@@ -112,6 +119,13 @@ tlm::tlm_response_status scu::stream_in(const unsigned char* data, unsigned len,
         }
         delay += stall;
         m_now += stall;
+        if (m_stream_left == 0 && m_activity == activity::volume_stream && m_verify) {
+            set_sum(RV_SCU_STREAM_SUM_LO, m_stream_sum);
+            if (!read_back_sums()) {
+                fail(RV_SCU_ERR_INTERNAL_BUS);
+                return tlm::TLM_OK_RESPONSE; // the data was taken; the command failed
+            }
+        }
         if (m_stream_left == 0 && m_activity == activity::volume_stream) {
             m_volume_valid = true;
             m_activity = activity::draining;
@@ -136,6 +150,13 @@ void scu::fan_out_plane()
 {
     const uint32_t nx = m_dims[0], ny = m_dims[1], z = m_plane_z;
     const unsigned vb = m_voxel_bytes;
+    if (m_verify) { // the stream's sum, each voxel at its index in the host's order
+        const uint64_t first = static_cast<uint64_t>(nx) * ny * z;
+        const size_t voxels = m_plane.size() / vb;
+        for (size_t i = 0; i < voxels; ++i) {
+            m_stream_sum += rv_voxel_sum_term(first + i, decode_voxel(&m_plane[i * vb], vb));
+        }
+    }
     for (uint32_t x = 0; x < nx; ++x) {
         for (uint32_t y = 0; y < ny; ++y) {
             std::memcpy(&m_gather[y * vb], &m_plane[(x + static_cast<size_t>(nx) * y) * vb], vb);
@@ -161,6 +182,38 @@ void scu::fan_out_plane()
                   m_plane.data(), static_cast<unsigned>(m_plane.size()))) {
         fail(RV_SCU_ERR_INTERNAL_BUS);
     }
+}
+
+void scu::set_sum(uint32_t lo_register, uint64_t sum)
+{
+    m_regs.set(lo_register, static_cast<uint32_t>(sum));
+    m_regs.set(lo_register + 4, static_cast<uint32_t>(sum >> 32));
+}
+
+bool scu::read_back_sums()
+{
+    // Every node reads its banks back at once, one fast-page-mode cycle a voxel; the SCU then
+    // collects the sums, one burst of SUM_X_LO .. SUM_Z_HI per node.
+    const uint64_t nx = m_dims[0], ny = m_dims[1], nz = m_dims[2];
+    const double page_ps = static_cast<double>(m_regs.get(RV_SCU_DRAM_PAGE_PS));
+    m_engine_time +=
+        sc_time(page_ps * static_cast<double>(ny * nz + nx * nz + nx * ny), sc_core::SC_PS);
+    uint64_t sums[3] = {0, 0, 0};
+    for (unsigned i = 0; i < m_configured_nodes; ++i) {
+        unsigned char words[24];
+        if (!internal(tlm::TLM_READ_COMMAND, RV_VMU_NODE_BASE(i) + RV_VMU_SUM_X_LO, words,
+                      sizeof words)) {
+            return false;
+        }
+        for (unsigned a = 0; a < 3; ++a) {
+            sums[a] += load_le32(words + 8 * a) |
+                       (static_cast<uint64_t>(load_le32(words + 8 * a + 4)) << 32);
+        }
+    }
+    set_sum(RV_SCU_BANK_SUM_X_LO, sums[0]);
+    set_sum(RV_SCU_BANK_SUM_Y_LO, sums[1]);
+    set_sum(RV_SCU_BANK_SUM_Z_LO, sums[2]);
+    return true;
 }
 
 void scu::forward_lut_entries()

@@ -102,7 +102,13 @@ bool host_bridge::read_block(uint32_t address, void* data, size_t len)
 
 void host_bridge::irq_changed()
 {
-    const bool level = irq.read();
+    const bool line = irq.read();
+    if (line && !m_line && m_faults != nullptr && m_faults->strike(fault_kind::lost_irq)) {
+        m_lost = true; // this edge never reaches the host's interrupt controller
+    }
+    if (!line) m_lost = false;
+    m_line = line;
+    const bool level = line && !m_lost;
     m_irq = level;
     // Hand control back to the host thread waiting in wait_irq. Only then: in a simulation of
     // the user's own (sc_main with a test bench on the host bus) nobody waits here, and a pause

@@ -12,6 +12,7 @@
 #include <tlm_utils/simple_initiator_socket.h>
 
 #include "common/bus_config.h"
+#include "common/fault_plan.h"
 
 namespace rv {
 
@@ -35,6 +36,8 @@ public:
     sc_core::sc_time now() const { return sc_core::sc_time_stamp() + m_local; }
     // Brings the kernel up to the host's local time.
     void sync();
+    // Fault injection: a lost_irq fault keeps one rising edge of the line from the host.
+    void set_faults(fault_plan& plan) { m_faults = &plan; }
 
 private:
     bool transport(tlm::tlm_command cmd, uint32_t address, unsigned char* data, unsigned len);
@@ -42,7 +45,10 @@ private:
 
     const unsigned m_max_burst;
     sc_core::sc_time m_local = sc_core::SC_ZERO_TIME;
-    bool m_irq = false;
+    bool m_irq = false;  // the line as the host sees it
+    bool m_line = false; // the line as the SCU drives it
+    bool m_lost = false; // a lost edge: the host sees the line low until it falls
+    fault_plan* m_faults = nullptr;
     bool m_waiting = false; // in wait_irq: a rising interrupt pauses the simulation
 };
 

@@ -91,7 +91,10 @@ void shading_unit::end_frame(const sc_core::sc_time& when)
 {
     m_figures.frame = ++m_frames;
     m_figures.done_at = when;
-    frame_done.write(m_figures);
+    // no_answer: the frame is in the frame buffer, but the SCU never hears of it.
+    if (m_faults == nullptr || !m_faults->strike(fault_kind::no_answer)) {
+        frame_done.write(m_figures);
+    }
     m_figures = frame_report{};
 }
 

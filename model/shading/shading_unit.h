@@ -12,6 +12,7 @@
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/simple_target_socket.h>
 
+#include "common/fault_plan.h"
 #include "common/frame_report.h"
 #include "common/mmio_unit.h"
 #include "common/reg_field.h"
@@ -30,6 +31,8 @@ public:
     sc_core::sc_out<frame_report> frame_done;
     // The modes as the registers hold them.
     kernel::shading_config config() const;
+    // Fault injection: a no_answer fault keeps one frame's report off the wire.
+    void set_faults(fault_plan& plan) { m_faults = &plan; }
 
 private:
     void link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
@@ -46,6 +49,7 @@ private:
     frame_report m_figures; // the frame in flight
     uint64_t m_frames = 0;
     kernel::trace_sums m_trace; // ray tracing: the row whose generations are in flight
+    fault_plan* m_faults = nullptr;
 };
 
 } // namespace rv

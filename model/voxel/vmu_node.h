@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/fault_plan.h"
 #include "common/mmio_unit.h"
 #include "common/sampling.h"
 #include "common/volume_view.h"
@@ -38,6 +39,11 @@ public:
     // Writes to the banks (and reconfigurations) so far: the simulator's acceleration rebuilds
     // what it knows of the volume when they change (docs/design.md, "Simulation speed").
     uint64_t writes() const { return m_writes; }
+    // Fault injection: a bank_flip fault flips a bit of a voxel this node has stored.
+    void set_faults(fault_plan& plan) { m_faults = &plan; }
+    // The positional sum of the bank of `a` as stored (revolver_regs.h, "Upload verification"):
+    // each voxel weighted by its index in the host's order; 0 for a bank this node does not hold.
+    uint64_t bank_sum(axis a) const;
 
 private:
     tlm::tlm_response_status serve_memory(bool is_write, uint64_t offset, unsigned char* data,
@@ -49,6 +55,8 @@ private:
     unsigned m_voxel_bytes = 1;
     uint64_t m_writes = 0;
     std::array<std::vector<uint8_t>, 3> m_banks; // allocated only for the slices this node holds
+    std::array<uint64_t, 3> m_sum_latched{};     // SUM_*_HI reads the high word of the last LO
+    fault_plan* m_faults = nullptr;
 };
 
 } // namespace rv

@@ -154,12 +154,34 @@ TEST_F(render, ATimedOutWaitReadsNoFigures)
     ASSERT_EQ(rv_render_start(dev), RV_OK);
     take();
     f.wait_result = RV_HAL_TIMEOUT;
+    f.regs[RV_SCU_IRQ_STATUS] = 0; // still running: no cause pending
     EXPECT_EQ(rv_wait(dev, 10), RV_ERR_TIMEOUT);
-    EXPECT_EQ(take(), lines{wait_irq});
+    EXPECT_EQ(take(), (lines{wait_irq, R(RV_SCU_IRQ_STATUS)}))
+        << "a timeout looks for a lost interrupt, and finds none";
     EXPECT_EQ(rv_set_view(dev, &v), RV_ERR_BUSY);
     EXPECT_EQ(take(), lines{}) << "busy: nothing written while the frame runs";
     f.wait_result = RV_HAL_OK;
+    f.regs[RV_SCU_IRQ_STATUS] = RV_SCU_IRQ_DONE;
     EXPECT_EQ(rv_wait(dev, 10), RV_OK);
+}
+
+// The frame finished (DONE pending) but no interrupt came: a lost interrupt, acknowledged so that
+// the line falls; the frame's figures are not taken and the device takes the next command.
+TEST_F(render, ATimeoutWithDonePendingIsALostInterrupt)
+{
+    const rv_view v = view();
+    ASSERT_EQ(rv_set_view(dev, &v), RV_OK);
+    ASSERT_EQ(rv_render_start(dev), RV_OK);
+    take();
+    f.wait_result = RV_HAL_TIMEOUT;
+    f.regs[RV_SCU_IRQ_STATUS] = RV_SCU_IRQ_DONE;
+    EXPECT_EQ(rv_wait(dev, 10), RV_ERR_LOST_IRQ);
+    EXPECT_EQ(take(),
+              (lines{wait_irq, R(RV_SCU_IRQ_STATUS), W(RV_SCU_IRQ_STATUS, RV_SCU_IRQ_DONE)}));
+    rv_frame_info info{};
+    EXPECT_EQ(rv_frame_info_get(dev, &info), RV_ERR_NO_FRAME);
+    EXPECT_EQ(rv_set_view(dev, &v), RV_OK) << "the frame is over: not busy";
+    EXPECT_STRNE(rv_status_str(RV_ERR_LOST_IRQ), "unknown status");
 }
 
 // Plane i's six words at RV_SCU_CUT_PX(i) .. RV_SCU_CUT_NZ(i), point then normal, then the count;

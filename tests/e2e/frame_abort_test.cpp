@@ -17,32 +17,13 @@ using namespace rv::test;
 
 rv_vp_config machine()
 {
-    rv_vp_config c;
-    rv_vp_config_default(&c);
-    c.nodes = 32;
-    return c;
-}
-
-// A scene of `nx` x `ny` x `nz` seen from off every axis at `side` pixels.
-scene scene_of(uint32_t nx, uint32_t ny, uint32_t nz, uint32_t side)
-{
-    scene s;
-    s.desc = rv_volume_desc{nx, ny, nz, RV_VOXEL_U8};
-    s.voxels = smooth_volume(nx, ny, nz, 1);
-    s.lut = ramp_lut(RV_LUT_ENTRIES_8BIT, 0.4f);
-    s.view = RV_VIEW_INIT;
-    const float c[3] = {nx / 2.0f, ny / 2.0f, nz / 2.0f};
-    const float eye[3] = {c[0] + 3.0f * nx, c[1] - 2.0f * ny, c[2] + 2.5f * nz}, up[3] = {0, 0, 1};
-    aim(s.view, eye, c, up);
-    s.view.width = s.view.height = side;
-    s.mode.model = RV_CONTINUOUS;
-    return s;
+    return machine_of(32);
 }
 
 // Starts the big scene's frame and lets a few of its rows through the pipeline.
 void start_long_frame(vp_device& d)
 {
-    load_scene(d.dev(), scene_of(32, 32, 32, 96));
+    load_scene(d.dev(), off_axis_scene(32, 32, 32, 96));
     check(rv_render_start(d.dev()), "start");
     ASSERT_EQ(rv_wait(d.dev(), 20), RV_ERR_TIMEOUT) << "20 us: the frame is still running";
 }
@@ -76,7 +57,7 @@ TEST(FrameAbort, AFailedCommandEndsTheFrameAndTheNextVolumeRendersRight)
     start_long_frame(d);
     write_stray_data(d);
     EXPECT_EQ(rv_wait(d.dev(), 1000000), RV_ERR_DEVICE) << "the frame ended with the error";
-    const scene small = scene_of(5, 21, 9, 24); // sides other than the running frame's
+    const scene small = off_axis_scene(5, 21, 9, 24); // sides other than the running frame's
     expect_same_bits(on_a_fresh_device(small), render_vp(d, small));
 }
 
@@ -88,7 +69,7 @@ TEST(FrameAbort, AResetEndsTheFrameAndTheNextVolumeRendersRight)
     rv_close(d.dev()); // the handle goes; the frame would run on
     rv_device* again = nullptr;
     ASSERT_EQ(rv_open(&again, rv_vp_hal(d.vp())), RV_OK) << "rv_open resets the device";
-    const scene small = scene_of(7, 3, 30, 24);
+    const scene small = off_axis_scene(7, 3, 30, 24);
     vp_device fresh_for_reference(&c);
     const std::vector<float> want = render_vp(fresh_for_reference, small);
     const std::vector<float> got = render_on(again, small);
@@ -109,7 +90,7 @@ TEST(FrameAbort, AFrameStartedRightAfterAnAbortedOneRunsWhole)
     check(rv_wait(d.dev(), 1000000), "wait");
     std::vector<float> got(4 * 96 * 96);
     check(rv_read_frame(d.dev(), got.data(), got.size()), "read");
-    expect_same_bits(on_a_fresh_device(scene_of(32, 32, 32, 96)), got);
+    expect_same_bits(on_a_fresh_device(off_axis_scene(32, 32, 32, 96)), got);
 }
 
 } // namespace

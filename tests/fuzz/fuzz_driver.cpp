@@ -5,8 +5,9 @@
 // through the HAL, on one platform of 16 nodes the whole run shares. The invariants: no crash
 // (ASan, UBSan), no hang (libFuzzer's -timeout), every call returns one of rv_status's values,
 // the TLM-2.0 base protocol holds on every socket (the platform's checkers abort otherwise), and
-// after the device is opened again (rv_open resets it) a known scene renders to the known image,
-// checked every 16th input and on the corpus's first.
+// after rv_reset a known scene renders to the known image, checked every 16th input and on the
+// corpus's first. Opcodes 240..255 reset, set upload verification and arm the platform's faults
+// (docs/reliability.md, "Faults"), so that the driver's ways out of a fault are fuzzed too.
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -94,7 +95,7 @@ private:
 
 void expect_status(rv_status st, const char* call)
 {
-    if (static_cast<unsigned>(st) <= static_cast<unsigned>(RV_ERR_BAD_HANDLE)) return;
+    if (static_cast<unsigned>(st) <= static_cast<unsigned>(RV_ERR_BANK_CORRUPT)) return;
     std::fprintf(stderr, "fuzz: %s returned %d, not an rv_status\n", call, static_cast<int>(st));
     std::abort();
 }
@@ -151,6 +152,14 @@ struct harness {
     {
         rv_device* dev = nullptr;
         if (rv_open(&dev, hal) != RV_OK) return {};
+        std::vector<float> frame = known_frame_on(dev);
+        rv_close(dev);
+        return frame;
+    }
+
+    // The known scene through an open handle; empty if any call fails.
+    std::vector<float> known_frame_on(rv_device* dev)
+    {
         const rv_volume_desc desc{k_nodes, k_nodes, k_nodes, RV_VOXEL_U8};
         const rv_mode mode = RV_MODE_INIT;
         std::vector<float> frame(4 * view.width * view.height);
@@ -160,13 +169,41 @@ struct harness {
             rv_set_view(dev, &view) == RV_OK && rv_set_mode(dev, &mode) == RV_OK &&
             rv_render_start(dev) == RV_OK && rv_wait(dev, 1000000) == RV_OK &&
             rv_read_frame(dev, frame.data(), frame.size()) == RV_OK;
-        rv_close(dev);
         if (!ok) frame.clear();
         return frame;
     }
 
     void run(program& p, rv_device*& dev);
+    void run_recovery_op(program& p, unsigned op, rv_device* dev);
 };
+
+// A reset, upload verification on or off (or a bad value), a fault armed (or a bad one), or the
+// fault's state read and the fault disarmed.
+void harness::run_recovery_op(program& p, unsigned op, rv_device* dev)
+{
+    switch (op % 4) {
+    case 0: expect_status(rv_reset(dev), "rv_reset"); break;
+    case 1: expect_status(rv_set_upload_verify(dev, p.byte() % 3), "rv_set_upload_verify"); break;
+    case 2: {
+        const uint32_t fault = p.byte() % (RV_VP_FAULT_BAD_BURST + 2); // one past the last
+        const uint64_t n = p.byte() % 65;                              // 0 is refused
+        const int r = rv_vp_inject_fault(vp, fault, n);
+        if (r != (fault <= RV_VP_FAULT_BAD_BURST && n > 0 ? 0 : -1)) {
+            std::fprintf(stderr, "fuzz: rv_vp_inject_fault(%u, %llu) returned %d\n", fault,
+                         static_cast<unsigned long long>(n), r);
+            std::abort();
+        }
+        break;
+    }
+    default:
+        if (rv_vp_fault_fired(vp) < 0) {
+            std::fprintf(stderr, "fuzz: rv_vp_fault_fired failed on a live platform\n");
+            std::abort();
+        }
+        (void)rv_vp_inject_fault(vp, RV_VP_FAULT_NONE, 1);
+        break;
+    }
+}
 
 void harness::run(program& p, rv_device*& dev)
 {
@@ -174,6 +211,10 @@ void harness::run(program& p, rv_device*& dev)
     for (unsigned op = 0; op < k_max_ops && !p.done(); ++op) {
         const uint8_t code = p.byte();
         const bool null_arg = (code & 0x80) != 0 && p.byte() < 16; // now and then a NULL
+        if (code >= 240) {
+            run_recovery_op(p, code - 240u, null_arg ? nullptr : dev);
+            continue;
+        }
         switch (code % 20) {
         case 0: { // rv_upload_volume
             rv_volume_desc d{1u + p.byte() % 20, 1u + p.byte() % 20, 1u + p.byte() % 20,
@@ -354,15 +395,21 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     }
     program p(data, size);
     h.run(p, dev);
-    rv_close(dev);
+    (void)rv_vp_inject_fault(h.vp, RV_VP_FAULT_NONE,
+                             1); // a fault left armed strikes no later input
     if (h.inputs++ % k_check_every == 0) {
-        const std::vector<float> again = h.known_frame();
+        const rv_status reset = rv_reset(dev);
+        const std::vector<float> again =
+            reset == RV_OK ? h.known_frame_on(dev) : std::vector<float>{};
+        rv_close(dev);
         if (again.size() != h.golden.size() ||
             std::memcmp(again.data(), h.golden.data(), again.size() * sizeof(float)) != 0) {
             std::fprintf(stderr, "fuzz: after a reset the known scene renders %s\n",
                          again.empty() ? "not at all" : "another image");
             std::abort();
         }
+        return 0;
     }
+    rv_close(dev);
     return 0;
 }

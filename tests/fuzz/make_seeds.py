@@ -124,6 +124,15 @@ driver = {
     + bytes([0, 16, 0, 17, 5]),
     "reset-midway": upload8 + bytes([18, 0]) + frame,
     "nulls": bytes([0x80, 0, 0x81, 0, 0x82, 0, 0x83, 0, 0x8B, 0, 0x8C, 0]),
+    # Opcodes 240..243: rv_reset, upload verification, a fault armed (kind, n), disarm.
+    "fault-bank-flip-verified": bytes([241, 0, 1, 242, 0, 4, 1]) + upload8 + bytes([240, 0])
+    + upload8 + bytes([1, 0, 0, 2, 0, 3, 0]) + frame,
+    "fault-bad-burst-verified": bytes([241, 0, 1, 242, 0, 5, 1]) + upload8 + bytes([243, 0])
+    + upload8 + bytes([1, 0, 0, 2, 0, 3, 0]) + frame,
+    "fault-lost-irq-frame": upload8 + bytes([1, 0, 0, 2, 0, 3, 0, 242, 0, 3, 1]) + frame
+    + bytes([240, 0]),
+    "fault-no-answer": upload8 + bytes([1, 0, 0, 2, 0, 3, 0, 242, 0, 2, 1]) + frame + frame,
+    "fault-bus-error": bytes([242, 0, 1, 7]) + upload8 + bytes([1, 0, 0, 240, 0]) + upload8,
 }
 for name, program in driver.items():
     put("fuzz_driver", name, program)

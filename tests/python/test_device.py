@@ -93,6 +93,30 @@ def test_a_wait_shorter_than_the_frame_times_out_and_the_frame_goes_on():
         assert d.frame_info_get().rays == 96 * 96
 
 
+def test_injected_faults_give_their_statuses_and_a_reset_recovers():
+    with ready_device(size=32) as d:
+        clean = d.render()
+        d.set_upload_verify(True)
+        for fault, status in (("bank-flip", "RV_ERR_BANK_CORRUPT"),
+                              ("bad-burst", "RV_ERR_UPLOAD_CORRUPT"),
+                              ("bus-error@3", "RV_ERR_BUS")):
+            d.inject_fault(fault)
+            assert not d.fault_fired()
+            raises(status, d.upload_volume, small_volume())
+            assert d.fault_fired()
+            d.reset()  # verification off again, like everything else
+            d.set_upload_verify(True)
+        d.upload_volume(small_volume())
+        d.load_lut(LUT)
+        d.set_view(view())
+        d.inject_fault("lost-irq")
+        d.render_start()
+        raises("RV_ERR_LOST_IRQ", d.wait)
+        assert np.array_equal(d.render(), clean), "the next frame's interrupt arrives"
+        with pytest.raises(ValueError, match="unknown fault"):
+            d.inject_fault("meltdown")
+
+
 def test_closed_device_and_bad_arguments_are_refused():
     d = revolver.Device()
     d.close()

@@ -127,6 +127,32 @@ inline std::vector<rv_lut_entry> ramp_lut(size_t entries, float max_opacity)
     return lut;
 }
 
+// The default machine with `nodes` VMU nodes (a small one builds and renders fast).
+inline rv_vp_config machine_of(uint32_t nodes)
+{
+    rv_vp_config c;
+    rv_vp_config_default(&c);
+    c.nodes = nodes;
+    return c;
+}
+
+// A smooth volume of `nx` x `ny` x `nz` under a translucent ramp, seen from off every axis at
+// `side` x `side` pixels, continuous model.
+inline scene off_axis_scene(uint32_t nx, uint32_t ny, uint32_t nz, uint32_t side)
+{
+    scene s;
+    s.desc = rv_volume_desc{nx, ny, nz, RV_VOXEL_U8};
+    s.voxels = smooth_volume(nx, ny, nz, 1);
+    s.lut = ramp_lut(RV_LUT_ENTRIES_8BIT, 0.4f);
+    s.view = RV_VIEW_INIT;
+    const float c[3] = {nx / 2.0f, ny / 2.0f, nz / 2.0f};
+    const float eye[3] = {c[0] + 3.0f * nx, c[1] - 2.0f * ny, c[2] + 2.5f * nz}, up[3] = {0, 0, 1};
+    aim(s.view, eye, c, up);
+    s.view.width = s.view.height = side;
+    s.mode.model = RV_CONTINUOUS;
+    return s;
+}
+
 } // namespace rv::test
 
 #endif

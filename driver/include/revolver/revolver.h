@@ -13,8 +13,9 @@
 
 /** The API's version: raised whenever a declaration of this header changes shape (the changes
  *  are listed in docs/driver-api.md, "API versions"). 2: handles checked (RV_ERR_BAD_HANDLE),
- *  rv_frame_info's width and height, RV_MODE_INIT, RV_VIEW_INIT, rv_check_lut. */
-#define RV_API_VERSION 2
+ *  rv_frame_info's width and height, RV_MODE_INIT, RV_VIEW_INIT, rv_check_lut. 3: rv_reset,
+ *  rv_set_upload_verify, RV_ERR_LOST_IRQ, RV_ERR_UPLOAD_CORRUPT, RV_ERR_BANK_CORRUPT. */
+#define RV_API_VERSION 3
 
 #ifdef __cplusplus
 extern "C" {
@@ -23,31 +24,38 @@ extern "C" {
 /** Result of every driver call. 0 is success; each misuse has its own code. */
 typedef enum rv_status {
     RV_OK = 0,
-    RV_ERR_NULL = 1,          /**< a required pointer argument is NULL */
-    RV_ERR_BAD_HAL = 2,       /**< the HAL lacks an operation */
-    RV_ERR_NO_DEVICE = 3,     /**< the ID register did not read 'RVLV' */
-    RV_ERR_BUS = 4,           /**< a bus access failed */
-    RV_ERR_TIMEOUT = 5,       /**< the device did not finish within the timeout */
-    RV_ERR_BAD_DIMS = 6,      /**< a volume side is 0 or above the node count (512) */
-    RV_ERR_BAD_FORMAT = 7,    /**< unknown voxel format */
-    RV_ERR_BAD_SIZE = 8,      /**< a buffer's size does not match what the call needs */
-    RV_ERR_LUT_SIZE = 9,      /**< a LUT is neither 256 nor 65536 entries */
-    RV_ERR_LUT_MISMATCH = 10, /**< the LUT's size does not match the volume's voxel format */
-    RV_ERR_BAD_VALUE = 11,    /**< a number is out of range or not finite */
-    RV_ERR_BAD_VIEW = 12,     /**< an image side out of 1..8192, or a degenerate camera */
-    RV_ERR_NO_VOLUME = 13,    /**< render before a volume was uploaded */
-    RV_ERR_NO_LUT = 14,       /**< render before a LUT was loaded */
-    RV_ERR_NO_VIEW = 15,      /**< render before a view was set */
-    RV_ERR_BUSY = 16,         /**< a command while a render is running (call rv_wait first), the
+    RV_ERR_NULL = 1,            /**< a required pointer argument is NULL */
+    RV_ERR_BAD_HAL = 2,         /**< the HAL lacks an operation */
+    RV_ERR_NO_DEVICE = 3,       /**< the ID register did not read 'RVLV' */
+    RV_ERR_BUS = 4,             /**< a bus access failed */
+    RV_ERR_TIMEOUT = 5,         /**< the device did not finish within the timeout */
+    RV_ERR_BAD_DIMS = 6,        /**< a volume side is 0 or above the node count (512) */
+    RV_ERR_BAD_FORMAT = 7,      /**< unknown voxel format */
+    RV_ERR_BAD_SIZE = 8,        /**< a buffer's size does not match what the call needs */
+    RV_ERR_LUT_SIZE = 9,        /**< a LUT is neither 256 nor 65536 entries */
+    RV_ERR_LUT_MISMATCH = 10,   /**< the LUT's size does not match the volume's voxel format */
+    RV_ERR_BAD_VALUE = 11,      /**< a number is out of range or not finite */
+    RV_ERR_BAD_VIEW = 12,       /**< an image side out of 1..8192, or a degenerate camera */
+    RV_ERR_NO_VOLUME = 13,      /**< render before a volume was uploaded */
+    RV_ERR_NO_LUT = 14,         /**< render before a LUT was loaded */
+    RV_ERR_NO_VIEW = 15,        /**< render before a view was set */
+    RV_ERR_BUSY = 16,           /**< a command while a render is running (call rv_wait first), the
                                    command queue full, or rv_open of a device open already */
-    RV_ERR_NOT_STARTED = 17,  /**< rv_wait with no render started */
-    RV_ERR_NO_FRAME = 18,     /**< read a frame that was never rendered */
-    RV_ERR_DEVICE = 19,       /**< the device reported an error (see rv_device_error) */
-    RV_ERR_UNSUPPORTED = 20,  /**< a combination of modes the machine does not have (the
+    RV_ERR_NOT_STARTED = 17,    /**< rv_wait with no render started */
+    RV_ERR_NO_FRAME = 18,       /**< read a frame that was never rendered */
+    RV_ERR_DEVICE = 19,         /**< the device reported an error (see rv_device_error) */
+    RV_ERR_UNSUPPORTED = 20,    /**< a combination of modes the machine does not have (the
                                    driver's check, rv_check_mode) */
-    RV_ERR_NO_MEMORY = 21,    /**< the driver could not allocate its state */
-    RV_ERR_NO_RAYTRACE = 22,  /**< ray tracing is on but rv_set_raytrace was never called */
-    RV_ERR_BAD_HANDLE = 23,   /**< the handle is not open: closed already, or never opened */
+    RV_ERR_NO_MEMORY = 21,      /**< the driver could not allocate its state */
+    RV_ERR_NO_RAYTRACE = 22,    /**< ray tracing is on but rv_set_raytrace was never called */
+    RV_ERR_BAD_HANDLE = 23,     /**< the handle is not open: closed already, or never opened */
+    RV_ERR_LOST_IRQ = 24,       /**< the device finished (its DONE or ERROR is pending) but its
+                                   interrupt never arrived: the interrupt path is faulty; the
+                                   call's result is not taken (rv_reset) */
+    RV_ERR_UPLOAD_CORRUPT = 25, /**< upload verification: the volume the SCU received is not the
+                                     one sent (a corrupted transfer); no volume is valid */
+    RV_ERR_BANK_CORRUPT = 26,   /**< upload verification: the SCU received the volume, but a VMU
+                                   bank does not hold what was written; no volume is valid */
 } rv_status;
 
 /** Opaque device handle. */
@@ -213,8 +221,20 @@ rv_status rv_open(rv_device **dev, const rv_hal *hal);
  *  and a handle whose platform was destroyed first are accepted (nothing happens to any
  *  device). Every other call on a closed handle returns RV_ERR_BAD_HANDLE. */
 void rv_close(rv_device *dev);
+/** Reset the device and this handle's view of it, as rv_open left them: no volume, LUT, view,
+ *  frame or ray-tracing parameters, the default mode, spacing and timing, no cut planes or
+ *  section, verification off; a frame running is stopped. The way back after any error of the
+ *  device (RV_ERR_BUS, RV_ERR_TIMEOUT, RV_ERR_LOST_IRQ, RV_ERR_*_CORRUPT, RV_ERR_DEVICE); may
+ *  itself fail with RV_ERR_BUS, and may then be called again. */
+rv_status rv_reset(rv_device *dev);
+/** Upload verification (docs/reliability.md, "Faults"), 0 off (after open) or 1 on: every
+ *  rv_upload_volume then compares the positional sum of the voxels it sends with the SCU's sum
+ *  of what it received (RV_ERR_UPLOAD_CORRUPT) and with the sum of each of the three copies the
+ *  VMU nodes read back from their banks (RV_ERR_BANK_CORRUPT). It costs the read-back: one DRAM
+ *  page cycle per voxel of a node's three slices. RV_ERR_BAD_VALUE for another value. */
+rv_status rv_set_upload_verify(rv_device *dev, int on);
 /** Upload a volume through the SCU's stream window; bytes must be nx*ny*nz*(1 or 2).
- *  Returns when the volume is in the VMU banks. */
+ *  Returns when the volume is in the VMU banks (and, with verification on, checked there). */
 rv_status rv_upload_volume(rv_device *dev, const rv_volume_desc *desc, const void *voxels,
                            size_t bytes);
 /** Load the c/alpha-LUT: count must be 256 or 65536 entries, each as rv_check_lut says. */

@@ -20,7 +20,7 @@
  * Machine constants
  * ------------------------------------------------------------------------------------------- */
 #define RV_ID_VALUE 0x52564C56u   /* "RVLV" in every unit's ID register */
-#define RV_VERSION_VALUE 0x00010002u /* register-map version 1.2 */
+#define RV_VERSION_VALUE 0x00010003u /* register-map version 1.3 */
 #define RV_MAX_NODES 512u         /* VMU nodes in the full machine: one per slice (s.4.2.2) */
 #define RV_MAX_SIDE 512u          /* largest volume side: one node holds one slice */
 #define RV_MAX_IMAGE_SIDE 8192u   /* largest image side */
@@ -124,7 +124,7 @@ RV_STATIC_ASSERT(RV_CUT_PLANE_STRIDE == 4u * RV_CUT_PLANE_WORDS, "a plane's word
 #define RV_REGISTER_LIST(X)                                                                        \
     X(SCU, ID, 0x000u, RO, RV_ID_VALUE, "Identification, reads 0x52564C56 ('RVLV')")               \
     X(SCU, VERSION, 0x004u, RO, RV_VERSION_VALUE, "Register-map version, major << 16 | minor")     \
-    X(SCU, CTRL, 0x008u, RW, 0, "bit 0 RESET (self-clearing), bit 1 IRQ_EN")                       \
+    X(SCU, CTRL, 0x008u, RW, 0, "bit 0 RESET (self-clearing), bit 1 IRQ_EN, bit 2 VERIFY (upload checksums)") \
     X(SCU, STATUS, 0x00Cu, RO, 0, "bit 0 BUSY, 1 VOLUME_VALID, 2 LUT_VALID, 3 FRAME_VALID, 4 STREAM, 5 ERROR") \
     X(SCU, IRQ_STATUS, 0x010u, W1C, 0, "bit 0 DONE, bit 1 ERROR; write 1 to clear")                \
     X(SCU, ERROR, 0x014u, RO, 0, "Code of the last failed command (RV_SCU_ERR_*)")                 \
@@ -194,6 +194,14 @@ RV_STATIC_ASSERT(RV_CUT_PLANE_STRIDE == 4u * RV_CUT_PLANE_WORDS, "a plane's word
     X(SCU, LIGHT_X, 0x228u, RW, 0, "Gradient shading: direction to the light x (world; 0,0,0: headlight), float32 bits") \
     X(SCU, LIGHT_Y, 0x22Cu, RW, 0, "Gradient shading: direction to the light y, float32 bits")     \
     X(SCU, LIGHT_Z, 0x230u, RW, 0, "Gradient shading: direction to the light z, float32 bits")     \
+    X(SCU, STREAM_SUM_LO, 0x240u, RO, 0, "VERIFY: positional sum of the volume as streamed in, low word") \
+    X(SCU, STREAM_SUM_HI, 0x244u, RO, 0, "VERIFY: positional sum of the volume as streamed in, high word") \
+    X(SCU, BANK_SUM_X_LO, 0x248u, RO, 0, "VERIFY: positional sum of the X banks read back, low word") \
+    X(SCU, BANK_SUM_X_HI, 0x24Cu, RO, 0, "VERIFY: positional sum of the X banks read back, high word") \
+    X(SCU, BANK_SUM_Y_LO, 0x250u, RO, 0, "VERIFY: positional sum of the Y banks read back, low word") \
+    X(SCU, BANK_SUM_Y_HI, 0x254u, RO, 0, "VERIFY: positional sum of the Y banks read back, high word") \
+    X(SCU, BANK_SUM_Z_LO, 0x258u, RO, 0, "VERIFY: positional sum of the Z banks read back, low word") \
+    X(SCU, BANK_SUM_Z_HI, 0x25Cu, RO, 0, "VERIFY: positional sum of the Z banks read back, high word") \
     X(VMU, ID, 0x000u, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                        \
     X(VMU, INDEX, 0x004u, RO, 0, "This node's number i: it holds slice i of each axis")            \
     X(VMU, DIM_X, 0x008u, RW, 0, "Volume size along x")                                            \
@@ -203,6 +211,12 @@ RV_STATIC_ASSERT(RV_CUT_PLANE_STRIDE == 4u * RV_CUT_PLANE_WORDS, "a plane's word
     X(VMU, BANK_CTRL, 0x018u, WO, 0, "bit 0 CONFIGURE: allocate the banks this node needs")        \
     X(VMU, BANK_STATUS, 0x01Cu, RO, 0, "bit 0/1/2: X/Y/Z bank present")                            \
     X(VMU, LATENCY, 0x020u, RO, RV_VMU_LATENCY_CYCLES, "Stage latency in machine cycles")          \
+    X(VMU, SUM_X_LO, 0x024u, RO, 0, "Positional sum of the X bank as stored (read: the bank is read back), low word") \
+    X(VMU, SUM_X_HI, 0x028u, RO, 0, "High word of the sum the last SUM_X_LO read latched")        \
+    X(VMU, SUM_Y_LO, 0x02Cu, RO, 0, "Positional sum of the Y bank as stored, low word")            \
+    X(VMU, SUM_Y_HI, 0x030u, RO, 0, "High word of the sum the last SUM_Y_LO read latched")        \
+    X(VMU, SUM_Z_LO, 0x034u, RO, 0, "Positional sum of the Z bank as stored, low word")            \
+    X(VMU, SUM_Z_HI, 0x038u, RO, 0, "High word of the sum the last SUM_Z_LO read latched")        \
     X(BEAM, ID, 0x000u, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                       \
     X(BEAM, MODE, 0x004u, RW, 0, "As RENDER_MODE bits 0 model, 6-7 memory, 8 account, 12 ray tracing, 13 gradient") \
     X(BEAM, RT_DELTA, 0x008u, RW, 0, "Ray tracing: surface threshold delta, float32 bits")         \
@@ -349,6 +363,20 @@ RV_ASSERT_NEXT_(RV_SCU_SHADE_SPECULAR, RV_SCU_SHADE_SHININESS);
 RV_ASSERT_NEXT_(RV_SCU_SHADE_SHININESS, RV_SCU_LIGHT_X);
 RV_ASSERT_NEXT_(RV_SCU_LIGHT_X, RV_SCU_LIGHT_Y);
 RV_ASSERT_NEXT_(RV_SCU_LIGHT_Y, RV_SCU_LIGHT_Z);
+/* Upload verification: the SCU's three bank sums are read in one burst per node, SUM_X_LO ..
+ * SUM_Z_HI; the driver reads STREAM_SUM_LO .. BANK_SUM_Z_HI. */
+RV_ASSERT_NEXT_(RV_VMU_SUM_X_LO, RV_VMU_SUM_X_HI);
+RV_ASSERT_NEXT_(RV_VMU_SUM_X_HI, RV_VMU_SUM_Y_LO);
+RV_ASSERT_NEXT_(RV_VMU_SUM_Y_LO, RV_VMU_SUM_Y_HI);
+RV_ASSERT_NEXT_(RV_VMU_SUM_Y_HI, RV_VMU_SUM_Z_LO);
+RV_ASSERT_NEXT_(RV_VMU_SUM_Z_LO, RV_VMU_SUM_Z_HI);
+RV_ASSERT_NEXT_(RV_SCU_STREAM_SUM_LO, RV_SCU_STREAM_SUM_HI);
+RV_ASSERT_NEXT_(RV_SCU_STREAM_SUM_HI, RV_SCU_BANK_SUM_X_LO);
+RV_ASSERT_NEXT_(RV_SCU_BANK_SUM_X_LO, RV_SCU_BANK_SUM_X_HI);
+RV_ASSERT_NEXT_(RV_SCU_BANK_SUM_X_HI, RV_SCU_BANK_SUM_Y_LO);
+RV_ASSERT_NEXT_(RV_SCU_BANK_SUM_Y_LO, RV_SCU_BANK_SUM_Y_HI);
+RV_ASSERT_NEXT_(RV_SCU_BANK_SUM_Y_HI, RV_SCU_BANK_SUM_Z_LO);
+RV_ASSERT_NEXT_(RV_SCU_BANK_SUM_Z_LO, RV_SCU_BANK_SUM_Z_HI);
 RV_ASSERT_NEXT_(RV_VCP_CTRL, RV_VCP_CYCLE_PS);
 /* Ray generator: RT_BOUNCES, RT_SKIP. */
 RV_ASSERT_NEXT_(RV_RAYGEN_RT_BOUNCES, RV_RAYGEN_RT_SKIP);
@@ -403,6 +431,8 @@ RV_ASSERT_NEXT_(RV_RAYGEN_SECTION_NY, RV_RAYGEN_SECTION_NZ);
 /* --- RV_SCU_CTRL values --- */
 #define RV_SCU_CTRL_RESET (1u << 0)      /* write 1: reset the machine (self-clearing) */
 #define RV_SCU_CTRL_IRQ_EN (1u << 1)     /* raise the host interrupt on DONE/ERROR */
+#define RV_SCU_CTRL_VERIFY (1u << 2)     /* UPLOAD_VOLUME also sums the stream and reads back
+                                            every bank's sum (docs/reliability.md, "Faults") */
 
 /* --- RV_SCU_STATUS values --- */
 #define RV_SCU_STATUS_BUSY (1u << 0)         /* a command is executing or queued */
@@ -619,6 +649,21 @@ RV_STATIC_ASSERT((1u << RV_VCP_LEVELS_MAX) == RV_MAX_NODES, "the VCP tree has a 
 #define RV_VMU_BANK_X_PRESENT (1u << 0)
 #define RV_VMU_BANK_Y_PRESENT (1u << 1)
 #define RV_VMU_BANK_Z_PRESENT (1u << 2)
+
+/* --- Upload verification (RV_SCU_CTRL_VERIFY; docs/reliability.md, "Faults") ---
+ * The positional sum of a volume: the sum over its voxels of value x (2 i + 1), modulo 2^64, with
+ * i = x + nx (y + ny z) the voxel's index in the host's order. The SCU sums the stream as it
+ * arrives (STREAM_SUM), every VMU node sums each bank it holds with each voxel's own index
+ * (SUM_X/Y/Z), and the SCU adds the nodes' sums per axis (BANK_SUM_X/Y/Z): each of the three
+ * copies sums to the same value. The weight is odd, so a flipped bit (a change of value by
+ * +-2^b, b < 16) changes the sum by an odd multiple of 2^b, never 0 modulo 2^64: every single
+ * flipped bit is detected, and so is a voxel written to another voxel's place. */
+static inline uint64_t rv_voxel_sum_term(uint64_t index, uint32_t value)
+{
+    return (uint64_t)value * (2u * index + 1u);
+}
+/* Reading back a bank takes one fast-page-mode cycle per voxel (RV_SCU_DRAM_PAGE_PS); the nodes
+ * read their banks at the same time. */
 
 /* --- RV_FB_CTRL values --- */
 #define RV_FB_CTRL_CONFIGURE (1u << 0) /* (re)allocate WIDTH x HEIGHT pixels */

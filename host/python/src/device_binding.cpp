@@ -62,17 +62,34 @@ public:
         if (m_vp == nullptr) throw py::value_error("the device is closed");
         return m_vp;
     }
-    // rv_open again on the same platform: the driver's reset of the device.
+    // rv_reset: the device and the handle's view of it as after open.
     void reset()
     {
-        rv_vp* platform = vp();
-        py::gil_scoped_release release;
-        rv_close(m_dev);
-        m_dev = nullptr;
-        const rv_status st = rv_open(&m_dev, rv_vp_hal(platform));
-        py::gil_scoped_acquire acquire;
+        rv_device* handle = dev();
+        rv_status st;
+        {
+            py::gil_scoped_release release;
+            st = rv_reset(handle);
+        }
         check_status(st, "reset");
     }
+    void set_upload_verify(bool on)
+    {
+        rv_device* handle = dev();
+        check_status(rv_set_upload_verify(handle, on ? 1 : 0), "upload verification");
+    }
+    // rv_vp_inject_fault, from the --inject form "NAME[@N]".
+    void inject_fault(const std::string& spec)
+    {
+        uint32_t fault = 0;
+        uint64_t n = 0;
+        char error[160] = "the platform refused it";
+        if (rv_vp_fault_parse(spec.c_str(), &fault, &n, error, sizeof error) != 0 ||
+            rv_vp_inject_fault(vp(), fault, n) != 0) {
+            throw py::value_error("inject_fault: " + std::string(error));
+        }
+    }
+    bool fault_fired() const { return rv_vp_fault_fired(vp()) == 1; }
     // Waits in slices of device time, Ctrl-C checked between them.
     void wait(uint32_t timeout_us)
     {
@@ -263,7 +280,18 @@ but early termination, which is an approximation (docs/design.md, "Simulation sp
         .def("close", &device::close, "Close the driver handle and release the platform.")
         .def("__enter__", [](device& d) -> device& { return d; })
         .def("__exit__", [](device& d, py::args) { d.close(); })
-        .def("reset", &device::reset, "Close and open the driver again: the device reset.")
+        .def("reset", &device::reset,
+             "Reset the device and the driver's view of it, as after opening (rv_reset): no "
+             "volume, LUT or view; the way back after a device error.")
+        .def("set_upload_verify", &device::set_upload_verify, py::arg("on"),
+             "Check every upload against the SCU's and the VMU banks' sums "
+             "(rv_set_upload_verify): RevolverError RV_ERR_UPLOAD_CORRUPT or "
+             "RV_ERR_BANK_CORRUPT when they differ.")
+        .def("inject_fault", &device::inject_fault, py::arg("spec"),
+             "Arm a fault of the virtual platform (rv_vp_inject_fault), as the CLI's --inject "
+             "takes it: 'bus-error', 'no-answer', 'lost-irq', 'bank-flip' or 'bad-burst', with "
+             "'@N' for its N-th occurrence (docs/reliability.md, \"Faults\").")
+        .def("fault_fired", &device::fault_fired, "Whether the armed fault has struck.")
         .def("upload_volume", &upload_volume, py::arg("voxels"), py::arg("spacing") = py::none(),
              R"doc(Upload a volume through the SCU (rv_upload_volume).
 

@@ -106,6 +106,34 @@ int rv_vp_trace_write(rv_vp *vp, const char *path);
  *  whether or not a trace is recording), as "unit=count" lines; the caller frees the string
  *  with free(). NULL on failure. */
 char *rv_vp_transaction_counts(rv_vp *vp);
+/** Faults the platform can be made to show (docs/reliability.md, "Faults"), as
+ *  rv_vp_inject_fault's `fault`; the status the driver returns for each is in parentheses. */
+typedef enum rv_vp_fault {
+    RV_VP_FAULT_NONE = 0,      /**< none: disarms */
+    RV_VP_FAULT_BUS_ERROR = 1, /**< the n-th host-bus transaction answered with an error and not
+                                    served (RV_ERR_BUS) */
+    RV_VP_FAULT_NO_ANSWER = 2, /**< the shading unit never reports the n-th frame done: the
+                                    driver's time-out (RV_ERR_TIMEOUT) */
+    RV_VP_FAULT_LOST_IRQ = 3,  /**< the n-th interrupt never reaches the host (RV_ERR_LOST_IRQ) */
+    RV_VP_FAULT_BANK_FLIP = 4, /**< in the n-th volume upload, a bit of a voxel flips in a VMU
+                                    bank once it is stored (RV_ERR_BANK_CORRUPT with upload
+                                    verification; undetected, a wrong image, without) */
+    RV_VP_FAULT_BAD_BURST = 5  /**< the n-th burst of volume data reaches the SCU with a bit
+                                    flipped (RV_ERR_UPLOAD_CORRUPT with verification) */
+} rv_vp_fault;
+
+/** Arm `fault` (an rv_vp_fault) to strike once, at the n-th occurrence of what it acts on from
+ *  now (n >= 1): the n-th host-bus transaction, frame, interrupt, upload or volume burst. One
+ *  fault is armed at a time; arming replaces the last, RV_VP_FAULT_NONE disarms. 0 on success,
+ *  -1 on a destroyed platform, an unknown fault or n == 0. */
+int rv_vp_inject_fault(rv_vp *vp, uint32_t fault, uint64_t n);
+/** 1 if the armed fault has struck, 0 if not (or none is armed), -1 on a destroyed platform. */
+int rv_vp_fault_fired(const rv_vp *vp);
+/** Parse "NAME" or "NAME@N" (bus-error, no-answer, lost-irq, bank-flip, bad-burst; N >= 1,
+ *  default 1) as --inject takes it. 0 on success; -1 with a message in error (if not NULL). */
+int rv_vp_fault_parse(const char *spec, uint32_t *fault, uint64_t *n, char *error,
+                      size_t error_size);
+
 /** Release the platform; NULL and a platform destroyed already are accepted. Every rv_vp_*
  *  call on a destroyed platform returns its failure value (NULL, -1 or 0) or does nothing. */
 void rv_vp_destroy(rv_vp *vp);
