@@ -28,7 +28,8 @@ target_link_libraries(revolver_frontend PUBLIC revolver_host revolver_driver rev
 add_executable(revolver revolver/main.cpp revolver/render_commands.cpp
     revolver/bench_commands.cpp revolver/paper_table_command.cpp revolver/reference_commands.cpp
     revolver/data_commands.cpp revolver/export_command.cpp revolver/vp_runner.cpp
-    revolver/vp_connection.cpp revolver/viewer_platform.cpp revolver/serve_command.cpp)
+    revolver/vp_connection.cpp revolver/viewer_platform.cpp revolver/viewer_api.cpp
+    revolver/serve_command.cpp)
 target_link_libraries(revolver PRIVATE revolver_frontend revolver_host revolver_driver revolver_vp
     revolver_plain revolver_reference revolver_warnings CLI11::CLI11 nlohmann_json::nlohmann_json
     glm::glm)

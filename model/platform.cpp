@@ -52,7 +52,8 @@ platform::platform(sc_core::sc_module_name name, const platform_config& config)
     host_bus.name_initiator(0, "host");
     attach(host_bus, 0, RV_HOST_SCU_REGS_BASE, RV_HOST_FRAME_BASE + RV_HOST_FRAME_SIZE, "scu",
            host_faults.in);
-    host_faults.out.bind(control.host_in);
+    connect(host_faults.out, control.host_in, "scu_host_in",
+            protocol_target{RV_HOST_FRAME_BASE + RV_HOST_FRAME_SIZE, true});
     control.irq.bind(irq_line); // the host interrupt
     host.irq.bind(irq_line);
     // The other fault points: the host's interrupt input, the frame-done wire, the banks.

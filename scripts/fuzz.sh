@@ -21,7 +21,7 @@ cmake --build "$build" --target fuzz_harnesses
 harnesses=("$@")
 if ((${#harnesses[@]} == 0)); then
     harnesses=(fuzz_nrrd fuzz_nifti fuzz_metaimage fuzz_raw fuzz_scene fuzz_exr fuzz_lut_import
-        fuzz_dicom fuzz_driver)
+        fuzz_dicom fuzz_driver fuzz_runner fuzz_viewer_api)
 fi
 run_one() {
     local h=$1 dict=tests/fuzz/dict/$1.dict
@@ -30,8 +30,8 @@ run_one() {
     [[ -f $dict ]] && args+=(-dict="$dict")
     [[ -n ${FUZZ_RUNS:-} ]] && args+=(-runs="$FUZZ_RUNS")
     local asan=detect_leaks=1
-    # The driver's harness runs SystemC: no LeakSanitizer on its coroutine stacks.
-    if [[ $h == fuzz_driver ]]; then
+    # The harnesses that run SystemC: no LeakSanitizer on its coroutine stacks.
+    if [[ $h == fuzz_driver || $h == fuzz_runner || $h == fuzz_viewer_api ]]; then
         asan=detect_leaks=0:detect_stack_use_after_return=0
         args+=(-detect_leaks=0)
     fi

@@ -25,6 +25,15 @@ rv_status rv_reg_write(rv_device *dev, uint32_t offset, uint32_t value)
  * of the device is RV_ERR_DEVICE, whatever its code (rv_device_error gives it): the driver's
  * own codes (RV_ERR_NO_VOLUME, RV_ERR_LUT_SIZE, ...) mean that the driver refused the call
  * before the device was asked, so the two never read alike (issue 14, defect 4). */
+/* Clears interrupt causes. A clear the bus refuses is remembered and made before the next
+ * command, so that the handle never takes a stale cause for the next command's. */
+static rv_status acknowledge(rv_device *dev, uint32_t causes)
+{
+    rv_status st = rv_reg_write(dev, RV_SCU_IRQ_STATUS, causes);
+    dev->unacked = st == RV_OK ? 0u : (dev->unacked | causes);
+    return st;
+}
+
 static rv_status take_device_error(rv_device *dev)
 {
     uint32_t code = 0;
@@ -33,7 +42,7 @@ static rv_status take_device_error(rv_device *dev)
         return st;
     }
     dev->device_error = code;
-    st = rv_reg_write(dev, RV_SCU_IRQ_STATUS, RV_SCU_IRQ_DONE | RV_SCU_IRQ_ERROR);
+    st = acknowledge(dev, RV_SCU_IRQ_DONE | RV_SCU_IRQ_ERROR);
     if (st != RV_OK) {
         return st;
     }
@@ -42,8 +51,12 @@ static rv_status take_device_error(rv_device *dev)
 
 rv_status rv_command(rv_device *dev, uint32_t command)
 {
+    rv_status st;
+    if (dev->unacked != 0 && (st = acknowledge(dev, dev->unacked)) != RV_OK) {
+        return st;
+    }
     uint32_t free_slots = 0;
-    rv_status st = rv_reg_read(dev, RV_SCU_CMD_FREE, &free_slots);
+    st = rv_reg_read(dev, RV_SCU_CMD_FREE, &free_slots);
     if (st != RV_OK) {
         return st;
     }
@@ -81,9 +94,11 @@ rv_status rv_stream(rv_device *dev, const void *data, size_t bytes)
 }
 
 /* No interrupt within the timeout: still running, or finished with its interrupt lost on the
- * way (the causes pending, the line never seen): the driver looks, as a polling driver would. */
-static rv_status after_timeout(rv_device *dev)
+ * way (the causes pending, the line never seen): the driver looks, as a polling driver would.
+ * *late: the interrupt came after all, just after the timeout (the wait goes on as usual). */
+static rv_status after_timeout(rv_device *dev, bool *late)
 {
+    *late = false;
     uint32_t irq = 0;
     rv_status st = rv_reg_read(dev, RV_SCU_IRQ_STATUS, &irq);
     if (st != RV_OK) {
@@ -93,10 +108,15 @@ static rv_status after_timeout(rv_device *dev)
     if (irq == 0) {
         return RV_ERR_TIMEOUT;
     }
-    if (irq & RV_SCU_IRQ_ERROR) {
-        (void)rv_reg_read(dev, RV_SCU_ERROR, &dev->device_error);
+    if (dev->hal.wait_irq(dev->hal.ctx, 0) == RV_HAL_OK) {
+        *late = true;
+        return RV_OK;
     }
-    st = rv_reg_write(dev, RV_SCU_IRQ_STATUS, irq); /* the line falls: the next edge is seen */
+    if ((irq & RV_SCU_IRQ_ERROR) &&
+        (st = rv_reg_read(dev, RV_SCU_ERROR, &dev->device_error)) != RV_OK) {
+        return st;
+    }
+    st = acknowledge(dev, irq); /* the line falls: the next edge is seen */
     return st != RV_OK ? st : RV_ERR_LOST_IRQ;
 }
 
@@ -104,7 +124,12 @@ rv_status rv_wait_done(rv_device *dev, uint32_t timeout_us)
 {
     int r = dev->hal.wait_irq(dev->hal.ctx, timeout_us);
     if (r == RV_HAL_TIMEOUT) {
-        return after_timeout(dev);
+        bool late = false;
+        rv_status st = after_timeout(dev, &late);
+        if (!late) {
+            return st;
+        }
+        r = RV_HAL_OK;
     }
     if (r != RV_HAL_OK) {
         return RV_ERR_BUS;
@@ -120,7 +145,7 @@ rv_status rv_wait_done(rv_device *dev, uint32_t timeout_us)
     if (!(irq & RV_SCU_IRQ_DONE)) {
         return RV_ERR_DEVICE; /* an interrupt with no cause: the device is not behaving */
     }
-    return rv_reg_write(dev, RV_SCU_IRQ_STATUS, RV_SCU_IRQ_DONE);
+    return acknowledge(dev, RV_SCU_IRQ_DONE);
 }
 
 /* The device as after power-up and this handle's view of it as after open: reset, mask
@@ -145,6 +170,7 @@ static rv_status reset_device(rv_device *dev)
     memset(&dev->frame_info, 0, sizeof(dev->frame_info));
     dev->device_error = RV_SCU_ERR_NONE;
     dev->verify = false;
+    dev->unacked = 0; /* the reset clears every cause */
     rv_status st = rv_reg_write(dev, RV_SCU_CTRL, RV_SCU_CTRL_RESET);
     if (st == RV_OK) {
         st = rv_reg_write(dev, RV_SCU_CTRL, 0);

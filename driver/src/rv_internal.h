@@ -33,6 +33,7 @@ struct rv_device {
     rv_frame_info frame_info;
     uint32_t device_error; /* RV_SCU_ERR_* of the last failed command */
     bool verify;           /* rv_set_upload_verify: uploads are checked */
+    uint32_t unacked;      /* interrupt causes whose clear the bus refused (rv_command clears) */
     rv_device *next_live;  /* rv_handles.c's list of open handles */
 };
 

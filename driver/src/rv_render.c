@@ -287,8 +287,8 @@ rv_status rv_wait(rv_device *dev, uint32_t timeout_us)
         return RV_ERR_NOT_STARTED;
     }
     rv_status st = rv_wait_done(dev, timeout_us);
-    if (st == RV_ERR_TIMEOUT) {
-        return st; /* still running: the caller may wait again */
+    if (st == RV_ERR_TIMEOUT || st == RV_ERR_BUS) {
+        return st; /* still running, or not known to be over: wait again, or rv_reset */
     }
     dev->render_running = false;
     if (st != RV_OK) {

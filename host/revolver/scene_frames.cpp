@@ -39,10 +39,6 @@ void apply_overrides(rv::host::scene& s, const scene_options& o)
     if (o.size != 0) s.view.width = s.view.height = o.size;
 }
 
-namespace {
-
-// What the scene's volume and image need together, against the memory budget, before the
-// platform allocates its banks and frame buffer (memory_budget.h).
 void check_scene_memory(const rv::host::scene& s, const std::array<uint32_t, 3>& dims,
                         unsigned voxel_bytes)
 {
@@ -57,8 +53,6 @@ void check_scene_memory(const rv::host::scene& s, const std::array<uint32_t, 3>&
                            rv::host::volume_memory(voxels, voxel_bytes, 0) +
                                rv::host::image_memory(s.view.width, s.view.height));
 }
-
-} // namespace
 
 uint64_t scene_memory(const loaded_scene& l)
 {
@@ -174,9 +168,10 @@ std::vector<float> render_frame(session& m, const loaded_scene& l, rv_frame_info
                           done / 1e6, done / expected);
             throw driver_error(RV_ERR_TIMEOUT, text + std::string(rv_status_str(RV_ERR_TIMEOUT)));
         }
-        // Past the expected time, longer slices: the limit is reached in a few dozen waits.
+        // Past the expected time, longer slices (half the time waited so far, at most 1 s): the
+        // limit is reached in a few dozen waits.
         if (done > expected) {
-            slice_us = static_cast<uint32_t>(std::clamp(done / 1e3 / 8, double(slice_us), 1e6));
+            slice_us = static_cast<uint32_t>(std::clamp(done / 1e3 / 2, double(slice_us), 1e6));
         }
         if (!wait.progress) continue;
         char detail[64];

@@ -5,6 +5,7 @@
 #ifndef RV_CLI_SCENE_FRAMES_H
 #define RV_CLI_SCENE_FRAMES_H
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -43,6 +44,11 @@ loaded_scene load(const scene_options& o);
 // The same for a scene whose volume is given (the Python package's numpy arrays): its LUT, the
 // volume's spacing unless the scene gives one, the camera placed.
 loaded_scene load_with_volume(rv::host::scene s, rv::host::volume v);
+
+// What the scene's volume and image need together, against the memory budget, before the
+// platform allocates its banks and frame buffer (memory_budget.h): budget_error if over it.
+void check_scene_memory(const rv::host::scene& s, const std::array<uint32_t, 3>& dims,
+                        unsigned voxel_bytes);
 
 // Upload, LUT, view and mode through the driver; returns the simulated upload and LUT times.
 void prepare(session& m, const loaded_scene& l, double& upload_ns, double& lut_ns);

@@ -3,7 +3,9 @@
 // elevation about the volume's centre, and framing the volume's bounding sphere. Done once the
 // volume is loaded, since a file's size and spacing are known only then.
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
+#include <cstdio>
 
 #include <glm/glm.hpp>
 
@@ -47,6 +49,29 @@ direction orbit(double azimuth_deg, double elevation_deg)
 void set3(float out[3], const glm::dvec3& v)
 {
     for (int i = 0; i < 3; ++i) out[i] = static_cast<float>(v[i]);
+}
+
+// What the placement computed must be a camera the driver takes (float32, finite): a huge
+// spacing (a file's, within float's range) or a tiny field of view can put the eye beyond it.
+// Refused here, naming the volume's extent, not after the upload as the driver's "view" error.
+void check_placed(const scene& s, const std::array<uint32_t, 3>& dims, const glm::dvec3& center,
+                  const glm::dvec3& eye)
+{
+    const auto in_float = [](double x) {
+        return std::isfinite(x) && std::fabs(x) <= static_cast<double>(FLT_MAX);
+    };
+    bool ok = in_float(s.view.view_height);
+    for (int i = 0; i < 3; ++i) ok = ok && in_float(center[i]) && in_float(eye[i]);
+    if (ok) return;
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "%s: camera: placed about the volume (%u x %u x %u voxels of spacing %g, %g, "
+                  "%g) the eye would be at (%g, %g, %g), beyond float's range (|x| <= 3.4e38); "
+                  "give the volume a smaller \"spacing\" or the camera a \"distance\"",
+                  s.name.c_str(), dims[0], dims[1], dims[2], static_cast<double>(s.spacing[0]),
+                  static_cast<double>(s.spacing[1]), static_cast<double>(s.spacing[2]), eye[0],
+                  eye[1], eye[2]);
+    throw scene_error(text);
 }
 
 } // namespace
@@ -99,6 +124,7 @@ void place_camera(scene& s, const std::array<uint32_t, 3>& dims)
         v.view_height = static_cast<float>(k_fit_margin * 2.0 * radius / std::min(1.0, aspect));
         s.view_height_given = true;
     }
+    check_placed(s, dims, center, center + distance * d.from_center);
     set3(v.center, center);
     set3(v.eye, center + distance * d.from_center);
     set3(v.up, d.up);

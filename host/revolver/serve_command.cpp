@@ -21,8 +21,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "image_writer.h"
 #include "rv_socket_address.h"
+#include "viewer_api.h"
 #include "viewer_platform.h"
 
 namespace rv::cli {
@@ -30,23 +30,6 @@ namespace rv::cli {
 using nlohmann::json;
 
 namespace {
-
-std::string base64(const std::vector<uint8_t>& bytes)
-{
-    static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    out.reserve((bytes.size() + 2) / 3 * 4);
-    for (size_t i = 0; i < bytes.size(); i += 3) {
-        const uint32_t n = (static_cast<uint32_t>(bytes[i]) << 16) |
-                           (i + 1 < bytes.size() ? static_cast<uint32_t>(bytes[i + 1]) << 8 : 0) |
-                           (i + 2 < bytes.size() ? bytes[i + 2] : 0);
-        out += digits[(n >> 18) & 63];
-        out += digits[(n >> 12) & 63];
-        out += i + 1 < bytes.size() ? digits[(n >> 6) & 63] : '=';
-        out += i + 2 < bytes.size() ? digits[n & 63] : '=';
-    }
-    return out;
-}
 
 // The page's files: next to an installed program (PREFIX/share/revolver/web), else the source
 // tree's (a build).
@@ -89,52 +72,10 @@ void reply(httplib::Response& res, int status, const json& body)
     res.set_content(body.dump(), "application/json");
 }
 
-// Runs `f` (the API's work) and answers its JSON, a bad request's message with 400, anything
-// else with 500: the server keeps serving either way.
-template <class F>
-void answer(httplib::Response& res, F f)
+void send(httplib::Response& res, const api_answer& a)
 {
-    try {
-        reply(res, 200, f());
-    } catch (const bad_request& e) {
-        reply(res, 400, {{"error", e.what()}});
-    } catch (const json::exception& e) {
-        reply(res, 400,
-              {{"error", std::string("the request is not the JSON expected: ") + e.what()}});
-    } catch (const std::exception& e) {
-        reply(res, 500, {{"error", e.what()}});
-    }
+    reply(res, a.status, a.body);
 }
-
-json parse_body(const httplib::Request& req)
-{
-    try {
-        return json::parse(req.body);
-    } catch (const json::exception& e) { // not JSON, or a number beyond a double
-        throw bad_request(std::string("the request is not JSON: ") + e.what());
-    }
-}
-
-// Which render of each client is the newest: an older one still waiting is superseded.
-class newest_requests {
-public:
-    void note(const std::string& client, uint64_t seq)
-    {
-        std::lock_guard<std::mutex> hold(m_lock);
-        if (m_newest.size() >= 4096 && m_newest.count(client) == 0) m_newest.clear(); // bounded
-        uint64_t& newest = m_newest[client];
-        newest = std::max(newest, seq);
-    }
-    bool superseded(const std::string& client, uint64_t seq)
-    {
-        std::lock_guard<std::mutex> hold(m_lock);
-        return seq < m_newest[client];
-    }
-
-private:
-    std::mutex m_lock;
-    std::map<std::string, uint64_t> m_newest;
-};
 
 } // namespace
 
@@ -155,8 +96,7 @@ int run_serve(const serve_options& opt)
     const std::map<std::string, asset> assets = read_assets();
     std::fprintf(stderr, "revolver serve: loading the scene and uploading its volume...\n");
     viewer_platform platform(opt.scene);
-    newest_requests newest;
-    std::mutex render_lock;
+    viewer_api api(platform);
 
     httplib::Server server;
     // Small answers at once: without it Nagle's algorithm and the browser's delayed ACKs add
@@ -194,72 +134,17 @@ int run_serve(const serve_options& opt)
                 json{{"error", "HTTP " + std::to_string(res.status) + ": " + req.path}}.dump(),
                 "application/json");
     });
-    server.Get("/api/scene", [&](const httplib::Request&, httplib::Response& res) {
-        answer(res, [&] { return platform.scene_document(); });
-    });
-    server.Get("/api/volume", [&](const httplib::Request&, httplib::Response& res) {
-        answer(res, [&] { return platform.volume_summary(); });
-    });
-    server.Get("/api/report", [&](const httplib::Request&, httplib::Response& res) {
-        answer(res, [&] { return platform.last_report(); });
-    });
+    server.Get("/api/scene",
+               [&](const httplib::Request&, httplib::Response& res) { send(res, api.scene()); });
+    server.Get("/api/volume",
+               [&](const httplib::Request&, httplib::Response& res) { send(res, api.volume()); });
+    server.Get("/api/report",
+               [&](const httplib::Request&, httplib::Response& res) { send(res, api.report()); });
     server.Post("/api/render", [&](const httplib::Request& req, httplib::Response& res) {
-        answer(res, [&]() -> json {
-            const auto received = std::chrono::steady_clock::now();
-            auto ms_since = [](std::chrono::steady_clock::time_point t) {
-                return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
-                                                                 t)
-                    .count();
-            };
-            const json request = parse_body(req);
-            const std::string client = request.value("client", std::string("anonymous"));
-            const uint64_t seq = request.value("seq", uint64_t{0});
-            newest.note(client, seq);
-            std::lock_guard<std::mutex> one_at_a_time(render_lock);
-            if (newest.superseded(client, seq)) return {{"superseded", true}, {"seq", seq}};
-            const std::string format = request.value("format", std::string("png"));
-            if (format != "png" && format != "jpeg")
-                throw bad_request("format: \"png\" or \"jpeg\", not \"" + format + "\"");
-            const bool jpeg = format == "jpeg";
-            const double waited_ms = ms_since(received);
-            const viewer_frame f = platform.render(request);
-            const double rendered_ms = ms_since(received);
-            json out = {{"seq", seq},
-                        {"superseded", false},
-                        {"width", f.width},
-                        {"height", f.height},
-                        {"camera", f.camera},
-                        {"report", f.report},
-                        {"lut_points", f.lut_points},
-                        {"image_type", jpeg ? "image/jpeg" : "image/png"},
-                        {"image", base64(jpeg ? rv::host::encode_jpeg(f.rgba, f.width, f.height, 85)
-                                              : rv::host::encode_png(f.rgba, f.width, f.height))}};
-            if (request.value("exr", false)) {
-                // OpenEXR writes files: through a temporary one.
-                const std::string tmp = (std::filesystem::temp_directory_path() /
-                                         ("revolver-serve-" + std::to_string(::getpid()) + ".exr"))
-                                            .string();
-                rv::host::write_exr(tmp, f.rgba, f.width, f.height, {{"revolver:mode", "volume"}});
-                std::ifstream in(tmp, std::ios::binary);
-                const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)),
-                                                 std::istreambuf_iterator<char>());
-                std::filesystem::remove(tmp);
-                out["exr"] = base64(bytes);
-            }
-            // Where the server's time went: waiting for the platform, the render (scene,
-            // driver calls, frame), and the answer (PNG, base64).
-            out["server_ms"] = {{"waited", waited_ms},
-                                {"rendered", rendered_ms - waited_ms},
-                                {"answered", ms_since(received) - rendered_ms}};
-            return out;
-        });
+        send(res, api.render(req.body));
     });
     server.Post("/api/reference", [&](const httplib::Request& req, httplib::Response& res) {
-        answer(res, [&] {
-            const json request = parse_body(req);
-            std::lock_guard<std::mutex> one_at_a_time(render_lock);
-            return platform.reference_error(request);
-        });
+        send(res, api.reference(req.body));
     });
 
     bound =

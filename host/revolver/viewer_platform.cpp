@@ -174,6 +174,11 @@ viewer_frame viewer_platform::render(const json& request)
         out.camera["view_height"] = v.view_height;
     s.view.width = std::max(1u, static_cast<uint32_t>(std::lround(v.width * scale)));
     s.view.height = std::max(1u, static_cast<uint32_t>(std::lround(v.height * scale)));
+    try { // the image within the memory budget before the frame buffer is allocated for it
+        check_scene_memory(s, m_base.v.dims, m_base.v.voxel_bytes);
+    } catch (const std::exception& e) {
+        throw bad_request(e.what());
+    }
 
     std::lock_guard<std::mutex> hold(m_lock);
     const auto wall_start = clock_type::now();

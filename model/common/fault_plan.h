@@ -53,14 +53,14 @@ public:
         return true;
     }
 
-    // bank_flip: node 0's bank configuration starts each upload. The upload that strikes picks
-    // the voxel: the volume's centre, (nx/2, ny/2, nz/2), in its X copy (node nx/2), whose most
+    // bank_flip: node 0's bank configuration starts each upload (the occurrences counted). The
+    // n-th upload picks the voxel: the volume's centre, (nx/2, ny/2, nz/2), in its X copy (node nx/2), whose most
     // significant bit flips when the SCU's write has stored it.
     void on_configure(unsigned node, const std::array<uint32_t, 3>& dims, unsigned voxel_bytes)
     {
         if (node != 0) return;
         m_flip.pending = false; // a target an upload that failed early left
-        if (!strike(fault_kind::bank_flip)) return;
+        if (m_kind != fault_kind::bank_flip || m_fired || ++m_seen != m_n) return;
         const uint64_t y = dims[1] / 2, z = dims[2] / 2;
         m_flip.pending = true;
         m_flip.node = dims[0] / 2;
@@ -75,6 +75,7 @@ public:
             return false;
         }
         m_flip.pending = false;
+        m_fired = true; // struck when the bit flips, not when its upload begins
         byte = m_flip.byte;
         return true;
     }

@@ -14,6 +14,13 @@
 
 #include "host_link/vp_instance.h"
 
+#if defined(__has_include)
+#if __has_include(<sanitizer/common_interface_defs.h>)
+#include <pthread.h>
+#include <sanitizer/common_interface_defs.h>
+#endif
+#endif
+
 namespace rv::vp_detail {
 
 // SystemC keeps one current kernel per process (sc_curr_simcontext), and sc_start,
@@ -35,6 +42,36 @@ namespace {
 using rv::vp_detail::is_live;
 using rv::vp_detail::systemc_lock;
 
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define RV_ADDRESS_SANITIZER 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define RV_ADDRESS_SANITIZER 1
+#endif
+
+// SystemC's coroutines switch stacks without telling AddressSanitizer, and back on the caller's
+// stack ASan may hold no bounds for it ("ignoring requested __asan_handle_no_return ... False
+// positive error reports may follow"): a C++ exception the caller throws later (the viewer's
+// bad request, a parser's error) is then reported as a stack use after scope. Telling ASan the
+// thread's own stack, as a switch onto it, restores the bounds. Nothing in other builds.
+void restore_sanitizer_stack()
+{
+#ifdef RV_ADDRESS_SANITIZER
+    pthread_attr_t attr;
+    if (pthread_getattr_np(pthread_self(), &attr) != 0) return;
+    void* bottom = nullptr;
+    size_t size = 0;
+    const int got = pthread_attr_getstack(&attr, &bottom, &size);
+    pthread_attr_destroy(&attr);
+    if (got != 0) return;
+    void* fake_stack = nullptr;
+    __sanitizer_start_switch_fiber(&fake_stack, bottom, size);
+    __sanitizer_finish_switch_fiber(fake_stack, nullptr, nullptr);
+#endif
+}
+
 class in_context {
 public:
     explicit in_context(const rv_vp* vp)
@@ -48,6 +85,7 @@ public:
     {
         sc_core::sc_curr_simcontext = m_current;
         sc_core::sc_default_global_context = m_default;
+        restore_sanitizer_stack();
     }
     in_context(const in_context&) = delete;
     in_context& operator=(const in_context&) = delete;

@@ -176,12 +176,57 @@ TEST_F(render, ATimeoutWithDonePendingIsALostInterrupt)
     f.wait_result = RV_HAL_TIMEOUT;
     f.regs[RV_SCU_IRQ_STATUS] = RV_SCU_IRQ_DONE;
     EXPECT_EQ(rv_wait(dev, 10), RV_ERR_LOST_IRQ);
-    EXPECT_EQ(take(),
-              (lines{wait_irq, R(RV_SCU_IRQ_STATUS), W(RV_SCU_IRQ_STATUS, RV_SCU_IRQ_DONE)}));
+    // The interrupt is looked for once more (a late one is not lost), then the cause cleared.
+    EXPECT_EQ(take(), (lines{wait_irq, R(RV_SCU_IRQ_STATUS), wait_irq,
+                             W(RV_SCU_IRQ_STATUS, RV_SCU_IRQ_DONE)}));
     rv_frame_info info{};
     EXPECT_EQ(rv_frame_info_get(dev, &info), RV_ERR_NO_FRAME);
     EXPECT_EQ(rv_set_view(dev, &v), RV_OK) << "the frame is over: not busy";
     EXPECT_STRNE(rv_status_str(RV_ERR_LOST_IRQ), "unknown status");
+}
+
+// A lost interrupt of a command that failed: its error code is read, as for any failure.
+TEST_F(render, ALostInterruptWithAnErrorPendingReadsTheErrorCode)
+{
+    const rv_view v = view();
+    ASSERT_EQ(rv_set_view(dev, &v), RV_OK);
+    ASSERT_EQ(rv_render_start(dev), RV_OK);
+    take();
+    f.wait_result = RV_HAL_TIMEOUT;
+    f.regs[RV_SCU_IRQ_STATUS] = RV_SCU_IRQ_ERROR;
+    f.regs[RV_SCU_ERROR] = RV_SCU_ERR_STRAY_DATA;
+    EXPECT_EQ(rv_wait(dev, 10), RV_ERR_LOST_IRQ);
+    EXPECT_EQ(take(), (lines{wait_irq, R(RV_SCU_IRQ_STATUS), wait_irq, R(RV_SCU_ERROR),
+                             W(RV_SCU_IRQ_STATUS, RV_SCU_IRQ_ERROR)}));
+    EXPECT_EQ(rv_device_error(dev), RV_SCU_ERR_STRAY_DATA);
+}
+
+// A clear of DONE the bus refuses: the frame counts as running (its figures are not taken),
+// the next wait finds the cause again and finishes it; a clear refused after a failed command
+// is made again before the next command, so that the next wait is not answered by the old cause.
+TEST_F(render, AClearTheBusRefusesIsMadeAgainAndNoStaleCauseIsTaken)
+{
+    const rv_view v = view();
+    ASSERT_EQ(rv_set_view(dev, &v), RV_OK);
+    ASSERT_EQ(rv_render_start(dev), RV_OK);
+    take();
+    f.fail_access = f.accesses + 1; // the clear after the IRQ_STATUS read
+    EXPECT_EQ(rv_wait(dev, 10), RV_ERR_BUS);
+    EXPECT_EQ(take(), done());
+    EXPECT_EQ(rv_set_view(dev, &v), RV_ERR_BUSY) << "not known to be over: still running";
+    EXPECT_EQ(rv_wait(dev, 10), RV_OK);
+    rv_frame_info info{};
+    EXPECT_EQ(rv_frame_info_get(dev, &info), RV_OK);
+    take();
+    // A refused command whose clear fails, then the next command: the clear comes first.
+    f.regs[RV_SCU_STATUS] = RV_SCU_STATUS_ERROR;
+    f.fail_access = f.accesses + 4; // R CMD_FREE, W CMD, R STATUS, R ERROR, then the clear
+    EXPECT_EQ(rv_render_start(dev), RV_ERR_BUS);
+    EXPECT_EQ(take(), cat({command(RV_SCU_CMD_RENDER), device_error()}));
+    f.regs[RV_SCU_STATUS] = 0;
+    EXPECT_EQ(rv_render_start(dev), RV_OK);
+    EXPECT_EQ(take(), cat({{W(RV_SCU_IRQ_STATUS, RV_SCU_IRQ_DONE | RV_SCU_IRQ_ERROR)},
+                           command(RV_SCU_CMD_RENDER)}));
 }
 
 // Plane i's six words at RV_SCU_CUT_PX(i) .. RV_SCU_CUT_NZ(i), point then normal, then the count;

@@ -227,6 +227,57 @@ TEST(Faults, VerificationMovesNoPixelAndCostsTheUploadTheReadBack)
     EXPECT_EQ(rv_set_upload_verify(nullptr, 1), RV_ERR_NULL);
 }
 
+// A reset the bus cuts short fails and may be made again; a lost interrupt of a command that
+// failed gives the device's code too.
+TEST(Faults, AResetABusErrorCutsShortIsMadeAgainAndALostErrorKeepsItsCode)
+{
+    const rv_vp_config c = machine();
+    vp_device d(&c);
+    load_scene(d.dev(), the_scene());
+    arm(d, RV_VP_FAULT_BUS_ERROR, 2);
+    EXPECT_EQ(rv_reset(d.dev()), RV_ERR_BUS);
+    EXPECT_EQ(rv_vp_fault_fired(d.vp()), 1);
+    EXPECT_EQ(rv_render_start(d.dev()), RV_ERR_NO_VOLUME) << "a cut-short reset forgot it all";
+    expect_recovery(d); // the second reset
+    // Stray stream data while the frame runs makes the SCU fail (and end the frame): ERROR,
+    // whose interrupt is lost; the wait finds the cause and the device's code is read.
+    load_scene(d.dev(), the_scene());
+    check(rv_render_start(d.dev()), "start");
+    arm(d, RV_VP_FAULT_LOST_IRQ);
+    const rv_hal* hal = rv_vp_hal(d.vp());
+    const uint8_t junk[8] = {1};
+    EXPECT_NE(hal->write_block(hal->ctx, RV_HOST_STREAM_BASE, junk, sizeof junk), RV_HAL_OK);
+    EXPECT_EQ(rv_wait(d.dev(), 1000000), RV_ERR_LOST_IRQ);
+    EXPECT_EQ(rv_vp_fault_fired(d.vp()), 1);
+    EXPECT_EQ(rv_device_error(d.dev()), RV_SCU_ERR_STRAY_DATA);
+    expect_recovery(d);
+}
+
+// 16-bit voxels: verification passes a good upload (every copy's sum with 2-byte values and
+// their indices) and catches both corruptions, whichever byte of a voxel they hit.
+TEST(Faults, VerificationOfSixteenBitVolumes)
+{
+    scene s = the_scene();
+    s.desc.format = RV_VOXEL_U16;
+    s.voxels = smooth_volume(s.desc.nx, s.desc.ny, s.desc.nz, 2);
+    const struct {
+        rv_vp_fault fault;
+        uint64_t n;
+        rv_status expected;
+    } cases[] = {{RV_VP_FAULT_NONE, 1, RV_OK},
+                 {RV_VP_FAULT_BANK_FLIP, 1, RV_ERR_BANK_CORRUPT},
+                 {RV_VP_FAULT_BAD_BURST, 1, RV_ERR_UPLOAD_CORRUPT},
+                 {RV_VP_FAULT_BAD_BURST, 2, RV_ERR_UPLOAD_CORRUPT}};
+    for (const auto& c : cases) {
+        SCOPED_TRACE(c.fault);
+        const rv_vp_config config = machine();
+        vp_device d(&config);
+        check(rv_set_upload_verify(d.dev(), 1), "verify");
+        arm(d, c.fault, c.n);
+        EXPECT_EQ(rv_upload_volume(d.dev(), &s.desc, s.voxels.data(), s.voxels.size()), c.expected);
+    }
+}
+
 TEST(Faults, TheInjectionApiRefusesWhatItCannotArm)
 {
     const rv_vp_config c = machine();

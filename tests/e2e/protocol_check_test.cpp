@@ -93,16 +93,16 @@ TEST(ProtocolCheck, ACheckerSitsInEveryBindingAndEachCarriesTraffic)
     const rv_vp_config c = small_machine();
     vp_device d(&c);
     const auto& checkers = d.machine().protocol_checkers();
-    // Host bus: host -> bus, bus -> SCU. Internal bus: SCU and debug port -> bus, bus -> the
-    // ray generator, every node, the beam, LUT, VCP tree, shading unit, frame buffer. Links:
-    // both sides of each of the five.
-    EXPECT_EQ(checkers.size(), 2u + 2u + (k_side + 6u) + 10u);
+    // Host bus: host -> bus, bus -> fault injector, fault injector -> SCU. Internal bus: SCU
+    // and debug port -> bus, bus -> the ray generator, every node, the beam, LUT, VCP tree,
+    // shading unit, frame buffer. Links: both sides of each of the five.
+    EXPECT_EQ(checkers.size(), 3u + 2u + (k_side + 6u) + 10u);
     std::set<std::string> names;
     for (const auto& ch : checkers) names.insert(ch->basename());
     EXPECT_EQ(names.size(), checkers.size()) << "one binding each";
-    for (const char* n :
-         {"check_host_out", "check_scu", "check_scu_bus_out", "check_debug_port", "check_vmu0",
-          "check_vmu15", "check_raygen_out", "check_frame_pixels_in"}) {
+    for (const char* n : {"check_host_out", "check_scu", "check_scu_host_in", "check_scu_bus_out",
+                          "check_debug_port", "check_vmu0", "check_vmu15", "check_raygen_out",
+                          "check_frame_pixels_in"}) {
         EXPECT_EQ(names.count(n), 1u) << n;
     }
     render(d);

@@ -63,6 +63,21 @@ rv_add_fuzzer(fuzz_lut_import SOURCES fuzz_lut_import.cpp)
 # The driver against the virtual platform (16 nodes, built once per process).
 rv_add_fuzzer(fuzz_driver SYSTEMC SOURCES fuzz_driver.cpp)
 target_link_libraries(fuzz_driver PRIVATE revolver_vp)
+# The standalone runner's protocol: its connection code (host/revolver/vp_connection.cpp) on a
+# socket pair against the platform.
+rv_add_fuzzer(fuzz_runner SYSTEMC SOURCES fuzz_runner.cpp
+    ${PROJECT_SOURCE_DIR}/host/revolver/vp_connection.cpp)
+target_link_libraries(fuzz_runner PRIVATE revolver_vp)
+target_include_directories(fuzz_runner PRIVATE ${PROJECT_SOURCE_DIR}/host/revolver
+    ${PROJECT_SOURCE_DIR}/driver/src)
+target_compile_options(fuzz_runner PRIVATE -fsanitize=fuzzer-no-link)
+# The viewer's JSON API: its own code (viewer_api.cpp, viewer_platform.cpp) without HTTP.
+rv_add_fuzzer(fuzz_viewer_api SYSTEMC SOURCES fuzz_viewer_api.cpp
+    ${PROJECT_SOURCE_DIR}/host/revolver/viewer_api.cpp
+    ${PROJECT_SOURCE_DIR}/host/revolver/viewer_platform.cpp)
+target_link_libraries(fuzz_viewer_api PRIVATE revolver_frontend)
+target_include_directories(fuzz_viewer_api PRIVATE ${PROJECT_SOURCE_DIR}/host/revolver)
+target_compile_options(fuzz_viewer_api PRIVATE -fsanitize=fuzzer-no-link)
 # GDCM 3.0.21 (Debian) aborts on assertions of its own for some malformed files that the checks
 # of dicom_checks.cpp do not catch yet (docs/reliability.md, "Open"): its corpus, every input
 # that is fixed, runs in CI; fuzzing it for new inputs is scripts/fuzz.sh's.

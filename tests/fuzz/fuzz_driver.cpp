@@ -16,13 +16,11 @@
 #include <limits>
 #include <vector>
 
-#include "revolver/revolver.h"
-#include "revolver/revolver_regs.h"
-#include "revolver/revolver_vp.h"
+#include "fuzz_platform.h"
 
 namespace {
 
-constexpr uint32_t k_nodes = 16;
+using rv::fuzz::k_nodes;
 constexpr unsigned k_max_ops = 48;
 constexpr unsigned k_check_every = 16;
 
@@ -100,78 +98,8 @@ void expect_status(rv_status st, const char* call)
     std::abort();
 }
 
-struct harness {
-    rv_vp* vp = nullptr;
-    const rv_hal* hal = nullptr;
-    std::vector<uint8_t> voxels; // 20^3 16-bit voxels: every upload takes a prefix
-    std::vector<rv_lut_entry> lut8, lut16;
-    rv_view view = RV_VIEW_INIT;
-    std::vector<float> golden;
+struct harness : rv::fuzz::known_platform {
     uint64_t inputs = 0;
-
-    harness()
-    {
-        setenv("REVOLVER_PROTOCOL_CHECK", "1", 0);
-        setenv("SC_COPYRIGHT_MESSAGE", "DISABLE", 1);
-        rv_vp_config c;
-        rv_vp_config_default(&c);
-        c.nodes = k_nodes;
-        c.threads = 1;
-        char error[256] = "";
-        vp = rv_vp_create(&c, error, sizeof error);
-        if (vp == nullptr) {
-            std::fprintf(stderr, "fuzz: rv_vp_create: %s\n", error);
-            std::abort();
-        }
-        hal = rv_vp_hal(vp);
-        voxels.resize(20 * 20 * 20 * 2);
-        for (size_t i = 0; i < voxels.size(); ++i)
-            voxels[i] = static_cast<uint8_t>(i * 37 + i / 400);
-        lut8.resize(RV_LUT_ENTRIES_8BIT);
-        for (size_t i = 0; i < lut8.size(); ++i) {
-            const float f = static_cast<float>(i) / 255.0f;
-            lut8[i] = rv_lut_entry{f, 1.0f - f, 0.5f, 0.2f * f, 1.0f + f};
-        }
-        lut16.assign(RV_LUT_ENTRIES_16BIT, rv_lut_entry{0.3f, 0.6f, 0.9f, 0.01f, 1.2f});
-        const float eye[3] = {30, -14, 26}, centre[3] = {8, 8, 8}, up[3] = {0, 0, 1};
-        for (int i = 0; i < 3; ++i) {
-            view.eye[i] = eye[i];
-            view.center[i] = centre[i];
-            view.up[i] = up[i];
-        }
-        view.width = view.height = 12;
-        golden = known_frame();
-        if (golden.empty()) {
-            std::fprintf(stderr, "fuzz: the known scene does not render on a fresh device\n");
-            std::abort();
-        }
-    }
-
-    // The known scene on a freshly opened device; empty if any call fails.
-    std::vector<float> known_frame()
-    {
-        rv_device* dev = nullptr;
-        if (rv_open(&dev, hal) != RV_OK) return {};
-        std::vector<float> frame = known_frame_on(dev);
-        rv_close(dev);
-        return frame;
-    }
-
-    // The known scene through an open handle; empty if any call fails.
-    std::vector<float> known_frame_on(rv_device* dev)
-    {
-        const rv_volume_desc desc{k_nodes, k_nodes, k_nodes, RV_VOXEL_U8};
-        const rv_mode mode = RV_MODE_INIT;
-        std::vector<float> frame(4 * view.width * view.height);
-        const bool ok =
-            rv_upload_volume(dev, &desc, voxels.data(), k_nodes * k_nodes * k_nodes) == RV_OK &&
-            rv_load_lut(dev, lut8.data(), lut8.size()) == RV_OK &&
-            rv_set_view(dev, &view) == RV_OK && rv_set_mode(dev, &mode) == RV_OK &&
-            rv_render_start(dev) == RV_OK && rv_wait(dev, 1000000) == RV_OK &&
-            rv_read_frame(dev, frame.data(), frame.size()) == RV_OK;
-        if (!ok) frame.clear();
-        return frame;
-    }
 
     void run(program& p, rv_device*& dev);
     void run_recovery_op(program& p, unsigned op, rv_device* dev);
@@ -341,7 +269,13 @@ void harness::run(program& p, rv_device*& dev)
                 expect_status(rv_wait(dev, 1), "rv_wait on a closed handle");
             }
             dev = nullptr;
-            expect_status(rv_open(&dev, hal), "rv_open");
+            rv_status st = rv_open(&dev, hal);
+            expect_status(st, "rv_open");
+            if (st == RV_ERR_BUS && rv_vp_fault_fired(vp) == 1) {
+                // An armed bus error struck the open itself: without it the open succeeds.
+                (void)rv_vp_inject_fault(vp, RV_VP_FAULT_NONE, 1);
+                st = rv_open(&dev, hal);
+            }
             if (dev == nullptr) {
                 std::fprintf(stderr, "fuzz: rv_open failed on the platform\n");
                 std::abort();
@@ -374,20 +308,7 @@ harness& the_harness()
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
     harness& h = the_harness();
-    // The platform lives on from input to input, so a finding may need the inputs before it:
-    // RV_FUZZ_RECORD=DIR keeps every input, numbered, and running the harness on them in order
-    // replays the run (docs/reliability.md).
-    if (const char* dir = std::getenv("RV_FUZZ_RECORD")) {
-        static unsigned n = 0;
-        char name[4096];
-        std::snprintf(name, sizeof name, "%s/%08u", dir, n++);
-        FILE* f = std::fopen(name, "wb");
-        if (f == nullptr || (size > 0 && std::fwrite(data, 1, size, f) != size) ||
-            std::fclose(f) != 0) {
-            std::perror("fuzz: RV_FUZZ_RECORD");
-            std::abort();
-        }
-    }
+    rv::fuzz::record_input(data, size); // RV_FUZZ_RECORD=DIR (docs/reliability.md)
     rv_device* dev = nullptr;
     if (rv_open(&dev, h.hal) != RV_OK || dev == nullptr) {
         std::fprintf(stderr, "fuzz: rv_open failed at the start of an input\n");
@@ -395,19 +316,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     }
     program p(data, size);
     h.run(p, dev);
-    (void)rv_vp_inject_fault(h.vp, RV_VP_FAULT_NONE,
-                             1); // a fault left armed strikes no later input
+    // A fault left armed strikes no later input.
+    (void)rv_vp_inject_fault(h.vp, RV_VP_FAULT_NONE, 1);
     if (h.inputs++ % k_check_every == 0) {
         const rv_status reset = rv_reset(dev);
         const std::vector<float> again =
             reset == RV_OK ? h.known_frame_on(dev) : std::vector<float>{};
         rv_close(dev);
-        if (again.size() != h.golden.size() ||
-            std::memcmp(again.data(), h.golden.data(), again.size() * sizeof(float)) != 0) {
-            std::fprintf(stderr, "fuzz: after a reset the known scene renders %s\n",
-                         again.empty() ? "not at all" : "another image");
-            std::abort();
-        }
+        h.expect_golden(again, "after rv_reset");
         return 0;
     }
     rv_close(dev);

@@ -124,18 +124,92 @@ driver = {
     + bytes([0, 16, 0, 17, 5]),
     "reset-midway": upload8 + bytes([18, 0]) + frame,
     "nulls": bytes([0x80, 0, 0x81, 0, 0x82, 0, 0x83, 0, 0x8B, 0, 0x8C, 0]),
-    # Opcodes 240..243: rv_reset, upload verification, a fault armed (kind, n), disarm.
-    "fault-bank-flip-verified": bytes([241, 0, 1, 242, 0, 4, 1]) + upload8 + bytes([240, 0])
+    # Opcodes 240..243: rv_reset, upload verification, a fault armed (kind, n), disarm; each
+    # opcode has bit 0x80, so a selector byte follows (16 and above: not NULL).
+    "fault-bank-flip-verified": bytes([241, 16, 1, 242, 16, 4, 1]) + upload8
+    + bytes([240, 16, 241, 16, 1]) + upload8 + bytes([1, 0, 0, 2, 0, 3, 0]) + frame,
+    "fault-bad-burst-verified": bytes([241, 16, 1, 242, 16, 5, 1]) + upload8 + bytes([243, 16])
     + upload8 + bytes([1, 0, 0, 2, 0, 3, 0]) + frame,
-    "fault-bad-burst-verified": bytes([241, 0, 1, 242, 0, 5, 1]) + upload8 + bytes([243, 0])
-    + upload8 + bytes([1, 0, 0, 2, 0, 3, 0]) + frame,
-    "fault-lost-irq-frame": upload8 + bytes([1, 0, 0, 2, 0, 3, 0, 242, 0, 3, 1]) + frame
-    + bytes([240, 0]),
-    "fault-no-answer": upload8 + bytes([1, 0, 0, 2, 0, 3, 0, 242, 0, 2, 1]) + frame + frame,
-    "fault-bus-error": bytes([242, 0, 1, 7]) + upload8 + bytes([1, 0, 0, 240, 0]) + upload8,
+    "fault-lost-irq-frame": upload8 + bytes([1, 0, 0, 2, 0, 3, 0, 242, 16, 3, 1]) + frame
+    + bytes([240, 16]),
+    "fault-no-answer": upload8 + bytes([1, 0, 0, 2, 0, 3, 0, 242, 16, 2, 1]) + frame + frame
+    + bytes([240, 16]),
+    "fault-bus-error": bytes([242, 16, 1, 7]) + upload8 + bytes([1, 0, 0, 240, 16]) + upload8,
+    "fault-bus-error-on-reopen": bytes([242, 16, 1, 2, 18, 64]) + upload8,
 }
 for name, program in driver.items():
     put("fuzz_driver", name, program)
+
+# Runner sessions (fuzz_runner.cpp): the bytes one client sends, messages of
+# revolver_vp_protocol.h (op, address, value, length; little-endian) and their payloads.
+def msg(op, address=0, value=0, length=0, payload=b""):
+    return struct.pack("<4I", op, address, value, length) + payload
+
+
+HELLO, READ32, WRITE32, WRITE_BLOCK, READ_BLOCK, WAIT_IRQ = 1, 2, 3, 4, 5, 6
+STREAM, FRAME = 0x00100000, 0x10000000
+hello = msg(HELLO, value=1)
+upload4 = b"".join(msg(WRITE32, a, v) for a, v in ((0x30, 4), (0x34, 4), (0x38, 4), (0x3C, 0)))
+upload4 += msg(WRITE32, 0x18, 1) + msg(WRITE_BLOCK, STREAM, length=64, payload=voxels(64))
+upload4 += msg(WAIT_IRQ, value=100000) + msg(READ32, 0x10) + msg(WRITE32, 0x10, 3)
+lut = b"".join(struct.pack("<5f", i / 255, 0.5, 1 - i / 255, i / 255 * 0.3, 1.0) for i in range(256))
+load_lut = msg(WRITE32, 0x40, 256) + msg(WRITE32, 0x18, 2)
+load_lut += msg(WRITE_BLOCK, STREAM, length=len(lut), payload=lut) + msg(WAIT_IRQ, value=100000)
+runner = {
+    "hello-id": hello + msg(READ32, 0x0) + msg(READ32, 0x4),
+    "hello-other-version": msg(HELLO, value=2) + msg(READ32, 0x0),
+    "no-hello": msg(READ32, 0x0),
+    "registers": hello + msg(WRITE32, 0x8, 1) + msg(WRITE32, 0x8, 2) + msg(READ32, 0xC)
+    + msg(READ32, 0x20) + msg(READ32, 0x1C),
+    "upload-and-lut": hello + upload4 + load_lut + msg(READ32, 0xC),
+    "frame-window-read": hello + msg(READ_BLOCK, FRAME, length=64),
+    "length-on-read32": hello + msg(READ32, 0x0, length=4),
+    "unknown-op-with-payload": hello + msg(9, 0, 0, 8, b"\1" * 8) + msg(READ32, 0x0),
+    "address-outside-windows": hello + msg(READ_BLOCK, 0x08000000, length=16) + msg(READ32, 0x0),
+    "stray-stream-data": hello + msg(WRITE_BLOCK, STREAM, length=8, payload=b"\7" * 8),
+    "truncated-header": hello + msg(READ32, 0x0)[:9],
+    "truncated-payload": hello + msg(WRITE_BLOCK, STREAM, length=64, payload=b"\0" * 10),
+}
+for name, session in runner.items():
+    put("fuzz_runner", name, session)
+
+# Viewer API requests (fuzz_viewer_api.cpp): byte 0 picks the endpoint (0 render, 1 reference,
+# 2 scene, 3 volume, 4 report), the rest is the body; the scene is the harness's own.
+viewer_scene = {
+    "volume": {"phantom": "shepp-logan", "dims": [16, 12, 10]},
+    "model": "continuous",
+    "lut": {"points": [[0, 0, 0, 0, 0], [255, 1, 0.9, 0.8, 0.3]]},
+    "camera": {"eye": [40, -20, 30], "center": [8, 6, 5], "up": [0, 0, 1],
+               "fov_deg": 30, "width": 16, "height": 16},
+}
+
+
+def api(endpoint, body=None):
+    return bytes([endpoint]) + (b"" if body is None else
+                                body if isinstance(body, bytes) else json.dumps(body).encode())
+
+
+big = json.loads(json.dumps(viewer_scene))
+big["camera"]["width"] = big["camera"]["height"] = 8192
+other = json.loads(json.dumps(viewer_scene))
+other["volume"]["dims"] = [8, 8, 8]
+viewer = {
+    "render": api(0, {"scene": viewer_scene, "scale": 0.5, "client": "a", "seq": 1}),
+    "render-jpeg-exr": api(0, {"scene": viewer_scene, "scale": 0.25, "format": "jpeg",
+                               "exr": True}),
+    "render-bad-scale": api(0, {"scene": viewer_scene, "scale": 2}),
+    "render-bad-format": api(0, {"scene": viewer_scene, "format": "gif"}),
+    "render-not-json": api(0, b"{not json"),
+    "render-other-volume": api(0, {"scene": other}),
+    "render-image-over-budget": api(0, {"scene": big}),
+    "render-superseded": api(0, {"scene": viewer_scene, "client": "a", "seq": 0}),
+    "reference": api(1, {"scene": viewer_scene, "scale": 0.25}),
+    "scene": api(2),
+    "volume": api(3),
+    "report": api(4),
+}
+for name, request in viewer.items():
+    put("fuzz_viewer_api", name, request)
 
 # Transfer functions: byte 0 even ParaView JSON, odd 3D Slicer .vp.
 tfs = os.path.join(root, "..", "data", "transfer_functions")

@@ -164,4 +164,44 @@ TEST(CameraPlacement, ConflictsAreNamed)
     fails(c, "needs \"view\" or \"azimuth\"");
 }
 
+// A spacing within float's range can still put a placed eye beyond it (issue 18, item 5): the
+// placement refuses it, naming the volume and what to change, before anything is uploaded (the
+// driver's own refusal, after the upload, named neither). Every kind of placement, both
+// projections; within range the same volume places a finite camera.
+TEST(CameraPlacement, AnEyeThePlacementWouldPutBeyondFloatIsRefused)
+{
+    const std::vector<json> cameras = {
+        {{"fit", true}, {"eye", {0, -1, 0}}, {"center", {0, 0, 0}}, {"up", {0, 0, 1}}},
+        {{"view", "left"}},
+        {{"azimuth", 30}, {"elevation", 10}},
+        {{"view", "superior"}, {"projection", "parallel"}, {"view_height", 1}},
+    };
+    for (const json& placement : cameras) {
+        SCOPED_TRACE(placement.dump());
+        json camera = placement;
+        camera["fov_deg"] = 30;
+        camera["width"] = camera["height"] = 16;
+        json d = with_camera(camera);
+        d["volume"]["spacing"] = {1.0, 3e38, 1.0};
+        scene s = parse_scene(d, ".", "s.json");
+        try {
+            place_camera(s, {64, 32, 16});
+            ADD_FAILURE() << "placed an eye at " << s.view.eye[0] << ", " << s.view.eye[1];
+        } catch (const scene_error& e) {
+            const std::string m = e.what();
+            EXPECT_NE(m.find("camera: placed about the volume (64 x 32 x 16 voxels of spacing 1, "
+                             "3e+38, 1)"),
+                      std::string::npos)
+                << m;
+            EXPECT_NE(m.find("beyond float's range"), std::string::npos) << m;
+        }
+        d["volume"]["spacing"] = {1.0, 1e30, 1.0};
+        scene ok = parse_scene(d, ".", "s.json");
+        place_camera(ok, {64, 32, 16});
+        for (int i = 0; i < 3; ++i) {
+            EXPECT_TRUE(std::isfinite(ok.view.eye[i]) && std::isfinite(ok.view.center[i]));
+        }
+    }
+}
+
 } // namespace
