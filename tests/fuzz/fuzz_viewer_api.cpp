@@ -59,7 +59,13 @@ struct harness {
         // Built once and kept for the process (its platform's SystemC kernel lives as long).
         platform = new rv::cli::viewer_platform(o);
         api = new rv::cli::viewer_api(*platform);
-        known_request = json{{"scene", json::parse(k_scene)}, {"scale", 0.5}}.dump();
+        // The largest sequence number: no request of the fuzzer's supersedes it.
+        known_request = json{
+            {"scene", json::parse(k_scene)},
+            {"scale", 0.5},
+            {"client", "known"},
+            {"seq",
+             UINT64_MAX}}.dump();
         known_image = render_known();
     }
 
