@@ -4,7 +4,8 @@
 // the normal of the Image Orientation (Patient), the slice spacing from those positions (not from
 // Slice Thickness, which is the beam's width, nor from the file names), the stored values kept
 // with the Rescale Slope and Intercept as the data's units (Hounsfield for CT). GDCM decodes the
-// compressed transfer syntaxes it has codecs for; any other is refused by name.
+// compressed transfer syntaxes it has codecs for; any other is refused by name. This is the reading
+// itself; volume_dicom_child.cpp runs it in a child process (GDCM may abort on a malformed file).
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -21,6 +22,7 @@
 
 #include "dicom_checks.h"
 #include "dicom_fields.h"
+#include "volume_dicom_reader.h"
 #include "volume_file_support.h"
 
 namespace rv::host {
@@ -55,8 +57,9 @@ double dot(const vec3& a, const vec3& b)
 
 // The header of a file, or false if it is not a DICOM image of a series (another file, a
 // DICOMDIR, a report).
-bool read_header(const fs::path& file, slice_header& h)
+bool read_header(const fs::path& file, slice_header& h, const detail::file_notice& reading)
 {
+    reading(file.filename().string());
     // Every length checked first: GDCM would allocate what a corrupt one claims. A file that
     // cannot be read (no permission, not a regular file, over 2 GiB) is not a slice, as before.
     try {
@@ -215,7 +218,8 @@ struct slice_pixels {
     double slope = 1.0, intercept = 0.0;
 };
 
-slice_pixels read_pixels(const std::string& folder, const slice_header& h)
+slice_pixels read_pixels(const std::string& folder, const slice_header& h,
+                         const detail::file_notice& reading)
 {
     if (h.samples > 1)
         throw volume_error(folder + ": " + h.name + " has " + std::to_string(h.samples) +
@@ -223,6 +227,7 @@ slice_pixels read_pixels(const std::string& folder, const slice_header& h)
     const std::string problem =
         detail::pixel_module_problem(h.bits_allocated, h.bits_stored, h.high_bit, h.representation);
     if (!problem.empty()) throw volume_error(folder + ": " + h.name + ": " + problem);
+    reading(h.name);
     gdcm::ImageReader reader;
     reader.SetFileName(h.path.c_str());
     if (!reader.Read()) throw volume_error(folder + ": " + h.name + ": GDCM cannot read its image");
@@ -285,7 +290,8 @@ double value_at(const slice_pixels& p, size_t i)
 
 } // namespace
 
-volume load_dicom_series(const std::string& folder, const volume_load_options& options)
+volume detail::read_dicom_series_here(const std::string& folder, const volume_load_options& options,
+                                      const file_notice& reading)
 {
     gdcm::Trace::WarningOff(); // GDCM's own chatter: the errors below name what went wrong
     gdcm::Trace::ErrorOff();
@@ -308,7 +314,7 @@ volume load_dicom_series(const std::string& folder, const volume_load_options& o
     std::map<std::string, std::vector<slice_header>> series;
     for (const fs::path& f : files) {
         slice_header h;
-        if (read_header(f, h)) series[h.series].push_back(h);
+        if (read_header(f, h, reading)) series[h.series].push_back(h);
     }
     if (series.empty())
         throw volume_error(folder + ": a folder is read as a DICOM series, and none of its " +
@@ -334,7 +340,7 @@ volume load_dicom_series(const std::string& folder, const volume_load_options& o
     pixels.reserve(slices.size());
     bool one_rescale = true, machine_type = true;
     for (const slice_header& h : slices) {
-        pixels.push_back(read_pixels(folder, h));
+        pixels.push_back(read_pixels(folder, h, reading));
         const slice_pixels& p = pixels.back();
         one_rescale = one_rescale && p.slope == pixels.front().slope &&
                       p.intercept == pixels.front().intercept;

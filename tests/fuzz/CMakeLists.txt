@@ -10,7 +10,7 @@ target_compile_options(revolver_driver PRIVATE -fsanitize=fuzzer-no-link)
 add_custom_target(fuzz_harnesses)
 
 function(rv_add_fuzzer name)
-    cmake_parse_arguments(F "NO_SHORT;SYSTEMC" "FORMAT" "SOURCES" ${ARGN})
+    cmake_parse_arguments(F "SYSTEMC" "FORMAT" "SOURCES" ${ARGN})
     # A harness that runs the platform: LeakSanitizer and stack-use-after-return do not work
     # on SystemC's coroutine stacks (docs/design.md, "Build facts").
     set(asan "ASAN_OPTIONS=detect_leaks=1")
@@ -39,9 +39,6 @@ function(rv_add_fuzzer name)
     set_tests_properties(Fuzz.${name}.Corpus PROPERTIES LABELS fuzz TIMEOUT 300
         ENVIRONMENT "${asan}")
     file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/new-${name})
-    if(F_NO_SHORT)
-        return()
-    endif()
     # New inputs for a bounded time, into a scratch corpus (the repo's is read, not written),
     # from a fixed seed: the same inputs on every run of one build.
     add_test(NAME Fuzz.${name}.Short COMMAND $<TARGET_FILE:${name}> ${dict_arg}
@@ -78,7 +75,6 @@ rv_add_fuzzer(fuzz_viewer_api SYSTEMC SOURCES fuzz_viewer_api.cpp
 target_link_libraries(fuzz_viewer_api PRIVATE revolver_frontend)
 target_include_directories(fuzz_viewer_api PRIVATE ${PROJECT_SOURCE_DIR}/host/revolver)
 target_compile_options(fuzz_viewer_api PRIVATE -fsanitize=fuzzer-no-link)
-# GDCM 3.0.21 (Debian) aborts on assertions of its own for some malformed files that the checks
-# of dicom_checks.cpp do not catch yet (docs/reliability.md, "Open"): its corpus, every input
-# that is fixed, runs in CI; fuzzing it for new inputs is scripts/fuzz.sh's.
-rv_add_fuzzer(fuzz_dicom NO_SHORT SOURCES fuzz_dicom.cpp)
+# The DICOM series reader, which reads in a child process (GDCM aborting there is a refused file;
+# the child's coverage is shared back: fuzz_dicom.cpp).
+rv_add_fuzzer(fuzz_dicom SOURCES fuzz_dicom.cpp)

@@ -2,12 +2,17 @@
 // What the fuzz harnesses found (docs/reliability.md), as tests of the release build too: each
 // input that once crashed a reader or made it allocate gigabytes is refused with an error that
 // names the file, and the DICOM length check passes every file GDCM writes (plain and JPEG
-// lossless) and refuses one whose element claims more bytes than the file holds.
+// lossless) and refuses one whose element claims more bytes than the file holds. The files on
+// which GDCM itself aborts or allocates gigabytes are refused too: the series is read in a child
+// process (volume_dicom_child.cpp), and this test process goes on.
+#include <cerrno>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
 #include <vector>
+
+#include <sys/wait.h>
 
 #include <gtest/gtest.h>
 
@@ -17,7 +22,9 @@
 #include "dicom_checks.h"
 #include "image_writer.h"
 #include "lut_import.h"
+#include "memory_budget.h"
 #include "scene.h"
+#include "volume_dicom_reader.h"
 #include "volume_io.h"
 
 namespace {
@@ -166,6 +173,82 @@ TEST_F(FuzzFindings, DicomLengthsFitInEveryFileGdcmWritesAndNotInACorruptOne)
     const std::string e =
         error_of([&] { rv::host::load_dicom_series((m_dir / "series").string()); });
     EXPECT_NE(e.find("none of its 1 files is a DICOM image"), std::string::npos) << e;
+}
+
+// GDCM 3.0.21 asserts in its reader of data sets that mix explicit and implicit VR: the process
+// reading the series aborts, the program names the file and goes on, and reads a good series.
+TEST_F(FuzzFindings, AFileOnWhichGdcmAbortsIsRefusedNamingItAndTheProgramGoesOn)
+{
+    for (const char* input : {"crash-gdcm-assert-explicit-implicit-prevalue",
+                              "crash-gdcm-assert-explicit-implicit-prevalue-2"}) {
+        fs::create_directories(m_dir / "series");
+        write("series/slice.dcm", bytes_of(corpus("fuzz_dicom", input)));
+        const std::string folder = (m_dir / "series").string();
+        const std::string e = error_of([&] { rv::host::load_dicom_series(folder); });
+        EXPECT_EQ(e.rfind(folder + ": reading slice.dcm made GDCM abort", 0), 0u) << input << e;
+        EXPECT_NE(e.find("the file is malformed"), std::string::npos) << e;
+    }
+    fs::remove_all(m_dir / "series");
+    fs::create_directories(m_dir / "series");
+    write("series/slice.dcm", bytes_of(corpus("fuzz_dicom", "uint8.dcm")));
+    const rv::host::volume v = rv::host::load_dicom_series((m_dir / "series").string());
+    EXPECT_EQ(v.format, "dicom");
+    EXPECT_EQ(v.voxels.size(), uint64_t{v.dims[0]} * v.dims[1] * v.dims[2]);
+}
+
+// A file whose lengths all fit as dicom_lengths_fit reads it, but which GDCM parses otherwise
+// and allocates 4.2 GB for: the reading process has the memory budget's address space, the
+// allocation fails there, and the file is refused.
+TEST_F(FuzzFindings, AFileForWhichGdcmWouldAllocateGigabytesIsRefusedWithinTheBudget)
+{
+    struct budget_guard {
+        budget_guard() { rv::host::set_memory_budget(uint64_t{256} << 20); }
+        ~budget_guard() { rv::host::set_memory_budget(0); }
+    } guard;
+    fs::create_directories(m_dir / "series");
+    write("series/slice.dcm", bytes_of(corpus("fuzz_dicom", "oom-element-gdcm-reads-differently")));
+    const std::string folder = (m_dir / "series").string();
+    const std::string e = error_of([&] { rv::host::load_dicom_series(folder); });
+    // A release build's GDCM catches its own failed allocation and calls the file unreadable; a
+    // sanitizer build's allocator reports it and ends the child, which the parent names.
+    const std::string unreadable =
+        folder + ": a folder is read as a DICOM series, and none of its 1 files is a DICOM image";
+    const std::string over_budget =
+        folder + ": reading slice.dcm needs more than the memory budget of " +
+        rv::host::memory_size_text(uint64_t{256} << 20) + " (--max-memory)";
+    EXPECT_TRUE(e.rfind(unreadable, 0) == 0 || e == over_budget) << e;
+}
+
+size_t open_descriptors()
+{
+    return static_cast<size_t>(
+        std::distance(fs::directory_iterator("/proc/self/fd"), fs::directory_iterator{}));
+}
+
+// One reader process for many series (as the fuzz harness keeps one): a child that GDCM stopped
+// is replaced at the next read, and nothing is left behind, neither a descriptor nor a child.
+TEST_F(FuzzFindings, AReaderProcessGoesOnAfterGdcmAbortedAndLeavesNothingBehind)
+{
+    const size_t before = open_descriptors();
+    fs::create_directories(m_dir / "bad");
+    fs::create_directories(m_dir / "good");
+    write("bad/slice.dcm",
+          bytes_of(corpus("fuzz_dicom", "crash-gdcm-assert-explicit-implicit-prevalue")));
+    write("good/slice.dcm", bytes_of(corpus("fuzz_dicom", "int16.dcm")));
+    {
+        rv::host::detail::dicom_reader_process reader;
+        for (int round = 0; round < 2; ++round) {
+            const rv::host::volume good = reader.read((m_dir / "good").string(), {});
+            EXPECT_EQ(good.voxel_bytes, 2u);
+            const std::string e = error_of([&] { reader.read((m_dir / "bad").string(), {}); });
+            EXPECT_NE(e.find("made GDCM abort"), std::string::npos) << e;
+        }
+        const rv::host::volume again = reader.read((m_dir / "good").string(), {});
+        EXPECT_EQ(again.voxels, rv::host::load_dicom_series((m_dir / "good").string()).voxels);
+    }
+    EXPECT_EQ(open_descriptors(), before);
+    EXPECT_EQ(waitpid(-1, nullptr, WNOHANG), -1); // no child left, not even a zombie
+    EXPECT_EQ(errno, ECHILD);
 }
 
 } // namespace
