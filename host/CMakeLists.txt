@@ -4,7 +4,7 @@ add_library(revolver_host STATIC revolver/phantom.cpp revolver/phantom_shepp_log
     revolver/image_writer.cpp
     revolver/volume_io.cpp revolver/volume_file_support.cpp revolver/volume_raw.cpp
     revolver/volume_nrrd.cpp revolver/volume_nifti.cpp revolver/volume_metaimage.cpp revolver/volume_wide.cpp
-    revolver/volume_dicom.cpp revolver/volume_dicom_child.cpp revolver/dicom_checks.cpp revolver/memory_budget.cpp
+    revolver/volume_dicom.cpp revolver/volume_dicom_child.cpp revolver/dicom_child_wire.cpp revolver/dicom_checks.cpp revolver/memory_budget.cpp
     revolver/volume_transforms.cpp revolver/scene.cpp revolver/scene_volume.cpp
     revolver/scene_camera.cpp revolver/scene_placement.cpp revolver/lut_presets.cpp revolver/lut_import.cpp
     revolver/image_compare.cpp)

@@ -39,9 +39,14 @@ public:
     volume read(const std::string& folder, const volume_load_options& options);
 
 private:
-    void start();
-    // Closes the connection and reaps the child; its wait status (-1 if unknown).
-    int stop();
+    // `limited`: under the memory budget's address-space limit.
+    void start(bool limited);
+    // Closes the connection and reaps the child: its wait status (-1 if unknown).
+    int reap();
+    void stop(); // reap, and the child's standard error closed
+    // The child ended during a request (or sent what it may not: `garbled`): the error naming
+    // the folder, the file it was reading and why.
+    [[noreturn]] void ended(const std::string& folder, const std::string& file, bool garbled);
     pid_t m_child = -1;
     int m_socket = -1; // the parent's end of a stream socket pair
     int m_errors = -1; // the child's standard error (a memfd)
@@ -51,6 +56,9 @@ private:
 // Whether a child's standard error says it ran out of its memory limit: a sanitizer build's
 // allocator reports that (and the child exits 1) where a release build throws std::bad_alloc.
 bool ran_out_of_memory(const std::string& child_errors);
+// The assertion of GDCM's that stopped a child (glibc's "Assertion `...' failed." line from one
+// of GDCM's files), or empty: the one abort that is GDCM refusing a file, not a defect.
+std::string gdcm_assertion(const std::string& child_errors);
 
 // What a test or fuzz harness may watch; all null in the product.
 struct dicom_child_hooks {

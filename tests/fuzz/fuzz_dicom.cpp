@@ -56,17 +56,21 @@ void copy_child_counters()
         std::memcpy(g_child_counters, __start___sancov_cntrs, g_counter_bytes);
 }
 
-int g_bad_end = 0; // the wait status of a child that ended otherwise than allowed, or 0
+// Allowed: GDCM's assertion (glibc's abort naming one of GDCM's files) and AddressSanitizer's
+// refusal of an allocation beyond the child's limit (a release build's std::bad_alloc). A
+// child that ended otherwise during a request (any other abort: a check of glibc's, a
+// terminate; a sanitizer's report; a fault; an exit) is a finding.
+std::string g_bad_end; // what the child said, if it ended otherwise than allowed
+int g_bad_status = 0;
 
-// Allowed: a clean exit, GDCM's abort, and AddressSanitizer's refusal of an allocation beyond
-// the child's limit (a release build's std::bad_alloc). A child that ended otherwise (any other
-// sanitizer report, a fault) is a finding.
 void check_child_end(int status, const std::string& errors)
 {
-    const bool clean = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-    const bool refused_by_gdcm = WIFSIGNALED(status) && WTERMSIG(status) == SIGABRT;
+    const bool refused_by_gdcm = WIFSIGNALED(status) && WTERMSIG(status) == SIGABRT &&
+                                 !rv::host::detail::gdcm_assertion(errors).empty();
     const bool out_of_memory = WIFEXITED(status) && rv::host::detail::ran_out_of_memory(errors);
-    if (!clean && !refused_by_gdcm && !out_of_memory) g_bad_end = status == 0 ? -1 : status;
+    if (refused_by_gdcm || out_of_memory) return;
+    g_bad_status = status;
+    g_bad_end = errors.empty() ? std::string("(nothing)") : errors;
 }
 
 } // namespace
@@ -99,7 +103,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     }();
     rv::fuzz::write_file("series/slice.dcm", data, size);
     if (g_child_counters != nullptr) std::memset(g_child_counters, 0, g_counter_bytes);
-    g_bad_end = 0;
+    g_bad_end.clear();
     try {
         static rv::host::detail::dicom_reader_process reader;
         const rv::host::volume v = reader.read(folder, {});
@@ -113,17 +117,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     } catch (const rv::host::volume_error&) {
         // Refused, naming the folder.
     }
-    if (g_bad_end != 0) {
-        // The child's sanitizer report went to its own standard error: the same reading here
-        // shows it (and is the finding if it does not).
+    if (!g_bad_end.empty()) {
         std::fprintf(stderr,
-                     "fuzz: the DICOM reader's child ended with status %d; again here (run the "
-                     "input again with ASAN_OPTIONS=symbolize=1 for the frames' names):\n",
-                     g_bad_end);
-        try {
-            rv::host::detail::read_dicom_series_here(folder, {}, [](const std::string&) {});
-        } catch (const rv::host::volume_error&) {
-        }
+                     "fuzz: the DICOM reader's child ended with wait status %d, saying (run the "
+                     "input again with ASAN_OPTIONS=symbolize=1 for the frames' names):\n%s\n",
+                     g_bad_status, g_bad_end.c_str());
         std::abort();
     }
     // What the child's code reached, as if it had run here.

@@ -252,3 +252,33 @@ TEST_F(FuzzFindings, AReaderProcessGoesOnAfterGdcmAbortedAndLeavesNothingBehind)
 }
 
 } // namespace
+
+namespace {
+
+// Only GDCM's own assertion is a refused file to the fuzz harness; any other abort of the
+// reading process (a check of glibc's, an assertion of ours) is a defect it reports.
+TEST(DicomChildEnd, OnlyAnAssertionInGdcmsOwnFilesIsGdcmRefusingTheFile)
+{
+    const std::string gdcm =
+        "revolver: ./Source/DataStructureAndEncodingDefinition/gdcmExplicitImplicitDataElement."
+        "txx:47: std::istream& gdcm::ExplicitImplicitDataElement::ReadPreValue(std::istream&): "
+        "Assertion `0 && \"Should not happen\"' failed.\n";
+    EXPECT_EQ(rv::host::detail::gdcm_assertion("warning\n" + gdcm),
+              "Assertion `0 && \"Should not happen\"' failed.");
+    EXPECT_EQ(rv::host::detail::gdcm_assertion(
+                  "revolver: host/revolver/dicom_checks.cpp:12: f(): Assertion `x' failed.\n"),
+              "");
+    EXPECT_EQ(rv::host::detail::gdcm_assertion("*** buffer overflow detected ***: terminated\n"),
+              "");
+    EXPECT_EQ(rv::host::detail::gdcm_assertion("terminate called after throwing an instance\n"),
+              "");
+    EXPECT_TRUE(rv::host::detail::ran_out_of_memory(
+        "==1==ERROR: AddressSanitizer: allocator is out of memory trying to allocate 0xfd100008 "
+        "bytes\n"));
+    EXPECT_TRUE(rv::host::detail::ran_out_of_memory(
+        "==1==ERROR: AddressSanitizer: requested allocation size 0x100000000000 exceeds\n"));
+    EXPECT_FALSE(rv::host::detail::ran_out_of_memory(
+        "==1==ERROR: AddressSanitizer: heap-buffer-overflow on address 0x6020\n"));
+}
+
+} // namespace
