@@ -218,6 +218,23 @@ struct slice_pixels {
     double slope = 1.0, intercept = 0.0;
 };
 
+// The bytes of one value as value_at reads it, or 0 for a width it does not read: GDCM's buffer
+// holds bits_allocated of them per value, so the two must agree (a 24-bit value read as 32 bits
+// ran past the buffer).
+unsigned value_bytes(const gdcm::PixelFormat& format)
+{
+    unsigned bytes = 0;
+    switch (format.GetScalarType()) {
+    case gdcm::PixelFormat::FLOAT32: bytes = 4; break;
+    case gdcm::PixelFormat::FLOAT64: bytes = 8; break;
+    default: {
+        const unsigned bits = format.GetBitsAllocated();
+        bytes = bits == 8 || bits == 16 || bits == 32 ? bits / 8 : 0;
+    }
+    }
+    return bytes * 8 == format.GetBitsAllocated() ? bytes : 0;
+}
+
 slice_pixels read_pixels(const std::string& folder, const slice_header& h,
                          const detail::file_notice& reading)
 {
@@ -239,9 +256,18 @@ slice_pixels read_pixels(const std::string& folder, const slice_header& h,
         throw volume_error(folder + ": " + h.name + " has " +
                            std::to_string(out.format.GetSamplesPerPixel()) +
                            " samples per pixel (colour); a volume is one value per voxel");
+    const unsigned bytes = value_bytes(out.format);
+    if (bytes == 0)
+        throw volume_error(folder + ": " + h.name + ": its pixels are " +
+                           std::to_string(out.format.GetBitsAllocated()) + " bits allocated each" +
+                           (out.format.GetScalarType() == gdcm::PixelFormat::FLOAT32 ||
+                                    out.format.GetScalarType() == gdcm::PixelFormat::FLOAT64
+                                ? std::string(" of floating point")
+                                : std::string()) +
+                           "; a slice is read with 8, 16 or 32 bits a value (or 32- or 64-bit "
+                           "floats)");
     const unsigned long length = image.GetBufferLength();
-    const uint64_t expected =
-        static_cast<uint64_t>(h.rows) * h.columns * (out.format.GetBitsAllocated() / 8);
+    const uint64_t expected = static_cast<uint64_t>(h.rows) * h.columns * bytes;
     out.bytes.resize(length);
     if (length != expected || !image.GetBuffer(reinterpret_cast<char*>(out.bytes.data()))) {
         const std::string uid = ts.GetString() != nullptr ? ts.GetString() : "?";

@@ -219,6 +219,17 @@ TEST_F(FuzzFindings, AFileForWhichGdcmWouldAllocateGigabytesIsRefusedWithinTheBu
     EXPECT_TRUE(e.rfind(unreadable, 0) == 0 || e == over_budget) << e;
 }
 
+// A slice of 24 bits allocated a value: its values were read 32 bits at a time, and the last
+// ran past GDCM's buffer (ASan: heap-buffer-overflow in value_at, in the reader's child).
+TEST_F(FuzzFindings, PixelsOfAWidthTheReaderDoesNotReadAreRefusedNamingTheWidth)
+{
+    fs::create_directories(m_dir / "series");
+    write("series/slice.dcm", bytes_of(corpus("fuzz_dicom", "crash-24-bits-allocated")));
+    const std::string folder = (m_dir / "series").string();
+    const std::string e = error_of([&] { rv::host::load_dicom_series(folder); });
+    EXPECT_EQ(e.rfind(folder + ": slice.dcm: its pixels are 24 bits allocated each", 0), 0u) << e;
+}
+
 size_t open_descriptors()
 {
     return static_cast<size_t>(
