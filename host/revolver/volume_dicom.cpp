@@ -268,6 +268,15 @@ slice_pixels read_pixels(const std::string& folder, const slice_header& h,
                            "floats)");
     const unsigned long length = image.GetBufferLength();
     const uint64_t expected = static_cast<uint64_t>(h.rows) * h.columns * bytes;
+    // GDCM's raw codec copies the image's size out of a native pixel data element however
+    // short it is (a read past its end): the element must hold the whole image. (Encapsulated
+    // pixel data, in fragments, is its codecs' to check.)
+    if (const gdcm::ByteValue* raw = image.GetDataElement().GetByteValue();
+        raw != nullptr && raw->GetLength() < expected)
+        throw volume_error(folder + ": " + h.name + ": its pixel data holds " +
+                           std::to_string(raw->GetLength()) + " bytes, fewer than the " +
+                           std::to_string(expected) + " of its " + std::to_string(h.rows) + " x " +
+                           std::to_string(h.columns) + " image");
     out.bytes.resize(length);
     if (length != expected || !image.GetBuffer(reinterpret_cast<char*>(out.bytes.data()))) {
         const std::string uid = ts.GetString() != nullptr ? ts.GetString() : "?";

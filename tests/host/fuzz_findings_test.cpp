@@ -230,6 +230,20 @@ TEST_F(FuzzFindings, PixelsOfAWidthTheReaderDoesNotReadAreRefusedNamingTheWidth)
     EXPECT_EQ(e.rfind(folder + ": slice.dcm: its pixels are 24 bits allocated each", 0), 0u) << e;
 }
 
+// A native pixel data element of 32 bytes for a 4 x 43 image of 16 bits: GDCM's raw codec
+// copied 344 bytes out of it (ASan: heap-buffer-overflow in gdcm::RAWCodec::DecodeBytes, in the
+// reader's child; a release build read past the element into whatever followed).
+TEST_F(FuzzFindings, PixelDataShorterThanItsImageIsRefusedBeforeGdcmCopiesIt)
+{
+    fs::create_directories(m_dir / "series");
+    write("series/slice.dcm",
+          bytes_of(corpus("fuzz_dicom", "crash-pixel-data-shorter-than-image")));
+    const std::string folder = (m_dir / "series").string();
+    const std::string e = error_of([&] { rv::host::load_dicom_series(folder); });
+    EXPECT_EQ(e, folder + ": slice.dcm: its pixel data holds 32 bytes, fewer than the 344 of its "
+                          "4 x 43 image");
+}
+
 size_t open_descriptors()
 {
     return static_cast<size_t>(
