@@ -62,8 +62,9 @@ std::string gdcm_assertion(const std::string& child_errors);
 
 // What a test or fuzz harness may watch; all null in the product.
 struct dicom_child_hooks {
-    // In the child, before and after each request (the fuzz harness collects the coverage of
-    // the child's code there).
+    // In the child, before each request's reading and once it is done, before the answer is
+    // sent (the fuzz harness collects the coverage of the child's code there: complete when the
+    // parent has the answer).
     void (*before_request)() = nullptr;
     void (*after_request)() = nullptr;
     // In the parent, when a child ended during a request: how (waitpid's status) and what it
