@@ -9,6 +9,7 @@ add_library(revolver_driver STATIC
     src/rv_handles.c
     src/rv_volume.c
     src/rv_lut.c
+    src/rv_preintegrate.c
     src/rv_mode.c
     src/rv_render.c
     src/rv_status.c

@@ -21,9 +21,8 @@ def pareto(points):
     return front
 
 
-def label(r):
-    corr = "corrected" if r["opacity_correction"] == "1" else "uncorrected"
-    return f'{r["model"]}, {corr}, {r["precision"]}'
+def classification(r):
+    return r.get("classification", "per-sample")  # CSVs before the column: per sample
 
 
 def main(csv_path, png_path):
@@ -31,8 +30,12 @@ def main(csv_path, png_path):
     scenes = sorted({(r["scene"], int(r["side"]), int(r["image"])) for r in rows})
     fig, axes = plt.subplots(len(scenes), 2, figsize=(12, 4.6 * len(scenes)), squeeze=False)
     markers = {"float": "o", "fixed16": "s", "fixed12": "^", "fixed8": "v"}
-    colours = {("discrete", "0"): "tab:blue", ("discrete", "1"): "tab:cyan",
-               ("continuous", "0"): "tab:red", ("continuous", "1"): "tab:orange"}
+    colours = {("discrete", "0", "per-sample"): "tab:blue", ("discrete", "1", "per-sample"): "tab:cyan",
+               ("continuous", "0", "per-sample"): "tab:red", ("continuous", "1", "per-sample"): "tab:orange",
+               ("discrete", "0", "pre-integrated"): "tab:olive", ("discrete", "1", "pre-integrated"): "tab:green",
+               ("continuous", "0", "pre-integrated"): "tab:purple",
+               ("continuous", "1", "pre-integrated"): "tab:pink"}
+    kinds = [k for k in ("per-sample", "pre-integrated") if any(classification(r) == k for r in rows)]
     for i, (scene, side, image) in enumerate(scenes):
         rs = [r for r in rows if (r["scene"], int(r["side"]), int(r["image"])) == (scene, side, image)]
         for j, (key, name) in enumerate([("simulated_ms", "simulated frame time (ms): the hardware's speed"),
@@ -42,7 +45,7 @@ def main(csv_path, png_path):
             front = set(pareto(pts))
             for k, r in enumerate(rs):
                 ax.scatter(pts[k][0], pts[k][1], marker=markers[r["precision"]],
-                           color=colours[(r["model"], r["opacity_correction"])], s=46,
+                           color=colours[(r["model"], r["opacity_correction"], classification(r))], s=46,
                            edgecolors="black" if k in front else "none", linewidths=1.4, zorder=3)
             fp = sorted(pts[k] for k in front)
             ax.plot([p[0] for p in fp], [p[1] for p in fp], color="black", linewidth=0.8,
@@ -54,16 +57,17 @@ def main(csv_path, png_path):
             ax.grid(True, which="both", alpha=0.3)
     # One legend for all panels, with plain markers (the black edge marks the Pareto front).
     from matplotlib.lines import Line2D
-    handles = [Line2D([], [], linestyle="none", marker=markers[p], color=colours[(m, c)],
-                      label=f'{m}, {"corrected" if c == "1" else "uncorrected"}, {p}')
-               for m in ("discrete", "continuous") for c in ("0", "1") for p in markers]
-    fig.legend(handles=handles, loc="lower center", ncol=4, fontsize=8)
-    fig.tight_layout(rect=(0, 0.09, 1, 1))
+    handles = [Line2D([], [], linestyle="none", marker=markers[p], color=colours[(m, c, k)],
+                      label=f'{k}, {m}, {"corrected" if c == "1" else "uncorrected"}, {p}')
+               for k in kinds for m in ("discrete", "continuous") for c in ("0", "1") for p in markers]
+    fig.legend(handles=handles, loc="lower center", ncol=4, fontsize=7)
+    fig.tight_layout(rect=(0, 0.045 * len(handles) / 4 / len(scenes) + 0.02, 1, 1))
     fig.savefig(png_path, dpi=90)
-    print("| scene | volume, image | model | opacity correction | precision | simulated frame | wall | RMSE | PSNR | max abs |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("| scene | volume, image | classification | model | opacity correction | precision | simulated frame | wall | RMSE | PSNR | max abs |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        print(f'| {r["scene"]} | {r["side"]}^3, {r["image"]}^2 | {r["model"]} | {"on" if r["opacity_correction"] == "1" else "off"} | '
+        print(f'| {r["scene"]} | {r["side"]}^3, {r["image"]}^2 | {classification(r)} | {r["model"]} | '
+              f'{"on" if r["opacity_correction"] == "1" else "off"} | '
               f'{r["precision"]} | {float(r["simulated_ms"]):.2f} ms | {float(r["wall_seconds"]):.2f} s | '
               f'{float(r["rmse"]):.5f} | {float(r["psnr_db"]):.1f} dB | {float(r["max_abs"]):.4f} |')
 

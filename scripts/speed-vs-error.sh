@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Speed against error (docs/results.md): every datapath configuration of the machine (model x
-# opacity correction x precision) on two scenes, against the reference renderer. Writes
+# Speed against error (docs/results.md): every datapath configuration of the machine (classification
+# x model x opacity correction x precision) on two scenes, against the reference renderer. Writes
 # docs/speed-vs-error.csv, docs/images/speed-vs-error.png and the table docs/speed-vs-error.md.
 # Needs a build (scripts/run-main.sh); a few minutes.
 set -euo pipefail

@@ -43,7 +43,7 @@ rv_add_test(model_scu_test LABEL model SOURCES model/scu_test.cpp)
 rv_add_test(model_bus_test LABEL model SOURCES model/system_bus_test.cpp)
 rv_add_test(driver_test LABEL driver SOURCES driver/open_test.cpp driver/misuse_test.cpp
     driver/mode_check_test.cpp driver/upload_sequence_test.cpp driver/lut_sequence_test.cpp
-    driver/render_sequence_test.cpp)
+    driver/render_sequence_test.cpp driver/preintegrate_test.cpp)
 rv_add_test(e2e_upload_test LABEL e2e SOURCES e2e/upload_trace_test.cpp)
 rv_add_test(e2e_upload_banks_test LABEL e2e SOURCES e2e/upload_banks_test.cpp)
 rv_add_test(e2e_render_test LABEL e2e SOURCES e2e/render_test.cpp)
@@ -61,7 +61,8 @@ target_link_libraries(host_files_test PRIVATE revolver_host rv_dicom_writer ZLIB
 rv_add_test(host_cli_test LABEL host SOURCES host/cli_test.cpp host/cli_export_test.cpp
     host/cli_outputs_test.cpp host/cli_overrides_test.cpp host/cli_help_test.cpp
     host/cli_volume_hints_test.cpp host/cli_presets_test.cpp host/cli_dicom_test.cpp
-    host/cli_memory_test.cpp host/cli_determinism_test.cpp host/cli_faults_test.cpp)
+    host/cli_memory_test.cpp host/cli_determinism_test.cpp host/cli_faults_test.cpp
+    host/cli_classification_test.cpp)
 target_link_libraries(host_cli_test PRIVATE rv_dicom_writer nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
 target_compile_definitions(host_cli_test PRIVATE RV_REVOLVER_EXE="$<TARGET_FILE:revolver>")
 add_dependencies(host_cli_test revolver)
@@ -158,6 +159,8 @@ rv_add_test(e2e_two_platforms_test LABEL e2e SOURCES e2e/two_platforms_test.cpp)
 rv_add_test(e2e_handles_test LABEL e2e SOURCES e2e/handles_test.cpp)
 rv_add_test(e2e_trace_api_test LABEL e2e SOURCES e2e/trace_api_test.cpp)
 rv_add_test(e2e_acceleration_test LABEL e2e SOURCES e2e/acceleration_test.cpp)
+rv_add_test(e2e_preintegrated_test LABEL e2e SOURCES e2e/preintegrated_test.cpp)
+target_link_libraries(e2e_preintegrated_test PRIVATE revolver_reference)
 # The standalone runner (revolver vp --listen): the driver's device-level tests through both
 # HAL ports, and clients that break the protocol.
 rv_add_test(e2e_driver_device_test LABEL e2e SOURCES e2e/driver_device_test.cpp)

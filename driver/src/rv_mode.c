@@ -9,6 +9,7 @@
 RV_STATIC_ASSERT(RV_CONTINUOUS == RV_MODE_MODEL_CONTINUOUS &&
                      RV_PERSPECTIVE == RV_MODE_PROJ_PERSPECTIVE &&
                      RV_INDEX_DIFFERENCE == RV_MODE_INDEX_DIFFERENCE &&
+                     RV_INDEX_PREINTEGRATED == RV_MODE_INDEX_PAIR &&
                      RV_SAMPLING_EQUAL_STEP == RV_MODE_SAMPLING_EQUAL_STEP &&
                      RV_MEMORY_SKEWED == RV_MODE_MEMORY_SKEWED &&
                      RV_MEMORY_SLICES == RV_MODE_MEMORY_SLICES &&
@@ -76,8 +77,9 @@ static rv_status first_problem(const rv_mode *m, const rv_section *section, cons
     } const values[] = {
         {m->model == RV_DISCRETE || m->model == RV_CONTINUOUS, "model",
          "must be RV_DISCRETE or RV_CONTINUOUS"},
-        {m->lut_index == RV_INDEX_VALUE || m->lut_index == RV_INDEX_DIFFERENCE, "lut_index",
-         "must be RV_INDEX_VALUE or RV_INDEX_DIFFERENCE"},
+        {m->lut_index == RV_INDEX_VALUE || m->lut_index == RV_INDEX_DIFFERENCE ||
+             m->lut_index == RV_INDEX_PREINTEGRATED,
+         "lut_index", "must be RV_INDEX_VALUE, RV_INDEX_DIFFERENCE or RV_INDEX_PREINTEGRATED"},
         {is_bit(m->depth_gradient_shading), "depth_gradient_shading", "must be 0 or 1"},
         {m->sampling == RV_SAMPLING_PRINCIPAL || m->sampling == RV_SAMPLING_EQUAL_STEP, "sampling",
          "must be RV_SAMPLING_PRINCIPAL or RV_SAMPLING_EQUAL_STEP"},
@@ -117,6 +119,12 @@ static rv_status first_problem(const rv_mode *m, const rv_section *section, cons
         if (section != NULL && section->enabled) {
             *field = "section";
             *reason = "ray tracing has no cross-section";
+            return RV_ERR_UNSUPPORTED;
+        }
+        if (m->lut_index == RV_INDEX_PREINTEGRATED) {
+            *field = "lut_index";
+            *reason = "ray tracing classifies each sample on its own (s.5.1): no pre-integrated "
+                      "table";
             return RV_ERR_UNSUPPORTED;
         }
     }

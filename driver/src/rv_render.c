@@ -253,9 +253,7 @@ rv_status rv_render_start(rv_device *dev)
     if (!dev->lut_valid) {
         return RV_ERR_NO_LUT;
     }
-    uint32_t needed =
-        dev->volume.format == RV_VOXEL_U16 ? RV_LUT_ENTRIES_16BIT : RV_LUT_ENTRIES_8BIT;
-    if (dev->lut_entries != needed) {
+    if (dev->lut_entries != rv_lut_entries_for(dev->volume.format, dev->mode.lut_index)) {
         return RV_ERR_LUT_MISMATCH;
     }
     if (!dev->view_valid) {

@@ -65,7 +65,7 @@ int run_bench(const bench_options& opt)
     std::vector<float> vp_frame;
     const rv::plain::volume_view view{
         {l.v.dims[0], l.v.dims[1], l.v.dims[2]}, l.v.voxel_bytes, l.v.voxels.data()};
-    const auto table = rv::plain::hardware_table(l.lut.data(), l.lut.size());
+    const auto table = rv::plain::hardware_table(l.table.data(), l.table.size());
     auto settings = rv::plain::settings_from(l.s.view, l.s.mode, l.s.spacing);
     settings.cut_planes = rv::plain::planes_from(l.s.cut_planes.data(), l.s.cut_planes.size());
     rv::plain::set_section(settings, l.s.section);
@@ -156,7 +156,7 @@ int run_conflicts(const conflict_options& opt)
         l.s.view.width = l.s.view.height = opt.image;
         l.s.view.view_height = 1.8f * n; // the cube's diagonal is 1.73 n
         l.v = rv::host::load_volume(l.s);
-        l.lut = rv::host::build_lut(l.s, l.v);
+        l.lut = l.table = rv::host::build_lut(l.s, l.v);
         session m;
         double upload_ns = 0, lut_ns = 0;
         prepare(m, l, upload_ns, lut_ns);
@@ -210,21 +210,24 @@ int run_conflicts(const conflict_options& opt)
 int run_speed_vs_error(const speed_error_options& opt)
 {
     struct config {
+        rv_lut_index classification; // RV_INDEX_VALUE (per sample) or RV_INDEX_PREINTEGRATED
         rv_model model;
         int correction;
         rv_precision precision;
     };
+    // The classification outermost: the LUT is loaded once for each.
     std::vector<config> configs;
-    for (rv_model model : {RV_DISCRETE, RV_CONTINUOUS})
-        for (int correction : {0, 1})
-            for (rv_precision p : {RV_PRECISION_FLOAT, RV_PRECISION_FIXED16, RV_PRECISION_FIXED12,
-                                   RV_PRECISION_FIXED8})
-                configs.push_back(config{model, correction, p});
+    for (rv_lut_index classification : {RV_INDEX_VALUE, RV_INDEX_PREINTEGRATED})
+        for (rv_model model : {RV_DISCRETE, RV_CONTINUOUS})
+            for (int correction : {0, 1})
+                for (rv_precision p : {RV_PRECISION_FLOAT, RV_PRECISION_FIXED16,
+                                       RV_PRECISION_FIXED12, RV_PRECISION_FIXED8})
+                    configs.push_back(config{classification, model, correction, p});
     output_set out;
     csv_output csv(out, opt.csv_path, opt.append);
     if (!opt.append) {
-        csv.header("scene,side,image,model,opacity_correction,precision,simulated_ms,wall_seconds,"
-                   "rmse,psnr_db,max_abs,reference_wall_seconds");
+        csv.header("scene,side,image,model,opacity_correction,precision,classification,"
+                   "simulated_ms,wall_seconds,rmse,psnr_db,max_abs,reference_wall_seconds");
     }
     for (const char* name : {"shepp-logan", "radial-ball"}) {
         loaded_scene l;
@@ -245,7 +248,7 @@ int run_speed_vs_error(const speed_error_options& opt)
                 {0, 0, 0, 0, 0, 1}, {128, 0.9, 0.7, 0.4, 0.01, 1}, {255, 1, 0.95, 0.8, 0.15, 1}};
         }
         l.v = rv::host::load_volume(l.s);
-        l.lut = rv::host::build_lut(l.s, l.v);
+        l.lut = l.table = rv::host::build_lut(l.s, l.v);
         // The truth: the continuous field, trilinear, small steps.
         rv_mode truth_mode = l.s.mode;
         truth_mode.model = RV_CONTINUOUS;
@@ -259,8 +262,17 @@ int run_speed_vs_error(const speed_error_options& opt)
         session m;
         double upload_ns = 0, lut_ns = 0;
         prepare(m, l, upload_ns, lut_ns);
+        rv_lut_index loaded = RV_INDEX_VALUE;
         for (const config& cfg : configs) {
+            if (cfg.classification != loaded) { // the pair table of the same function
+                rv::host::scene pre = l.s;
+                pre.mode.lut_index = cfg.classification;
+                const std::vector<rv_lut_entry> table = rv::host::device_lut(pre, l.lut);
+                check(rv_load_lut(m.dev(), table.data(), table.size()), "LUT load");
+                loaded = cfg.classification;
+            }
             rv_mode mode = l.s.mode;
+            mode.lut_index = cfg.classification;
             mode.model = cfg.model;
             mode.opacity_correction = cfg.correction;
             mode.precision = cfg.precision;
@@ -272,9 +284,11 @@ int run_speed_vs_error(const speed_error_options& opt)
             const nlohmann::json e = rv::host::compare_images(
                 truth_image, rv::host::image{l.s.view.width, l.s.view.height, frame})["overall"];
             char line[320];
-            std::snprintf(line, sizeof line, "%s,%u,%u,%s,%d,%s,%.4f,%.4f,%.6g,%.3f,%.6g,%.3f\n",
+            std::snprintf(line, sizeof line, "%s,%u,%u,%s,%d,%s,%s,%.4f,%.4f,%.6g,%.3f,%.6g,%.3f\n",
                           name, opt.side, opt.image, name_of(k_model_names, cfg.model),
                           cfg.correction, name_of(k_precision_names, cfg.precision),
+                          cfg.classification == RV_INDEX_PREINTEGRATED ? "pre-integrated"
+                                                                       : "per-sample",
                           info.simulated_ns / 1e6, wall, e["rmse"].get<double>(),
                           e["psnr_db"].is_null() ? 999.0 : e["psnr_db"].get<double>(),
                           e["max_abs"].get<double>(), ref_wall);

@@ -148,7 +148,7 @@ int run_upload(const upload_options& opt)
     l.s = scene_of(scene_options{});
     l.s.dims = {opt.side, opt.side, opt.side};
     l.v = rv::host::load_volume(l.s);
-    l.lut = rv::host::build_lut(l.s, l.v);
+    l.lut = l.table = rv::host::build_lut(l.s, l.v);
     const rv_volume_desc desc{opt.side, opt.side, opt.side, RV_VOXEL_U8};
     if (!opt.trace_path.empty()) start_trace(m.vp(), scene_memory(l));
     double t0 = m.now_ns();

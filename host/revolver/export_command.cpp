@@ -40,6 +40,7 @@ nlohmann::json setup_json(const loaded_scene& l)
         {"model", rv::host::name_of(rv::host::k_model_names, l.s.mode.model)},
         {"lut_index", rv::host::name_of(rv::host::k_lut_index_names, l.s.mode.lut_index)},
         {"opacity_correction", l.s.mode.opacity_correction != 0},
+        {"classification", rv::host::classification_name(l.s)},
         {"depth_gradient_shading", l.s.mode.depth_gradient_shading != 0},
         {"raytrace", l.s.mode.raytrace != 0},
         {"cut_planes", l.s.cut_planes.size()},

@@ -196,9 +196,10 @@ int main(int argc, char** argv)
 
     speed_error_options se;
     CLI::App* bench_error = bench->add_subcommand(
-        "speed-vs-error", "For each scene and datapath configuration (model, opacity correction, "
-                          "precision): simulated frame time, wall time and error against the "
-                          "reference (CSV)");
+        "speed-vs-error",
+        "For each scene and datapath configuration (classification, model, opacity correction, "
+        "precision): simulated frame time, wall time and error against the "
+        "reference (CSV)");
     bench_error->add_option("--side", se.side, "Volume side (1..512)")->check(CLI::Range(1u, 512u));
     bench_error->add_option("--image", se.image, "Image side")->check(CLI::Range(1u, 2048u));
     bench_error->add_option("--step", se.step, "Reference step in voxels")

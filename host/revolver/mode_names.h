@@ -35,11 +35,13 @@ inline constexpr mode_name_table<rv_projection, 2> k_projection_names{{
 }};
 
 // "interpolated" is the value mode under the paper's name for the continuous model; a value
-// maps back to the first name it has.
-inline constexpr mode_name_table<rv_lut_index, 3> k_lut_index_names{{
+// maps back to the first name it has. A scene sets "pre-integrated" through "datapath":
+// {"classification": ...}, not "lut.index" (scene_volume.cpp).
+inline constexpr mode_name_table<rv_lut_index, 4> k_lut_index_names{{
     {"value", RV_INDEX_VALUE},
     {"difference", RV_INDEX_DIFFERENCE},
     {"interpolated", RV_INDEX_VALUE},
+    {"pre-integrated", RV_INDEX_PREINTEGRATED},
 }};
 
 inline constexpr mode_name_table<rv_precision, 4> k_precision_names{{

@@ -32,7 +32,7 @@ int run_paper_table()
               << std::flush;
     const auto t0 = clock_type::now();
     l.v = rv::host::load_volume(l.s);
-    l.lut = rv::host::build_lut(l.s, l.v);
+    l.lut = l.table = rv::host::build_lut(l.s, l.v);
     session m;
     double upload_ns = 0, lut_ns = 0;
     prepare(m, l, upload_ns, lut_ns);

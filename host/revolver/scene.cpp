@@ -126,9 +126,23 @@ scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const 
     }
     if (top.has("datapath")) {
         const reader dp = top.child("datapath");
-        dp.allow({"precision", "opacity_correction"});
+        dp.allow({"precision", "opacity_correction", "classification"});
         if (dp.has("precision")) s.mode.precision = dp.choice("precision", k_precision_names);
         s.mode.opacity_correction = dp.boolean("opacity_correction", false) ? 1 : 0;
+        const std::string classification =
+            dp.has("classification") ? dp.text("classification", {"per-sample", "pre-integrated"})
+                                     : "per-sample";
+        if (classification == "pre-integrated") {
+            if (s.mode.lut_index != RV_INDEX_VALUE)
+                dp.fail("\"pre-integrated\" indexes the table by the pair of values at a segment's "
+                        "ends: it needs \"lut\": {\"index\": \"value\"}",
+                        "classification");
+            if (mode == "raytrace")
+                dp.fail("\"pre-integrated\" is for volume rendering: ray tracing classifies each "
+                        "sample on its own (s.5.1)",
+                        "classification");
+            s.mode.lut_index = RV_INDEX_PREINTEGRATED;
+        }
     }
     if (top.has("vmu")) {
         const reader v = top.child("vmu");

@@ -101,6 +101,12 @@ volume load_volume(const scene& s);
 // The LUT the driver loads: the points sampled at every table index (value + value_offset),
 // 256 entries for 8-bit volumes, 65536 for 16-bit ones; clamped beyond the first and last point.
 std::vector<rv_lut_entry> build_lut(const scene& s, const volume& v);
+// The table the device loads for the transfer function `tf` (build_lut's): `tf` itself, or,
+// with "datapath": {"classification": "pre-integrated"}, the 65536 segments
+// rv_preintegrate_lut makes of it (an 8-bit volume's 256 entries; else scene_error).
+std::vector<rv_lut_entry> device_lut(const scene& s, const std::vector<rv_lut_entry>& tf);
+// The name of the scene's classification: "per-sample" (the paper's) or "pre-integrated".
+const char* classification_name(const scene& s);
 
 } // namespace rv::host
 

@@ -76,6 +76,7 @@ loaded_scene load_with_volume(rv::host::scene s, rv::host::volume v)
     l.s = std::move(s);
     l.v = std::move(v);
     l.lut = rv::host::build_lut(l.s, l.v);
+    l.table = rv::host::device_lut(l.s, l.lut);
     if (!l.s.spacing_given) {
         // The file's spacing as the driver takes it (float32, finite, > 0), checked here where
         // it enters, with the file's name, not after the upload (rv_set_spacing's refusal).
@@ -103,7 +104,7 @@ void prepare(session& m, const loaded_scene& l, double& upload_ns, double& lut_n
     check(rv_upload_volume(m.dev(), &desc, l.v.voxels.data(), l.v.voxels.size()), "upload");
     upload_ns = m.now_ns() - t0;
     t0 = m.now_ns();
-    check(rv_load_lut(m.dev(), l.lut.data(), l.lut.size()), "LUT load");
+    check(rv_load_lut(m.dev(), l.table.data(), l.table.size()), "LUT load");
     lut_ns = m.now_ns() - t0;
     set_scene_settings(m, l.s);
 }

@@ -30,7 +30,8 @@ struct scene_options {
 struct loaded_scene {
     rv::host::scene s;
     rv::host::volume v;
-    std::vector<rv_lut_entry> lut;
+    std::vector<rv_lut_entry> lut;   // the transfer function (the reference renders it)
+    std::vector<rv_lut_entry> table; // what the device loads: lut, or its pre-integrated table
 };
 
 // What the loaded scene's volume and image need (memory_budget.h), checked already by load().

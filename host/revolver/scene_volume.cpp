@@ -105,6 +105,10 @@ void read_lut(const reader& r, scene& s, const std::string& base_dir)
 {
     r.allow({"index", "points", "preset", "paraview", "slicer", "name", "rescale"});
     s.index_name = r.has("index") ? r.name("index", k_lut_index_names) : "value";
+    if (s.index_name == "pre-integrated")
+        r.fail("\"pre-integrated\" is a classification: set \"datapath\": {\"classification\": "
+               "\"pre-integrated\"}",
+               "index");
     if (r.has("rescale")) {
         if (!r.at("rescale").is_boolean()) r.fail("must be true or false", "rescale");
         s.lut_rescale = r.at("rescale").get<bool>();
@@ -241,6 +245,28 @@ std::vector<rv_lut_entry> build_lut(const scene& s, const volume& v)
                          mix(a.refractive_index, b.refractive_index)};
     }
     return lut;
+}
+
+const char* classification_name(const scene& s)
+{
+    return s.mode.lut_index == RV_INDEX_PREINTEGRATED ? "pre-integrated" : "per-sample";
+}
+
+std::vector<rv_lut_entry> device_lut(const scene& s, const std::vector<rv_lut_entry>& tf)
+{
+    if (s.mode.lut_index != RV_INDEX_PREINTEGRATED) return tf;
+    if (tf.size() != RV_LUT_ENTRIES_8BIT) {
+        throw scene_error("datapath.classification: \"pre-integrated\" needs 8-bit values (a "
+                          "table of 65536 value pairs); map this 16-bit volume onto 8 bits with "
+                          "\"volume\": {\"window\": \"auto\"} or [low, high]");
+    }
+    std::vector<rv_lut_entry> table(RV_LUT_ENTRIES_16BIT);
+    const rv_status st = rv_preintegrate_lut(tf.data(), tf.size(), table.data());
+    if (st != RV_OK) {
+        throw scene_error(std::string("datapath.classification: the pre-integrated table: ") +
+                          rv_status_str(st));
+    }
+    return table;
 }
 
 } // namespace rv::host

@@ -105,7 +105,8 @@ viewer_platform::viewer_platform(const scene_options& options) : m_base(load(opt
     if (options.size != 0) camera["width"] = camera["height"] = options.size;
     double upload_ns = 0, lut_ns = 0;
     prepare(m_session, m_base, upload_ns, lut_ns);
-    m_loaded_lut = m_document_lut = m_base.lut;
+    m_document_lut = m_base.lut;
+    m_loaded_lut = m_base.table;
     m_volume_summary = summary_of(m_base.v, m_base.s.spacing);
 }
 
@@ -182,9 +183,17 @@ viewer_frame viewer_platform::render(const json& request)
 
     std::lock_guard<std::mutex> hold(m_lock);
     const auto wall_start = clock_type::now();
-    std::vector<rv_lut_entry> lut;
+    std::vector<rv_lut_entry> tf, lut; // the transfer function, the table the device loads
     try {
-        lut = rv::host::build_lut(s, m_base.v);
+        tf = rv::host::build_lut(s, m_base.v);
+        // The pair table again only when the function or the classification changed (0.2 s).
+        const bool same_table = s.mode.lut_index == m_base.s.mode.lut_index &&
+                                tf.size() == m_base.lut.size() &&
+                                std::equal(tf.begin(), tf.end(), m_base.lut.begin(),
+                                           [](const rv_lut_entry& a, const rv_lut_entry& b) {
+                                               return std::memcmp(&a, &b, sizeof a) == 0;
+                                           });
+        lut = same_table ? m_base.table : rv::host::device_lut(s, tf);
     } catch (const std::exception& e) {
         throw bad_request(e.what());
     }
@@ -208,7 +217,8 @@ viewer_frame viewer_platform::render(const json& request)
         throw bad_request(e.what());
     }
     m_base.s = s; // what the machine now holds
-    m_base.lut = lut;
+    m_base.lut = tf;
+    m_base.table = lut;
     figures.counts_before = unit_counts(m_session.vp());
     const auto render_start = clock_type::now();
     rv_frame_info info{};

@@ -32,7 +32,13 @@ uint32_t scu::render_error() const
 {
     if (!m_volume_valid) return RV_SCU_ERR_NO_VOLUME;
     if (!m_lut_valid) return RV_SCU_ERR_NO_LUT;
-    const uint32_t needed = m_voxel_bytes == 2 ? RV_LUT_ENTRIES_16BIT : RV_LUT_ENTRIES_8BIT;
+    const uint32_t mode_word = m_regs.get(RV_SCU_RENDER_MODE);
+    const uint32_t index = (mode_word & RV_MODE_INDEX_MASK) >> RV_MODE_INDEX_SHIFT;
+    // A pre-integrated table has an entry per pair of 8-bit values; 16-bit pairs have none.
+    const uint32_t needed = index == RV_MODE_INDEX_PAIR
+                                ? (m_voxel_bytes == 1 ? RV_LUT_ENTRIES_16BIT : 0u)
+                            : m_voxel_bytes == 2 ? RV_LUT_ENTRIES_16BIT
+                                                 : RV_LUT_ENTRIES_8BIT;
     if (m_lut_entries != needed) return RV_SCU_ERR_LUT_MISMATCH;
     const uint32_t w = m_regs.get(RV_SCU_IMG_WIDTH), h = m_regs.get(RV_SCU_IMG_HEIGHT);
     if (w == 0 || h == 0 || w > RV_MAX_IMAGE_SIDE || h > RV_MAX_IMAGE_SIDE) {
@@ -41,10 +47,12 @@ uint32_t scu::render_error() const
     const uint32_t mode = m_regs.get(RV_SCU_RENDER_MODE);
     if (((mode & RV_MODE_MEMORY_MASK) >> RV_MODE_MEMORY_SHIFT) > RV_MODE_MEMORY_SLICES ||
         (mode & ~RV_MODE_KNOWN_FIELDS) != 0 ||
-        ((mode & RV_MODE_INDEX_MASK) >> RV_MODE_INDEX_SHIFT) > RV_MODE_INDEX_DIFFERENCE) {
+        ((mode & RV_MODE_INDEX_MASK) >> RV_MODE_INDEX_SHIFT) > RV_MODE_INDEX_PAIR) {
         return RV_SCU_ERR_UNSUPPORTED;
     }
     const bool raytrace = (mode & RV_MODE_RAYTRACE_MASK) != 0;
+    // Ray tracing classifies each sample on its own (s.5.1).
+    if (raytrace && index == RV_MODE_INDEX_PAIR) return RV_SCU_ERR_UNSUPPORTED;
     // Gradient shading reads around a slice's point (principal-axis sampling), and one shading
     // at a time; its terms as the driver checks them (rv_check_mode).
     if ((mode & RV_MODE_GRADIENT_MASK) != 0) {

@@ -26,11 +26,12 @@ void accelerate_beam(vmu_config& c, simulation& sim, const Banks& banks, uint64_
     occupancy& occ = sim.occupancy();
     c.fast = true;
     c.skip = occ.prepare(banks, volume, sim.executor());
+    c.pair = occ.indexing() == eq::lut_indexing::pair;
     c.early_termination = sim.config().early_termination;
     // Only with a clean table: then the LUT classifies only the samples read (compact).
     if (c.early_termination > 0.0f && occ.table().clean()) {
         c.table = &occ.table();
-        c.by_difference = occ.by_difference();
+        c.indexing = occ.indexing();
     }
 }
 

@@ -22,10 +22,10 @@ void mark_candidates(const lut_config& c, const lut_table& table, ray_batch& bat
     uint8_t* flag = batch.candidates.data() + ray.first_value;
     const double step = c.opacity_correct ? eq::sample_step(ray.geom, ray.slices) : 1.0;
     for (uint32_t j = 0; j < ray.read_main; ++j) {
-        const eq::lut_entry e =
-            table.lookup(eq::lut_index(c.by_difference, v, static_cast<int>(j)));
+        const eq::lut_entry e = table.sample(c.indexing, v, static_cast<int>(j));
         leaf[j] = c.opacity_correct ? eq::leaf_of(e, step) : eq::leaf_of(e);
-        index[j] = c.by_difference ? table.lookup(v[j]).refractive_index : e.refractive_index;
+        index[j] = c.indexing == eq::lut_indexing::value ? e.refractive_index
+                                                         : table.lookup(v[j]).refractive_index;
         if (rt::is_candidate(v, static_cast<int>(j), ray.candidates_from, c.rt_delta)) {
             flag[j] |= 1u;
         }
@@ -41,22 +41,53 @@ void mark_candidates(const lut_config& c, const lut_table& table, ray_batch& bat
     }
 }
 
+// Pre-integrated classification's leaf j of a ray of `count` samples (docs/design.md,
+// "Pre-integrated classification"). Per sample, each of the ray's samples stands for the step
+// around it; here the segments between neighbouring samples stand for a step each, the first
+// sample for the half step before it (at its own value: the pair (v0, v0)) and the last also for
+// the half step after it (its segment in front of (v, v) for half a step, joined as eq. (4)
+// joins two leaves), so that the ray covers the same extent. `unit` is the step a sample stands
+// for: the ray's step with the opacity correction, else 1 (the paper's LUT).
+eq::ka pair_leaf(const lut_table& t, const float* v, int j, int count, double unit)
+{
+    const double half = 0.5 * unit;
+    if (j == 0) {
+        const eq::lut_entry e = eq::pair_lookup(t.entries, {v[0], v[0]});
+        return eq::leaf_of(e, count == 1 ? unit : half);
+    }
+    const eq::ka segment = eq::leaf_of(eq::pair_lookup(t.entries, eq::pair_of(v, j)), unit);
+    if (j + 1 < count) return segment;
+    return eq::combine(segment, eq::leaf_of(eq::pair_lookup(t.entries, {v[j], v[j]}), half));
+}
+
+// The step a sample stands for, as pair_leaf takes it.
+double unit_of(const lut_config& c, const ray_record& ray)
+{
+    return c.opacity_correct ? eq::sample_step(ray.geom, ray.slices) : 1.0;
+}
+
 // Every sample's leaf in depth order (what the hardware's LUT outputs).
 void classify_dense(const lut_config& c, const lut_table& table, ray_batch& batch,
                     const ray_record& ray)
 {
     const float* v = batch.values.data() + ray.first_value;
     eq::ka* leaf = batch.leaves.data() + ray.first_value;
+    if (c.indexing == eq::lut_indexing::pair) {
+        const double unit = unit_of(c, ray);
+        for (int j = 0; j < ray.slices.count; ++j)
+            leaf[j] = pair_leaf(table, v, j, ray.slices.count, unit);
+        return;
+    }
     if (c.opacity_correct) {
         // One exponent per ray: the step its samples stand for (s.4.2.1 sampling).
         const double step = eq::sample_step(ray.geom, ray.slices);
         for (int j = 0; j < ray.slices.count; ++j) {
-            leaf[j] = eq::leaf_of(table.lookup(eq::lut_index(c.by_difference, v, j)), step);
+            leaf[j] = eq::leaf_of(table.sample(c.indexing, v, j), step);
         }
         return;
     }
     for (int j = 0; j < ray.slices.count; ++j) {
-        leaf[j] = eq::leaf_of(table.lookup(eq::lut_index(c.by_difference, v, j)));
+        leaf[j] = eq::leaf_of(table.sample(c.indexing, v, j));
     }
 }
 
@@ -89,6 +120,14 @@ inline bool lookup_visible(const lut_table& t, float index, eq::lut_entry& e)
     return true;
 }
 
+// The same for a pair table: its transparency as eq::pair_lookup interpolates it, first.
+inline bool pair_visible(const lut_table& t, eq::value_pair p, eq::lut_entry& e)
+{
+    if (eq::pair_alpha(t.entries, p) == 1.0f) return false;
+    e = eq::pair_lookup(t.entries, p);
+    return true;
+}
+
 bool is_clear(const eq::ka& k)
 {
     return std::memcmp(&k, &eq::clear_leaf, sizeof k) == 0;
@@ -109,6 +148,8 @@ void classify_compact(const lut_config& c, const lut_table& table, ray_batch& ba
     eq::ka* leaf = batch.leaves.data() + ray.first_value;
     uint32_t* at = batch.leaf_at.data() + ray.first_value;
     const double step = c.opacity_correct ? eq::sample_step(ray.geom, ray.slices) : 1.0;
+    const bool pair = c.indexing == eq::lut_indexing::pair;
+    const int count = ray.slices.count;
     // The last transparency corrected and its power: neighbouring samples often share a value.
     float last_alpha = 1.0f, last_power = 1.0f;
     uint32_t kept = 0;
@@ -119,8 +160,19 @@ void classify_compact(const lut_config& c, const lut_table& table, ray_batch& ba
         const uint32_t end = spans[k].first + spans[k].count;
         for (uint32_t j = spans[k].first; j < end; ++j) {
             eq::lut_entry e;
-            if (!lookup_visible(table, eq::lut_index(c.by_difference, v, static_cast<int>(j)), e))
+            const int at_j = static_cast<int>(j);
+            if (pair && (at_j == 0 || at_j + 1 == count)) { // the ray's ends: pair_leaf
+                const eq::ka l = pair_leaf(table, v, at_j, count, step);
+                if (is_clear(l)) continue;
+                leaf[kept] = l;
+                at[kept] = j;
+                ++kept;
                 continue;
+            }
+            const bool visible = pair
+                                     ? pair_visible(table, eq::pair_of(v, at_j), e)
+                                     : lookup_visible(table, eq::lut_index(c.indexing, v, at_j), e);
+            if (!visible) continue;
             if (c.opacity_correct) {
                 // eq::leaf_of(e, step), with the power of a repeated transparency reused.
                 if (e.alpha != last_alpha) {
@@ -149,7 +201,7 @@ void lut_classify(const lut_config& c, const lut_table& table, ray_batch& batch,
     for (size_t r = 0; r < batch.section_values.size(); ++r) {
         if (!batch.rays[r].section) continue;
         batch.section_leaves[r] =
-            eq::section_leaf(table.lookup(batch.section_values[r]), c.section_over);
+            eq::section_leaf(table.single(c.indexing, batch.section_values[r]), c.section_over);
     }
     const bool shaded = c.gradient && !c.raytrace && batch.gradients.size() == batch.values.size();
     batch.compact = c.compact && !c.raytrace && !c.gradient;

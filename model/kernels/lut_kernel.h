@@ -16,7 +16,9 @@ namespace rv::kernel {
 
 // What the LUT's registers hold for a frame.
 struct lut_config {
-    bool by_difference = false;   // index by |v_i - v_(i-1)| (s.4.2.3)
+    // By the value, by |v_i - v_(i-1)| (s.4.2.3), or by the pair (v_(i-1), v_i) of a
+    // pre-integrated table.
+    eq::lut_indexing indexing = eq::lut_indexing::value;
     bool opacity_correct = false; // raise each transparency to the sample's step
     bool section_over = false;    // the section's leaf keeps the table's opacity
     bool raytrace = false;
@@ -36,6 +38,17 @@ struct lut_table {
     const eq::lut_entry* entries;
     size_t count;
     eq::lut_entry lookup(float index) const { return eq::lut_lookup(entries, count, index); }
+    // Sample j's entry (eq::sample_entry).
+    eq::lut_entry sample(eq::lut_indexing indexing, const float* values, int j) const
+    {
+        return eq::sample_entry(entries, count, indexing, values, j);
+    }
+    // A single value's entry: a pair table's segment of that constant value.
+    eq::lut_entry single(eq::lut_indexing indexing, float value) const
+    {
+        if (indexing == eq::lut_indexing::pair) return eq::pair_lookup(entries, {value, value});
+        return lookup(value);
+    }
 };
 
 // Leaves (and, with ray tracing, refractive indices and candidate flags) of every sample of the

@@ -11,7 +11,10 @@
 //   exactly (0, 0, 0, 1), the identity of eq. (4)), and whether the table is "clean" (every
 //   component finite and without a sign bit), which makes dropping clear leaves exact;
 // - visibility: per principal axis, per slab of 8 slices, a summed-area table of the bricks
-//   that hold a value whose entry is not clear.
+//   that hold a value whose entry is not clear. A pre-integrated table's entry belongs to a
+//   pair of samples on neighbouring slices, which may lie in neighbouring bricks, and a segment
+//   between two clear values can be opaque (it passes the values between them): there a brick
+//   counts as visible unless every pair of values within it and its 26 neighbours is clear.
 // SystemC-free: the VMU beam and the plain renderer use it.
 #ifndef RV_MODEL_KERNELS_OCCUPANCY_H
 #define RV_MODEL_KERNELS_OCCUPANCY_H
@@ -61,11 +64,14 @@ private:
 
 class table_summary {
 public:
-    void build(const eq::lut_entry* entries, size_t count);
+    // `pair`: the table is pre-integrated (eq::k_pair_entries entries, else it is not clean).
+    void build(const eq::lut_entry* entries, size_t count, bool pair = false);
     size_t entries() const { return m_alpha.size(); }
     bool clean() const { return m_clean; }
+    bool pair() const { return m_pair; }
     // Every entry a value in [lo, hi] can interpolate from (one more on each side, against the
-    // reads' rounding, except at 0, which a read of zeros gives exactly) is clear.
+    // reads' rounding, except at 0, which a read of zeros gives exactly) is clear; for a pair
+    // table, every entry of two such values.
     bool range_clear(uint32_t lo, uint32_t hi) const;
     // The transparency at a fractional index, exactly as eq::lut_lookup interpolates it.
     float alpha(float index) const
@@ -74,11 +80,21 @@ public:
         if (at.f == 0.0f) return m_alpha[at.i0];
         return eq::lut_mix(m_alpha[at.i0], m_alpha[at.i1], at.f);
     }
+    // Sample j's transparency, exactly as eq::sample_entry gives it.
+    float alpha(eq::lut_indexing indexing, const float* values, int j) const
+    {
+        if (indexing == eq::lut_indexing::pair)
+            return eq::pair_alpha(m_entries, eq::pair_of(values, j));
+        return alpha(eq::lut_index(indexing, values, j));
+    }
 
 private:
-    bool m_clean = false;
+    bool m_clean = false, m_pair = false;
+    const eq::lut_entry* m_entries = nullptr; // the unit's table (pair_alpha reads it)
     std::vector<float> m_alpha;
-    std::vector<uint32_t> m_not_clear_before; // entries not clear in [0, i)
+    std::vector<uint32_t> m_not_clear_before; // 1-D: entries not clear in [0, i)
+    // Pair: the summed-area table of entries not clear, (side + 1)^2, [f][b] over [0, f) x [0, b).
+    std::vector<uint32_t> m_not_clear_sat;
 };
 
 class visibility {
@@ -118,36 +134,39 @@ private:
 class occupancy {
 public:
     // The LUT's table as its unit holds it now (not copied; valid until the next call).
-    void set_table(const eq::lut_entry* entries, size_t count, uint64_t version, bool by_difference)
+    void set_table(const eq::lut_entry* entries, size_t count, uint64_t version,
+                   eq::lut_indexing indexing)
     {
+        const bool pair_changed =
+            (indexing == eq::lut_indexing::pair) != (m_indexing == eq::lut_indexing::pair);
         m_entries = entries;
         m_count = count;
-        m_by_difference = by_difference;
-        if (version != m_table_version || !m_table_built) {
+        m_indexing = indexing;
+        if (version != m_table_version || !m_table_built || pair_changed) {
             m_table_version = version;
             m_table_built = false;
         }
     }
-    bool by_difference() const { return m_by_difference; }
+    eq::lut_indexing indexing() const { return m_indexing; }
     // Forget the table's summary (its contents may have changed under the same version).
     void invalidate_table() { m_table_built = false; }
     // The table's summary (rebuilt if the table changed).
     const table_summary& table()
     {
         if (!m_table_built) {
-            m_table.build(m_entries, m_count);
+            m_table.build(m_entries, m_count, m_indexing == eq::lut_indexing::pair);
             m_table_built = true;
             m_vis_stale = true;
         }
         return m_table;
     }
     // The visible slabs for the volume `banks` hold, or null where skipping is not exact (a
-    // table that is not clean, or indexed by differences).
+    // table that is not clean, or indexed by differences: a difference is of no brick).
     template <class Banks>
     const visibility* prepare(const Banks& banks, uint64_t volume, const executor& exec)
     {
         const table_summary& t = table();
-        if (!t.clean() || m_by_difference) return nullptr;
+        if (!t.clean() || m_indexing == eq::lut_indexing::difference) return nullptr;
         if (!m_grid[0].built() || volume != m_volume_version) {
             for (unsigned a = 0; a < 3; ++a) m_grid[a].build(banks, a, exec);
             m_volume_version = volume;
@@ -163,7 +182,7 @@ public:
 private:
     const eq::lut_entry* m_entries = nullptr;
     size_t m_count = 0;
-    bool m_by_difference = false;
+    eq::lut_indexing m_indexing = eq::lut_indexing::value;
     uint64_t m_table_version = 0, m_volume_version = 0;
     bool m_table_built = false, m_vis_stale = true;
     table_summary m_table;

@@ -38,12 +38,14 @@ struct vmu_config {
     // The simulator's acceleration (docs/design.md, "Simulation speed"), none of it the
     // machine's: `fast` reads each ray's samples as spans (ray_batch::spans), skipping, with
     // `skip`, the slabs whose bricks cannot give a leaf that is not clear; with
-    // `early_termination` > 0 (and `table`, the LUT's transparencies, indexed as `by_difference`
-    // says) a ray's reads stop once its transparency is below it.
+    // `early_termination` > 0 (and `table`, the LUT's transparencies, indexed as `indexing`
+    // says) a ray's reads stop once its transparency is below it. With a pair table (`pair`)
+    // a span's first sample needs the one before it: that one is read too.
     bool fast = false;
     const visibility* skip = nullptr;
     const table_summary* table = nullptr;
-    bool by_difference = false;
+    eq::lut_indexing indexing = eq::lut_indexing::value;
+    bool pair = false;
     float early_termination = 0.0f;
 };
 
@@ -272,7 +274,13 @@ void read_spans(const vmu_config& c, const Banks& banks, ray_batch& batch, ray_r
                 continue;
             }
         }
-        if (!open) spans[span_count++] = sample_span{static_cast<uint32_t>(j), 0};
+        if (!open) {
+            spans[span_count++] = sample_span{static_cast<uint32_t>(j), 0};
+            if (c.pair && j > 0) { // the front of sample j's segment, its leaf not needed
+                read_run(banks, c.continuous, ray, j - 1, j, out);
+                ++computed;
+            }
+        }
         open = true;
         // With early termination in chunks, each then checked sample by sample: the span ends
         // at the sample that stops the ray (the LUT never sees the reads past it; they count
@@ -289,7 +297,9 @@ void read_spans(const vmu_config& c, const Banks& banks, ray_batch& batch, ray_r
             }
             for (; j < e; ++j) {
                 ++spans[span_count - 1].count;
-                transparency *= c.table->alpha(eq::lut_index(c.by_difference, out, j));
+                // A pair table's first leaf is half a step (pair_leaf): leaving its factor out
+                // keeps the product above the ray's transparency.
+                if (!c.pair || j > 0) transparency *= c.table->alpha(c.indexing, out, j);
                 if (transparency < c.early_termination) {
                     ray.span_count = span_count;
                     ray.computed = computed;

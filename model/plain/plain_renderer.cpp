@@ -23,7 +23,7 @@ settings settings_from(const rv_view& view, const rv_mode& mode, const float spa
     for (int i = 0; i < 3 && spacing != nullptr; ++i) s.spacing[i] = spacing[i];
     s.camera = eq::camera_of(view);
     s.continuous = mode.model == RV_CONTINUOUS;
-    s.by_difference = mode.lut_index == RV_INDEX_DIFFERENCE;
+    s.indexing = static_cast<eq::lut_indexing>(mode.lut_index); // RV_INDEX_* = RV_MODE_INDEX_*
     s.depth_gradient = mode.depth_gradient_shading != 0;
     s.equal_step = mode.sampling == RV_SAMPLING_EQUAL_STEP;
     s.opacity_correct = mode.opacity_correction != 0;
@@ -142,7 +142,7 @@ stage_configs configs_of(const volume_view& volume, const settings& s)
     // The oracle reads all 5 rays in full: comparing it with the model shows that what the
     // model skips cannot matter (docs/design.md, "Ray tracing").
     c.vmu.read_everything = true;
-    c.lut.by_difference = s.by_difference;
+    c.lut.indexing = s.indexing;
     c.lut.opacity_correct = s.opacity_correct;
     c.lut.section_over = s.section_over;
     c.lut.raytrace = s.raytrace;
@@ -175,6 +175,17 @@ stage_configs configs_of(const volume_view& volume, const settings& s)
 frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table, const settings& s)
 {
     if (table.empty()) throw std::invalid_argument("plain renderer: empty LUT");
+    if (s.indexing == eq::lut_indexing::pair &&
+        (table.size() != eq::k_pair_entries || volume.voxel_bytes != 1)) {
+        throw std::invalid_argument(
+            "plain renderer: pre-integrated classification needs an 8-bit volume and a table of "
+            "65536 entries (" +
+            std::to_string(table.size()) + " given)");
+    }
+    if (s.indexing == eq::lut_indexing::pair && s.raytrace) {
+        throw std::invalid_argument("plain renderer: ray tracing classifies each sample on its "
+                                    "own (s.5.1): no pre-integrated table");
+    }
     const stage_configs c = configs_of(volume, s);
     const eq::camera& cam = s.camera;
     frame out;
@@ -196,7 +207,7 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
     kernel::vmu_config vmu = c.vmu;
     kernel::lut_config lut_c = c.lut;
     kernel::occupancy& occ = sim.occupancy();
-    occ.set_table(table.data(), table.size(), 0, s.by_difference);
+    occ.set_table(table.data(), table.size(), 0, s.indexing);
     occ.invalidate_table();
     // The volume's identity: its address and shape (settings::sim).
     const uint64_t volume_id = reinterpret_cast<uintptr_t>(volume.data) ^

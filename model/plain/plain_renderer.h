@@ -23,7 +23,7 @@ using rv::volume_view; // the host-order volume (common/volume_view.h)
 struct settings {
     eq::camera camera;
     bool continuous = false;
-    bool by_difference = false;
+    eq::lut_indexing indexing = eq::lut_indexing::value; // pair: an 8-bit volume, 65536 entries
     bool depth_gradient = false;
     bool equal_step = false; // the what-if sampling (docs/design.md, "Bank conflicts")
     bool opacity_correct = false;

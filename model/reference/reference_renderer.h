@@ -43,7 +43,8 @@ struct frame {
 
 // The settings for a view and mode as the driver would get them. Throws std::invalid_argument
 // for what has no reference: depth-gradient shading (gradient shading has one), the difference
-// index mode.
+// index mode. Pre-integrated classification's reference is the transfer function its table was
+// made from (render it with those 256 entries): the table approximates it.
 settings settings_from(const rv_view& view, const rv_mode& mode, double step,
                        const float spacing[3] = nullptr);
 

@@ -34,14 +34,21 @@ lut_entry c_alpha_lut::lookup(float index) const
 
 void c_alpha_lut::publish()
 {
-    m_sim->occupancy().set_table(m_table.data(), m_table.size(), m_table_version,
-                                 m_index == RV_MODE_INDEX_DIFFERENCE);
+    m_sim->occupancy().set_table(m_table.data(), m_table.size(), m_table_version, indexing());
+}
+
+eq::lut_indexing c_alpha_lut::indexing() const
+{
+    // The field's values are the enumerators' (RV_MODE_INDEX_*); the SCU refuses 3.
+    return m_index == RV_MODE_INDEX_PAIR         ? eq::lut_indexing::pair
+           : m_index == RV_MODE_INDEX_DIFFERENCE ? eq::lut_indexing::difference
+                                                 : eq::lut_indexing::value;
 }
 
 kernel::lut_config c_alpha_lut::config() const
 {
     kernel::lut_config c;
-    c.by_difference = m_index == RV_MODE_INDEX_DIFFERENCE;
+    c.indexing = indexing();
     c.opacity_correct = m_opacity_correct;
     c.section_over = (m_mode & RV_LUT_MODE_SECTION_OVER) != 0;
     c.raytrace = m_raytrace;
@@ -70,6 +77,12 @@ void c_alpha_lut::link_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&
         return;
     }
     kernel::lut_config c = config();
+    // A pair table must have its 65536 entries (the SCU checks it before a frame; LUT_MODE may
+    // still be written past it, through the debug port).
+    if (c.indexing == eq::lut_indexing::pair && m_table.size() != eq::k_pair_entries) {
+        gp.set_response_status(tlm::TLM_COMMAND_ERROR_RESPONSE);
+        return;
+    }
     // Dropping exactly clear leaves is exact for a clean table (kernel::table_summary).
     c.compact = !m_sim->config().exhaustive && m_sim->occupancy().table().clean();
     kernel::lut_classify(c, kernel::lut_table{m_table.data(), m_table.size()}, *batch,

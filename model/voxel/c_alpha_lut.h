@@ -28,6 +28,8 @@ public:
 
     // The entry at a fractional index: linear between the two neighbours, clamped to the table.
     lut_entry lookup(float index) const;
+    // The index mode as LUT_MODE holds it.
+    eq::lut_indexing indexing() const;
     // The modes as the registers hold them.
     kernel::lut_config config() const;
     // The simulator state to use (the platform's; by default the unit's own).

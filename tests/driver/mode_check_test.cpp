@@ -35,7 +35,7 @@ const change k_excluded[] = {
 // Out-of-range values: RV_ERR_BAD_VALUE on that field.
 const change k_out_of_range[] = {
     {"model", [](rv_mode& m) { m.model = static_cast<rv_model>(2); }},
-    {"lut_index", [](rv_mode& m) { m.lut_index = static_cast<rv_lut_index>(2); }},
+    {"lut_index", [](rv_mode& m) { m.lut_index = static_cast<rv_lut_index>(3); }},
     {"depth_gradient_shading", [](rv_mode& m) { m.depth_gradient_shading = 2; }},
     {"sampling", [](rv_mode& m) { m.sampling = static_cast<rv_sampling>(2); }},
     {"memory", [](rv_mode& m) { m.memory = static_cast<rv_memory>(3); }},

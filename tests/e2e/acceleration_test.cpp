@@ -147,6 +147,27 @@ std::vector<config> configs()
     for (size_t i = 0; i < s.lut.size(); ++i)
         s.lut[i].opacity = (i >= 90 && i <= 110) ? 0.3f : 0.0f;
     add("BandTableAcrossBrickFaces", s, {}, false);
+    // Pre-integrated classification: a segment between two clear values can be opaque (here
+    // every segment from a 0 block into a 200 block, even in the discrete model), so skipping
+    // must take the pairs across bricks into account; the sparse balls must still skip.
+    auto preintegrated = [](scene p) {
+        std::vector<rv_lut_entry> table(RV_LUT_ENTRIES_16BIT);
+        EXPECT_EQ(rv_preintegrate_lut(p.lut.data(), p.lut.size(), table.data()), RV_OK);
+        p.lut = table;
+        p.mode.lut_index = RV_INDEX_PREINTEGRATED;
+        return p;
+    };
+    add("PreIntegratedBandAcrossBrickFaces", preintegrated(s), {}, false);
+    s.mode.model = RV_DISCRETE;
+    add("PreIntegratedDiscreteBandAcrossBrickFaces", preintegrated(s), {}, false);
+    s = base_scene();
+    s.mode.opacity_correction = 1;
+    add("PreIntegrated", preintegrated(s));
+    s.mode.model = RV_DISCRETE;
+    s.mode.precision = RV_PRECISION_FIXED12;
+    add("PreIntegratedDiscreteFixed12", preintegrated(s));
+    section.section.over_volume = 1;
+    add("PreIntegratedSectionOver", preintegrated(base_scene()), section);
     return out;
 }
 

@@ -272,23 +272,31 @@ TEST_F(Cli, SpeedVsErrorPreset)
     std::ifstream in(path("se.csv"));
     std::string header, line;
     std::getline(in, header);
-    EXPECT_EQ(header.rfind("scene,side,image,model,opacity_correction,precision,simulated_ms", 0),
-              0u);
+    EXPECT_EQ(
+        header.rfind(
+            "scene,side,image,model,opacity_correction,precision,classification,simulated_ms", 0),
+        0u);
     std::map<std::string, double> rmse;
     size_t rows = 0;
     while (std::getline(in, line)) {
         std::vector<std::string> f;
         std::stringstream ls(line);
         for (std::string cell; std::getline(ls, cell, ',');) f.push_back(cell);
-        ASSERT_EQ(f.size(), 12u) << line;
+        ASSERT_EQ(f.size(), 13u) << line;
         EXPECT_EQ(f[1], "24");
-        rmse[f[0] + "/" + f[3] + "/" + f[4] + "/" + f[5]] = std::stod(f[8]);
+        rmse[f[0] + "/" + f[3] + "/" + f[4] + "/" + f[5] + "/" + f[6]] = std::stod(f[9]);
         ++rows;
     }
-    EXPECT_EQ(rows, 32u) << "2 scenes x 2 models x 2 corrections x 4 precisions";
+    EXPECT_EQ(rows, 64u)
+        << "2 scenes x 2 classifications x 2 models x 2 corrections x 4 precisions";
     // The correction helps on the smooth ball; 8 bits cost accuracy there.
-    EXPECT_LT(rmse["radial-ball/continuous/1/float"], rmse["radial-ball/continuous/0/float"]);
-    EXPECT_GT(rmse["radial-ball/continuous/1/fixed8"], rmse["radial-ball/continuous/1/float"]);
+    EXPECT_LT(rmse["radial-ball/continuous/1/float/per-sample"],
+              rmse["radial-ball/continuous/0/float/per-sample"]);
+    EXPECT_GT(rmse["radial-ball/continuous/1/fixed8/per-sample"],
+              rmse["radial-ball/continuous/1/float/per-sample"]);
+    // Pre-integrated: closer on the hard-edged phantom (docs/results.md).
+    EXPECT_LT(rmse["shepp-logan/continuous/1/float/pre-integrated"],
+              rmse["shepp-logan/continuous/1/float/per-sample"]);
 }
 
 TEST_F(Cli, InfoReportsWhatAVolumeFileHolds)

@@ -237,7 +237,7 @@ TEST(Visibility, OnlyTheBricksNearAVisibleVoxelAreVisible)
 {
     const auto t = table_clear_except(256, {200});
     rv::kernel::occupancy occ;
-    occ.set_table(t.data(), t.size(), 1, false);
+    occ.set_table(t.data(), t.size(), 1, rv::eq::lut_indexing::value);
     const rv::kernel::executor exec(2);
     const rv::kernel::visibility* vis = occ.prepare(one_voxel_banks(21, 20, 13), 1, exec);
     ASSERT_NE(vis, nullptr);
@@ -253,11 +253,11 @@ TEST(Visibility, OnlyTheBricksNearAVisibleVoxelAreVisible)
     EXPECT_FALSE(vis->any(2, 1, 0.0, 15.0, 20.0, 20.0)) << "z axis: the bricks before in x";
     EXPECT_TRUE(vis->any_in_group(1, 0, 0, 40, 0, 40));
     // Indexed by differences, or with a table that is not clean, nothing may be skipped.
-    occ.set_table(t.data(), t.size(), 1, true);
+    occ.set_table(t.data(), t.size(), 1, rv::eq::lut_indexing::difference);
     EXPECT_EQ(occ.prepare(one_voxel_banks(21, 20, 13), 1, exec), nullptr);
     auto unclean = t;
     unclean[0].r = -0.0f;
-    occ.set_table(unclean.data(), unclean.size(), 2, false);
+    occ.set_table(unclean.data(), unclean.size(), 2, rv::eq::lut_indexing::value);
     EXPECT_EQ(occ.prepare(one_voxel_banks(21, 20, 13), 1, exec), nullptr);
 }
 
@@ -267,7 +267,7 @@ TEST(Visibility, ABrickIncludesTheVoxelsAcrossItsEdge)
 {
     const auto t = table_clear_except(256, {100});
     rv::kernel::occupancy occ;
-    occ.set_table(t.data(), t.size(), 1, false);
+    occ.set_table(t.data(), t.size(), 1, rv::eq::lut_indexing::value);
     const rv::kernel::executor exec(1);
     // 200 from y = 16 on (brick 2 in y), 0 before: a read at y = 16.0 blends 15 and 16, 100.
     one_voxel_banks step(0, 0, 0, 0);

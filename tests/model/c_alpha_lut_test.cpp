@@ -100,13 +100,13 @@ TEST_F(CAlphaLut, RegistersAndTheirDecoding)
              RV_LUT_MODE_SECTION_OVER | RV_MODE_RAYTRACE_MASK);
     ASSERT_EQ(bus->write32(RV_LUT_RT_DELTA, rv::float_to_bits(12.5f)), tlm::TLM_OK_RESPONSE);
     const rv::kernel::lut_config c = lut->config();
-    EXPECT_TRUE(c.by_difference);
+    EXPECT_EQ(c.indexing, rv::eq::lut_indexing::difference);
     EXPECT_TRUE(c.opacity_correct);
     EXPECT_TRUE(c.section_over);
     EXPECT_TRUE(c.raytrace);
     EXPECT_EQ(c.rt_delta, 12.5f);
     set_mode(0);
-    EXPECT_FALSE(lut->config().by_difference);
+    EXPECT_EQ(lut->config().indexing, rv::eq::lut_indexing::value);
     EXPECT_FALSE(lut->config().section_over);
 }
 
@@ -183,6 +183,26 @@ TEST_F(CAlphaLut, DifferenceIndexUsesAdjacentSamples)
     expect_leaf(out.leaves[0], {0.0f, 0.0f, 0.0f, 1.0f}, "index 0: clear");
     expect_leaf(out.leaves[1], {1.0f, 1.0f, 1.0f, 0.0f}, "index 1: white, opaque");
     expect_leaf(out.leaves[2], {0.25f, 0.25f, 0.5f, 0.5f}, "index 0.5: (0.5, 0.5, 1) x (1 - 0.5)");
+}
+
+// Pre-integrated: the leaf of sample j is the entry of the pair (v_(j-1), v_j); the first sample
+// is half a step of its own value (transparency^0.5), the last its segment in front of half a
+// step of its own. A table of 256 entries cannot be read so: the batch is refused.
+TEST_F(CAlphaLut, PairIndexReadsTheSegmentsEntries)
+{
+    set_mode(RV_MODE_INDEX_PAIR << RV_MODE_INDEX_SHIFT);
+    rv::ray_batch two = samples({10.0f, 11.0f});
+    EXPECT_EQ(vmu->send(two), tlm::TLM_COMMAND_ERROR_RESPONSE)
+        << "256 entries under the pair index";
+    ASSERT_EQ(bus->write32(RV_LUT_ENTRIES, RV_LUT_ENTRIES_16BIT), tlm::TLM_OK_RESPONSE);
+    entry(10 * 256 + 10, 0.0f, 0.0f, 1.0f, 0.25f, 1.0f); // (10, 10)
+    entry(10 * 256 + 11, 1.0f, 0.0f, 0.0f, 0.5f, 1.0f);  // (10, 11)
+    entry(11 * 256 + 11, 0.0f, 1.0f, 0.0f, 0.64f, 1.0f); // (11, 11)
+    const rv::ray_batch& out = classify(samples({10.0f, 11.0f}));
+    expect_leaf(out.leaves[0], {0.0f, 0.0f, 0.5f, 0.5f}, "(10, 10) for half a step: 0.25^0.5");
+    // (10, 11): K = (1, 0, 0) 0.5, alpha 0.5; then (11, 11) for half a step: alpha 0.8,
+    // K = (0, 1, 0) 0.2, behind it: K = (0.5, 0.5 0.2, 0), alpha 0.5 0.8.
+    expect_leaf(out.leaves[1], {0.5f, 0.1f, 0.0f, 0.4f}, "the last: its segment, then half a step");
 }
 
 TEST_F(CAlphaLut, OpacityCorrectionRaisesTransparencyToTheStep)

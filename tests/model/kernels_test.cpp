@@ -191,7 +191,7 @@ TEST(LutKernel, RayTracingByDifferenceTakesTheRefractiveIndexOfTheValue)
     b.rays[0].read_main = 2;
     b.values = {3.0f, 1.0f};
     rv::kernel::lut_config c;
-    c.by_difference = true;
+    c.indexing = rv::eq::lut_indexing::difference;
     c.raytrace = true;
     c.rt_delta = 1.5f;
     rv::kernel::lut_classify(c, rv::kernel::lut_table{table.data(), table.size()}, b);

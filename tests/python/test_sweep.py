@@ -15,7 +15,7 @@ CLI_FORMATS = {"simulated_ms": "%.4f", "rmse": "%.6g", "psnr_db": "%.3f", "max_a
 
 def cli_row_of(row):
     out = [row["scene"], str(row["side"]), str(row["image"]), row["model"],
-           str(int(row["opacity_correction"])), row["precision"]]
+           str(int(row["opacity_correction"])), row["precision"], row["classification"]]
     return out + [CLI_FORMATS[k] % row[k] for k in CLI_FORMATS]
 
 
@@ -27,9 +27,9 @@ def test_sweep_reproduces_bench_speed_vs_error_row_for_row(cli, tmp_path, monkey
     assert sweep.main(["--preset", "speed-vs-error", *args, "--workers", "2", "-o", str(out)]) == 0
     mine = pd.read_csv(out)
     assert (mine["error"].isna()).all()
-    assert len(mine) == len(theirs) == 32
+    assert len(mine) == len(theirs) == 64
     columns = ["scene", "side", "image", "model", "opacity_correction", "precision",
-               *CLI_FORMATS]
+               "classification", *CLI_FORMATS]
     for (_, a), (_, b) in zip(mine.iterrows(), theirs.iterrows()):
         assert cli_row_of(a) == [b[c] for c in columns]
     parquet = pd.read_parquet(tmp_path / "sweep.parquet")

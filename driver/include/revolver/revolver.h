@@ -14,8 +14,9 @@
 /** The API's version: raised whenever a declaration of this header changes shape (the changes
  *  are listed in docs/driver-api.md, "API versions"). 2: handles checked (RV_ERR_BAD_HANDLE),
  *  rv_frame_info's width and height, RV_MODE_INIT, RV_VIEW_INIT, rv_check_lut. 3: rv_reset,
- *  rv_set_upload_verify, RV_ERR_LOST_IRQ, RV_ERR_UPLOAD_CORRUPT, RV_ERR_BANK_CORRUPT. */
-#define RV_API_VERSION 3
+ *  rv_set_upload_verify, RV_ERR_LOST_IRQ, RV_ERR_UPLOAD_CORRUPT, RV_ERR_BANK_CORRUPT. 4: RV_INDEX_PREINTEGRATED,
+ *  rv_preintegrate_lut, rv_lut_entries_for. */
+#define RV_API_VERSION 4
 
 #ifdef __cplusplus
 extern "C" {
@@ -106,7 +107,15 @@ typedef struct rv_view {
     }
 
 typedef enum rv_model { RV_DISCRETE = 0, RV_CONTINUOUS = 1 } rv_model;
-typedef enum rv_lut_index { RV_INDEX_VALUE = 0, RV_INDEX_DIFFERENCE = 1 } rv_lut_index;
+/** How the c/alpha-LUT is indexed: by the sample's value, by the difference of adjacent values
+ *  (s.4.2.3), or pre-integrated, a what-if (docs/design.md, "Pre-integrated classification"):
+ *  by the (front, back) pair of an 8-bit volume's values at a ray segment's two ends, in a table
+ *  of 65536 entries that rv_preintegrate_lut builds from a 256-entry transfer function. */
+typedef enum rv_lut_index {
+    RV_INDEX_VALUE = 0,
+    RV_INDEX_DIFFERENCE = 1,
+    RV_INDEX_PREINTEGRATED = 2
+} rv_lut_index;
 
 /** What-if architectures for the bank-conflict study (docs/design.md, "Bank conflicts");
  *  0 is the machine the paper describes. */
@@ -246,6 +255,23 @@ rv_status rv_load_lut(rv_device *dev, const rv_lut_entry *entries, size_t count)
  *  `reason` says why (static strings; NULL on success; each pointer may be NULL). */
 rv_status rv_check_lut(const rv_lut_entry *entries, size_t count, size_t *entry, const char **field,
                        const char **reason);
+/** The LUT entries a volume of `format` needs under index mode `index`: 256 for 8-bit values,
+ *  65536 for 16-bit ones, and 65536 for pre-integrated classification of 8-bit values; 0 where
+ *  there is no table (pre-integrated 16-bit values: window them to 8 bits first; an unknown
+ *  format). rv_render_start refuses any other size with RV_ERR_LUT_MISMATCH. */
+size_t rv_lut_entries_for(rv_voxel_format format, rv_lut_index index);
+/** Pre-integrated classification (docs/design.md, "Pre-integrated classification"): from a
+ *  256-entry transfer function `tf` (as rv_load_lut takes it), the 65536-entry table of
+ *  RV_INDEX_PREINTEGRATED into `out`. Entry front * 256 + back is one voxel of ray along which
+ *  the value goes linearly from front to back, the function linear between its entries as the
+ *  LUT reads it: its opacity, and the colour whose product with that opacity is what the
+ *  segment emits (emission and absorption, integrated in 8 sub-steps per unit of value);
+ *  entry v * 257 is tf[v] itself. The same table serves every step length: with
+ *  opacity_correction the device raises a segment's transparency to the ray's step, as for a
+ *  1-D entry (the error of that rule: docs/design.md). RV_ERR_NULL, RV_ERR_LUT_SIZE (count is
+ *  not 256), RV_ERR_BAD_VALUE (an entry rv_check_lut refuses), RV_ERR_NO_MEMORY; `out` is
+ *  written only on RV_OK and must not overlap `tf`. */
+rv_status rv_preintegrate_lut(const rv_lut_entry *tf, size_t count, rv_lut_entry *out);
 /** Set the camera and image size. */
 rv_status rv_set_view(rv_device *dev, const rv_view *view);
 /** Set the rendering mode. */

@@ -487,6 +487,9 @@ RV_ASSERT_NEXT_(RV_RAYGEN_SECTION_NY, RV_RAYGEN_SECTION_NZ);
 #define RV_MODE_INDEX_MASK (0x3u << RV_MODE_INDEX_SHIFT)
 #define RV_MODE_INDEX_VALUE 0u
 #define RV_MODE_INDEX_DIFFERENCE 1u
+/* Pre-integrated classification, a what-if (docs/design.md): the table of 65536 entries is
+ * indexed by the (front, back) pair of 8-bit values of a ray segment, front * 256 + back. */
+#define RV_MODE_INDEX_PAIR 2u
 #define RV_MODE_SHADING_SHIFT 4u
 #define RV_MODE_SHADING_MASK (0x1u << RV_MODE_SHADING_SHIFT)
 /* Bits 5-7: what-if architectures for the bank-conflict study (s.6.1); 0 is the machine. */

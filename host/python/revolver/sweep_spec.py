@@ -317,7 +317,8 @@ def speed_vs_error_spec(side: int = 128, image: int = 256, step: float = 0.125) 
     return {
         "name": "speed-vs-error",
         "scenes": scenes,
-        "axes": {"model": ["discrete", "continuous"],
+        "axes": {"datapath.classification": ["per-sample", "pre-integrated"],
+                 "model": ["discrete", "continuous"],
                  "datapath.opacity_correction": [False, True],
                  "datapath.precision": ["float", "fixed16", "fixed12", "fixed8"]},
         "measures": ["simulated_ms", "wall_seconds", "rmse", "psnr_db", "max_abs",

@@ -346,7 +346,9 @@ is released while the platform runs; Ctrl-C raises KeyboardInterrupt.)doc")
                             h.l.lut.size() * sizeof(rv_lut_entry));
                 return t;
             },
-            "The LUT the driver loads: N x 5 (r, g, b, opacity, refractive_index).");
+            "The scene's transfer function as a table: N x 5 (r, g, b, opacity, refractive_index), "
+            "what the driver loads (with \"datapath\": {\"classification\": \"pre-integrated\"} "
+            "it loads the 65536-entry table made of it).");
 
     m.def(
         "reference",
