@@ -62,7 +62,7 @@ rv_add_test(host_cli_test LABEL host SOURCES host/cli_test.cpp host/cli_export_t
     host/cli_outputs_test.cpp host/cli_overrides_test.cpp host/cli_help_test.cpp
     host/cli_volume_hints_test.cpp host/cli_presets_test.cpp host/cli_dicom_test.cpp
     host/cli_memory_test.cpp host/cli_determinism_test.cpp host/cli_faults_test.cpp
-    host/cli_classification_test.cpp)
+    host/cli_classification_test.cpp host/cli_speed_error_test.cpp)
 target_link_libraries(host_cli_test PRIVATE rv_dicom_writer nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
 target_compile_definitions(host_cli_test PRIVATE RV_REVOLVER_EXE="$<TARGET_FILE:revolver>")
 add_dependencies(host_cli_test revolver)

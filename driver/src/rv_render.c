@@ -221,9 +221,14 @@ rv_status rv_set_raytrace(rv_device *dev, const rv_raytrace *rt)
         rt->skip > RV_RT_MAX_SKIP ||
         (rt->weighting != RV_WEIGHT_FRESNEL && rt->weighting != RV_WEIGHT_FIXED) ||
         !isfinite(rt->reflect) || !isfinite(rt->transmit) || rt->reflect < 0.0f ||
-        rt->transmit < 0.0f || !(rt->reflect + rt->transmit <= 1.0f)) {
+        rt->transmit < 0.0f || !(rt->reflect + rt->transmit <= 1.0f) ||
+        (rt->normals != RV_NORMALS_PARALLEL_RAYS && rt->normals != RV_NORMALS_GRADIENT) ||
+        rt->supersample > RV_RT_MAX_SUPERSAMPLE) {
         return RV_ERR_BAD_VALUE;
     }
+    const uint32_t options =
+        (rt->normals == RV_NORMALS_GRADIENT ? RV_RT_OPTION_GRADIENT_NORMALS : 0u) |
+        (rt->supersample << RV_RT_SUPERSAMPLE_SHIFT);
     dev->raytrace_valid = false;
     rv_status st;
     if ((st = rv_reg_write(dev, RV_SCU_RT_DELTA, rv_f32_bits(rt->delta))) != RV_OK ||
@@ -231,7 +236,8 @@ rv_status rv_set_raytrace(rv_device *dev, const rv_raytrace *rt)
         (st = rv_reg_write(dev, RV_SCU_RT_SKIP, rt->skip)) != RV_OK ||
         (st = rv_reg_write(dev, RV_SCU_RT_WEIGHTING, (uint32_t)rt->weighting)) != RV_OK ||
         (st = rv_reg_write(dev, RV_SCU_RT_REFLECT, rv_f32_bits(rt->reflect))) != RV_OK ||
-        (st = rv_reg_write(dev, RV_SCU_RT_TRANSMIT, rv_f32_bits(rt->transmit))) != RV_OK) {
+        (st = rv_reg_write(dev, RV_SCU_RT_TRANSMIT, rv_f32_bits(rt->transmit))) != RV_OK ||
+        (st = rv_reg_write(dev, RV_SCU_RT_OPTIONS, options)) != RV_OK) {
         return st;
     }
     dev->raytrace_valid = true;

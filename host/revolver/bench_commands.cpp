@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <utility>
@@ -205,95 +206,167 @@ int run_conflicts(const conflict_options& opt)
     return 0;
 }
 
+namespace {
+
+// One row of the speed-against-error table for each datapath configuration.
+struct speed_error_config {
+    rv_lut_index classification; // RV_INDEX_VALUE (per sample) or RV_INDEX_PREINTEGRATED
+    rv_model model;
+    int correction;
+    rv_precision precision;
+};
+
+// A phantom scene of the table: the volume's side, the image's, an oblique camera. The thin
+// band (issue 19): the radial ball's smooth ramp seen through a transfer function opaque over 2
+// of its 256 values, a thin spherical shell met at every angle.
+loaded_scene phantom_scene(const std::string& name, const speed_error_options& opt)
+{
+    loaded_scene l;
+    l.s = scene_of(scene_options{});
+    l.s.name = name;
+    l.s.phantom = name == "thin-band" ? "radial-ball" : name;
+    l.s.dims = {opt.side, opt.side, opt.side};
+    l.s.view.width = l.s.view.height = opt.image;
+    const float c = opt.side / 2.0f;
+    const float eye[3] = {c + 1.2f * opt.side, c - 1.4f * opt.side, c + 0.6f * opt.side};
+    for (int i = 0; i < 3; ++i) {
+        l.s.view.eye[i] = eye[i];
+        l.s.view.center[i] = c;
+    }
+    if (name == "radial-ball") {
+        // Translucent shells: opacity rises with the value.
+        l.s.lut_points = {
+            {0, 0, 0, 0, 0, 1}, {128, 0.9, 0.7, 0.4, 0.01, 1}, {255, 1, 0.95, 0.8, 0.15, 1}};
+    } else if (name == "thin-band") {
+        l.s.lut_points = {{0, 0, 0, 0, 0, 1},         {199, 0, 0, 0, 0, 1},
+                          {200, 1, 0.8, 0.5, 0.9, 1}, {201, 1, 0.8, 0.5, 0.9, 1},
+                          {202, 0, 0, 0, 0, 1},       {255, 0, 0, 0, 0, 1}};
+    }
+    l.v = rv::host::load_volume(l.s);
+    l.lut = l.table = rv::host::build_lut(l.s, l.v);
+    return l;
+}
+
+// The scene's rows: the reference once (the continuous field, trilinear, small steps), then
+// each configuration through the platform. A configuration the scene cannot have (a 16-bit
+// volume's pre-integrated table) is left out, said on stderr.
+void measure_scene(loaded_scene& l, const std::string& name, uint32_t side,
+                   const std::vector<speed_error_config>& configs, const speed_error_options& opt,
+                   csv_output& csv)
+{
+    rv_mode truth_mode = l.s.mode;
+    truth_mode.model = RV_CONTINUOUS;
+    truth_mode.lut_index = RV_INDEX_VALUE;
+    const rv::reference::volume_view view{
+        {l.v.dims[0], l.v.dims[1], l.v.dims[2]}, l.v.voxel_bytes, l.v.voxels.data()};
+    auto t = clock_type::now();
+    const rv::reference::frame truth = rv::reference::render(
+        view, l.lut, rv::reference::settings_from(l.s.view, truth_mode, opt.step, l.s.spacing));
+    const double ref_wall = seconds_since(t);
+    const rv::host::image truth_image{truth.width, truth.height, truth.rgba};
+    session m;
+    double upload_ns = 0, lut_ns = 0;
+    l.table = l.lut; // the per-sample table first, whatever the scene's own classification
+    prepare(m, l, upload_ns, lut_ns);
+    rv_lut_index loaded = RV_INDEX_VALUE;
+    bool told = false;
+    for (const speed_error_config& cfg : configs) {
+        if (cfg.classification == RV_INDEX_PREINTEGRATED && l.v.voxel_bytes != 1) {
+            if (!told) {
+                std::fprintf(stderr,
+                             "speed-vs-error: %s: a 16-bit volume has no pre-integrated "
+                             "table (give it a volume.window): its rows are left out\n",
+                             name.c_str());
+            }
+            told = true;
+            continue;
+        }
+        if (cfg.classification != loaded) { // the pair table of the same function
+            rv::host::scene pre = l.s;
+            pre.mode.lut_index = cfg.classification;
+            const std::vector<rv_lut_entry> table = rv::host::device_lut(pre, l.lut);
+            check(rv_load_lut(m.dev(), table.data(), table.size()), "LUT load");
+            loaded = cfg.classification;
+        }
+        rv_mode mode = l.s.mode;
+        mode.lut_index = cfg.classification;
+        mode.model = cfg.model;
+        mode.opacity_correction = cfg.correction;
+        mode.precision = cfg.precision;
+        check(rv_set_mode(m.dev(), &mode), "mode");
+        rv_frame_info info{};
+        t = clock_type::now();
+        const std::vector<float> frame = render_frame(m, l, info);
+        const double wall = seconds_since(t);
+        const nlohmann::json e = rv::host::compare_images(
+            truth_image, rv::host::image{l.s.view.width, l.s.view.height, frame})["overall"];
+        char line[512];
+        std::snprintf(line, sizeof line, "%s,%u,%u,%s,%d,%s,%s,%.4f,%.4f,%.6g,%.3f,%.6g,%.3f\n",
+                      name.c_str(), side, l.s.view.width, name_of(k_model_names, cfg.model),
+                      cfg.correction, name_of(k_precision_names, cfg.precision),
+                      cfg.classification == RV_INDEX_PREINTEGRATED ? "pre-integrated"
+                                                                   : "per-sample",
+                      info.simulated_ns / 1e6, wall, e["rmse"].get<double>(),
+                      e["psnr_db"].is_null() ? 999.0 : e["psnr_db"].get<double>(),
+                      e["max_abs"].get<double>(), ref_wall);
+        csv.line(line);
+    }
+}
+
+// A scene file's name in the table: its file name without the directory and ".json" (no
+// comma: it is a CSV cell).
+std::string table_name(const std::string& path)
+{
+    std::string name = std::filesystem::path(path).stem().string();
+    std::replace(name.begin(), name.end(), ',', '_');
+    return name;
+}
+
+} // namespace
+
 // Speed against error (docs/results.md): for each scene and datapath configuration, the
 // simulated frame time, the simulator's wall time and the error against the reference.
 int run_speed_vs_error(const speed_error_options& opt)
 {
-    struct config {
-        rv_lut_index classification; // RV_INDEX_VALUE (per sample) or RV_INDEX_PREINTEGRATED
-        rv_model model;
-        int correction;
-        rv_precision precision;
-    };
     // The classification outermost: the LUT is loaded once for each.
-    std::vector<config> configs;
+    std::vector<speed_error_config> configs;
     for (rv_lut_index classification : {RV_INDEX_VALUE, RV_INDEX_PREINTEGRATED})
         for (rv_model model : {RV_DISCRETE, RV_CONTINUOUS})
             for (int correction : {0, 1})
                 for (rv_precision p : {RV_PRECISION_FLOAT, RV_PRECISION_FIXED16,
                                        RV_PRECISION_FIXED12, RV_PRECISION_FIXED8})
-                    configs.push_back(config{classification, model, correction, p});
+                    configs.push_back(speed_error_config{classification, model, correction, p});
+    // Every scene file is read before anything is measured: a bad one fails the run at once.
+    std::vector<loaded_scene> files;
+    for (const std::string& path : opt.scenes) {
+        scene_options o;
+        o.path = path;
+        files.push_back(load(o));
+        loaded_scene& l = files.back();
+        if (l.s.mode.raytrace || l.s.section.enabled)
+            throw run_error("speed-vs-error: " + path +
+                            ": ray tracing and cross-sections have "
+                            "no reference; give a volume-rendered scene");
+        // The datapath's error alone: the reference has no shading of either kind.
+        l.s.mode.depth_gradient_shading = 0;
+        l.s.mode.gradient_shading = 0;
+    }
     output_set out;
     csv_output csv(out, opt.csv_path, opt.append);
     if (!opt.append) {
         csv.header("scene,side,image,model,opacity_correction,precision,classification,"
                    "simulated_ms,wall_seconds,rmse,psnr_db,max_abs,reference_wall_seconds");
     }
-    for (const char* name : {"shepp-logan", "radial-ball"}) {
-        loaded_scene l;
-        l.s = scene_of(scene_options{});
-        l.s.name = name;
-        l.s.phantom = name;
-        l.s.dims = {opt.side, opt.side, opt.side};
-        l.s.view.width = l.s.view.height = opt.image;
-        const float c = opt.side / 2.0f;
-        const float eye[3] = {c + 1.2f * opt.side, c - 1.4f * opt.side, c + 0.6f * opt.side};
-        for (int i = 0; i < 3; ++i) {
-            l.s.view.eye[i] = eye[i];
-            l.s.view.center[i] = c;
+    if (!opt.only_scenes) {
+        for (const char* name : {"shepp-logan", "radial-ball", "thin-band"}) {
+            loaded_scene l = phantom_scene(name, opt);
+            measure_scene(l, name, opt.side, configs, opt, csv);
         }
-        if (std::strcmp(name, "radial-ball") == 0) {
-            // Translucent shells: opacity rises with the value.
-            l.s.lut_points = {
-                {0, 0, 0, 0, 0, 1}, {128, 0.9, 0.7, 0.4, 0.01, 1}, {255, 1, 0.95, 0.8, 0.15, 1}};
-        }
-        l.v = rv::host::load_volume(l.s);
-        l.lut = l.table = rv::host::build_lut(l.s, l.v);
-        // The truth: the continuous field, trilinear, small steps.
-        rv_mode truth_mode = l.s.mode;
-        truth_mode.model = RV_CONTINUOUS;
-        const rv::reference::volume_view view{
-            {l.v.dims[0], l.v.dims[1], l.v.dims[2]}, l.v.voxel_bytes, l.v.voxels.data()};
-        auto t = clock_type::now();
-        const rv::reference::frame truth = rv::reference::render(
-            view, l.lut, rv::reference::settings_from(l.s.view, truth_mode, opt.step, l.s.spacing));
-        const double ref_wall = seconds_since(t);
-        const rv::host::image truth_image{truth.width, truth.height, truth.rgba};
-        session m;
-        double upload_ns = 0, lut_ns = 0;
-        prepare(m, l, upload_ns, lut_ns);
-        rv_lut_index loaded = RV_INDEX_VALUE;
-        for (const config& cfg : configs) {
-            if (cfg.classification != loaded) { // the pair table of the same function
-                rv::host::scene pre = l.s;
-                pre.mode.lut_index = cfg.classification;
-                const std::vector<rv_lut_entry> table = rv::host::device_lut(pre, l.lut);
-                check(rv_load_lut(m.dev(), table.data(), table.size()), "LUT load");
-                loaded = cfg.classification;
-            }
-            rv_mode mode = l.s.mode;
-            mode.lut_index = cfg.classification;
-            mode.model = cfg.model;
-            mode.opacity_correction = cfg.correction;
-            mode.precision = cfg.precision;
-            check(rv_set_mode(m.dev(), &mode), "mode");
-            rv_frame_info info{};
-            t = clock_type::now();
-            const std::vector<float> frame = render_frame(m, l, info);
-            const double wall = seconds_since(t);
-            const nlohmann::json e = rv::host::compare_images(
-                truth_image, rv::host::image{l.s.view.width, l.s.view.height, frame})["overall"];
-            char line[320];
-            std::snprintf(line, sizeof line, "%s,%u,%u,%s,%d,%s,%s,%.4f,%.4f,%.6g,%.3f,%.6g,%.3f\n",
-                          name, opt.side, opt.image, name_of(k_model_names, cfg.model),
-                          cfg.correction, name_of(k_precision_names, cfg.precision),
-                          cfg.classification == RV_INDEX_PREINTEGRATED ? "pre-integrated"
-                                                                       : "per-sample",
-                          info.simulated_ns / 1e6, wall, e["rmse"].get<double>(),
-                          e["psnr_db"].is_null() ? 999.0 : e["psnr_db"].get<double>(),
-                          e["max_abs"].get<double>(), ref_wall);
-            csv.line(line);
-        }
+    }
+    for (size_t i = 0; i < files.size(); ++i) {
+        loaded_scene& l = files[i];
+        const uint32_t side = std::max({l.v.dims[0], l.v.dims[1], l.v.dims[2]});
+        measure_scene(l, table_name(opt.scenes[i]), side, configs, opt, csv);
     }
     csv.finish();
     out.commit();

@@ -57,6 +57,10 @@ struct speed_error_options {
     double step = 0.125;
     std::string csv_path;
     bool append = false;
+    // Scene files measured after the phantoms, each with its own volume, camera and transfer
+    // function (the real scans' presets); with `only_scenes` the phantoms are left out.
+    std::vector<std::string> scenes;
+    bool only_scenes = false;
 };
 int run_speed_vs_error(const speed_error_options& opt);
 

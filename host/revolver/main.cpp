@@ -38,6 +38,13 @@ void add_scene_options(CLI::App* cmd, scene_options& o)
                     "posterior, left, right, superior, inferior")
         ->check(CLI::IsMember(rv::host::view_names()));
     cmd->add_flag("--fit", o.fit, "Frame the volume (its bounding sphere fills the view)");
+    cmd->add_option("--normals", o.normals,
+                    "Ray tracing: where a hit's normal comes from, parallel-rays (the paper's) or "
+                    "gradient (a what-if, docs/design.md)")
+        ->check(CLI::IsMember({"parallel-rays", "gradient"}));
+    cmd->add_option("--supersample", o.supersample,
+                    "Ray tracing: K x K primary rays a pixel (a what-if; K^2 the rays and cycles)")
+        ->check(CLI::Range(1u, RV_RT_MAX_SUPERSAMPLE));
     // Process-wide (memory_budget.h): what the volume and image need is checked against it
     // before anything is allocated for them.
     cmd->add_option_function<std::string>(
@@ -197,15 +204,22 @@ int main(int argc, char** argv)
     speed_error_options se;
     CLI::App* bench_error = bench->add_subcommand(
         "speed-vs-error",
-        "For each scene and datapath configuration (classification, model, opacity correction, "
-        "precision): simulated frame time, wall time and error against the "
-        "reference (CSV)");
+        "For each scene (the phantoms, or scene files) and datapath configuration "
+        "(classification, model, opacity correction, precision): simulated frame time, wall time "
+        "and error against the reference (CSV)");
     bench_error->add_option("--side", se.side, "Volume side (1..512)")->check(CLI::Range(1u, 512u));
     bench_error->add_option("--image", se.image, "Image side")->check(CLI::Range(1u, 2048u));
     bench_error->add_option("--step", se.step, "Reference step in voxels")
         ->check(CLI::Range(1e-3, 1.0));
     bench_error->add_option("--csv", se.csv_path, "Write the CSV here (default: stdout)");
     bench_error->add_flag("--append", se.append, "Add the lines to the CSV file (no header)");
+    bench_error
+        ->add_option("--scene", se.scenes,
+                     "Also measure this scene file (its own volume, camera and transfer function; "
+                     "its shading left out); repeatable")
+        ->check(CLI::ExistingFile);
+    bench_error->add_flag("--only-scenes", se.only_scenes,
+                          "Leave the phantoms (Shepp-Logan, radial ball, thin band) out");
     add_simulator_options(bench_error, sim);
     add_simulator_options(bench_conflicts, sim);
 

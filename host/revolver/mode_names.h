@@ -73,6 +73,11 @@ inline constexpr mode_name_table<rv_weighting, 2> k_weighting_names{{
     {"fixed", RV_WEIGHT_FIXED},
 }};
 
+inline constexpr mode_name_table<rv_normals, 2> k_normals_names{{
+    {"parallel-rays", RV_NORMALS_PARALLEL_RAYS},
+    {"gradient", RV_NORMALS_GRADIENT},
+}};
+
 // The first name of `value`; "?" if the table has none.
 template <typename E, std::size_t N>
 const char* name_of(const mode_name_table<E, N>& table, E value)

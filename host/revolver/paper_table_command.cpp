@@ -89,7 +89,7 @@ int run_paper_table()
     l.s.mode.model = RV_DISCRETE;
     l.s.mode.raytrace = 1;
     check(rv_set_mode(m.dev(), &l.s.mode), "mode");
-    l.s.raytrace = rv_raytrace{100, 3, 1, RV_WEIGHT_FIXED, 0.3f, 0.7f};
+    l.s.raytrace = rv_raytrace{100, 3, 1, RV_WEIGHT_FIXED, 0.3f, 0.7f, RV_NORMALS_PARALLEL_RAYS, 1};
     check(rv_set_raytrace(m.dev(), &l.s.raytrace), "ray tracing");
     {
         rv_frame_info info{};

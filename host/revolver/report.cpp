@@ -124,6 +124,7 @@ nlohmann::json render_report(const loaded_scene& l, const rv_frame_info& info,
     };
     if (l.s.mode.raytrace) {
         const double pixels = static_cast<double>(w) * h;
+        const uint32_t k = l.s.raytrace.supersample > 1 ? l.s.raytrace.supersample : 1;
         report["raytrace"] = {
             {"delta", l.s.raytrace.delta},
             {"max_bounces", l.s.raytrace.max_bounces},
@@ -132,8 +133,19 @@ nlohmann::json render_report(const loaded_scene& l, const rv_frame_info& info,
             {"reflect", l.s.raytrace.reflect},
             {"transmit", l.s.raytrace.transmit},
             {"rays_per_pixel", info.rays / pixels},
-            {"max_rays_per_pixel", (2u << l.s.raytrace.max_bounces) - 1},
+            {"max_rays_per_pixel", ((2u << l.s.raytrace.max_bounces) - 1) * k * k},
+            {"normals", name_of(rv::host::k_normals_names, l.s.raytrace.normals)},
+            {"supersample", k},
         };
+        // The gradient normals' reads (docs/design.md, "Ray-tracing what-ifs"): the frame's
+        // only stalls, in cycles and in simulated time.
+        if (l.s.raytrace.normals == RV_NORMALS_GRADIENT) {
+            report["raytrace"]["gradient_normals"] = {
+                {"reads_per_normal_at_most", 42},
+                {"stall_cycles", info.stall_cycles},
+                {"stall_ms", static_cast<double>(info.stall_cycles) * info.machine_cycle_ps / 1e9},
+            };
+        }
     }
     return report;
 }

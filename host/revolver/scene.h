@@ -67,7 +67,8 @@ struct scene {
     std::vector<rv_plane> cut_planes; // at most 6
     rv_section section{};             // "cross_section"
     // "mode": "raytrace" and its "raytrace" parameters (s.5).
-    rv_raytrace raytrace{0.0f, RV_RT_DEFAULT_BOUNCES, 1, RV_WEIGHT_FRESNEL, 0.0f, 0.0f};
+    rv_raytrace raytrace{0.0f, RV_RT_DEFAULT_BOUNCES,    1, RV_WEIGHT_FRESNEL, 0.0f,
+                         0.0f, RV_NORMALS_PARALLEL_RAYS, 1};
     // "volume.window": the data's [low, high] onto 8 bits ("auto": the data's range).
     enum class window_mode { none, given, automatic } window = window_mode::none;
     double window_low = 0, window_high = 0;
@@ -84,6 +85,10 @@ nlohmann::json default_scene_json();
 // Sets model and projection by name, as the CLI's overrides do; throws scene_error.
 void set_model(scene& s, const std::string& model);
 void set_projection(scene& s, const std::string& projection);
+// Ray tracing's what-ifs as the CLI overrides them (--normals, --supersample): the scene must be
+// ray traced; scene_error naming what is wrong.
+void set_raytrace_normals(scene& s, const std::string& normals);
+void set_raytrace_supersample(scene& s, uint32_t k);
 // The mode check a scene file gets (rv_check_mode, with the scene's key), after the command
 // line changed the scene (`what`: "--model continuous"); throws scene_error.
 void check_overridden_mode(const scene& s, const std::string& what);

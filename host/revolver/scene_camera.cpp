@@ -124,7 +124,8 @@ void read_raytrace(const reader& top, scene& s)
     if (!top.has("raytrace"))
         top.fail("is missing: ray tracing needs at least \"delta\"", "raytrace");
     const reader rt = top.child("raytrace");
-    rt.allow({"delta", "max_bounces", "skip", "weighting", "reflect", "transmit"});
+    rt.allow({"delta", "max_bounces", "skip", "weighting", "reflect", "transmit", "normals",
+              "supersample"});
     const double delta = rt.number("delta");
     if (!(delta > 0)) rt.fail("must be > 0 (in the volume's value units)", "delta");
     s.raytrace.delta = static_cast<float>(delta);
@@ -144,6 +145,11 @@ void read_raytrace(const reader& top, scene& s)
         s.raytrace.reflect = static_cast<float>(r);
         s.raytrace.transmit = static_cast<float>(t);
     }
+    // The what-ifs beside the paper's ray tracing (docs/design.md, "Ray-tracing what-ifs").
+    s.raytrace.normals = *value_of(
+        k_normals_names, rt.has("normals") ? rt.name("normals", k_normals_names) : "parallel-rays");
+    s.raytrace.supersample =
+        rt.has("supersample") ? rt.integer("supersample", 1, RV_RT_MAX_SUPERSAMPLE) : 1;
 }
 
 // The scene key of what rv_check_mode names: an rv_mode member, or "section".
@@ -201,6 +207,31 @@ void check_overridden_mode(const scene& s, const std::string& what)
     if (rv_check_mode(&s.mode, &s.section, &field, &reason) != RV_OK)
         throw scene_error(s.name + " with " + what + ": " + scene_detail::scene_key(field) + ": " +
                           reason);
+}
+
+void set_raytrace_normals(scene& s, const std::string& normals)
+{
+    const std::optional<rv_normals> value = value_of(k_normals_names, normals);
+    if (!value) {
+        throw scene_error("normals \"" + normals + "\" is not one of " +
+                          name_list(k_normals_names));
+    }
+    if (!s.mode.raytrace)
+        throw scene_error(s.name +
+                          " with --normals: needs a ray-traced scene (\"mode\": \"raytrace\")");
+    s.raytrace.normals = *value;
+}
+
+void set_raytrace_supersample(scene& s, uint32_t k)
+{
+    if (k < 1 || k > RV_RT_MAX_SUPERSAMPLE)
+        throw scene_error("supersample " + std::to_string(k) + " is not in 1.." +
+                          std::to_string(RV_RT_MAX_SUPERSAMPLE));
+    if (!s.mode.raytrace) {
+        throw scene_error(s.name +
+                          " with --supersample: needs a ray-traced scene (\"mode\": \"raytrace\")");
+    }
+    s.raytrace.supersample = k;
 }
 
 void set_projection(scene& s, const std::string& projection)

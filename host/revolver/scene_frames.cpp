@@ -37,6 +37,8 @@ void apply_overrides(rv::host::scene& s, const scene_options& o)
     if (o.fit) s.placement.fit = true;
     if (!o.projection.empty()) rv::host::set_projection(s, o.projection);
     if (o.size != 0) s.view.width = s.view.height = o.size;
+    if (!o.normals.empty()) rv::host::set_raytrace_normals(s, o.normals);
+    if (o.supersample != 0) rv::host::set_raytrace_supersample(s, o.supersample);
 }
 
 void check_scene_memory(const rv::host::scene& s, const std::array<uint32_t, 3>& dims,
@@ -134,8 +136,15 @@ double expected_frame_ns(const loaded_scene& l)
         rv_machine_cycle_ps(l.s.mode.model == RV_CONTINUOUS, t.dram_access_ps, t.dram_page_ps,
                             static_cast<uint32_t>(t.layout), l.s.mode.raytrace != 0) /
         1e3;
-    // Ray tracing: the worst case, 2^(b+1) - 1 rays a pixel (the display shows the share of it).
-    const double rays_per_pixel = l.s.mode.raytrace ? (2u << l.s.raytrace.max_bounces) - 1 : 1;
+    // Ray tracing: the worst case, 2^(b+1) - 1 rays a pixel (the display shows the share of it),
+    // k x k times that supersampled, each ray up to 3 cycles more with gradient normals (its
+    // busiest node's 12 reads at 5 a cycle, docs/design.md "Ray-tracing what-ifs").
+    double rays_per_pixel = 1;
+    if (l.s.mode.raytrace) {
+        const double k = l.s.raytrace.supersample > 1 ? l.s.raytrace.supersample : 1;
+        rays_per_pixel = ((2u << l.s.raytrace.max_bounces) - 1) * k * k *
+                         (l.s.raytrace.normals == RV_NORMALS_GRADIENT ? 4 : 1);
+    }
     return (static_cast<double>(l.s.view.width) * l.s.view.height * rays_per_pixel +
             RV_PIPELINE_LATENCY_CYCLES) *
            cycle_ns;

@@ -25,6 +25,9 @@ struct scene_options {
     uint32_t size = 0;
     std::string view; // a named view instead of the scene's eye and up
     bool fit = false; // frame the volume
+    // Ray tracing's what-ifs: empty and 0 keep the scene's.
+    std::string normals;
+    uint32_t supersample = 0;
 };
 
 struct loaded_scene {

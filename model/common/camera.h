@@ -56,16 +56,24 @@ inline camera_basis basis_of(const camera& cam)
     return b;
 }
 
-inline ray_geometry camera_ray(const camera& cam, const camera_basis& b, uint32_t c, uint32_t w)
+// The ray through image point (x, y) in pixel units: pixel (c, w) spans x in [c, c + 1) and y in
+// [w, w + 1), its centre at (c + 0.5, w + 0.5).
+inline ray_geometry camera_ray_at(const camera& cam, const camera_basis& b, double x, double y)
 {
-    const double sx = 2.0 * (c + 0.5) / cam.width - 1.0;
-    const double sy = 1.0 - 2.0 * (w + 0.5) / cam.height;
+    const double sx = 2.0 * x / cam.width - 1.0;
+    const double sy = 1.0 - 2.0 * y / cam.height;
     if (cam.perspective) {
         const double t = b.tan_half;
         return {cam.eye, normalize(b.f + (b.r * (sx * t * b.aspect) + b.u * (sy * t)))};
     }
     const double h = cam.view_height * 0.5;
     return {cam.eye + (b.r * (sx * h * b.aspect) + b.u * (sy * h)), b.f};
+}
+
+// The ray through the centre of pixel (c, w).
+inline ray_geometry camera_ray(const camera& cam, const camera_basis& b, uint32_t c, uint32_t w)
+{
+    return camera_ray_at(cam, b, c + 0.5, w + 0.5);
 }
 
 inline ray_geometry camera_ray(const camera& cam, uint32_t c, uint32_t w)

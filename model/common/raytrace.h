@@ -31,12 +31,19 @@ constexpr int k_neighbour_slices = 4;
 // How higher-order rays weigh into the pixel (not in the paper: docs/design.md, "Ray tracing").
 enum class weighting : uint32_t { fresnel = 0, fixed = 1 };
 
+// Where a hit's normal comes from: the paper's 4 parallel rays (s.5.2), or the what-if of the
+// volume's gradient at the hit, read by the nodes around it (docs/design.md, "Ray-tracing
+// what-ifs").
+enum class normals : uint32_t { parallel_rays = 0, gradient = 1 };
+
 struct params {
     float delta = 0.0f;       // surface threshold on adjacent sample values (s.5.1)
     unsigned max_bounces = 3; // intersections traced per pixel (s.5.3)
     unsigned skip = 1;        // a higher-order ray ignores its first `skip` differences
     weighting weights = weighting::fresnel;
     float reflect = 0.0f, transmit = 0.0f; // weighting::fixed coefficients
+    normals normal_source = normals::parallel_rays;
+    unsigned supersample = 1; // primary rays per pixel side (k x k a pixel)
 };
 
 // The first sample that may be a candidate: sample 0 has no predecessor on the ray; a
@@ -151,8 +158,22 @@ inline vec3 to_world(const vec3& p, const double spacing[3])
     return {p.x * spacing[0], p.y * spacing[1], p.z * spacing[2]};
 }
 
-// How the normal was found (for tests and the report).
-enum class normal_source { parallel_rays, partial, gradient, facing };
+// How the normal was found (for tests and the report): the paper's 4 rays, some of them, the
+// fallback gradient of the 5-voxel reads, facing the ray; or the gradient what-if's.
+enum class normal_source { parallel_rays, partial, gradient, facing, hit_gradient };
+
+// The gradient what-if's reading at a hit (vmu_traced_read.h): the volume's gradient (x, y, z, per
+// voxel index) at the hit point of the main ray's hit at sample `at_sample`.
+struct hit_gradient {
+    int at_sample = -1; // -1: not read
+    float g[3] = {0, 0, 0};
+};
+
+// The gradient in world units (per world unit of distance).
+inline vec3 gradient_at_hit(const hit_gradient& hg, const double spacing[3])
+{
+    return {hg.g[0] / spacing[0], hg.g[1] / spacing[1], hg.g[2] / spacing[2]};
+}
 
 struct surface {
     vec3 point;  // the hit A, voxel-index space
@@ -166,12 +187,27 @@ struct surface {
 // give two terms, two adjacent ones give one). With no term, the central-difference gradient of
 // the 5-voxel reads at the two samples around the hit; should even that vanish, the normal
 // faces the ray. The result is never zero-length or NaN for a finite ray.
+//
+// With `gradient` (the what-if, read for this hit) the normal is the volume's gradient at the
+// hit instead, turned to face the ray; should it vanish, the paper's normal is taken.
 inline surface surface_at(const eq::ray_geometry& ray, const eq::slice_range& s,
-                          const uint32_t dims[3], const double spacing[3], const hit_record& h)
+                          const uint32_t dims[3], const double spacing[3], const hit_record& h,
+                          const hit_gradient* gradient = nullptr)
 {
     surface out;
     out.point = hit_point(ray, s, h.main, 0, 0, h.at_main);
     const vec3 d_world = eq::normalize(to_world(ray.direction, spacing));
+    if (gradient != nullptr && gradient->at_sample == h.main) {
+        const vec3 g = gradient_at_hit(*gradient, spacing);
+        const double glen = glm::length(g);
+        if (glen > 0.0 && std::isfinite(glen)) {
+            vec3 n = g * (1.0 / glen);
+            if (glm::dot(n, d_world) > 0.0) n = n * -1.0;
+            out.normal = n;
+            out.source = normal_source::hit_gradient;
+            return out;
+        }
+    }
     const vec3 a = to_world(out.point, spacing);
     bool valid[4];
     vec3 arm[4]; // A -> W, E, S, N in world space
@@ -303,9 +339,11 @@ struct child_ray {
 inline unsigned children_of(const eq::ray_geometry& ray, const eq::slice_range& s,
                             const uint32_t dims[3], const double spacing[3], const hit_record& h,
                             float weight, float transparency_before, const params& p,
-                            child_ray out[2], surface* surf = nullptr)
+                            child_ray out[2], surface* surf = nullptr,
+                            const hit_gradient* gradient = nullptr)
 {
-    const surface sf = surface_at(ray, s, dims, spacing, h);
+    const surface sf = surface_at(ray, s, dims, spacing, h,
+                                  p.normal_source == normals::gradient ? gradient : nullptr);
     if (surf != nullptr) *surf = sf;
     const vec3 d = eq::normalize(to_world(ray.direction, spacing));
     const scatter sc = scatter_at(d, sf.normal, h.n_before, h.n_after);

@@ -81,7 +81,9 @@ uint32_t scu::render_error() const
             m_regs.get(RV_SCU_RT_BOUNCES) > RV_RT_MAX_BOUNCES ||
             m_regs.get(RV_SCU_RT_SKIP) > RV_RT_MAX_SKIP ||
             m_regs.get(RV_SCU_RT_WEIGHTING) > RV_RT_WEIGHT_FIXED || !(reflect >= 0.0f) ||
-            !(transmit >= 0.0f) || !(reflect + transmit <= 1.0f)) {
+            !(transmit >= 0.0f) || !(reflect + transmit <= 1.0f) ||
+            (m_regs.get(RV_SCU_RT_OPTIONS) & ~RV_RT_OPTIONS_KNOWN) != 0 ||
+            rv_rt_supersample(m_regs.get(RV_SCU_RT_OPTIONS)) > RV_RT_MAX_SUPERSAMPLE) {
             return RV_SCU_ERR_BAD_RAYTRACE;
         }
     }
@@ -107,13 +109,19 @@ bool scu::pass_parameters(uint32_t cycle_ps)
     const bool raytrace = (mode & RV_MODE_RAYTRACE_MASK) != 0;
     const bool gradient = (mode & RV_MODE_GRADIENT_MASK) != 0;
     const uint32_t section = reg(RV_SCU_SECTION_CTRL);
+    // Ray tracing's what-ifs (RT_OPTIONS) travel as the units' own mode bits.
+    const uint32_t options = raytrace ? reg(RV_SCU_RT_OPTIONS) : 0u;
+    const bool rt_gradient = (options & RV_RT_OPTION_GRADIENT_NORMALS) != 0;
+    const uint32_t supersample = rv_rt_supersample(options);
     const uint32_t lut_mode = (mode & RV_LUT_MODE_FIELDS) |
                               ((section & RV_SECTION_OVER_VOLUME) ? RV_LUT_MODE_SECTION_OVER : 0u);
     return internal_write32s(
                RV_FB_BASE + RV_FB_WIDTH,
                {reg(RV_SCU_IMG_WIDTH), reg(RV_SCU_IMG_HEIGHT), RV_FB_CTRL_CONFIGURE}) &&
-           internal_write32s(RV_BEAM_BASE + RV_BEAM_MODE,
-                             {mode & RV_BEAM_MODE_FIELDS, reg(RV_SCU_RT_DELTA), cycle_ps}) &&
+           internal_write32s(
+               RV_BEAM_BASE + RV_BEAM_MODE,
+               {(mode & RV_BEAM_MODE_FIELDS) | (rt_gradient ? RV_BEAM_MODE_RT_GRADIENT : 0u),
+                reg(RV_SCU_RT_DELTA), cycle_ps}) &&
            internal_write32s(RV_LUT_BASE + RV_LUT_MODE, {lut_mode, cycle_ps}) &&
            // Gradient shading's terms, light and spacing only when it is on.
            (!gradient || internal_write32s(RV_LUT_BASE + RV_LUT_SHADE_AMBIENT,
@@ -128,7 +136,8 @@ bool scu::pass_parameters(uint32_t cycle_ps)
                {(shaded ? RV_VCP_CTRL_DEPTH : 0u) | (mode & RV_VCP_CTRL_FIELDS), cycle_ps}) &&
            internal_write32s(
                RV_SHADE_BASE + RV_SHADE_CTRL,
-               {(shaded ? RV_SHADE_CTRL_DEPTH_GRADIENT : 0u) | (mode & RV_SHADE_CTRL_FIELDS),
+               {(shaded ? RV_SHADE_CTRL_DEPTH_GRADIENT : 0u) |
+                    (rt_gradient ? RV_SHADE_CTRL_RT_GRADIENT : 0u) | (mode & RV_SHADE_CTRL_FIELDS),
                 reg(RV_SCU_BG_R), reg(RV_SCU_BG_G), reg(RV_SCU_BG_B), reg(RV_SCU_SHADE_AMBIENT),
                 reg(RV_SCU_SHADE_DIFFUSE), cycle_ps, reg(RV_SCU_SPACING_X), reg(RV_SCU_SPACING_Y),
                 reg(RV_SCU_SPACING_Z)}) &&
@@ -140,9 +149,11 @@ bool scu::pass_parameters(uint32_t cycle_ps)
                                 reg(RV_SCU_RT_TRANSMIT), m_dims[0], m_dims[1], m_dims[2]}) &&
              internal_write32s(RV_RAYGEN_BASE + RV_RAYGEN_RT_BOUNCES,
                                {reg(RV_SCU_RT_BOUNCES), reg(RV_SCU_RT_SKIP)}))) &&
-           internal_write32s(RV_RAYGEN_BASE + RV_RAYGEN_MODE,
-                             {mode, reg(RV_SCU_IMG_WIDTH), reg(RV_SCU_IMG_HEIGHT), m_dims[0],
-                              m_dims[1], m_dims[2], cycle_ps}) &&
+           internal_write32s(
+               RV_RAYGEN_BASE + RV_RAYGEN_MODE,
+               {mode | (supersample > 1 ? supersample << RV_RAYGEN_MODE_SUPERSAMPLE_SHIFT : 0u),
+                reg(RV_SCU_IMG_WIDTH), reg(RV_SCU_IMG_HEIGHT), m_dims[0], m_dims[1], m_dims[2],
+                cycle_ps}) &&
            internal_write32s(RV_RAYGEN_BASE + RV_RAYGEN_EYE_X,
                              {reg(RV_SCU_EYE_X), reg(RV_SCU_EYE_Y), reg(RV_SCU_EYE_Z),
                               reg(RV_SCU_CENTER_X), reg(RV_SCU_CENTER_Y), reg(RV_SCU_CENTER_Z),

@@ -36,6 +36,8 @@ struct ray_record {
     // Set by the VMU: the samples it read of the main ray (from first_value) and of each
     // parallel ray (4 per sample, from first_parallel in ray_batch::parallel_values).
     uint32_t read_main = 0, read_parallel = 0, first_parallel = 0;
+    // Set by the VMU under the gradient-normal what-if: the gradient at the main ray's hit.
+    rt::hit_gradient gradient;
     // The simulator's own figures (docs/design.md, "Simulation speed"), not the machine's: the
     // runs of samples the VMU computed (at ray_batch::spans[first_value ..]), the samples it
     // computed, and the leaves the LUT kept (at ray_batch::leaves[first_value ..]).

@@ -39,14 +39,23 @@ void generate_row(const raygen_config& c, uint32_t row, ray_batch& batch, const 
 {
     const eq::camera& cam = c.camera;
     batch.children.clear();
-    batch.rays.assign(cam.width, ray_record{});
+    const unsigned k = c.raytrace && c.supersample > 1 ? c.supersample : 1;
+    const size_t per_pixel = static_cast<size_t>(k) * k;
+    batch.rays.assign(cam.width * per_pixel, ray_record{});
     const eq::camera_basis basis = eq::basis_of(cam);
-    exec.for_each(cam.width, 32, [&](size_t c0, size_t c1) {
-        for (size_t col = c0; col < c1; ++col) {
-            ray_record& r = batch.rays[col];
-            r.pixel = static_cast<uint32_t>(col) + cam.width * row;
-            r.geom = eq::index_ray(eq::camera_ray(cam, basis, static_cast<uint32_t>(col), row),
-                                   c.spacing);
+    exec.for_each(batch.rays.size(), 32, [&](size_t c0, size_t c1) {
+        for (size_t i = c0; i < c1; ++i) {
+            ray_record& r = batch.rays[i];
+            const uint32_t col = static_cast<uint32_t>(i / per_pixel);
+            r.pixel = col + cam.width * row;
+            if (k == 1) {
+                r.geom = eq::index_ray(eq::camera_ray(cam, basis, col, row), c.spacing);
+            } else {
+                const unsigned sub = static_cast<unsigned>(i % per_pixel);
+                const double x = col + (sub % k + 0.5) / k, y = row + (sub / k + 0.5) / k;
+                r.geom = eq::index_ray(eq::camera_ray_at(cam, basis, x, y), c.spacing);
+                r.weight = 1.0f / static_cast<float>(per_pixel);
+            }
             sample(c, r);
             if (c.section_on) {
                 r.section = eq::section_hit(r.geom, c.spacing, c.section, c.dims, r.section_t,

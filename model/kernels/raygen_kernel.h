@@ -21,6 +21,7 @@ struct raygen_config {
     bool equal_step = false;             // the what-if sampling (s.6.1)
     bool raytrace = false;
     unsigned max_bounces = 0, skip = 1; // ray tracing (s.5)
+    unsigned supersample = 1;           // ray tracing's what-if: k x k primary rays a pixel
     eq::plane cuts[RV_MAX_CUT_PLANES];
     unsigned cut_count = 0;
     bool section_on = false, section_over = false;
@@ -29,7 +30,8 @@ struct raygen_config {
 
 // The rays of image row `row` into `batch.rays` (replacing what was there), with their value
 // slots (not cleared: every stage writes what it reads); `batch.last` marks the frame's last
-// row. The rays spread over `exec`.
+// row. With supersampling (k > 1) each pixel's k x k rays follow one another, through the
+// centres of its k x k sub-pixels, each of weight 1 / k^2. The rays spread over `exec`.
 void generate_row(const raygen_config& c, uint32_t row, ray_batch& batch,
                   const executor& exec = serial_executor());
 

@@ -47,7 +47,8 @@ bool trace_generation(const shading_config& c, trace_sums& sums, ray_batch& batc
 {
     if (!batch.rays.empty() && batch.rays.front().generation == 0) {
         sums.first_pixel = batch.rays.front().pixel;
-        sums.sums.assign(batch.rays.size(), rt::pixel_sum{});
+        // One sum a pixel: a supersampled row's rays come k x k a pixel.
+        sums.sums.assign(batch.rays.back().pixel - sums.first_pixel + 1, rt::pixel_sum{});
     }
     batch.children.clear();
     for (size_t r = 0; r < batch.rays.size(); ++r) {
@@ -59,8 +60,9 @@ bool trace_generation(const shading_config& c, trace_sums& sums, ray_batch& batc
         if (!hit) continue;
         rt::child_ray kids[2];
         rt::surface surf;
-        const unsigned n = rt::children_of(ray.geom, ray.slices, c.dims, c.spacing, h, ray.weight,
-                                           batch.composited[r].alpha, c.rt, kids, &surf);
+        const unsigned n =
+            rt::children_of(ray.geom, ray.slices, c.dims, c.spacing, h, ray.weight,
+                            batch.composited[r].alpha, c.rt, kids, &surf, &ray.gradient);
         if (primary != nullptr && ray.generation == 0)
             primary->push_back(primary_hit{ray.pixel, surf});
         for (unsigned k = 0; k < n; ++k) {

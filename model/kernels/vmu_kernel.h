@@ -2,7 +2,8 @@
 // VMU read kernel (s.4.2.2): every ray's samples, node k reading the ray's point on its slice k of
 // the principal axis from its own bank (1 voxel discrete, the 4 around the point continuous);
 // under a what-if architecture also which bank each read would hit (s.6.1); with ray tracing the
-// crossed voxel and its 4 neighbours (s.4.2.2 (3)). SystemC-free and templated on the banks:
+// crossed voxel and its 4 neighbours (s.4.2.2 (3); vmu_traced_read.h). SystemC-free and
+// templated on the banks (the node reads: vmu_reads.h):
 // `Banks` has `uint32_t voxel(unsigned axis, unsigned node, uint32_t u, uint32_t v) const` (the
 // VMU nodes' banks in the model, the host-order volume in the plain renderer) and
 // `uint32_t dim(unsigned axis) const`.
@@ -11,182 +12,13 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <type_traits>
+#include <vector>
 
 #include "kernels/executor.h"
-#include "kernels/gradient_kernel.h"
-#include "kernels/occupancy.h"
-#include "kernels/ray_batch.h"
-#include "kernels/slice_walk.h"
-#include "revolver/revolver_regs.h"
-#include "voxel/bank_map.h"
+#include "kernels/vmu_reads.h"
+#include "kernels/vmu_traced_read.h"
 
 namespace rv::kernel {
-
-// What the VMU's registers hold for a frame.
-struct vmu_config {
-    bool continuous = false;
-    uint32_t memory = RV_MODE_MEMORY_TRIPLE; // the what-if memory organisation (s.6.1)
-    bool account = false; // count bank loads even for the machine's own organisation
-    bool raytrace = false;
-    bool gradient =
-        false; // the gradient-shading what-if: each sample's gradient, its reads counted
-    float rt_delta = 0.0f; // ray tracing: the surface threshold (s.5.1)
-    // Ray tracing: read every sample of all 5 rays (the plain renderer's oracle reading) instead
-    // of only what can change the result.
-    bool read_everything = false;
-    // The simulator's acceleration (docs/design.md, "Simulation speed"), none of it the
-    // machine's: `fast` reads each ray's samples as spans (ray_batch::spans), skipping, with
-    // `skip`, the slabs whose bricks cannot give a leaf that is not clear; with
-    // `early_termination` > 0 (and `table`, the LUT's transparencies, indexed as `indexing`
-    // says) a ray's reads stop once its transparency is below it. With a pair table (`pair`)
-    // a span's first sample needs the one before it: that one is read too.
-    bool fast = false;
-    const visibility* skip = nullptr;
-    const table_summary* table = nullptr;
-    eq::lut_indexing indexing = eq::lut_indexing::value;
-    bool pair = false;
-    float early_termination = 0.0f;
-};
-
-namespace detail {
-
-// Reads voxel (u, v) of slice k of the ray's principal axis, telling `log` its (x, y, z).
-template <class Banks, class Log>
-auto logged_fetch(const Banks& banks, const eq::slice_range& s, const Log& log)
-{
-    return [&banks, &s, &log](int k, int u, int v) {
-        uint32_t at[3];
-        at[s.axis] = static_cast<uint32_t>(k);
-        at[s.u] = static_cast<uint32_t>(u);
-        at[s.v] = static_cast<uint32_t>(v);
-        log(at);
-        return banks.voxel(s.axis, static_cast<unsigned>(k), static_cast<uint32_t>(u),
-                           static_cast<uint32_t>(v));
-    };
-}
-
-template <class B, class = void>
-struct has_slice : std::false_type {
-};
-template <class B>
-struct has_slice<B, std::void_t<decltype(std::declval<const B&>().slice(0u, 0u))>>
-    : std::true_type {
-};
-
-// Node k's sample of `ray` on its slice k, nothing logged: the beam's inner loop.
-template <class Banks>
-float slice_read(const Banks& banks, const ray_record& ray, int k, bool continuous)
-{
-    const eq::slice_range& s = ray.slices;
-    double pu, pv;
-    eq::slice_point(ray.geom, s, k, pu, pv);
-    const int nu = static_cast<int>(banks.dim(s.u)), nv = static_cast<int>(banks.dim(s.v));
-    if constexpr (has_slice<Banks>::value) {
-        return eq::slice_sample(banks.slice(s.axis, static_cast<unsigned>(k)), pu, pv, nu, nv,
-                                continuous);
-    } else {
-        const auto fetch = [&](int u, int v) {
-            return banks.voxel(s.axis, static_cast<unsigned>(k), static_cast<uint32_t>(u),
-                               static_cast<uint32_t>(v));
-        };
-        return eq::slice_sample(fetch, pu, pv, nu, nv, continuous);
-    }
-}
-
-// Node k's sample of `ray` (on its slice k), telling `log` the (x, y, z) of every voxel it reads.
-template <class Banks, class Log>
-float slice_read(const Banks& banks, const ray_record& ray, int k, bool continuous, const Log& log)
-{
-    const eq::slice_range& s = ray.slices;
-    double pu, pv;
-    eq::slice_point(ray.geom, s, k, pu, pv);
-    const auto fetch = logged_fetch(banks, s, log);
-    return eq::slice_sample([&](int u, int v) { return fetch(k, u, v); }, pu, pv,
-                            static_cast<int>(banks.dim(s.u)), static_cast<int>(banks.dim(s.v)),
-                            continuous);
-}
-
-// A sample between slices (equal steps, the section's point): the principal-axis banks of the
-// one or two slices around point p.
-template <class Banks, class Log>
-float point_read(const Banks& banks, const ray_record& ray, const eq::vec3& p, bool continuous,
-                 const Log& log)
-{
-    const eq::slice_range& s = ray.slices;
-    const uint32_t dims[3] = {banks.dim(0), banks.dim(1), banks.dim(2)};
-    return eq::point_sample(logged_fetch(banks, s, log), p, s, dims, continuous);
-}
-
-// Node k's crossed voxel and its 4 in-slice neighbours: the main ray's and the parallel rays'
-// samples (rt::parallel order).
-template <class Banks>
-void cross_read(const Banks& banks, const ray_record& ray, int k, float& main, float parallel[4])
-{
-    const eq::slice_range& s = ray.slices;
-    double pu, pv;
-    eq::slice_point(ray.geom, s, k, pu, pv);
-    rt::cross_read(
-        [&](int u, int v) {
-            return banks.voxel(s.axis, static_cast<unsigned>(k), static_cast<uint32_t>(u),
-                               static_cast<uint32_t>(v));
-        },
-        pu, pv, static_cast<int>(banks.dim(s.u)), static_cast<int>(banks.dim(s.v)), main, parallel);
-}
-
-constexpr auto no_log = [](const uint32_t*) {};
-
-} // namespace detail
-
-// Ray tracing: the 5-voxel reads of every ray. The model reads only what can change the result
-// (docs/design.md, "Ray tracing"): the main ray's samples up to its first surface candidate and
-// one more (beyond them nothing is composited or located), and the parallel rays' samples up to
-// k_neighbour_slices + 1 past that hit (beyond it their hits do not count). Without a hit the
-// parallel rays are not needed. With read_everything all 5 rays are read in full.
-template <class Banks>
-void vmu_read_traced(const vmu_config& c, const Banks& banks, ray_batch& batch)
-{
-    batch.parallel_values.clear();
-    batch.section_values.clear(); // ray tracing has no cross-section
-    for (ray_record& ray : batch.rays) {
-        const eq::slice_range& s = ray.slices;
-        float* main = batch.values.data() + ray.first_value;
-        ray.first_parallel = static_cast<uint32_t>(batch.parallel_values.size());
-        if (c.read_everything) {
-            const size_t n = static_cast<size_t>(s.count);
-            batch.parallel_values.resize(ray.first_parallel + 4 * n);
-            for (int j = 0; j < s.count; ++j) {
-                detail::cross_read(banks, ray, s.first + j * s.step, main[j],
-                                   batch.parallel_values.data() + ray.first_parallel + 4 * j);
-            }
-            ray.read_main = static_cast<uint32_t>(s.count);
-            ray.read_parallel = ray.spawns ? static_cast<uint32_t>(s.count) : 0;
-            continue;
-        }
-        ray.read_parallel = 0;
-        int hit = -1;
-        int j = 0;
-        for (; j < s.count && hit < 0; ++j) {
-            main[j] = detail::slice_read(banks, ray, s.first + j * s.step, false);
-            if (rt::is_candidate(main, j, ray.candidates_from, c.rt_delta)) hit = j;
-        }
-        // One sample past the hit locates the surface between its two samples (rt::crossing).
-        if (hit >= 0 && j < s.count) {
-            main[j] = detail::slice_read(banks, ray, s.first + j * s.step, false);
-            ++j;
-        }
-        ray.read_main = static_cast<uint32_t>(j);
-        if (hit < 0 || !ray.spawns) continue; // no normal needed
-        const int limit = std::min(s.count, hit + rt::k_neighbour_slices + 2);
-        batch.parallel_values.resize(ray.first_parallel + 4 * static_cast<size_t>(limit));
-        for (int k = 0; k < limit; ++k) {
-            float centre;
-            detail::cross_read(banks, ray, s.first + k * s.step, centre,
-                               batch.parallel_values.data() + ray.first_parallel + 4 * k);
-        }
-        ray.read_parallel = static_cast<uint32_t>(limit);
-    }
-}
 
 namespace detail {
 
@@ -333,7 +165,7 @@ void vmu_read(const vmu_config& c, const Banks& banks, bank_load& load, unsigned
     batch.conflicts = batch.stall_cycles = 0;
     batch.spans_valid = false;
     if (c.raytrace) {
-        vmu_read_traced(c, banks, batch);
+        vmu_read_traced(c, banks, load, bank_count, batch);
         for (ray_record& ray : batch.rays) ray.computed = ray.read_main;
         return;
     }

@@ -56,6 +56,9 @@ void set_raytrace(settings& s, const rv_raytrace& r)
     s.rt.weights = r.weighting == RV_WEIGHT_FIXED ? rt::weighting::fixed : rt::weighting::fresnel;
     s.rt.reflect = r.reflect;
     s.rt.transmit = r.transmit;
+    s.rt.normal_source =
+        r.normals == RV_NORMALS_GRADIENT ? rt::normals::gradient : rt::normals::parallel_rays;
+    s.rt.supersample = r.supersample > 1 ? r.supersample : 1;
 }
 
 std::vector<eq::plane> planes_from(const rv_plane* planes, size_t count)
@@ -127,6 +130,7 @@ stage_configs configs_of(const volume_view& volume, const settings& s)
     g.raytrace = s.raytrace;
     g.max_bounces = s.rt.max_bounces;
     g.skip = s.rt.skip;
+    g.supersample = s.rt.supersample;
     if (s.cut_planes.size() > RV_MAX_CUT_PLANES) {
         throw std::invalid_argument("plain renderer: more than " +
                                     std::to_string(RV_MAX_CUT_PLANES) + " cut planes");
@@ -139,6 +143,7 @@ stage_configs configs_of(const volume_view& volume, const settings& s)
     c.vmu.continuous = s.continuous;
     c.vmu.raytrace = s.raytrace;
     c.vmu.rt_delta = s.rt.delta;
+    c.vmu.rt_gradient = s.raytrace && s.rt.normal_source == rt::normals::gradient;
     // The oracle reads all 5 rays in full: comparing it with the model shows that what the
     // model skips cannot matter (docs/design.md, "Ray tracing").
     c.vmu.read_everything = true;
@@ -232,6 +237,7 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
             kernel::count_batch(batch, out.rays, out.samples);
             kernel::vmu_read(vmu, banks, load, bank_count, batch, exec);
             out.computed_samples += kernel::computed_samples(batch);
+            out.stall_cycles += batch.stall_cycles;
             kernel::lut_classify(lut_c, lut, batch, exec);
             kernel::vcp_composite(c.vcp, batch, exec);
             if (!s.raytrace) {
@@ -247,8 +253,9 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
             kernel::next_generation(c.raygen, batch); // the children become the batch's rays
         }
     }
-    for (const kernel::primary_hit& h : primary)
-        out.surfaces[h.pixel] = primary_surface{true, h.surface};
+    for (const kernel::primary_hit& h : primary) {
+        if (!out.surfaces[h.pixel].hit) out.surfaces[h.pixel] = primary_surface{true, h.surface};
+    }
     return out;
 }
 

@@ -14,6 +14,7 @@ ray_generator::ray_generator(sc_core::sc_module_name name)
       m_projection(RV_REG_FIELD(uint32_t, m_regs, RV_RAYGEN_MODE, MODE_PROJ)),
       m_sampling(RV_REG_FIELD(uint32_t, m_regs, RV_RAYGEN_MODE, MODE_SAMPLING)),
       m_raytrace(RV_REG_FIELD(bool, m_regs, RV_RAYGEN_MODE, MODE_RAYTRACE)),
+      m_supersample(RV_REG_FIELD(uint32_t, m_regs, RV_RAYGEN_MODE, RAYGEN_MODE_SUPERSAMPLE)),
       m_cycle_ps(m_regs, RV_RAYGEN_CYCLE_PS), m_bounces(m_regs, RV_RAYGEN_RT_BOUNCES),
       m_skip(m_regs, RV_RAYGEN_RT_SKIP), m_cut_count(m_regs, RV_RAYGEN_CUT_COUNT),
       m_section_ctrl(m_regs, RV_RAYGEN_SECTION_CTRL)
@@ -68,6 +69,7 @@ kernel::raygen_config ray_generator::config() const
     c.raytrace = m_raytrace;
     c.max_bounces = m_bounces;
     c.skip = m_skip;
+    c.supersample = std::clamp<uint32_t>(m_supersample, 1, RV_RT_MAX_SUPERSAMPLE);
     c.cut_count = std::min<uint32_t>(m_cut_count, RV_MAX_CUT_PLANES);
     for (unsigned i = 0; i < c.cut_count; ++i) {
         const uint32_t base = RV_RAYGEN_CUT_PX(i);

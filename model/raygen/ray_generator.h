@@ -39,6 +39,7 @@ private:
 
     const reg_field<uint32_t> m_projection, m_sampling;
     const reg_field<bool> m_raytrace;
+    const reg_field<uint32_t> m_supersample; // ray tracing's rays per pixel side (0: 1)
     const reg_value<uint32_t> m_cycle_ps, m_bounces, m_skip, m_cut_count, m_section_ctrl;
     sc_core::sc_event m_start, m_abort_event;
     sc_core::sc_time m_start_at; // when the frame asked for starts

@@ -41,6 +41,8 @@ kernel::shading_config shading_unit::config() const
         m_weighting == RV_RT_WEIGHT_FIXED ? rt::weighting::fixed : rt::weighting::fresnel;
     c.rt.reflect = f(RV_SHADE_RT_REFLECT);
     c.rt.transmit = f(RV_SHADE_RT_TRANSMIT);
+    c.rt.normal_source = (m_ctrl & RV_SHADE_CTRL_RT_GRADIENT) != 0 ? rt::normals::gradient
+                                                                   : rt::normals::parallel_rays;
     return c;
 }
 

@@ -14,6 +14,7 @@ vmu_array::vmu_array(sc_core::sc_module_name name, sc_core::sc_vector<vmu_node>&
       m_account(RV_REG_FIELD(bool, m_regs, RV_BEAM_MODE, MODE_ACCOUNT)),
       m_raytrace(RV_REG_FIELD(bool, m_regs, RV_BEAM_MODE, MODE_RAYTRACE)),
       m_gradient(RV_REG_FIELD(bool, m_regs, RV_BEAM_MODE, MODE_GRADIENT)),
+      m_rt_gradient(RV_REG_FIELD(bool, m_regs, RV_BEAM_MODE, BEAM_MODE_RT_GRADIENT)),
       m_memory(RV_REG_FIELD(uint32_t, m_regs, RV_BEAM_MODE, MODE_MEMORY)),
       m_rt_delta(m_regs, RV_BEAM_RT_DELTA), m_cycle_ps(m_regs, RV_BEAM_CYCLE_PS),
       m_load(static_cast<unsigned>(nodes.size()))
@@ -36,6 +37,7 @@ kernel::vmu_config vmu_array::config() const
     c.account = m_account;
     c.raytrace = m_raytrace;
     c.gradient = m_gradient;
+    c.rt_gradient = m_raytrace && m_rt_gradient;
     c.rt_delta = m_rt_delta;
     return c;
 }
@@ -81,7 +83,9 @@ void vmu_array::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& dela
     // of this frame so far (the pipeline waited for the busy banks).
     m_frame_stalls += batch->stall_cycles;
     delay += cycles(m_nodes[0].regs().get(RV_VMU_LATENCY) + m_frame_stalls, m_cycle_ps);
-    if (batch->last) m_frame_stalls = 0; // the next frame starts without stalls
+    // The next frame starts without stalls; ray tracing's last row has later generations (its
+    // gradient normals' stalls), so there the SCU's MODE write at the next frame clears them.
+    if (batch->last && !c.raytrace) m_frame_stalls = 0;
     gp.set_response_status(send_batch(values_out, *batch, delay));
 }
 

@@ -69,7 +69,7 @@ private:
     std::vector<const vmu_node*> m_node_ptrs; // the same nodes, for the kernel's reads
     std::vector<kernel::detail::slice_ref> m_slices;
     uint64_t m_slices_volume = UINT64_MAX; // the node writes the table was made after
-    const reg_field<bool> m_continuous, m_account, m_raytrace, m_gradient;
+    const reg_field<bool> m_continuous, m_account, m_raytrace, m_gradient, m_rt_gradient;
     const reg_field<uint32_t> m_memory;
     const reg_value<float> m_rt_delta;
     const reg_value<uint32_t> m_cycle_ps;

@@ -267,13 +267,14 @@ TEST_F(render, CutPlanesSectionSpacingAndTiming)
                      W(RV_SCU_DRAM_PAGE_PS, 30000), W(RV_SCU_DRAM_LAYOUT, RV_DRAM_LAYOUT_RANDOM)}));
 }
 
-// Ray tracing: its six parameters in register order, the RAYTRACE bit; with a cross-section the
+// Ray tracing: its seven parameters in register order (the what-ifs' RT_OPTIONS last: one ray a
+// pixel, the paper's normals), the RAYTRACE bit; with a cross-section the
 // driver refuses the render before the device is asked (rv_check_mode), without it renders.
 TEST_F(render, RayTracingParametersAndTheSectionRefusal)
 {
     const rv_view v = view();
     ASSERT_EQ(rv_set_view(dev, &v), RV_OK);
-    const rv_raytrace rt{40.0f, 3, 1, RV_WEIGHT_FIXED, 0.25f, 0.5f};
+    const rv_raytrace rt{40.0f, 3, 1, RV_WEIGHT_FIXED, 0.25f, 0.5f, RV_NORMALS_PARALLEL_RAYS, 1};
     ASSERT_EQ(rv_set_raytrace(dev, &rt), RV_OK);
     rv_mode m{};
     m.raytrace = 1;
@@ -286,10 +287,11 @@ TEST_F(render, RayTracingParametersAndTheSectionRefusal)
                           W(RV_SCU_RT_SKIP, 1),
                           W(RV_SCU_RT_WEIGHTING, RV_RT_WEIGHT_FIXED),
                           W(RV_SCU_RT_REFLECT, bits(0.25f)),
-                          W(RV_SCU_RT_TRANSMIT, bits(0.5f))};
-    ASSERT_GE(log.size(), 17 + 6 + 1u);
-    EXPECT_EQ(lines(log.begin() + 17, log.begin() + 23), params) << "after the view's 17 writes";
-    EXPECT_EQ(log[23], W(RV_SCU_RENDER_MODE,
+                          W(RV_SCU_RT_TRANSMIT, bits(0.5f)),
+                          W(RV_SCU_RT_OPTIONS, 1u << RV_RT_SUPERSAMPLE_SHIFT)};
+    ASSERT_GE(log.size(), 17 + 7 + 1u);
+    EXPECT_EQ(lines(log.begin() + 17, log.begin() + 24), params) << "after the view's 17 writes";
+    EXPECT_EQ(log[24], W(RV_SCU_RENDER_MODE,
                          RV_MODE_RAYTRACE_MASK | RV_MODE_PROJ_PERSPECTIVE << RV_MODE_PROJ_SHIFT));
     EXPECT_EQ(rv_render_start(dev), RV_ERR_UNSUPPORTED);
     EXPECT_EQ(take(), lines{}) << "refused by the driver's mode check";

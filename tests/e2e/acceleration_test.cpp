@@ -43,7 +43,7 @@ struct extras {
     std::vector<rv_plane> cuts;
     rv_section section{};
     bool raytrace = false;
-    rv_raytrace rt{40.0f, 2, 1, RV_WEIGHT_FRESNEL, 0, 0};
+    rv_raytrace rt{40.0f, 2, 1, RV_WEIGHT_FRESNEL, 0, 0, RV_NORMALS_PARALLEL_RAYS, 1};
 };
 
 struct config {

@@ -75,7 +75,7 @@ run_result render_on(const mode_case& c, uint32_t threads, int frames = 1)
     vc.threads = threads;
     vc.parallel_samples = 0; // spread every row, however small
     vp_device d(&vc);
-    const rv_raytrace rt{40.0f, 2, 1, RV_WEIGHT_FRESNEL, 0, 0};
+    const rv_raytrace rt{40.0f, 2, 1, RV_WEIGHT_FRESNEL, 0, 0, RV_NORMALS_PARALLEL_RAYS, 1};
     if (c.raytrace) check(rv_set_raytrace(d.dev(), &rt), "raytrace");
     run_result first;
     first.rgba = render_vp(d, c.s, &first.info);

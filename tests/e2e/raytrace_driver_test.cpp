@@ -32,9 +32,15 @@ TEST(RaytraceDriver, BadParametersAndCombinations)
     bad = good;
     bad.weighting = static_cast<rv_weighting>(2);
     EXPECT_EQ(rv_set_raytrace(d.dev(), &bad), RV_ERR_BAD_VALUE);
-    bad = rv_raytrace{50, 3, 1, RV_WEIGHT_FIXED, 0.6f, 0.6f};
+    bad = rv_raytrace{50, 3, 1, RV_WEIGHT_FIXED, 0.6f, 0.6f, RV_NORMALS_PARALLEL_RAYS, 1};
     EXPECT_EQ(rv_set_raytrace(d.dev(), &bad), RV_ERR_BAD_VALUE) << "shares sum above 1";
     EXPECT_EQ(rv_set_raytrace(d.dev(), nullptr), RV_ERR_NULL);
+    bad = good;
+    bad.normals = static_cast<rv_normals>(2);
+    EXPECT_EQ(rv_set_raytrace(d.dev(), &bad), RV_ERR_BAD_VALUE);
+    bad = good;
+    bad.supersample = RV_RT_MAX_SUPERSAMPLE + 1;
+    EXPECT_EQ(rv_set_raytrace(d.dev(), &bad), RV_ERR_BAD_VALUE) << "at most 4 x 4 rays a pixel";
     rv_mode m{};
     m.raytrace = 2;
     EXPECT_EQ(rv_set_mode(d.dev(), &m), RV_ERR_BAD_VALUE);
@@ -65,6 +71,40 @@ TEST(RaytraceDriver, BadParametersAndCombinations)
     ASSERT_EQ(rv_set_section(d.dev(), &section), RV_OK);
     ASSERT_EQ(rv_render_start(d.dev()), RV_OK);
     EXPECT_EQ(rv_wait(d.dev(), 0xFFFFFFFFu), RV_OK) << rv_device_error(d.dev());
+}
+
+// The SCU checks RT_OPTIONS itself (a driver of its own could write anything): an unknown bit
+// or more than 4 rays a pixel side is RV_SCU_ERR_BAD_RAYTRACE at RENDER, and the device renders
+// once the register holds a good value.
+TEST(RaytraceDriver, TheDeviceRefusesBadOptions)
+{
+    rv::test::vp_device d;
+    const rv_raytrace good = fresnel(50);
+    scene s = slab_scene(0, 1.5f);
+    ASSERT_EQ(rv_upload_volume(d.dev(), &s.desc, s.voxels.data(), s.voxels.size()), RV_OK);
+    ASSERT_EQ(rv_load_lut(d.dev(), s.lut.data(), s.lut.size()), RV_OK);
+    ASSERT_EQ(rv_set_view(d.dev(), &s.view), RV_OK);
+    ASSERT_EQ(rv_set_mode(d.dev(), &s.mode), RV_OK);
+    ASSERT_EQ(rv_set_raytrace(d.dev(), &good), RV_OK);
+    const rv_hal* hal = rv_vp_hal(d.vp());
+    auto write_options = [&](uint32_t v) {
+        return hal->write32(hal->ctx, RV_HOST_SCU_REGS_BASE + RV_SCU_RT_OPTIONS, v);
+    };
+    for (uint32_t options : {1u << 3, 5u << RV_RT_SUPERSAMPLE_SHIFT, 1u << 31}) {
+        SCOPED_TRACE(options);
+        ASSERT_EQ(write_options(options), RV_HAL_OK);
+        rv_status st = rv_render_start(d.dev());
+        if (st == RV_OK) st = rv_wait(d.dev(), 0xFFFFFFFFu);
+        EXPECT_EQ(st, RV_ERR_DEVICE);
+        EXPECT_EQ(rv_device_error(d.dev()), RV_SCU_ERR_BAD_RAYTRACE);
+    }
+    ASSERT_EQ(write_options(RV_RT_OPTION_GRADIENT_NORMALS | (4u << RV_RT_SUPERSAMPLE_SHIFT)),
+              RV_HAL_OK);
+    ASSERT_EQ(rv_render_start(d.dev()), RV_OK);
+    EXPECT_EQ(rv_wait(d.dev(), 0xFFFFFFFFu), RV_OK) << rv_device_error(d.dev());
+    rv_frame_info info{};
+    ASSERT_EQ(rv_frame_info_get(d.dev(), &info), RV_OK);
+    EXPECT_GE(info.rays, 16u * s.view.width * s.view.height) << "4 x 4 rays a pixel";
 }
 
 } // namespace

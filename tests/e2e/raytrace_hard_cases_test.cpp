@@ -48,8 +48,14 @@ TEST(RaytraceHardCases, SecondaryRayDoesNotRedetectItsSurface)
 TEST(RaytraceHardCases, RaysThatLeaveTheVolumeSeeTheBackground)
 {
     for (int reflect : {1, 0}) {
-        const rv_raytrace rt{
-            100, 3, 1, RV_WEIGHT_FIXED, reflect ? 1.0f : 0.0f, reflect ? 0.0f : 1.0f};
+        const rv_raytrace rt{100,
+                             3,
+                             1,
+                             RV_WEIGHT_FIXED,
+                             reflect ? 1.0f : 0.0f,
+                             reflect ? 0.0f : 1.0f,
+                             RV_NORMALS_PARALLEL_RAYS,
+                             1};
         const traced t = render_both(slab_scene(25, 1.0f), rt);
         for (size_t p = 0; p < 16 * 16; ++p) {
             EXPECT_EQ(t.vp[4 * p + 0], 0.1f);
@@ -158,7 +164,8 @@ TEST(RaytraceHardCases, NestedShellsGiveFifteenRaysAPixel)
 {
     const float at[3] = {32.3f, 64, 35};
     const scene s = shells_from_inside(64, 24, 0.05f, at);
-    const traced t = render_both(s, rv_raytrace{100, 3, 1, RV_WEIGHT_FIXED, 0.3f, 0.7f});
+    const traced t = render_both(
+        s, rv_raytrace{100, 3, 1, RV_WEIGHT_FIXED, 0.3f, 0.7f, RV_NORMALS_PARALLEL_RAYS, 1});
     EXPECT_EQ(t.info.rays, 15u * 24 * 24);
     EXPECT_EQ(t.plain.rays, 15u * 24 * 24);
     EXPECT_EQ(t.vp, t.plain.rgba);
@@ -187,7 +194,7 @@ TEST(PaperTable, RayTracingFrameTimeWithinOnePercent)
 #endif
     const scene s = shells_from_inside(n, n, 0.02f, at);
     rv::test::vp_device d;
-    const rv_raytrace rt{100, 3, 1, RV_WEIGHT_FIXED, 0.3f, 0.7f};
+    const rv_raytrace rt{100, 3, 1, RV_WEIGHT_FIXED, 0.3f, 0.7f, RV_NORMALS_PARALLEL_RAYS, 1};
     rv::test::check(rv_set_raytrace(d.dev(), &rt), "raytrace");
     rv_frame_info info{};
     rv::test::render_vp(d, s, &info);

@@ -31,17 +31,25 @@ TEST(RaytraceVpAgainstPlain, SameBitsAndRays)
         {"glass ball, perspective, Fresnel", 64, 64, 64, true, false, false, false, false, false,
          fresnel(100)},
         {"glass ball, parallel, fixed shares", 64, 64, 64, false, false, false, false, false, false,
-         rv_raytrace{100, 3, 1, RV_WEIGHT_FIXED, 0.3f, 0.6f}},
+         rv_raytrace{100, 3, 1, RV_WEIGHT_FIXED, 0.3f, 0.6f, RV_NORMALS_PARALLEL_RAYS, 1}},
         {"non-cubic, cut plane, anisotropic", 48, 40, 56, true, true, true, false, false, false,
          fresnel(100, 2)},
         {"opacity correction, 5 bounces, skip 0", 64, 48, 64, true, false, false, true, false,
-         false, rv_raytrace{100, 5, 0, RV_WEIGHT_FRESNEL, 0, 0}},
+         false, rv_raytrace{100, 5, 0, RV_WEIGHT_FRESNEL, 0, 0, RV_NORMALS_PARALLEL_RAYS, 1}},
         {"16-bit volume, difference index", 40, 40, 40, true, false, false, false, true, true,
          fresnel(100 * 257)},
         {"no bounces: eq. (1) only", 64, 64, 64, true, false, false, false, false, false,
          fresnel(100, 0)},
         {"principal-axis ties, parallel", 64, 64, 64, false, false, false, false, false, false,
          fresnel(100), true},
+        // The what-ifs (docs/design.md, "Ray-tracing what-ifs").
+        {"gradient normals, perspective", 64, 64, 64, true, false, false, false, false, false,
+         rv_raytrace{100, 3, 1, RV_WEIGHT_FRESNEL, 0, 0, RV_NORMALS_GRADIENT, 1}},
+        {"gradient normals, 2 x 2 rays a pixel, non-cubic, cut, anisotropic", 48, 40, 56, true,
+         true, true, false, false, false,
+         rv_raytrace{100, 2, 1, RV_WEIGHT_FRESNEL, 0, 0, RV_NORMALS_GRADIENT, 2}},
+        {"3 x 3 rays a pixel, parallel", 64, 64, 64, false, false, false, false, false, false,
+         rv_raytrace{100, 3, 1, RV_WEIGHT_FRESNEL, 0, 0, RV_NORMALS_PARALLEL_RAYS, 3}},
     };
     for (const variant& v : variants) {
         SCOPED_TRACE(v.name);
@@ -80,7 +88,14 @@ TEST(RaytraceVpAgainstPlain, SameBitsAndRays)
         for (size_t i = 0; i < t.vp.size(); ++i) differ += t.vp[i] != t.plain.rgba[i];
         EXPECT_EQ(differ, 0u);
         EXPECT_EQ(t.info.rays, t.plain.rays);
-        const uint64_t pixels = 48u * 48u;
+        // Gradient normals: the hits' extra reads are the frame's stalls, alike in both.
+        EXPECT_EQ(t.info.stall_cycles, t.plain.stall_cycles);
+        if (v.rt.normals == RV_NORMALS_GRADIENT && v.rt.max_bounces > 0)
+            EXPECT_GT(t.info.stall_cycles, 0u);
+        else
+            EXPECT_EQ(t.info.stall_cycles, 0u);
+        const uint64_t k = v.rt.supersample > 1 ? v.rt.supersample : 1;
+        const uint64_t pixels = 48u * 48u * k * k;
         if (v.rt.max_bounces == 0)
             EXPECT_EQ(t.info.rays, pixels);
         else

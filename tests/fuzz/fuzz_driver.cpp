@@ -204,9 +204,10 @@ void harness::run(program& p, rv_device*& dev)
             break;
         }
         case 7: {
-            rv_raytrace rt{40.0f, 2, 1, RV_WEIGHT_FRESNEL, 0, 0};
+            rv_raytrace rt{40.0f, 2, 1, RV_WEIGHT_FRESNEL, 0, 0, RV_NORMALS_PARALLEL_RAYS, 1};
             p.mutate(rt);
             rt.max_bounces %= 9; // up to one past the limit
+            rt.supersample %= RV_RT_MAX_SUPERSAMPLE + 2;
             expect_status(rv_set_raytrace(dev, null_arg ? nullptr : &rt), "rv_set_raytrace");
             break;
         }

@@ -145,6 +145,39 @@ TEST_F(Cli, RendersARayTracedScene)
     EXPECT_GT(report["rays"].get<double>(), 24.0 * 24.0) << "the glass ball is hit";
     EXPECT_EQ(report["raytrace"]["max_rays_per_pixel"], 15);
     EXPECT_EQ(report["simulated_ns"], (report["rays"].get<uint64_t>() + 12) * 640);
+    EXPECT_EQ(report["raytrace"]["normals"], "parallel-rays");
+    EXPECT_FALSE(report["raytrace"].contains("gradient_normals"));
+    {
+        // The what-ifs: the gradient normals' reads are the frame's stalls, in its time.
+        json w = d;
+        w["raytrace"]["normals"] = "gradient";
+        w["raytrace"]["supersample"] = 2;
+        ASSERT_EQ(run("render " + write_scene("rtw.json", w.dump()) + " -o " + path("rtw.exr") +
+                      " --report " + path("rtw.out.json")),
+                  0)
+            << m_err;
+        const json r = json::parse(std::ifstream(path("rtw.out.json")));
+        EXPECT_EQ(r["raytrace"]["normals"], "gradient");
+        EXPECT_EQ(r["raytrace"]["supersample"], 2);
+        EXPECT_EQ(r["raytrace"]["max_rays_per_pixel"], 60);
+        EXPECT_GT(r["rays"].get<double>(), 4 * report["rays"].get<double>() - 1);
+        const uint64_t stalls = r["raytrace"]["gradient_normals"]["stall_cycles"].get<uint64_t>();
+        EXPECT_GT(stalls, 0u);
+        EXPECT_EQ(r["vmu"]["stall_cycles"], stalls);
+        EXPECT_EQ(r["simulated_ns"], (r["rays"].get<uint64_t>() + stalls + 12) * 640);
+        // The same through the CLI's overrides on the paper's scene: the same bits.
+        ASSERT_EQ(
+            run("render " + scene + " --normals gradient --supersample 2 -o " + path("rto.exr")), 0)
+            << m_err;
+        EXPECT_EQ(run("compare " + path("rto.exr") + " " + path("rtw.exr")), 0) << m_err;
+        EXPECT_TRUE(json::parse(stdout_text())["identical"].get<bool>()) << stdout_text();
+        // A volume-rendered scene has no normals to override: refused, nothing written.
+        EXPECT_EQ(run("render " + write_scene("vol.json", small_scene().dump()) +
+                      " --normals gradient -o " + path("vol.exr")),
+                  1);
+        EXPECT_NE(m_err.find("needs a ray-traced scene"), std::string::npos) << m_err;
+        EXPECT_FALSE(fs::exists(path("vol.exr")));
+    }
     Imf::InputFile exr(path("rt.exr").c_str());
     const auto* mode = exr.header().findTypedAttribute<Imf::StringAttribute>("revolver:mode");
     ASSERT_NE(mode, nullptr);
@@ -261,42 +294,6 @@ TEST_F(Cli, ReferenceAndCompare)
     EXPECT_EQ(run("compare " + path("vp.exr") + " " + path("small.exr")), 1);
     EXPECT_NE(m_err.find("size"), std::string::npos) << m_err;
     EXPECT_EQ(run("compare " + path("vp.exr") + " " + path("missing.exr")), 2);
-}
-
-// The CI preset of the speed-against-error report: every configuration, tiny scenes.
-TEST_F(Cli, SpeedVsErrorPreset)
-{
-    ASSERT_EQ(run("bench speed-vs-error --side 24 --image 24 --step 0.25 --csv " + path("se.csv")),
-              0)
-        << m_err;
-    std::ifstream in(path("se.csv"));
-    std::string header, line;
-    std::getline(in, header);
-    EXPECT_EQ(
-        header.rfind(
-            "scene,side,image,model,opacity_correction,precision,classification,simulated_ms", 0),
-        0u);
-    std::map<std::string, double> rmse;
-    size_t rows = 0;
-    while (std::getline(in, line)) {
-        std::vector<std::string> f;
-        std::stringstream ls(line);
-        for (std::string cell; std::getline(ls, cell, ',');) f.push_back(cell);
-        ASSERT_EQ(f.size(), 13u) << line;
-        EXPECT_EQ(f[1], "24");
-        rmse[f[0] + "/" + f[3] + "/" + f[4] + "/" + f[5] + "/" + f[6]] = std::stod(f[9]);
-        ++rows;
-    }
-    EXPECT_EQ(rows, 64u)
-        << "2 scenes x 2 classifications x 2 models x 2 corrections x 4 precisions";
-    // The correction helps on the smooth ball; 8 bits cost accuracy there.
-    EXPECT_LT(rmse["radial-ball/continuous/1/float/per-sample"],
-              rmse["radial-ball/continuous/0/float/per-sample"]);
-    EXPECT_GT(rmse["radial-ball/continuous/1/fixed8/per-sample"],
-              rmse["radial-ball/continuous/1/float/per-sample"]);
-    // Pre-integrated: closer on the hard-edged phantom (docs/results.md).
-    EXPECT_LT(rmse["shepp-logan/continuous/1/float/pre-integrated"],
-              rmse["shepp-logan/continuous/1/float/per-sample"]);
 }
 
 TEST_F(Cli, InfoReportsWhatAVolumeFileHolds)

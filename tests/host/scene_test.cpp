@@ -120,6 +120,12 @@ TEST(Scene, RaytraceKeysAreRead)
     EXPECT_EQ(t.raytrace.max_bounces, 3u) << "the paper's 3 intersections by default";
     EXPECT_EQ(t.raytrace.skip, 1u);
     EXPECT_EQ(t.raytrace.weighting, RV_WEIGHT_FRESNEL);
+    EXPECT_EQ(t.raytrace.normals, RV_NORMALS_PARALLEL_RAYS) << "the paper's normals by default";
+    EXPECT_EQ(t.raytrace.supersample, 1u);
+    d["raytrace"] = {{"delta", 40}, {"normals", "gradient"}, {"supersample", 3}};
+    const scene u = parse_scene(d, "/", "s.json");
+    EXPECT_EQ(u.raytrace.normals, RV_NORMALS_GRADIENT);
+    EXPECT_EQ(u.raytrace.supersample, 3u);
 }
 
 TEST(Scene, MissingRequiredKeysAreNamed)
@@ -271,6 +277,12 @@ TEST(Scene, OtherProblemsAreNamed)
     expect_error(d, {"raytrace.weighting", "phong"});
     d["raytrace"] = {{"delta", 50}, {"bounce", 2}};
     expect_error(d, {"raytrace", "bounce"});
+    d["raytrace"] = {{"delta", 50}, {"normals", "phong"}};
+    expect_error(d, {"raytrace.normals", "phong"});
+    d["raytrace"] = {{"delta", 50}, {"supersample", 5}};
+    expect_error(d, {"raytrace.supersample"});
+    d["raytrace"] = {{"delta", 50}, {"supersample", 0}};
+    expect_error(d, {"raytrace.supersample"});
     d["raytrace"] = {{"delta", 50}};
     d["model"] = "continuous";
     expect_error(d, {"model", "discrete"});

@@ -69,6 +69,17 @@ def test_every_status_the_driver_gives_from_python_is_named():
         traced.raytrace = 1
         d.set_mode(traced)
         raises("RV_ERR_NO_RAYTRACE", d.render_start)
+        rt = revolver.Raytrace()
+        assert rt.normals == revolver.Normals.PARALLEL_RAYS and rt.supersample == 1
+        rt.delta = 50
+        rt.supersample = 5  # more than 4 x 4 rays a pixel
+        raises("RV_ERR_BAD_VALUE", d.set_raytrace, rt)
+        rt.supersample = 2
+        rt.normals = revolver.Normals.GRADIENT
+        d.set_raytrace(rt)
+        d.render_start()
+        d.wait()
+        assert d.frame_info_get().rays >= 4 * 32 * 32
         d.set_mode(revolver.Mode())
         d.render_start()
         raises("RV_ERR_BUSY", d.render_start)

@@ -20,14 +20,14 @@ def cli_row_of(row):
 
 
 def test_sweep_reproduces_bench_speed_vs_error_row_for_row(cli, tmp_path, monkeypatch):
-    args = ["--side", "128", "--image", "256"]
+    args = ["--side", "64", "--image", "128"]
     cli_csv = cli.run("bench", "speed-vs-error", *args).stdout
     theirs = pd.read_csv(io.StringIO(cli_csv), dtype=str)
     out = tmp_path / "sweep.csv"
     assert sweep.main(["--preset", "speed-vs-error", *args, "--workers", "2", "-o", str(out)]) == 0
     mine = pd.read_csv(out)
     assert (mine["error"].isna()).all()
-    assert len(mine) == len(theirs) == 64
+    assert len(mine) == len(theirs) == 96  # 3 scenes x 32 configurations
     columns = ["scene", "side", "image", "model", "opacity_correction", "precision",
                "classification", *CLI_FORMATS]
     for (_, a), (_, b) in zip(mine.iterrows(), theirs.iterrows()):
@@ -35,7 +35,7 @@ def test_sweep_reproduces_bench_speed_vs_error_row_for_row(cli, tmp_path, monkey
     parquet = pd.read_parquet(tmp_path / "sweep.parquet")
     assert parquet.drop(columns="error").equals(mine.drop(columns="error"))
     # A rerun finds every task in the cache: nothing is computed (a task would fail here).
-    spec = sweep.speed_vs_error_spec(128, 256)
+    spec = sweep.speed_vs_error_spec(64, 128)
 
     def no_task(*args, **kwargs):
         raise AssertionError("a cached task was computed again")

@@ -68,7 +68,8 @@ inline rv_view parallel_view(uint32_t n, const float eye[3], uint32_t pixels, fl
 
 inline rv_raytrace fresnel(float delta, uint32_t bounces = 3)
 {
-    return rv_raytrace{delta, bounces, 1, RV_WEIGHT_FRESNEL, 0.0f, 0.0f};
+    return rv_raytrace{delta, bounces, 1, RV_WEIGHT_FRESNEL, 0.0f, 0.0f, RV_NORMALS_PARALLEL_RAYS,
+                       1};
 }
 
 inline rv_view perspective_view(const float eye[3], const float centre[3], uint32_t pixels,

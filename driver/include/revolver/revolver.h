@@ -15,8 +15,9 @@
  *  are listed in docs/driver-api.md, "API versions"). 2: handles checked (RV_ERR_BAD_HANDLE),
  *  rv_frame_info's width and height, RV_MODE_INIT, RV_VIEW_INIT, rv_check_lut. 3: rv_reset,
  *  rv_set_upload_verify, RV_ERR_LOST_IRQ, RV_ERR_UPLOAD_CORRUPT, RV_ERR_BANK_CORRUPT. 4: RV_INDEX_PREINTEGRATED,
- *  rv_preintegrate_lut, rv_lut_entries_for. */
-#define RV_API_VERSION 4
+ *  rv_preintegrate_lut, rv_lut_entries_for. 5: rv_raytrace's normals and supersample
+ *  (rv_normals). */
+#define RV_API_VERSION 5
 
 #ifdef __cplusplus
 extern "C" {
@@ -187,13 +188,24 @@ typedef enum rv_weighting {
     RV_WEIGHT_FIXED = 1 /**< the fixed shares `reflect` and `transmit` */
 } rv_weighting;
 
-/** Volume ray tracing (s.5, docs/design.md "Ray tracing"). */
+/** Where a ray-traced hit's normal comes from (docs/design.md, "Ray-tracing what-ifs"). */
+typedef enum rv_normals {
+    RV_NORMALS_PARALLEL_RAYS = 0, /**< the paper's: the hits of 4 parallel rays (s.5.2) */
+    RV_NORMALS_GRADIENT = 1       /**< what-if: the volume's gradient at the hit, read by the nodes
+                                 around it (central differences; extra reads and cycles) */
+} rv_normals;
+
+/** Volume ray tracing (s.5, docs/design.md "Ray tracing"). Zero-initialised, the what-ifs at
+ *  the end are the paper's machine. */
 typedef struct rv_raytrace {
     float delta;          /**< surface threshold on adjacent sample values, finite, > 0 */
     uint32_t max_bounces; /**< intersections traced per pixel, 0..7 (3: at most 15 rays) */
     uint32_t skip;        /**< differences a higher-order ray ignores next to its origin, 0..8 */
     rv_weighting weighting;
     float reflect, transmit; /**< RV_WEIGHT_FIXED: shares, each >= 0, sum <= 1 */
+    rv_normals normals;      /**< RV_NORMALS_PARALLEL_RAYS (the paper) or RV_NORMALS_GRADIENT */
+    uint32_t supersample;    /**< primary rays per pixel side, 0..4 (0 and 1: one ray a pixel;
+                                  k: k x k rays, each a k x k-th of the pixel, k^2 cycles) */
 } rv_raytrace;
 
 /** The VMU nodes' DRAM (s.4.4): the machine cycle follows from it (docs/design.md, "Timing"). */

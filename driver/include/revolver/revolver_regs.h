@@ -20,7 +20,7 @@
  * Machine constants
  * ------------------------------------------------------------------------------------------- */
 #define RV_ID_VALUE 0x52564C56u   /* "RVLV" in every unit's ID register */
-#define RV_VERSION_VALUE 0x00010003u /* register-map version 1.3 */
+#define RV_VERSION_VALUE 0x00010004u /* register-map version 1.4 */
 #define RV_MAX_NODES 512u         /* VMU nodes in the full machine: one per slice (s.4.2.2) */
 #define RV_MAX_SIDE 512u          /* largest volume side: one node holds one slice */
 #define RV_MAX_IMAGE_SIDE 8192u   /* largest image side */
@@ -194,6 +194,7 @@ RV_STATIC_ASSERT(RV_CUT_PLANE_STRIDE == 4u * RV_CUT_PLANE_WORDS, "a plane's word
     X(SCU, LIGHT_X, 0x228u, RW, 0, "Gradient shading: direction to the light x (world; 0,0,0: headlight), float32 bits") \
     X(SCU, LIGHT_Y, 0x22Cu, RW, 0, "Gradient shading: direction to the light y, float32 bits")     \
     X(SCU, LIGHT_Z, 0x230u, RW, 0, "Gradient shading: direction to the light z, float32 bits")     \
+    X(SCU, RT_OPTIONS, 0x234u, RW, 0, "Ray tracing what-ifs: bit 0 gradient normals, bits 4-6 rays per pixel side (0 or 1: one ray)") \
     X(SCU, STREAM_SUM_LO, 0x240u, RO, 0, "VERIFY: positional sum of the volume as streamed in, low word") \
     X(SCU, STREAM_SUM_HI, 0x244u, RO, 0, "VERIFY: positional sum of the volume as streamed in, high word") \
     X(SCU, BANK_SUM_X_LO, 0x248u, RO, 0, "VERIFY: positional sum of the X banks read back, low word") \
@@ -218,7 +219,7 @@ RV_STATIC_ASSERT(RV_CUT_PLANE_STRIDE == 4u * RV_CUT_PLANE_WORDS, "a plane's word
     X(VMU, SUM_Z_LO, 0x034u, RO, 0, "Positional sum of the Z bank as stored, low word")            \
     X(VMU, SUM_Z_HI, 0x038u, RO, 0, "High word of the sum the last SUM_Z_LO read latched")        \
     X(BEAM, ID, 0x000u, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                       \
-    X(BEAM, MODE, 0x004u, RW, 0, "As RENDER_MODE bits 0 model, 6-7 memory, 8 account, 12 ray tracing, 13 gradient") \
+    X(BEAM, MODE, 0x004u, RW, 0, "As RENDER_MODE bits 0 model, 6-7 memory, 8 account, 12 ray tracing, 13 gradient; bit 16 ray tracing's gradient normals") \
     X(BEAM, RT_DELTA, 0x008u, RW, 0, "Ray tracing: surface threshold delta, float32 bits")         \
     X(BEAM, CYCLE_PS, 0x00Cu, RW, 0, "Machine cycle in picoseconds")                               \
     X(LUT, ID, 0x000u, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                        \
@@ -240,7 +241,7 @@ RV_STATIC_ASSERT(RV_CUT_PLANE_STRIDE == 4u * RV_CUT_PLANE_WORDS, "a plane's word
     X(RAYGEN, ID, 0x000u, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                     \
     X(RAYGEN, CTRL, 0x004u, RW, 0, "bit 0 START: generate the frame's rays; bit 1 ABORT: issue no further row") \
     X(RAYGEN, STATUS, 0x008u, RO, 0, "bit 0 BUSY")                                                 \
-    X(RAYGEN, MODE, 0x00Cu, RW, 0, "As RV_SCU_RENDER_MODE")                                        \
+    X(RAYGEN, MODE, 0x00Cu, RW, 0, "As RV_SCU_RENDER_MODE; bits 16-18 ray tracing's rays per pixel side (0: 1)")\
     X(RAYGEN, WIDTH, 0x010u, RW, 0, "Image width")                                                 \
     X(RAYGEN, HEIGHT, 0x014u, RW, 0, "Image height")                                               \
     X(RAYGEN, DIM_X, 0x018u, RW, 0, "Volume size along x")                                         \
@@ -278,7 +279,7 @@ RV_STATIC_ASSERT(RV_CUT_PLANE_STRIDE == 4u * RV_CUT_PLANE_WORDS, "a plane's word
     X(VCP, CYCLE_PS, 0x00Cu, RW, 0, "Machine cycle in picoseconds")                                \
     X(VCP, LATENCY, 0x010u, RO, RV_VCP_LATENCY_CYCLES, "Stage latency in machine cycles: one per tree level")\
     X(SHADE, ID, 0x000u, RO, RV_ID_VALUE, "Identification, reads 0x52564C56")                      \
-    X(SHADE, CTRL, 0x004u, RW, 0, "bit 0: depth-gradient shading on; as RENDER_MODE bit 12 ray tracing") \
+    X(SHADE, CTRL, 0x004u, RW, 0, "bit 0: depth-gradient shading on; bit 1 ray tracing's gradient normals; as RENDER_MODE bit 12 ray tracing") \
     X(SHADE, BG_R, 0x008u, RW, 0, "Background red, float32 bits")                                  \
     X(SHADE, BG_G, 0x00Cu, RW, 0, "Background green, float32 bits")                                \
     X(SHADE, BG_B, 0x010u, RW, 0, "Background blue, float32 bits")                                 \
@@ -564,6 +565,21 @@ RV_STATIC_ASSERT(RV_MODE_MODEL_DISCRETE == 0u && RV_MODE_SAMPLING_PRINCIPAL == 0
 #define RV_RT_MAX_SKIP 8u
 #define RV_RT_WEIGHT_FRESNEL 0u     /* Fresnel reflectance, the rest refracted */
 #define RV_RT_WEIGHT_FIXED 1u       /* RT_REFLECT and RT_TRANSMIT */
+/* RV_SCU_RT_OPTIONS: what-ifs beside the paper's ray tracing (docs/design.md, "Ray tracing
+ * what-ifs"). Gradient normals: the VMU nodes around a hit read the volume's gradient there
+ * (central differences, bilinear in the slice) and the shading unit takes the normal from it,
+ * instead of the 4 parallel rays' hits (s.5.2). Supersampling: k x k primary rays a pixel. */
+#define RV_RT_OPTION_GRADIENT_NORMALS (1u << 0)
+#define RV_RT_SUPERSAMPLE_SHIFT 4u
+#define RV_RT_SUPERSAMPLE_MASK (0x7u << RV_RT_SUPERSAMPLE_SHIFT)
+#define RV_RT_MAX_SUPERSAMPLE 4u /* rays per pixel side: at most 16 primary rays a pixel */
+#define RV_RT_OPTIONS_KNOWN (RV_RT_OPTION_GRADIENT_NORMALS | RV_RT_SUPERSAMPLE_MASK)
+/* The rays per pixel side an RT_OPTIONS value asks for: its field, 0 read as 1. */
+static inline uint32_t rv_rt_supersample(uint32_t options)
+{
+    const uint32_t k = (options & RV_RT_SUPERSAMPLE_MASK) >> RV_RT_SUPERSAMPLE_SHIFT;
+    return k == 0u ? 1u : k;
+}
 
 /* --- Each unit's own mode register: the RENDER_MODE fields it uses, at their RENDER_MODE
  * positions, plus its own bits. The SCU writes them when a frame starts (docs/design.md). --- */
@@ -577,6 +593,15 @@ RV_STATIC_ASSERT(RV_MODE_MODEL_DISCRETE == 0u && RV_MODE_SAMPLING_PRINCIPAL == 0
 #define RV_SHADE_CTRL_FIELDS RV_MODE_RAYTRACE_MASK
 #define RV_VCP_CTRL_DEPTH (1u << 0)    /* composite the depth channel too */
 #define RV_SHADE_CTRL_DEPTH_GRADIENT (1u << 0) /* depth-gradient shading on */
+/* Ray tracing's gradient normals (RV_RT_OPTION_GRADIENT_NORMALS), the units' own bits: the VMU
+ * reads the gradient at each hit, the shading unit takes the normal from it; the ray generator's
+ * MODE holds the rays per pixel side (RT_OPTIONS bits 4-6) at bits 16-18. */
+#define RV_BEAM_MODE_RT_GRADIENT_SHIFT 16u
+#define RV_BEAM_MODE_RT_GRADIENT_MASK (1u << RV_BEAM_MODE_RT_GRADIENT_SHIFT)
+#define RV_BEAM_MODE_RT_GRADIENT RV_BEAM_MODE_RT_GRADIENT_MASK
+#define RV_SHADE_CTRL_RT_GRADIENT (1u << 1)
+#define RV_RAYGEN_MODE_SUPERSAMPLE_SHIFT 16u
+#define RV_RAYGEN_MODE_SUPERSAMPLE_MASK (0x7u << RV_RAYGEN_MODE_SUPERSAMPLE_SHIFT)
 /* Every RENDER_MODE field the machine knows: the SCU refuses a mode with any other bit. */
 #define RV_MODE_KNOWN_FIELDS                                                                       \
     (RV_MODE_MODEL_MASK | RV_MODE_PROJ_MASK | RV_MODE_INDEX_MASK | RV_MODE_SHADING_MASK |         \
@@ -587,6 +612,12 @@ RV_STATIC_ASSERT(RV_MODE_MODEL_DISCRETE == 0u && RV_MODE_SAMPLING_PRINCIPAL == 0
 RV_STATIC_ASSERT((RV_LUT_MODE_SECTION_OVER & RV_MODE_KNOWN_FIELDS) == 0, "LUT_MODE bits overlap");
 RV_STATIC_ASSERT((RV_VCP_CTRL_DEPTH & RV_VCP_CTRL_FIELDS) == 0, "VCP_CTRL bits overlap");
 RV_STATIC_ASSERT((RV_SHADE_CTRL_DEPTH_GRADIENT & RV_SHADE_CTRL_FIELDS) == 0, "SHADE_CTRL bits overlap");
+RV_STATIC_ASSERT(((RV_SHADE_CTRL_DEPTH_GRADIENT | RV_SHADE_CTRL_RT_GRADIENT) & RV_SHADE_CTRL_FIELDS) == 0 &&
+                     (RV_SHADE_CTRL_DEPTH_GRADIENT & RV_SHADE_CTRL_RT_GRADIENT) == 0,
+                 "SHADE_CTRL bits overlap");
+RV_STATIC_ASSERT((RV_BEAM_MODE_RT_GRADIENT & RV_MODE_KNOWN_FIELDS) == 0, "BEAM_MODE bits overlap");
+RV_STATIC_ASSERT((RV_RAYGEN_MODE_SUPERSAMPLE_MASK & RV_MODE_KNOWN_FIELDS) == 0,
+                 "RAYGEN_MODE bits overlap");
 
 /* --- RV_RAYGEN_CTRL / STATUS values --- */
 #define RV_RAYGEN_CTRL_START (1u << 0) /* write 1: generate the frame's rays */

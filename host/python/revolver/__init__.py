@@ -20,6 +20,7 @@ from ._revolver import (
     Memory,
     Mode,
     Model,
+    Normals,
     Plane,
     Precision,
     Projection,
@@ -43,7 +44,7 @@ from ._revolver import (
 
 __all__ = [
     "API_VERSION", "STATUS_NAMES", "Device", "DramLayout", "DriverError", "Error", "FrameInfo",
-    "LutIndex", "Memory", "Mode", "Model", "Plane", "Precision", "Projection", "Raytrace",
+    "LutIndex", "Memory", "Mode", "Model", "Normals", "Plane", "Precision", "Projection", "Raytrace",
     "Sampling", "Scene", "SceneError", "Section", "Timing", "View", "Volume", "Weighting",
     "check_lut", "check_mode", "compare", "default_scene", "read_exr", "reference", "status_str",
     "write_png",

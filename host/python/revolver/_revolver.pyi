@@ -47,6 +47,10 @@ class Weighting(enum.Enum):
     FRESNEL = 0
     FIXED = 1
 
+class Normals(enum.Enum):
+    PARALLEL_RAYS = 0
+    GRADIENT = 1
+
 class DramLayout(enum.Enum):
     PAGE_PAIRS = 0
     RANDOM = 1
@@ -97,6 +101,8 @@ class Raytrace:
     weighting: Weighting
     reflect: float
     transmit: float
+    normals: Normals
+    supersample: int
     def __init__(self) -> None: ...
 
 class Plane:

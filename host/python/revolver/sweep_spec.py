@@ -306,12 +306,16 @@ def speed_vs_error_spec(side: int = 128, image: int = 256, step: float = 0.125) 
     eye = [float(c + np.float32(1.2) * np.float32(side)), float(c - np.float32(1.4) * np.float32(side)),
            float(c + np.float32(0.6) * np.float32(side))]
     scenes = []
-    for name in ("shepp-logan", "radial-ball"):
-        sets = {"volume": {"phantom": name, "dims": [side, side, side]}, "size": image,
+    for name in ("shepp-logan", "radial-ball", "thin-band"):
+        phantom = "radial-ball" if name == "thin-band" else name
+        sets = {"volume": {"phantom": phantom, "dims": [side, side, side]}, "size": image,
                 "camera.eye": eye, "camera.center": [float(c)] * 3}
         if name == "radial-ball":  # translucent shells: opacity rises with the value
             sets["lut.points"] = [[0, 0, 0, 0, 0, 1], [128, 0.9, 0.7, 0.4, 0.01, 1],
                                   [255, 1, 0.95, 0.8, 0.15, 1]]
+        if name == "thin-band":  # the radial ramp opaque over 2 of 256 values: a thin shell
+            sets["lut.points"] = [[0, 0, 0, 0, 0, 1], [199, 0, 0, 0, 0, 1], [200, 1, 0.8, 0.5, 0.9, 1],
+                                  [201, 1, 0.8, 0.5, 0.9, 1], [202, 0, 0, 0, 0, 1], [255, 0, 0, 0, 0, 1]]
         scenes.append({"name": name, "scene": "default", "set": sets,
                        "labels": {"side": side, "image": image}})
     return {

@@ -60,6 +60,9 @@ void bind_driver_types(py::module_& m)
     py::enum_<rv_weighting>(m, "Weighting")
         .value("FRESNEL", RV_WEIGHT_FRESNEL)
         .value("FIXED", RV_WEIGHT_FIXED);
+    py::enum_<rv_normals>(m, "Normals")
+        .value("PARALLEL_RAYS", RV_NORMALS_PARALLEL_RAYS)
+        .value("GRADIENT", RV_NORMALS_GRADIENT);
     py::enum_<rv_dram_layout>(m, "DramLayout")
         .value("PAGE_PAIRS", RV_LAYOUT_PAGE_PAIRS)
         .value("RANDOM", RV_LAYOUT_RANDOM)
@@ -104,13 +107,18 @@ void bind_driver_types(py::module_& m)
         .def_readwrite("layout", &rv_timing::layout);
 
     py::class_<rv_raytrace>(m, "Raytrace", "Volume ray tracing parameters (rv_raytrace).")
-        .def(py::init([] { return rv_raytrace{0.0f, 3, 1, RV_WEIGHT_FRESNEL, 0.0f, 0.0f}; }))
+        .def(py::init([] {
+            return rv_raytrace{0.0f, 3, 1, RV_WEIGHT_FRESNEL, 0.0f, 0.0f, RV_NORMALS_PARALLEL_RAYS,
+                               1};
+        }))
         .def_readwrite("delta", &rv_raytrace::delta)
         .def_readwrite("max_bounces", &rv_raytrace::max_bounces)
         .def_readwrite("skip", &rv_raytrace::skip)
         .def_readwrite("weighting", &rv_raytrace::weighting)
         .def_readwrite("reflect", &rv_raytrace::reflect)
-        .def_readwrite("transmit", &rv_raytrace::transmit);
+        .def_readwrite("transmit", &rv_raytrace::transmit)
+        .def_readwrite("normals", &rv_raytrace::normals)
+        .def_readwrite("supersample", &rv_raytrace::supersample);
 
     py::class_<rv_plane> plane(m, "Plane", "A plane in world coordinates (rv_plane).");
     plane.def(py::init([](const vec3f& point, const vec3f& normal) {
