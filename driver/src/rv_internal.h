@@ -25,8 +25,9 @@ struct rv_device {
     bool view_valid;
     rv_view view;
     rv_mode mode;
-    rv_section section;  /* as last set: rv_render_start checks it against the mode */
-    bool raytrace_valid; /* rv_set_raytrace succeeded */
+    rv_section section;      /* as last set: rv_render_start checks it against the mode */
+    bool raytrace_valid;     /* rv_set_raytrace succeeded */
+    uint32_t rt_supersample; /* its rays per pixel side (0 and 1: one ray) */
     bool render_running;
     bool frame_valid;
     uint32_t frame_width, frame_height;

@@ -241,6 +241,7 @@ rv_status rv_set_raytrace(rv_device *dev, const rv_raytrace *rt)
         return st;
     }
     dev->raytrace_valid = true;
+    dev->rt_supersample = rt->supersample;
     return RV_OK;
 }
 
@@ -267,6 +268,13 @@ rv_status rv_render_start(rv_device *dev)
     }
     if (dev->mode.raytrace && !dev->raytrace_valid) {
         return RV_ERR_NO_RAYTRACE;
+    }
+    /* Supersampled, a row's primary rays are width x k^2: at most the widest row (the device
+     * refuses more too). */
+    if (dev->mode.raytrace && dev->rt_supersample > 1 &&
+        (uint64_t)dev->view.width * dev->rt_supersample * dev->rt_supersample >
+            RV_RT_MAX_ROW_RAYS) {
+        return RV_ERR_BAD_VALUE;
     }
     /* The mode was checked when it was set; the section may have come later. */
     rv_status st = rv_check_mode(&dev->mode, &dev->section, NULL, NULL);

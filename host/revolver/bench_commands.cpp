@@ -259,9 +259,13 @@ void measure_scene(loaded_scene& l, const std::string& name, uint32_t side,
     truth_mode.lut_index = RV_INDEX_VALUE;
     const rv::reference::volume_view view{
         {l.v.dims[0], l.v.dims[1], l.v.dims[2]}, l.v.voxel_bytes, l.v.voxels.data()};
+    rv::reference::settings truth_settings =
+        rv::reference::settings_from(l.s.view, truth_mode, opt.step, l.s.spacing);
+    // A scene file's cut planes cut the reference as they cut the platform's image.
+    truth_settings.cut_planes =
+        rv::plain::planes_from(l.s.cut_planes.data(), l.s.cut_planes.size());
     auto t = clock_type::now();
-    const rv::reference::frame truth = rv::reference::render(
-        view, l.lut, rv::reference::settings_from(l.s.view, truth_mode, opt.step, l.s.spacing));
+    const rv::reference::frame truth = rv::reference::render(view, l.lut, truth_settings);
     const double ref_wall = seconds_since(t);
     const rv::host::image truth_image{truth.width, truth.height, truth.rgba};
     session m;

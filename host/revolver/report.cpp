@@ -141,7 +141,7 @@ nlohmann::json render_report(const loaded_scene& l, const rv_frame_info& info,
         // only stalls, in cycles and in simulated time.
         if (l.s.raytrace.normals == RV_NORMALS_GRADIENT) {
             report["raytrace"]["gradient_normals"] = {
-                {"reads_per_normal_at_most", 42},
+                {"reads_per_normal_at_most", 54},
                 {"stall_cycles", info.stall_cycles},
                 {"stall_ms", static_cast<double>(info.stall_cycles) * info.machine_cycle_ps / 1e9},
             };

@@ -151,7 +151,10 @@ scene parse_scene(const nlohmann::json& doc, const std::string& base_dir, const 
         if (v.has("sampling")) s.mode.sampling = v.choice("sampling", k_sampling_names);
         s.mode.count_bank_loads = v.boolean("count_bank_loads", false) ? 1 : 0;
     }
-    if (mode == "raytrace") read_raytrace(top, s);
+    if (mode == "raytrace") {
+        read_raytrace(top, s);
+        check_raytrace_rows(s, "");
+    }
     check_mode(top, s);
     if (top.has("background")) {
         const auto bg = top.vec3("background");

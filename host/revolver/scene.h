@@ -89,6 +89,10 @@ void set_projection(scene& s, const std::string& projection);
 // ray traced; scene_error naming what is wrong.
 void set_raytrace_normals(scene& s, const std::string& normals);
 void set_raytrace_supersample(scene& s, uint32_t k);
+// A supersampled ray-traced scene's rows fit the ray generator: width x k^2 primary rays at most
+// RV_RT_MAX_ROW_RAYS; scene_error naming both and the fix otherwise. `what` says where the
+// values came from (the scene, or an override).
+void check_raytrace_rows(const scene& s, const std::string& what);
 // The mode check a scene file gets (rv_check_mode, with the scene's key), after the command
 // line changed the scene (`what`: "--model continuous"); throws scene_error.
 void check_overridden_mode(const scene& s, const std::string& what);

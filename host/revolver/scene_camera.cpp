@@ -234,6 +234,18 @@ void set_raytrace_supersample(scene& s, uint32_t k)
     s.raytrace.supersample = k;
 }
 
+void check_raytrace_rows(const scene& s, const std::string& what)
+{
+    const uint64_t k = s.raytrace.supersample > 1 ? s.raytrace.supersample : 1;
+    if (!s.mode.raytrace || uint64_t{s.view.width} * k * k <= RV_RT_MAX_ROW_RAYS) return;
+    throw scene_error(s.name + what + ": raytrace.supersample " + std::to_string(k) + " (" +
+                      std::to_string(k * k) + " rays a pixel) on an image " +
+                      std::to_string(s.view.width) + " pixels wide is " +
+                      std::to_string(s.view.width * k * k) + " primary rays a row, more than the " +
+                      std::to_string(RV_RT_MAX_ROW_RAYS) +
+                      " a row holds: a narrower image or fewer rays a pixel");
+}
+
 void set_projection(scene& s, const std::string& projection)
 {
     const std::optional<rv_projection> value = value_of(k_projection_names, projection);

@@ -39,6 +39,7 @@ void apply_overrides(rv::host::scene& s, const scene_options& o)
     if (o.size != 0) s.view.width = s.view.height = o.size;
     if (!o.normals.empty()) rv::host::set_raytrace_normals(s, o.normals);
     if (o.supersample != 0) rv::host::set_raytrace_supersample(s, o.supersample);
+    if (o.size != 0 || o.supersample != 0) rv::host::check_raytrace_rows(s, " with the overrides");
 }
 
 void check_scene_memory(const rv::host::scene& s, const std::array<uint32_t, 3>& dims,
@@ -138,7 +139,7 @@ double expected_frame_ns(const loaded_scene& l)
         1e3;
     // Ray tracing: the worst case, 2^(b+1) - 1 rays a pixel (the display shows the share of it),
     // k x k times that supersampled, each ray up to 3 cycles more with gradient normals (its
-    // busiest node's 12 reads at 5 a cycle, docs/design.md "Ray-tracing what-ifs").
+    // busiest node's 15 reads at 5 a cycle, docs/design.md "Ray-tracing what-ifs").
     double rays_per_pixel = 1;
     if (l.s.mode.raytrace) {
         const double k = l.s.raytrace.supersample > 1 ? l.s.raytrace.supersample : 1;

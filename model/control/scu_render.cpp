@@ -83,7 +83,11 @@ uint32_t scu::render_error() const
             m_regs.get(RV_SCU_RT_WEIGHTING) > RV_RT_WEIGHT_FIXED || !(reflect >= 0.0f) ||
             !(transmit >= 0.0f) || !(reflect + transmit <= 1.0f) ||
             (m_regs.get(RV_SCU_RT_OPTIONS) & ~RV_RT_OPTIONS_KNOWN) != 0 ||
-            rv_rt_supersample(m_regs.get(RV_SCU_RT_OPTIONS)) > RV_RT_MAX_SUPERSAMPLE) {
+            rv_rt_supersample(m_regs.get(RV_SCU_RT_OPTIONS)) > RV_RT_MAX_SUPERSAMPLE ||
+            uint64_t{m_regs.get(RV_SCU_IMG_WIDTH)} *
+                    rv_rt_supersample(m_regs.get(RV_SCU_RT_OPTIONS)) *
+                    rv_rt_supersample(m_regs.get(RV_SCU_RT_OPTIONS)) >
+                RV_RT_MAX_ROW_RAYS) {
             return RV_SCU_ERR_BAD_RAYTRACE;
         }
     }

@@ -5,7 +5,6 @@
 #ifndef RV_MODEL_KERNELS_VMU_TRACED_READ_H
 #define RV_MODEL_KERNELS_VMU_TRACED_READ_H
 
-#include <array>
 #include <bitset>
 #include <cmath>
 

@@ -50,6 +50,13 @@ void set_section(settings& s, const rv_section& section)
 
 void set_raytrace(settings& s, const rv_raytrace& r)
 {
+    if (r.normals != RV_NORMALS_PARALLEL_RAYS && r.normals != RV_NORMALS_GRADIENT)
+        throw std::invalid_argument("plain renderer: unknown ray-tracing normals");
+    if (r.supersample > RV_RT_MAX_SUPERSAMPLE) {
+        throw std::invalid_argument("plain renderer: at most " +
+                                    std::to_string(RV_RT_MAX_SUPERSAMPLE) + " rays a pixel side (" +
+                                    std::to_string(r.supersample) + ")");
+    }
     s.rt.delta = r.delta;
     s.rt.max_bounces = r.max_bounces;
     s.rt.skip = r.skip;
@@ -131,6 +138,11 @@ stage_configs configs_of(const volume_view& volume, const settings& s)
     g.max_bounces = s.rt.max_bounces;
     g.skip = s.rt.skip;
     g.supersample = s.rt.supersample;
+    if (s.raytrace &&
+        uint64_t{s.camera.width} * g.supersample * g.supersample > RV_RT_MAX_ROW_RAYS) {
+        throw std::invalid_argument("plain renderer: a supersampled row of more than " +
+                                    std::to_string(RV_RT_MAX_ROW_RAYS) + " primary rays");
+    }
     if (s.cut_planes.size() > RV_MAX_CUT_PLANES) {
         throw std::invalid_argument("plain renderer: more than " +
                                     std::to_string(RV_MAX_CUT_PLANES) + " cut planes");

@@ -59,8 +59,9 @@ struct frame {
     std::vector<float> rgba; // row 0 at the top
     uint64_t rays = 0, samples = 0;
     uint64_t computed_samples = 0; // what the simulator computed of them (and the sections')
-    uint64_t stall_cycles = 0;     // the what-ifs' extra cycles (ray tracing's gradient normals)
-    // With settings::record_surfaces: each pixel's primary surface (supersampled: its first ray's).
+    uint64_t stall_cycles = 0;     // the what-ifs' extra cycles (bank loads, gradients' reads)
+    // With settings::record_surfaces: each pixel's primary surface (supersampled: that of its
+    // first primary ray that hit).
     std::vector<primary_surface> surfaces;
 };
 

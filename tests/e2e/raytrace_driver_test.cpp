@@ -105,6 +105,27 @@ TEST(RaytraceDriver, TheDeviceRefusesBadOptions)
     rv_frame_info info{};
     ASSERT_EQ(rv_frame_info_get(d.dev(), &info), RV_OK);
     EXPECT_GE(info.rays, 16u * s.view.width * s.view.height) << "4 x 4 rays a pixel";
+    // A row of more primary rays than the ray generator's row holds (width x k^2 > 8192): the
+    // driver refuses before the device is asked, and the device refuses it too.
+    rv_view wide = s.view;
+    wide.width = 4096;
+    wide.height = 1;
+    ASSERT_EQ(rv_set_view(d.dev(), &wide), RV_OK);
+    rv_raytrace two = good;
+    two.supersample = 2;
+    ASSERT_EQ(rv_set_raytrace(d.dev(), &two), RV_OK);
+    EXPECT_EQ(rv_render_start(d.dev()), RV_ERR_BAD_VALUE) << "4096 x 4 primary rays a row";
+    ASSERT_EQ(rv_set_raytrace(d.dev(), &good), RV_OK);
+    ASSERT_EQ(write_options(2u << RV_RT_SUPERSAMPLE_SHIFT), RV_HAL_OK); // past the driver
+    rv_status st = rv_render_start(d.dev());
+    if (st == RV_OK) st = rv_wait(d.dev(), 0xFFFFFFFFu);
+    EXPECT_EQ(st, RV_ERR_DEVICE);
+    EXPECT_EQ(rv_device_error(d.dev()), RV_SCU_ERR_BAD_RAYTRACE);
+    wide.width = 2048; // 2048 x 4 = 8192: the widest row
+    ASSERT_EQ(rv_set_view(d.dev(), &wide), RV_OK);
+    ASSERT_EQ(rv_set_raytrace(d.dev(), &two), RV_OK);
+    ASSERT_EQ(rv_render_start(d.dev()), RV_OK);
+    EXPECT_EQ(rv_wait(d.dev(), 0xFFFFFFFFu), RV_OK) << rv_device_error(d.dev());
 }
 
 } // namespace

@@ -177,6 +177,13 @@ TEST_F(Cli, RendersARayTracedScene)
                   1);
         EXPECT_NE(m_err.find("needs a ray-traced scene"), std::string::npos) << m_err;
         EXPECT_FALSE(fs::exists(path("vol.exr")));
+        EXPECT_EQ(run("render " + path("vol.json") + " --supersample 2 -o " + path("vol.exr")), 1);
+        EXPECT_NE(m_err.find("--supersample: needs a ray-traced scene"), std::string::npos)
+            << m_err;
+        // 4 x 4 rays a pixel on 1024 pixels: 16384 primary rays a row, more than a row holds.
+        EXPECT_EQ(run("render " + scene + " --size 1024 --supersample 4 -o " + path("big.exr")), 1);
+        EXPECT_NE(m_err.find("16384 primary rays a row"), std::string::npos) << m_err;
+        EXPECT_FALSE(fs::exists(path("big.exr")));
     }
     Imf::InputFile exr(path("rt.exr").c_str());
     const auto* mode = exr.header().findTypedAttribute<Imf::StringAttribute>("revolver:mode");

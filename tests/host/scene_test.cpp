@@ -283,6 +283,11 @@ TEST(Scene, OtherProblemsAreNamed)
     expect_error(d, {"raytrace.supersample"});
     d["raytrace"] = {{"delta", 50}, {"supersample", 0}};
     expect_error(d, {"raytrace.supersample"});
+    d["raytrace"] = {{"delta", 50}, {"supersample", 4}};
+    d["camera"]["width"] = 1024;
+    expect_error(d, {"raytrace.supersample 4", "16384 primary rays a row", "8192"});
+    d["camera"]["width"] = 512;
+    EXPECT_NO_THROW(parse_scene(d, "/", "s.json")) << "512 x 16 = 8192: the widest row";
     d["raytrace"] = {{"delta", 50}};
     d["model"] = "continuous";
     expect_error(d, {"model", "discrete"});

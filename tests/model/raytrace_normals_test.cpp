@@ -6,11 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <vector>
 
 #include "common/raytrace.h"
+#include "kernels/vmu_traced_read.h"
 #include "plain/plain_renderer.h"
 #include "support/raytrace_scenes.h"
 
@@ -182,14 +185,13 @@ TEST(RaytraceNormals, GradientNormalsOnAnObliqueBall)
     }
 }
 
-// The gradient's reads cost cycles (vmu_traced_read.h, read_hit_gradient): the 24 points around the
-// hit A span 4 slices; each of the two slices next to A holds a 4 x 4 block less its corners
-// (the u and v differences, 12 voxels) and each of the two beyond them a 3 x 3 block (the axis
-// difference, 9), 42 reads in all, each voxel once. At the 5 reads of a ray-tracing cycle the
-// busiest nodes need ceil(12 / 5) = 3 cycles: 3 a hit (fewer where the volume's side clamps the
-// block: none here). With one bounce only the primary rays issue children, so only their hits
-// read a gradient; a frame without bounces needs no normal and is the same bits as without the
-// what-if.
+// The gradient's reads cost cycles (vmu_traced_read.h, read_hit_gradient): the 24 points'
+// trilinear reads cover 4 voxels along the difference's axis and 3 along each offset's, 54 around
+// the hit in all (CountsEachVoxelOnce below), at most 15 on one slice of the principal axis. At
+// the 5 reads of a ray-tracing cycle the busiest nodes need ceil(15 / 5) = 3 cycles: 3 a hit
+// (fewer where the volume's side clamps the block: none here). With one bounce only the primary
+// rays issue children, so only their hits read a gradient; a frame without bounces needs no
+// normal and is the same bits as without the what-if.
 TEST(RaytraceNormals, GradientReadsCostThreeCyclesAHit)
 {
     const uint32_t n = 96;
@@ -257,6 +259,54 @@ TEST(RaytraceNormals, SupersamplingAveragesItsSubPixels)
     EXPECT_GT(spread, 1e-3) << "the centre ray alone differs from the mean: the test can fail";
     rt.supersample = 0;
     EXPECT_EQ(primary_surfaces(s, n, rt).rgba, one.rgba);
+}
+
+// The reads themselves, counted on banks that log every voxel they serve: an interior hit of an
+// oblique ray reads 54 distinct voxels, at most 15 from one node (slice of the principal axis),
+// every one once in the bank accounting (3 cycles); a hit against the volume's first slices
+// reads fewer (the clamped block).
+TEST(RaytraceNormals, GradientReadsCountEachVoxelOnce)
+{
+    struct counting_banks {
+        uint32_t n;
+        mutable std::map<std::array<uint32_t, 4>, int> served;
+        uint32_t voxel(unsigned axis, unsigned node, uint32_t u, uint32_t v) const
+        {
+            ++served[{axis, node, u, v}];
+            return (node * 7 + u * 3 + v) % 200;
+        }
+        uint32_t dim(unsigned) const { return n; }
+    };
+    for (bool interior : {true, false}) {
+        SCOPED_TRACE(interior);
+        const double start = interior ? 30.0 : -5.0; // the second enters at the first slice
+        counting_banks banks{64, {}};
+        rv::ray_record ray{};
+        ray.geom = rv::eq::ray_geometry{{start, 20.3, 17.6}, rv::eq::normalize({1.0, 0.37, 0.21})};
+        const uint32_t dims[3] = {64, 64, 64};
+        ray.slices = rv::eq::sample_slices(ray.geom, dims);
+        ASSERT_EQ(ray.slices.axis, 0u);
+        std::vector<float> main(static_cast<size_t>(ray.slices.count), 0.0f);
+        const int hit = interior ? 3 : 1; // between samples hit - 1 and hit
+        main[static_cast<size_t>(hit)] = 200;
+        rv::bank_load load(64);
+        const uint32_t cycles =
+            rv::kernel::read_hit_gradient(banks, load, 64, ray, main.data(), 5, hit);
+        std::map<unsigned, int> per_node;
+        for (const auto& [key, times] : banks.served) per_node[key[1]] += 1;
+        int busiest = 0;
+        for (const auto& [node, count] : per_node) busiest = std::max(busiest, count);
+        EXPECT_EQ(ray.gradient.at_sample, hit);
+        if (interior) {
+            EXPECT_EQ(banks.served.size(), 54u);
+            EXPECT_EQ(busiest, 15);
+            EXPECT_EQ(per_node.size(), 4u);
+            EXPECT_EQ(cycles, 3u);
+        } else {
+            EXPECT_LT(banks.served.size(), 54u) << "clamped at the volume's first slice";
+            EXPECT_LE(cycles, 3u);
+        }
+    }
 }
 
 } // namespace

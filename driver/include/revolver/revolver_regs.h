@@ -565,14 +565,17 @@ RV_STATIC_ASSERT(RV_MODE_MODEL_DISCRETE == 0u && RV_MODE_SAMPLING_PRINCIPAL == 0
 #define RV_RT_MAX_SKIP 8u
 #define RV_RT_WEIGHT_FRESNEL 0u     /* Fresnel reflectance, the rest refracted */
 #define RV_RT_WEIGHT_FIXED 1u       /* RT_REFLECT and RT_TRANSMIT */
-/* RV_SCU_RT_OPTIONS: what-ifs beside the paper's ray tracing (docs/design.md, "Ray tracing
- * what-ifs"). Gradient normals: the VMU nodes around a hit read the volume's gradient there
- * (central differences, bilinear in the slice) and the shading unit takes the normal from it,
- * instead of the 4 parallel rays' hits (s.5.2). Supersampling: k x k primary rays a pixel. */
+/* RV_SCU_RT_OPTIONS: what-ifs beside the paper's ray tracing (docs/design.md, "Ray-tracing
+ * what-ifs"). Gradient normals: the VMU nodes around a hit read the volume's gradient at the hit
+ * point (central differences of the trilinear field, smoothed across) and the shading unit
+ * takes the normal from it, instead of the 4 parallel rays' hits (s.5.2). Supersampling: k x k
+ * primary rays a pixel; a row's primary rays, width x k^2, are at most RV_RT_MAX_ROW_RAYS (the
+ * widest row of one ray a pixel: the ray generator's row holds no more). */
 #define RV_RT_OPTION_GRADIENT_NORMALS (1u << 0)
 #define RV_RT_SUPERSAMPLE_SHIFT 4u
 #define RV_RT_SUPERSAMPLE_MASK (0x7u << RV_RT_SUPERSAMPLE_SHIFT)
 #define RV_RT_MAX_SUPERSAMPLE 4u /* rays per pixel side: at most 16 primary rays a pixel */
+#define RV_RT_MAX_ROW_RAYS RV_MAX_IMAGE_SIDE /* width x k^2 at most */
 #define RV_RT_OPTIONS_KNOWN (RV_RT_OPTION_GRADIENT_NORMALS | RV_RT_SUPERSAMPLE_MASK)
 /* The rays per pixel side an RT_OPTIONS value asks for: its field, 0 read as 1. */
 static inline uint32_t rv_rt_supersample(uint32_t options)
