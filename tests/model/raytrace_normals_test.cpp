@@ -39,6 +39,21 @@ rv::plain::frame primary_surfaces(scene& s, uint32_t n, const rv_raytrace& rt = 
     return rv::plain::render(vol, rv::plain::hardware_table(s.lut.data(), s.lut.size()), settings);
 }
 
+// The oblique views' scene: a ball of radius 40 in 128^3 (binary or partial-volume), glass of
+// index 1.5 above value 100, seen in parallel from `k_oblique_eye`.
+constexpr float k_oblique_eye[3] = {64 + 200, 64 - 150, 64 + 90};
+
+scene oblique_ball(bool partial_volume)
+{
+    const uint32_t n = 128;
+    scene s;
+    s.desc = rv_volume_desc{n, n, n, RV_VOXEL_U8};
+    s.voxels = ball(n, 64, 64, 64, 40, 200, partial_volume);
+    s.lut = glass_lut(100, 1.5f);
+    s.view = parallel_view(n, k_oblique_eye, 128, 100);
+    return s;
+}
+
 // s.5.2 normals on a ball of radius 40 seen along the z axis, rays through the voxel centres.
 // Each hit lies within half a slice of where the ray crosses the voxelised surface; the normal
 // is (E - W) x (N - S), the sum of the paper's four products, so each slope is a central
@@ -86,14 +101,10 @@ TEST(RaytraceNormals, BallAlongAnAxisWithinTheQuantisationBound)
 TEST(RaytraceNormals, ObliqueViewFiguresAndUnitNormals)
 {
     const uint32_t n = 128;
-    const double c = 64, radius = 40;
+    const double c = 64;
     for (bool partial_volume : {false, true}) {
-        scene s;
-        s.desc = rv_volume_desc{n, n, n, RV_VOXEL_U8};
-        s.voxels = ball(n, c, c, c, radius, 200, partial_volume);
-        s.lut = glass_lut(100, 1.5f);
-        const float eye[3] = {64 + 200, 64 - 150, 64 + 90};
-        s.view = parallel_view(n, eye, 128, 100);
+        scene s = oblique_ball(partial_volume);
+        const float* eye = k_oblique_eye;
         const rv::plain::frame f = primary_surfaces(s, n);
         const rv::eq::vec3 d =
             rv::eq::normalize(rv::eq::vec3{c, c, c} - rv::eq::vec3{eye[0], eye[1], eye[2]});
@@ -135,18 +146,14 @@ TEST(RaytraceNormals, ObliqueViewFiguresAndUnitNormals)
 TEST(RaytraceNormals, GradientNormalsOnAnObliqueBall)
 {
     const uint32_t n = 128;
-    const double c = 64, radius = 40;
+    const double c = 64;
     rv_raytrace gradient = fresnel(100);
     gradient.normals = RV_NORMALS_GRADIENT;
     for (bool partial_volume : {false, true}) {
         double median[2] = {0, 0};
         for (int use_gradient : {0, 1}) {
-            scene s;
-            s.desc = rv_volume_desc{n, n, n, RV_VOXEL_U8};
-            s.voxels = ball(n, c, c, c, radius, 200, partial_volume);
-            s.lut = glass_lut(100, 1.5f);
-            const float eye[3] = {64 + 200, 64 - 150, 64 + 90};
-            s.view = parallel_view(n, eye, 128, 100);
+            scene s = oblique_ball(partial_volume);
+            const float* eye = k_oblique_eye;
             const rv::plain::frame f =
                 primary_surfaces(s, n, use_gradient ? gradient : fresnel(100));
             const rv::eq::vec3 d =
