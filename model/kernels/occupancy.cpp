@@ -11,46 +11,6 @@ namespace rv::kernel {
 
 namespace {
 
-// The bounds of `n` stored voxels of type T, `stride` bytes apart (little-endian, as
-// decode_voxel reads them).
-template <class T>
-void bounds(const uint8_t* p, uint32_t n, size_t stride, uint32_t& lo, uint32_t& hi)
-{
-    T l = static_cast<T>(~T{0}), h = 0;
-    for (uint32_t i = 0; i < n; ++i, p += stride) {
-        T v;
-        if constexpr (sizeof(T) == 1) {
-            v = p[0];
-        } else {
-            v = static_cast<T>(p[0] | (p[1] << 8));
-        }
-        l = std::min(l, v);
-        h = std::max(h, v);
-    }
-    lo = std::min<uint32_t>(lo, l);
-    hi = std::max<uint32_t>(hi, h);
-}
-
-} // namespace
-
-void brick_grid::add_row(const uint8_t* row, uint32_t n, size_t stride, unsigned bytes,
-                         size_t first_brick, size_t brick_step)
-{
-    for (uint32_t i = 0, b = 0; i < n; i += k_brick_side, ++b) {
-        // The brick's voxels and one on each side: [i - 1, i + side].
-        const uint32_t first = i > 0 ? i - 1 : 0;
-        const uint32_t end = std::min(n, i + k_brick_side + 1);
-        const size_t at = first_brick + b * brick_step;
-        const uint8_t* p = row + static_cast<size_t>(first) * stride;
-        if (bytes == 2)
-            bounds<uint16_t>(p, end - first, stride, m_lo[at], m_hi[at]);
-        else
-            bounds<uint8_t>(p, end - first, stride, m_lo[at], m_hi[at]);
-    }
-}
-
-namespace {
-
 bool no_sign_and_finite(float x)
 {
     return std::isfinite(x) && !std::signbit(x);

@@ -21,7 +21,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <type_traits>
 #include <vector>
 
@@ -54,10 +56,6 @@ public:
     }
 
 private:
-    // A row of n stored voxels `stride` bytes apart into its bricks (first_brick, +
-    // brick_step, ...), each also taking the voxel on either side of it (the apron).
-    void add_row(const uint8_t* row, uint32_t n, size_t stride, unsigned bytes, size_t first_brick,
-                 size_t brick_step);
     uint32_t m_bricks[3] = {0, 0, 0};
     std::vector<uint32_t> m_lo, m_hi;
 };
@@ -205,43 +203,146 @@ inline bool visibility::query(const std::vector<uint32_t>& sat, unsigned axis, u
     return s[i1 + w * j1] - s[i0 + w * j1] - s[i1 + w * j0] + s[i0 + w * j0] != 0;
 }
 
+namespace detail {
+
+// One voxel of type T (little-endian, as decode_voxel reads it) at p.
+template <class T>
+inline T stored_voxel(const uint8_t* p)
+{
+    if constexpr (sizeof(T) == 1) {
+        return p[0];
+    } else {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+        T v;
+        std::memcpy(&v, p, sizeof v);
+        return v;
+#else
+        return static_cast<T>(p[0] | (p[1] << 8));
+#endif
+    }
+}
+
+// lo[i] = min(lo[i], row[i]), hi[i] = max(hi[i], row[i]) over a row of n voxels `stride` bytes
+// apart: contiguous rows (the common case) in a loop the compiler vectorises.
+template <class T>
+void fold_row(const uint8_t* row, uint32_t n, size_t stride, T* lo, T* hi)
+{
+    if (stride == sizeof(T)) {
+        for (uint32_t i = 0; i < n; ++i) {
+            const T v = stored_voxel<T>(row + static_cast<size_t>(i) * sizeof(T));
+            lo[i] = v < lo[i] ? v : lo[i];
+            hi[i] = v > hi[i] ? v : hi[i];
+        }
+        return;
+    }
+    for (uint32_t i = 0; i < n; ++i) {
+        const T v = stored_voxel<T>(row + static_cast<size_t>(i) * stride);
+        lo[i] = v < lo[i] ? v : lo[i];
+        hi[i] = v > hi[i] ? v : hi[i];
+    }
+}
+
+// Voxels [first, end) of brick b along a dimension of n voxels: the brick's 8 and, with an
+// apron, one on each side.
+inline void brick_extent(uint32_t b, uint32_t n, bool apron, uint32_t& first, uint32_t& end)
+{
+    first = b * k_brick_side;
+    end = std::min(n, first + k_brick_side);
+    if (apron) {
+        if (first > 0) --first;
+        if (end < n) ++end;
+    }
+}
+
+// The bounds of every brick of layer bq, over three dimensions: c along the rows (row(ip, iq)
+// points at voxel 0 of row (ip, iq), its voxels `stride` bytes apart), then p and q. apron[d]:
+// the bricks include one voxel across their faces along d. store(bc, bp, lo, hi) takes each.
+// Each row is folded into a row-long accumulator (vectorised), then each brick's stretch of it
+// is reduced: every voxel is read about once per brick it bounds.
+template <class T, class Row, class Store>
+void brick_layer_bounds(const Row& row, size_t stride, const uint32_t n[3], const bool apron[3],
+                        uint32_t bq, std::vector<T>& lo, std::vector<T>& hi, const Store& store)
+{
+    const uint32_t bricks_c = (n[0] + k_brick_side - 1) / k_brick_side;
+    const uint32_t bricks_p = (n[1] + k_brick_side - 1) / k_brick_side;
+    uint32_t q0, q1;
+    brick_extent(bq, n[2], apron[2], q0, q1);
+    lo.resize(n[0]);
+    hi.resize(n[0]);
+    for (uint32_t bp = 0; bp < bricks_p; ++bp) {
+        uint32_t p0, p1;
+        brick_extent(bp, n[1], apron[1], p0, p1);
+        std::fill(lo.begin(), lo.end(), static_cast<T>(~T{0}));
+        std::fill(hi.begin(), hi.end(), T{0});
+        for (uint32_t iq = q0; iq < q1; ++iq)
+            for (uint32_t ip = p0; ip < p1; ++ip)
+                fold_row<T>(row(ip, iq), n[0], stride, lo.data(), hi.data());
+        for (uint32_t bc = 0; bc < bricks_c; ++bc) {
+            uint32_t c0, c1;
+            brick_extent(bc, n[0], apron[0], c0, c1);
+            T l = lo[c0], h = hi[c0];
+            for (uint32_t i = c0 + 1; i < c1; ++i) {
+                l = std::min(l, lo[i]);
+                h = std::max(h, hi[i]);
+            }
+            store(bc, bp, l, h);
+        }
+    }
+}
+
+} // namespace detail
+
 template <class Banks>
 void brick_grid::build(const Banks& banks, unsigned axis, const executor& exec)
 {
     const uint32_t n[3] = {banks.dim(0), banks.dim(1), banks.dim(2)};
     for (unsigned a = 0; a < 3; ++a) m_bricks[a] = (n[a] + k_brick_side - 1) / k_brick_side;
     const size_t count = static_cast<size_t>(m_bricks[0]) * m_bricks[1] * m_bricks[2];
-    m_lo.assign(count, UINT32_MAX);
+    m_lo.assign(count, 0);
     m_hi.assign(count, 0);
     const unsigned u = eq::slice_u(axis), v = eq::slice_v(axis);
-    uint32_t unit[3] = {0, 0, 0};
-    unit[u] = 1;
-    const size_t step = index(unit[0], unit[1], unit[2]); // between neighbouring bricks in u
-    // One layer of bricks along the axis per task: its bricks are written by that task alone
-    // (the apron is in u and v only: a sample reads only its own slice).
-    exec.for_each(m_bricks[axis], 1, [&](size_t b0, size_t b1) {
+    const auto first = banks.slice(axis, 0);
+    const unsigned bytes = first.bytes;
+    // The rows run along the dimension whose voxels lie next to each other: u in the nodes'
+    // banks (each slice contiguous along u); along the axis itself in the host's order for the
+    // x axis (u = y, v = z there), when the slices are evenly spaced in one block.
+    bool along_axis = false;
+    ptrdiff_t axis_stride = 0;
+    if (first.su != bytes && n[axis] > 1) {
+        axis_stride = banks.slice(axis, 1).base - first.base;
+        along_axis = axis_stride == static_cast<ptrdiff_t>(bytes);
+        for (uint32_t k = 2; along_axis && k < n[axis]; ++k)
+            along_axis = banks.slice(axis, k).base == first.base + k * axis_stride;
+    }
+    // Dimensions c (along the rows), p, q (q: one layer of bricks per task, written by it alone).
+    const unsigned dim_of[3] = {along_axis ? axis : u, along_axis ? u : v, along_axis ? v : axis};
+    const uint32_t nd[3] = {n[dim_of[0]], n[dim_of[1]], n[dim_of[2]]};
+    // A sample reads only its own slice: the apron is in u and v only.
+    const bool apron[3] = {dim_of[0] != axis, dim_of[1] != axis, dim_of[2] != axis};
+    auto row = [&](uint32_t ip, uint32_t iq) -> const uint8_t* {
+        if (along_axis) return first.base + ip * first.su + iq * first.sv;
+        const auto slice = banks.slice(axis, iq);
+        return slice.base + static_cast<size_t>(ip) * slice.sv;
+    };
+    const size_t stride = along_axis ? bytes : first.su;
+    exec.for_each(m_bricks[dim_of[2]], 1, [&](size_t b0, size_t b1) {
+        std::vector<uint16_t> lo16, hi16;
+        std::vector<uint8_t> lo8, hi8;
         for (size_t layer = b0; layer < b1; ++layer) {
-            const uint32_t k_end = std::min<uint32_t>(n[axis], (layer + 1) * k_brick_side);
-            for (uint32_t k = static_cast<uint32_t>(layer) * k_brick_side; k < k_end; ++k) {
-                const auto slice = banks.slice(axis, k);
-                for (uint32_t iv = 0; iv < n[v]; ++iv) {
-                    // Row iv belongs to its brick in v and, on a brick's edge, to the apron of
-                    // the neighbour across it.
-                    const uint32_t bv = iv / k_brick_side;
-                    uint32_t rows[3] = {bv, bv, bv};
-                    if (iv % k_brick_side == 0 && bv > 0) rows[1] = bv - 1;
-                    if ((iv + 1) % k_brick_side == 0 && bv + 1 < m_bricks[v]) rows[2] = bv + 1;
-                    const uint8_t* row = slice.base + static_cast<size_t>(iv) * slice.sv;
-                    for (int r = 0; r < 3; ++r) {
-                        if (r > 0 && rows[r] == bv) continue;
-                        uint32_t at[3];
-                        at[axis] = static_cast<uint32_t>(layer);
-                        at[u] = 0;
-                        at[v] = rows[r];
-                        add_row(row, n[u], slice.su, slice.bytes, index(at[0], at[1], at[2]), step);
-                    }
-                }
-            }
+            const uint32_t bq = static_cast<uint32_t>(layer);
+            auto store = [&](uint32_t bc, uint32_t bp, uint32_t l, uint32_t h) {
+                uint32_t at[3];
+                at[dim_of[0]] = bc;
+                at[dim_of[1]] = bp;
+                at[dim_of[2]] = bq;
+                const size_t b = index(at[0], at[1], at[2]);
+                m_lo[b] = l;
+                m_hi[b] = h;
+            };
+            if (bytes == 2)
+                detail::brick_layer_bounds<uint16_t>(row, stride, nd, apron, bq, lo16, hi16, store);
+            else
+                detail::brick_layer_bounds<uint8_t>(row, stride, nd, apron, bq, lo8, hi8, store);
         }
     });
 }
