@@ -2,6 +2,8 @@
 // The c/alpha-LUT kernel (s.4.2.3, s.5.1): leaves, opacity correction, candidates (lut_kernel.h).
 #include "kernels/lut_kernel.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 namespace rv::kernel {
@@ -133,6 +135,71 @@ bool is_clear(const eq::ka& k)
     return std::memcmp(&k, &eq::clear_leaf, sizeof k) == 0;
 }
 
+// The leaves of a 1-D table's samples in `spans` that are not exactly clear, at leaf[] with their
+// sample numbers at at[]; returns how many. With the clean table compact mode requires, a leaf
+// is clear exactly when its (corrected) transparency is 1: then K = c (1 - 1) = +0 for c >= +0,
+// and a transparency below 1 is never clear. `step`: the opacity correction's exponent.
+template <bool ByDifference, bool Correct>
+uint32_t classify_spans(const lut_table& table, const float* v, const sample_span* spans,
+                        uint32_t span_count, double step, eq::ka* leaf, uint32_t* at)
+{
+    // First every sample's entry, eq::lut_lookup without its branches: with the clean table's
+    // finite components, mixing at f = 0 gives the first entry's bits (a + 0 (b - a) = a), so
+    // both neighbours are always mixed; each is written at the next free place, which only a
+    // sample that is not clear (transparency below 1) takes. (K is still the colour where the
+    // transparency is corrected below.)
+    const eq::lut_entry* entries = table.entries;
+    const size_t top = table.count - 1;
+    const float top_index = static_cast<float>(top);
+    uint32_t kept = 0;
+    for (uint32_t k = 0; k < span_count; ++k) {
+        const uint32_t end = spans[k].first + spans[k].count;
+        for (uint32_t j = spans[k].first; j < end; ++j) {
+            // eq::lut_position_of: the index clamped to the table, its floor (a truncation
+            // of a value >= 0) and the next entry.
+            const float x =
+                std::clamp(eq::lut_index(ByDifference, v, static_cast<int>(j)), 0.0f, top_index);
+            const size_t i0 = static_cast<size_t>(x);
+            const size_t i1 = std::min(i0 + 1, top);
+            const float f = x - static_cast<float>(i0);
+            const eq::lut_entry& a = entries[i0];
+            const eq::lut_entry& b = entries[i1];
+            const float alpha = eq::lut_mix(a.alpha, b.alpha, f);
+            const float r = eq::lut_mix(a.r, b.r, f), g = eq::lut_mix(a.g, b.g, f);
+            const float bl = eq::lut_mix(a.b, b.b, f);
+            if constexpr (Correct) {
+                leaf[kept] = eq::ka{r, g, bl, alpha};
+            } else {
+                const float opacity = 1.0f - alpha; // eq::leaf_of
+                leaf[kept] = eq::ka{r * opacity, g * opacity, bl * opacity, alpha};
+            }
+            at[kept] = j;
+            kept += alpha != 1.0f ? 1u : 0u;
+        }
+    }
+    if constexpr (!Correct) return kept;
+    // ... then their corrected transparencies, eq::leaf_of(e, step), and the leaves whose
+    // power is exactly 1 dropped.
+    uint32_t out = 0;
+    // The last transparency and its power: neighbouring samples often share a value.
+    float last_alpha = 1.0f, last_power = 1.0f;
+    for (uint32_t i = 0; i < kept; ++i) {
+        const eq::ka& e = leaf[i];
+        if (e.alpha != last_alpha) {
+            last_alpha = e.alpha;
+            last_power = static_cast<float>(std::pow(static_cast<double>(e.alpha), step));
+        }
+        const float power = last_power;
+        if (power == 1.0f) continue;
+        const float opacity = 1.0f - power;
+        const uint32_t sample = at[i];
+        leaf[out] = eq::ka{e.r * opacity, e.g * opacity, e.b * opacity, power};
+        at[out] = sample;
+        ++out;
+    }
+    return out;
+}
+
 // The leaves of the samples the VMU computed that are not exactly clear, with their sample
 // numbers (ray_batch::compact). A dropped leaf is (+0, +0, +0, 1) bit for bit: an entry of
 // transparency 1 gives K = c 0 = +0 for the clean table's c >= +0, and its corrected
@@ -148,40 +215,33 @@ void classify_compact(const lut_config& c, const lut_table& table, ray_batch& ba
     eq::ka* leaf = batch.leaves.data() + ray.first_value;
     uint32_t* at = batch.leaf_at.data() + ray.first_value;
     const double step = c.opacity_correct ? eq::sample_step(ray.geom, ray.slices) : 1.0;
-    const bool pair = c.indexing == eq::lut_indexing::pair;
     const int count = ray.slices.count;
-    // The last transparency corrected and its power: neighbouring samples often share a value.
-    float last_alpha = 1.0f, last_power = 1.0f;
-    uint32_t kept = 0;
     const sample_span whole{0, static_cast<uint32_t>(ray.slices.count)};
     const sample_span* spans = batch.spans_valid ? batch.spans.data() + ray.first_value : &whole;
     const uint32_t span_count = batch.spans_valid ? ray.span_count : 1;
+    if (c.indexing != eq::lut_indexing::pair) {
+        const bool diff = c.indexing == eq::lut_indexing::difference;
+        const auto run =
+            diff ? (c.opacity_correct ? classify_spans<true, true> : classify_spans<true, false>)
+                 : (c.opacity_correct ? classify_spans<false, true> : classify_spans<false, false>);
+        ray.leaf_count = run(table, v, spans, span_count, step, leaf, at);
+        return;
+    }
+    // A pre-integrated table: each sample's leaf as pair_leaf gives it (the ray's ends
+    // joined with their half steps), clear ones dropped.
+    uint32_t kept = 0;
     for (uint32_t k = 0; k < span_count; ++k) {
         const uint32_t end = spans[k].first + spans[k].count;
         for (uint32_t j = spans[k].first; j < end; ++j) {
-            eq::lut_entry e;
             const int at_j = static_cast<int>(j);
-            if (pair && (at_j == 0 || at_j + 1 == count)) { // the ray's ends: pair_leaf
-                const eq::ka l = pair_leaf(table, v, at_j, count, step);
-                if (is_clear(l)) continue;
-                leaf[kept] = l;
-                at[kept] = j;
-                ++kept;
-                continue;
+            eq::ka l;
+            if (at_j == 0 || at_j + 1 == count) { // the ray's ends: pair_leaf
+                l = pair_leaf(table, v, at_j, count, step);
+            } else {
+                eq::lut_entry e;
+                if (!pair_visible(table, eq::pair_of(v, at_j), e)) continue;
+                l = c.opacity_correct ? eq::leaf_of(e, step) : eq::leaf_of(e);
             }
-            const bool visible = pair
-                                     ? pair_visible(table, eq::pair_of(v, at_j), e)
-                                     : lookup_visible(table, eq::lut_index(c.indexing, v, at_j), e);
-            if (!visible) continue;
-            if (c.opacity_correct) {
-                // eq::leaf_of(e, step), with the power of a repeated transparency reused.
-                if (e.alpha != last_alpha) {
-                    last_alpha = e.alpha;
-                    last_power = static_cast<float>(std::pow(static_cast<double>(e.alpha), step));
-                }
-                e.alpha = last_power;
-            }
-            const eq::ka l = eq::leaf_of(e);
             if (is_clear(l)) continue;
             leaf[kept] = l;
             at[kept] = j;

@@ -103,51 +103,42 @@ void visibility::build(const brick_grid (&grid)[3], const table_summary& table,
             const brick_grid& g = grid[a];
             const unsigned u = eq::slice_u(static_cast<unsigned>(a));
             const unsigned v = eq::slice_v(static_cast<unsigned>(a));
-            const uint32_t nu = m_bricks[u], nv = m_bricks[v], w = nu + 1;
+            const uint32_t nu = m_bricks[u], nv = m_bricks[v];
             std::vector<uint32_t> pair_lo, pair_hi;
             if (table.pair()) neighbourhood_bounds(g, pair_lo, pair_hi);
             auto clear = [&](size_t b) {
                 return table.pair() ? table.range_clear(pair_lo[b], pair_hi[b])
                                     : table.range_clear(g.lo(b), g.hi(b));
             };
-            std::vector<uint32_t>& sat = m_sat[a];
-            sat.assign(static_cast<size_t>(m_bricks[a]) * w * (nv + 1), 0);
+            const uint32_t words = (nu + 63) / 64;
+            m_words[a] = words;
+            const size_t plane = static_cast<size_t>(nv) * words;
+            std::vector<uint64_t>& bits = m_bits[a];
+            bits.assign(static_cast<size_t>(m_bricks[a]) * plane, 0);
+            const uint32_t groups = (m_bricks[a] + k_slab_group - 1) / k_slab_group;
+            std::vector<uint64_t>& group_bits = m_group_bits[a];
+            group_bits.assign(groups * plane, 0);
+            uint32_t visible = 0;
             for (uint32_t c = 0; c < m_bricks[a]; ++c) {
-                uint32_t* s = sat.data() + static_cast<size_t>(c) * w * (nv + 1);
+                uint64_t* slab = bits.data() + c * plane;
+                uint64_t* group = group_bits.data() + (c / k_slab_group) * plane;
                 for (uint32_t j = 0; j < nv; ++j) {
                     for (uint32_t i = 0; i < nu; ++i) {
                         uint32_t at[3];
                         at[a] = c;
                         at[u] = i;
                         at[v] = j;
-                        const size_t b = g.index(at[0], at[1], at[2]);
-                        const uint32_t here = clear(b) ? 0 : 1;
-                        s[(i + 1) + w * (j + 1)] =
-                            here + s[i + w * (j + 1)] + s[(i + 1) + w * j] - s[i + w * j];
+                        if (clear(g.index(at[0], at[1], at[2]))) continue;
+                        const uint64_t bit = uint64_t{1} << (i % 64);
+                        slab[j * words + i / 64] |= bit;
+                        group[j * words + i / 64] |= bit;
+                        ++visible;
                     }
                 }
             }
-            // A group's table is the sum of its slabs' tables (counts of visible bricks).
-            const size_t plane = static_cast<size_t>(w) * (nv + 1);
-            const uint32_t groups = (m_bricks[a] + k_slab_group - 1) / k_slab_group;
-            std::vector<uint32_t>& gs = m_group_sat[a];
-            gs.assign(groups * plane, 0);
-            for (uint32_t c = 0; c < m_bricks[a]; ++c) {
-                const uint32_t* s = sat.data() + c * plane;
-                uint32_t* g = gs.data() + (c / k_slab_group) * plane;
-                for (size_t i = 0; i < plane; ++i) g[i] += s[i];
-            }
+            m_none[a] = visible == 0;
         }
     });
-    // Per axis, the whole volume's count of visible bricks: the last entry of each group table.
-    for (unsigned a = 0; a < 3; ++a) {
-        const size_t plane =
-            static_cast<size_t>(m_bricks[eq::slice_u(a)] + 1) * (m_bricks[eq::slice_v(a)] + 1);
-        uint32_t total = 0;
-        for (size_t g = 0; plane > 0 && g < m_group_sat[a].size() / plane; ++g)
-            total += m_group_sat[a][(g + 1) * plane - 1];
-        m_none[a] = total == 0;
-    }
 }
 
 } // namespace rv::kernel

@@ -103,13 +103,13 @@ public:
     // coordinates, clamped to the volume), can hold a sample whose leaf is not clear.
     bool any(unsigned axis, uint32_t slab, double u0, double u1, double v0, double v1) const
     {
-        return query(m_sat[axis], axis, slab, u0, u1, v0, v1);
+        return query(m_bits[axis], axis, slab, u0, u1, v0, v1);
     }
     // The same for the group of k_slab_group slabs `group`.
     bool any_in_group(unsigned axis, uint32_t group, double u0, double u1, double v0,
                       double v1) const
     {
-        return query(m_group_sat[axis], axis, group, u0, u1, v0, v1);
+        return query(m_group_bits[axis], axis, group, u0, u1, v0, v1);
     }
     // No brick of `axis`'s grid is visible: no sample of a ray of that principal axis can give
     // a leaf that is not clear.
@@ -117,12 +117,15 @@ public:
 
 private:
     uint32_t m_bricks[3] = {0, 0, 0};
-    // Per axis a: for each slab, the summed-area table over (bu, bv) (u, v the other two axes,
-    // lower first) of visible bricks, (nu + 1) x (nv + 1) entries.
-    std::vector<uint32_t> m_sat[3];
-    std::vector<uint32_t> m_group_sat[3]; // the same, per group of slabs
+    // Per axis a: for each slab, for each row of bricks along v, one bit per brick along u
+    // (bit i % 64 of word i / 64 of the row): whether it is visible. A ray's test reads one
+    // word or a few of the rows it crosses (a table of a few tens of KiB per axis, which stays
+    // in the cache, where a summed-area table's four corners missed it).
+    std::vector<uint64_t> m_bits[3];
+    std::vector<uint64_t> m_group_bits[3]; // the same per group of slabs: their union
+    uint32_t m_words[3] = {0, 0, 0};       // words per row, per axis
     bool m_none[3] = {false, false, false};
-    bool query(const std::vector<uint32_t>& sat, unsigned axis, uint32_t layer, double u0,
+    bool query(const std::vector<uint64_t>& bits, unsigned axis, uint32_t layer, double u0,
                double u1, double v0, double v1) const;
 };
 
@@ -188,19 +191,33 @@ private:
     visibility m_vis;
 };
 
-inline bool visibility::query(const std::vector<uint32_t>& sat, unsigned axis, uint32_t layer,
+inline bool visibility::query(const std::vector<uint64_t>& bits, unsigned axis, uint32_t layer,
                               double u0, double u1, double v0, double v1) const
 {
     const unsigned u = eq::slice_u(axis), v = eq::slice_v(axis);
-    const uint32_t nu = m_bricks[u], nv = m_bricks[v], w = nu + 1;
+    const uint32_t nu = m_bricks[u], nv = m_bricks[v], words = m_words[axis];
+    // floor(p / side) clamped to the bricks: for p >= 0 the conversion truncates as floor does,
+    // and below 0 (or NaN) it is brick 0 either way.
     auto brick = [](double p, uint32_t n) {
-        const double b = std::floor(p * (1.0 / k_brick_side));
+        const double b = p * (1.0 / k_brick_side);
         return !(b >= 0) ? 0u : b >= n ? n - 1 : static_cast<uint32_t>(b);
     };
-    const uint32_t i0 = brick(u0, nu), i1 = brick(u1, nu) + 1;
-    const uint32_t j0 = brick(v0, nv), j1 = brick(v1, nv) + 1;
-    const uint32_t* s = sat.data() + static_cast<size_t>(layer) * w * (nv + 1);
-    return s[i1 + w * j1] - s[i0 + w * j1] - s[i1 + w * j0] + s[i0 + w * j0] != 0;
+    const uint32_t i0 = brick(u0, nu), i1 = brick(u1, nu);
+    const uint32_t j0 = brick(v0, nv), j1 = brick(v1, nv);
+    const uint64_t* rows = bits.data() + (static_cast<size_t>(layer) * nv) * words;
+    const uint32_t w0 = i0 / 64, w1 = i1 / 64;
+    const uint64_t first = ~uint64_t{0} << (i0 % 64), last = ~uint64_t{0} >> (63 - i1 % 64);
+    for (uint32_t j = j0; j <= j1; ++j) {
+        const uint64_t* row = rows + static_cast<size_t>(j) * words;
+        if (w0 == w1) {
+            if ((row[w0] & first & last) != 0) return true;
+            continue;
+        }
+        if ((row[w0] & first) != 0 || (row[w1] & last) != 0) return true;
+        for (uint32_t w = w0 + 1; w < w1; ++w)
+            if (row[w] != 0) return true;
+    }
+    return false;
 }
 
 namespace detail {
