@@ -70,6 +70,67 @@ inline ray_geometry camera_ray_at(const camera& cam, const camera_basis& b, doub
     return {cam.eye + (b.r * (sx * h * b.aspect) + b.u * (sy * h)), b.f};
 }
 
+// index_ray(camera_ray(cam, b, c, w), spacing) for the pixels c = c0 .. c1 - 1 of row w, into
+// out[c - c0]: the same operations in the same order (the same bits; CameraRays.* tests), laid
+// out so that the compiler computes several rays per instruction and the rays' divisions and
+// square roots overlap, where one ray at a time waits for each. At most k_ray_block pixels.
+constexpr uint32_t k_ray_block = 64;
+inline void index_rays(const camera& cam, const camera_basis& b, const double spacing[3],
+                       uint32_t c0, uint32_t c1, uint32_t w, ray_geometry* out)
+{
+    const uint32_t n = c1 - c0;
+    double x[k_ray_block], y[k_ray_block], z[k_ray_block];
+    const double sy = 1.0 - 2.0 * (w + 0.5) / cam.height;
+    const bool unit = spacing[0] == 1.0 && spacing[1] == 1.0 && spacing[2] == 1.0;
+    if (cam.perspective) {
+        const double t = b.tan_half;
+        const double up = sy * t;
+        for (uint32_t i = 0; i < n; ++i) {
+            const double sx = 2.0 * ((c0 + i) + 0.5) / cam.width - 1.0;
+            const double right = sx * t * b.aspect;
+            // b.f + (b.r right + b.u up), then normalize: a (1 / |a|) where |a| > 0.
+            const double vx = b.f.x + (b.r.x * right + b.u.x * up);
+            const double vy = b.f.y + (b.r.y * right + b.u.y * up);
+            const double vz = b.f.z + (b.r.z * right + b.u.z * up);
+            const double len = std::sqrt((vx * vx + vy * vy) + vz * vz);
+            const double inv = 1.0 / len;
+            x[i] = len > 0 ? vx * inv : vx;
+            y[i] = len > 0 ? vy * inv : vy;
+            z[i] = len > 0 ? vz * inv : vz;
+        }
+        const vec3 origin =
+            unit ? cam.eye
+                 : vec3{cam.eye.x / spacing[0], cam.eye.y / spacing[1], cam.eye.z / spacing[2]};
+        if (!unit) {
+            for (uint32_t i = 0; i < n; ++i) {
+                x[i] /= spacing[0];
+                y[i] /= spacing[1];
+                z[i] /= spacing[2];
+            }
+        }
+        for (uint32_t i = 0; i < n; ++i) out[i] = ray_geometry{origin, {x[i], y[i], z[i]}};
+        return;
+    }
+    const double h = cam.view_height * 0.5;
+    const double up = sy * h;
+    for (uint32_t i = 0; i < n; ++i) {
+        const double sx = 2.0 * ((c0 + i) + 0.5) / cam.width - 1.0;
+        const double right = sx * h * b.aspect;
+        // cam.eye + (b.r right + b.u up)
+        x[i] = cam.eye.x + (b.r.x * right + b.u.x * up);
+        y[i] = cam.eye.y + (b.r.y * right + b.u.y * up);
+        z[i] = cam.eye.z + (b.r.z * right + b.u.z * up);
+        if (!unit) {
+            x[i] /= spacing[0];
+            y[i] /= spacing[1];
+            z[i] /= spacing[2];
+        }
+    }
+    const vec3 direction =
+        unit ? b.f : vec3{b.f.x / spacing[0], b.f.y / spacing[1], b.f.z / spacing[2]};
+    for (uint32_t i = 0; i < n; ++i) out[i] = ray_geometry{{x[i], y[i], z[i]}, direction};
+}
+
 // The ray through the centre of pixel (c, w).
 inline ray_geometry camera_ray(const camera& cam, const camera_basis& b, uint32_t c, uint32_t w)
 {

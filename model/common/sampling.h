@@ -8,6 +8,10 @@
 #include <cmath>
 #include <cstdint>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "common/camera.h"
 #include "common/vec3.h"
 
@@ -73,6 +77,38 @@ inline bool slice_sampled(const ray_geometry& ray, const slice_range& s, int k,
     double pu, pv;
     slice_point(ray, s, k, pu, pv);
     return pu >= 0.0 && pu <= dims[s.u] && pv >= 0.0 && pv <= dims[s.v];
+}
+
+// slice_sampled for slices k0 and k1 at once (the same operations on both, two per SSE2
+// instruction: the same bits), into in0 and in1.
+inline void slices_sampled(const ray_geometry& ray, const slice_range& s, int k0, int k1,
+                           const uint32_t dims[3], bool& in0, bool& in1)
+{
+#if defined(__SSE2__)
+    const int n = static_cast<int>(dims[s.axis]);
+    const __m128d k = _mm_cvtepi32_pd(_mm_set_epi32(0, 0, k1, k0));
+    // slice_t: (k + 0.5 - origin) / direction along the axis.
+    const __m128d t =
+        _mm_div_pd(_mm_sub_pd(_mm_add_pd(k, _mm_set1_pd(0.5)), _mm_set1_pd(ray.origin[s.axis])),
+                   _mm_set1_pd(ray.direction[s.axis]));
+    const __m128d pu =
+        _mm_add_pd(_mm_set1_pd(ray.origin[s.u]), _mm_mul_pd(t, _mm_set1_pd(ray.direction[s.u])));
+    const __m128d pv =
+        _mm_add_pd(_mm_set1_pd(ray.origin[s.v]), _mm_mul_pd(t, _mm_set1_pd(ray.direction[s.v])));
+    const __m128d zero = _mm_setzero_pd();
+    // t >= 0 (not t < 0: a NaN t passes, as in slice_sampled), 0 <= p <= n along u and v.
+    __m128d ok = _mm_cmpnlt_pd(t, zero);
+    ok = _mm_and_pd(ok, _mm_cmpge_pd(pu, zero));
+    ok = _mm_and_pd(ok, _mm_cmple_pd(pu, _mm_set1_pd(static_cast<double>(dims[s.u]))));
+    ok = _mm_and_pd(ok, _mm_cmpge_pd(pv, zero));
+    ok = _mm_and_pd(ok, _mm_cmple_pd(pv, _mm_set1_pd(static_cast<double>(dims[s.v]))));
+    const int mask = _mm_movemask_pd(ok);
+    in0 = (mask & 1) != 0 && k0 >= 0 && k0 < n;
+    in1 = (mask & 2) != 0 && k1 >= 0 && k1 < n;
+#else
+    in0 = slice_sampled(ray, s, k0, dims);
+    in1 = slice_sampled(ray, s, k1, dims);
+#endif
 }
 
 // The t interval of the ray inside the box [0, n]^3 (closed), from t >= 0; false if it misses.
@@ -156,6 +192,18 @@ inline slice_range sample_slices(const ray_geometry& ray, const uint32_t dims[3]
     int k_hi = static_cast<int>(std::clamp(std::floor(std::max(ka, kb)), -1.0, n + 0.0));
     k_lo = std::max(k_lo, 0);
     k_hi = std::min(k_hi, n - 1);
+    if (k_lo <= k_hi) {
+        // Usually the estimate is right: both ends sampled, the slices beyond them not. Then the
+        // exact checks below would leave it as it is; the four are made two at a time.
+        bool lo_in, before_lo, hi_in, after_hi;
+        slices_sampled(ray, s, k_lo, k_lo - 1, dims, lo_in, before_lo);
+        slices_sampled(ray, s, k_hi, k_hi + 1, dims, hi_in, after_hi);
+        if (lo_in && !before_lo && hi_in && !after_hi) {
+            s.count = k_hi - k_lo + 1;
+            s.first = s.step > 0 ? k_lo : k_hi;
+            return s;
+        }
+    }
     while (k_lo <= k_hi && !slice_sampled(ray, s, k_lo, dims)) ++k_lo;
     while (k_hi >= k_lo && !slice_sampled(ray, s, k_hi, dims)) --k_hi;
     while (k_lo > 0 && slice_sampled(ray, s, k_lo - 1, dims)) --k_lo;

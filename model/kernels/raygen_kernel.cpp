@@ -2,6 +2,8 @@
 // The ray generation kernel (s.4.1, s.4.2.1): a row's rays, the next generation (raygen_kernel.h).
 #include "kernels/raygen_kernel.h"
 
+#include <algorithm>
+
 namespace rv::kernel {
 
 namespace {
@@ -44,12 +46,20 @@ void generate_row(const raygen_config& c, uint32_t row, ray_batch& batch, const 
     batch.rays.assign(cam.width * per_pixel, ray_record{});
     const eq::camera_basis basis = eq::basis_of(cam);
     exec.for_each(batch.rays.size(), 32, [&](size_t c0, size_t c1) {
+        eq::ray_geometry block[eq::k_ray_block];
+        size_t block_first = c0, block_end = c0; // rays [block_first, block_end) in `block`
         for (size_t i = c0; i < c1; ++i) {
             ray_record& r = batch.rays[i];
             const uint32_t col = static_cast<uint32_t>(i / per_pixel);
             r.pixel = col + cam.width * row;
             if (k == 1) {
-                r.geom = eq::index_ray(eq::camera_ray(cam, basis, col, row), c.spacing);
+                if (i == block_end) {
+                    block_first = i;
+                    block_end = std::min(c1, i + eq::k_ray_block);
+                    eq::index_rays(cam, basis, c.spacing, static_cast<uint32_t>(i),
+                                   static_cast<uint32_t>(block_end), row, block);
+                }
+                r.geom = block[i - block_first];
             } else {
                 const unsigned sub = static_cast<unsigned>(i % per_pixel);
                 const double x = col + (sub % k + 0.5) / k, y = row + (sub / k + 0.5) / k;
