@@ -71,7 +71,7 @@ def markdown(rows):
            "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         out.append(f'| {r["scene"]} | {r["dims"]} | {r["pair"]} | {float(r["vtk_seconds"]):.3f} | '
-                   f'{float(r["vp_seconds"]):.3f} | {float(r["vp_over_vtk"]):.1f} | '
+                   f'{float(r["vp_seconds"]):.3f} | {float(r["vp_over_vtk"]):.2f} | '
                    f'{error(r["vtk_rmse"], r["vtk_psnr_db"])} | {error(r["vp_rmse"], r["vp_psnr_db"])} | '
                    f'{float(r["vp_vs_vtk_rmse"]):.4f} | {r["vp_threads"]} | {early(r)} |')
     return "\n".join(out)
