@@ -2,9 +2,10 @@
 // The acceleration's brick bounds (kernels/occupancy.h, docs/design.md "Simulation speed"): each
 // brick's smallest and largest value over its voxels and a one-voxel apron in u and v, whatever
 // the banks' layout (the nodes' slices contiguous along u, the host's order, strided rows),
-// against the definition computed voxel by voxel.
+// against the definition computed voxel by voxel; visibility rows of several words.
 #include <algorithm>
 #include <cstdint>
+#include <initializer_list>
 #include <random>
 #include <vector>
 
@@ -161,5 +162,49 @@ TEST(BrickGrid, BoundsAreTheBricksAndTheirApronInEveryLayout)
                 }
             }
         }
+    }
+}
+
+// More than 64 bricks along u: visibility's rows span several 64-bit words (a volume more than
+// 512 voxels wide), and a test may cross words or cover one whole between its ends.
+TEST(Visibility, RowsOfSeveralWordsAnswerAcrossTheirWords)
+{
+    std::vector<rv::eq::lut_entry> table(256, rv::eq::lut_entry{0.5f, 0.5f, 0.5f, 1.0f, 1.0f});
+    table[200].alpha = 0.5f; // only value 200 is visible
+    auto volume_with = [](std::initializer_list<uint32_t> xs) {
+        test_volume v(1100, 16, 16, 1, 3); // 138 bricks along x: 3 words a row
+        std::fill(v.value.begin(), v.value.end(), 0u);
+        for (uint32_t x : xs) v.value[x + 1100 * (5 + 16 * 5)] = 200; // (x, 5, 5)
+        return v;
+    };
+    const rv::kernel::executor exec(1);
+    {
+        const test_volume v = volume_with({700, 1030}); // bricks 87 (word 1) and 128 (word 2)
+        const test_banks banks(v, layout::host);
+        rv::kernel::occupancy occ;
+        occ.set_table(table.data(), table.size(), 1, rv::eq::lut_indexing::value);
+        const rv::kernel::visibility* vis = occ.prepare(banks, 1, exec);
+        ASSERT_NE(vis, nullptr);
+        for (unsigned axis : {1u, 2u}) { // u is x for both
+            EXPECT_TRUE(vis->any(axis, 0, 690.0, 710.0, 0.0, 15.0)) << axis;
+            EXPECT_TRUE(vis->any(axis, 0, 1028.0, 1028.0, 4.0, 6.0)) << axis << ": word 2";
+            EXPECT_FALSE(vis->any(axis, 0, 0.0, 680.0, 0.0, 15.0)) << axis << ": words 0 and 1";
+            EXPECT_FALSE(vis->any(axis, 0, 720.0, 1015.0, 0.0, 15.0)) << axis;
+            EXPECT_FALSE(vis->any(axis, 0, 690.0, 710.0, 12.0, 15.0)) << axis << ": another v";
+            EXPECT_FALSE(vis->any(axis, 1, 690.0, 710.0, 0.0, 15.0)) << axis << ": another slab";
+            EXPECT_TRUE(vis->any_in_group(axis, 0, 0.0, 1099.0, 0.0, 15.0)) << axis;
+        }
+    }
+    for (bool with_voxel : {true, false}) {
+        // Only word 1 holds a visible brick: a test from word 0 to word 2 finds it in between.
+        const test_volume v = with_voxel ? volume_with({700}) : volume_with({});
+        const test_banks banks(v, layout::host);
+        rv::kernel::occupancy occ;
+        occ.set_table(table.data(), table.size(), 1, rv::eq::lut_indexing::value);
+        const rv::kernel::visibility* vis = occ.prepare(banks, 1, exec);
+        ASSERT_NE(vis, nullptr);
+        EXPECT_EQ(vis->any(2, 0, 100.0, 1099.0, 0.0, 15.0), with_voxel);
+        EXPECT_EQ(vis->any(1, 0, 100.0, 1099.0, 0.0, 15.0), with_voxel);
+        EXPECT_EQ(vis->none(2), !with_voxel);
     }
 }
