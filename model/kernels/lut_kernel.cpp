@@ -103,26 +103,8 @@ void shade_leaves(const lut_config& c, ray_batch& batch, const ray_record& ray)
         leaf[j] = eq::gradient_shade(c.light, g[j].data(), ray.geom.direction, leaf[j]);
 }
 
-// eq::lut_lookup's colour and transparency (not the refractive index), the transparency first:
-// false, with nothing else computed, when it is exactly 1.
-inline bool lookup_visible(const lut_table& t, float index, eq::lut_entry& e)
-{
-    const eq::lut_position at = eq::lut_position_of(t.count, index);
-    const eq::lut_entry& a = t.entries[at.i0];
-    if (at.f == 0.0f) {
-        e = a;
-        return a.alpha != 1.0f;
-    }
-    const eq::lut_entry& b = t.entries[at.i1];
-    e.alpha = eq::lut_mix(a.alpha, b.alpha, at.f);
-    if (e.alpha == 1.0f) return false;
-    e.r = eq::lut_mix(a.r, b.r, at.f);
-    e.g = eq::lut_mix(a.g, b.g, at.f);
-    e.b = eq::lut_mix(a.b, b.b, at.f);
-    return true;
-}
-
-// The same for a pair table: its transparency as eq::pair_lookup interpolates it, first.
+// A pair table's entry, its transparency as eq::pair_lookup interpolates it first: false, with
+// nothing else computed, when it is exactly 1.
 inline bool pair_visible(const lut_table& t, eq::value_pair p, eq::lut_entry& e)
 {
     if (eq::pair_alpha(t.entries, p) == 1.0f) return false;
@@ -230,6 +212,8 @@ void classify_compact(const lut_config& c, const lut_table& table, ray_batch& ba
     // A pre-integrated table: each sample's leaf as pair_leaf gives it (the ray's ends
     // joined with their half steps), clear ones dropped.
     uint32_t kept = 0;
+    // The last transparency corrected and its power: neighbouring samples often share a value.
+    float last_alpha = 1.0f, last_power = 1.0f;
     for (uint32_t k = 0; k < span_count; ++k) {
         const uint32_t end = spans[k].first + spans[k].count;
         for (uint32_t j = spans[k].first; j < end; ++j) {
@@ -240,7 +224,15 @@ void classify_compact(const lut_config& c, const lut_table& table, ray_batch& ba
             } else {
                 eq::lut_entry e;
                 if (!pair_visible(table, eq::pair_of(v, at_j), e)) continue;
-                l = c.opacity_correct ? eq::leaf_of(e, step) : eq::leaf_of(e);
+                if (c.opacity_correct) { // eq::leaf_of(e, step), a repeated power reused
+                    if (e.alpha != last_alpha) {
+                        last_alpha = e.alpha;
+                        last_power =
+                            static_cast<float>(std::pow(static_cast<double>(e.alpha), step));
+                    }
+                    e.alpha = last_power;
+                }
+                l = eq::leaf_of(e);
             }
             if (is_clear(l)) continue;
             leaf[kept] = l;
