@@ -7,6 +7,10 @@
 #include <cmath>
 #include <cstdint>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "common/vec3.h"
 
 namespace rv::eq {
@@ -85,7 +89,36 @@ inline void index_rays(const camera& cam, const camera_basis& b, const double sp
     if (cam.perspective) {
         const double t = b.tan_half;
         const double up = sy * t;
-        for (uint32_t i = 0; i < n; ++i) {
+        uint32_t i = 0;
+#if defined(__SSE2__)
+        // Two rays per instruction, each lane the scalar loop's operations in its order (the
+        // compiler does not vectorise that loop: std::sqrt may set errno).
+        for (; i + 1 < n; i += 2) {
+            const __m128d col = _mm_set_pd(c0 + i + 1.0, c0 + i + 0.0);
+            const __m128d sx = _mm_sub_pd(
+                _mm_div_pd(_mm_mul_pd(_mm_set1_pd(2.0), _mm_add_pd(col, _mm_set1_pd(0.5))),
+                           _mm_set1_pd(cam.width)),
+                _mm_set1_pd(1.0));
+            const __m128d right = _mm_mul_pd(_mm_mul_pd(sx, _mm_set1_pd(t)), _mm_set1_pd(b.aspect));
+            auto comp = [&](double f, double r, double u) {
+                return _mm_add_pd(_mm_set1_pd(f), _mm_add_pd(_mm_mul_pd(_mm_set1_pd(r), right),
+                                                             _mm_set1_pd(u * up)));
+            };
+            const __m128d vx = comp(b.f.x, b.r.x, b.u.x), vy = comp(b.f.y, b.r.y, b.u.y),
+                          vz = comp(b.f.z, b.r.z, b.u.z);
+            const __m128d len = _mm_sqrt_pd(
+                _mm_add_pd(_mm_add_pd(_mm_mul_pd(vx, vx), _mm_mul_pd(vy, vy)), _mm_mul_pd(vz, vz)));
+            const __m128d inv = _mm_div_pd(_mm_set1_pd(1.0), len);
+            const __m128d pos = _mm_cmpgt_pd(len, _mm_setzero_pd());
+            auto unit_of = [&](__m128d v) {
+                return _mm_or_pd(_mm_and_pd(pos, _mm_mul_pd(v, inv)), _mm_andnot_pd(pos, v));
+            };
+            _mm_storeu_pd(x + i, unit_of(vx));
+            _mm_storeu_pd(y + i, unit_of(vy));
+            _mm_storeu_pd(z + i, unit_of(vz));
+        }
+#endif
+        for (; i < n; ++i) {
             const double sx = 2.0 * ((c0 + i) + 0.5) / cam.width - 1.0;
             const double right = sx * t * b.aspect;
             // b.f + (b.r right + b.u up), then normalize: a (1 / |a|) where |a| > 0.

@@ -13,6 +13,7 @@
 
 #include "kernels/executor.h"
 #include "kernels/occupancy.h"
+#include "kernels/ray_batch.h"
 
 namespace rv {
 
@@ -46,6 +47,10 @@ public:
     const simulation_config& config() const { return m_config; }
     const kernel::executor& executor() const { return exec; }
     kernel::occupancy& occupancy() { return m_occupancy; }
+    // The batch a frame's rows go through, one row after another, kept from frame to frame:
+    // its buffers (a row's samples, leaves and spans: megabytes at 512 x 512) grow once, not
+    // again in every frame. Whoever renders a frame rewrites what it uses in every row.
+    ray_batch& row_batch() { return m_row_batch; }
 
     // The samples the VMU computed in the frame now running (or the last one).
     uint64_t computed_samples = 0;
@@ -59,6 +64,7 @@ private:
     simulation_config m_config;
     kernel::executor exec;
     kernel::occupancy m_occupancy;
+    ray_batch m_row_batch;
 };
 
 } // namespace rv

@@ -46,6 +46,10 @@ template <class Banks>
 void read_spans(const vmu_config& c, const Banks& banks, ray_batch& batch, ray_record& ray)
 {
     const eq::slice_range& s = ray.slices;
+    if (s.count == 0 || (c.skip != nullptr && c.skip->none(s.axis))) { // before any division
+        ray.span_count = ray.computed = 0;
+        return;
+    }
     float* out = batch.values.data() + ray.first_value;
     sample_span* spans = batch.spans.data() + ray.first_value;
     uint32_t span_count = 0, computed = 0;
@@ -82,10 +86,6 @@ void read_spans(const vmu_config& c, const Banks& banks, ray_batch& batch, ray_r
     constexpr int slab_side = static_cast<int>(k_brick_side);
     constexpr int group_side = slab_side * static_cast<int>(k_slab_group);
     int group_end = 0; // samples before it lie in a group found visible
-    if (c.skip != nullptr && c.skip->none(s.axis)) {
-        ray.span_count = ray.computed = 0;
-        return;
-    }
     for (int j = 0; j < count;) {
         int end = count;
         if (c.skip != nullptr) {

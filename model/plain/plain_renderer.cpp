@@ -235,7 +235,7 @@ frame render(const volume_view& volume, const std::vector<eq::lut_entry>& table,
     kernel::line_buffer lines;
     kernel::trace_sums sums;
     std::vector<float> rgba;
-    ray_batch batch;
+    ray_batch& batch = sim.row_batch();
     auto write = [&](const kernel::shaded_row* up, const kernel::shaded_row& cur,
                      const kernel::shaded_row* down) {
         kernel::shade_row(c.shading, up, cur, down, rgba);

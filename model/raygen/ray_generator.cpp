@@ -117,7 +117,7 @@ void ray_generator::generate_frame()
 {
     const kernel::raygen_config c = config();
     const sc_core::sc_time cycle(static_cast<double>(m_cycle_ps.get()), sc_core::SC_PS);
-    ray_batch batch;
+    ray_batch& batch = m_sim->row_batch();
     m_failed = false;
     for (uint32_t row = 0; row < c.camera.height; ++row) {
         kernel::generate_row(c, row, batch, m_sim->executor());

@@ -4,7 +4,8 @@
 // does (both projections, unit and anisotropic spacing, odd image sizes, cameras in every
 // direction, axis-aligned views included); two slices' checks at once (eq::slices_sampled) are
 // eq::slice_sampled's (grazing rays, rays along a face, eyes inside and outside, slices
-// beyond the volume).
+// beyond the volume); a block of rays at once (eq::sample_slices_block) gives each ray
+// eq::sample_slices's range.
 #include <cstdint>
 #include <cstring>
 #include <random>
@@ -14,6 +15,7 @@
 
 #include "common/camera.h"
 #include "common/sampling.h"
+#include "common/slice_ranges.h"
 
 namespace {
 
@@ -100,4 +102,113 @@ TEST(SliceChecks, TwoAtOnceAreEachOnesCheck)
     }
     EXPECT_GT(inside, 10000) << "the rays cross the volume too";
     EXPECT_GT(compared, 1000000);
+}
+
+namespace {
+
+bool same_range(const rv::eq::slice_range& a, const rv::eq::slice_range& b)
+{
+    return a.axis == b.axis && a.u == b.u && a.v == b.v && a.first == b.first && a.step == b.step &&
+           a.count == b.count && a.equal_step == b.equal_step &&
+           std::memcmp(&a.t0, &b.t0, sizeof a.t0) == 0;
+}
+
+} // namespace
+
+// eq::sample_slices_block against eq::sample_slices ray by ray: blocks of every size up to 64,
+// rays from one eye (a camera's row) and from anywhere, eyes inside and outside, non-cubic and
+// odd volumes, and the hard cases: components zero (a ray along a face) or -0, axis ties,
+// origins on faces, grazing rays, tiny components, rays pointing away.
+TEST(SliceRanges, ABlockAtOnceGivesEachRaysRange)
+{
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<double> pos(-60.0, 120.0), dir(-1.0, 1.0), unit(0.0, 1.0);
+    std::uniform_int_distribution<int> pick(0, 15), side(1, 70);
+    uint64_t compared = 0, sampled = 0;
+    for (int b = 0; b < 3000; ++b) {
+        const uint32_t dims[3] = {static_cast<uint32_t>(side(rng)),
+                                  static_cast<uint32_t>(side(rng)),
+                                  static_cast<uint32_t>(side(rng))};
+        const uint32_t n = 1 + static_cast<uint32_t>(b % rv::eq::k_ray_block);
+        const bool one_eye = b % 2 == 0;
+        const rv::eq::vec3 eye{pos(rng), pos(rng), pos(rng)};
+        std::vector<rv::eq::ray_geometry> rays(n);
+        for (rv::eq::ray_geometry& ray : rays) {
+            ray.origin = one_eye ? eye : rv::eq::vec3{pos(rng), pos(rng), pos(rng)};
+            // Mostly towards the volume, as a camera looks.
+            const rv::eq::vec3 target{unit(rng) * dims[0], unit(rng) * dims[1],
+                                      unit(rng) * dims[2]};
+            ray.direction = b % 5 == 4 ? rv::eq::vec3{dir(rng), dir(rng), dir(rng)}
+                                       : glm::normalize(target - ray.origin);
+            switch (pick(rng)) {
+            case 0: ray.direction.y = 0.0; break;
+            case 1: ray.direction.x = -0.0; break;
+            case 2: ray.origin.x = 0.0; break;
+            case 3: ray.origin.z = dims[2]; break;
+            case 4: ray.direction.z = ray.direction.x; break;
+            case 5: ray.direction.y = -ray.direction.z; break;
+            case 6: // grazing: along the face y = 0
+                ray.origin.y = 0.0;
+                ray.direction.y = 0.0;
+                break;
+            case 7: ray.direction.x = 1e-300; break;
+            case 8: ray.direction = -ray.direction; break;
+            case 9: // inside
+                ray.origin = {unit(rng) * dims[0], unit(rng) * dims[1], unit(rng) * dims[2]};
+                break;
+            default: break;
+            }
+        }
+        std::vector<rv::eq::slice_range> got(n);
+        rv::eq::sample_slices_block(rays.data(), n, dims, got.data());
+        for (uint32_t i = 0; i < n; ++i) {
+            const rv::eq::slice_range want = rv::eq::sample_slices(rays[i], dims);
+            ASSERT_TRUE(same_range(got[i], want))
+                << "block " << b << " ray " << i << ": count " << got[i].count << " first "
+                << got[i].first << ", want " << want.count << " first " << want.first;
+            ++compared;
+            sampled += want.count > 0 ? 1 : 0;
+        }
+    }
+    EXPECT_GT(compared, 90000u);
+    EXPECT_GT(sampled, compared / 3) << "the rays cross the volumes";
+}
+
+// A camera's row through sample_slices_block as the ray generator calls it, rows of every
+// position, both projections, eyes outside and inside: each range is sample_slices's, and the
+// block computed nearly all of them itself (else it would be no faster).
+TEST(SliceRanges, ACamerasRowsAreEachRaysRanges)
+{
+    const uint32_t dims[3] = {256, 256, 113};
+    const double unit[3] = {1.0, 1.0, 1.0};
+    for (int n = 0; n < 4; ++n) {
+        rv::eq::camera cam{};
+        cam.perspective = n % 2 == 0;
+        cam.eye = n < 2 ? rv::eq::vec3{435.2, -230.4, 281.6} : rv::eq::vec3{128.0, 100.0, 60.0};
+        cam.center = {128.0, 128.0, 56.5};
+        cam.up = {0, 0, 1};
+        cam.fov_deg = 30;
+        cam.view_height = 300.0;
+        cam.width = 200;
+        cam.height = 150;
+        const rv::eq::camera_basis b = rv::eq::basis_of(cam);
+        rv::eq::ray_geometry rays[rv::eq::k_ray_block];
+        rv::eq::slice_range got[rv::eq::k_ray_block];
+        uint64_t rays_made = 0, left = 0;
+        for (uint32_t w = 0; w < cam.height; ++w) {
+            for (uint32_t c0 = 0; c0 < cam.width; c0 += rv::eq::k_ray_block) {
+                const uint32_t c1 = std::min(cam.width, c0 + rv::eq::k_ray_block);
+                rv::eq::index_rays(cam, b, unit, c0, c1, w, rays);
+                left += rv::eq::sample_slices_block(rays, c1 - c0, dims, got);
+                rays_made += c1 - c0;
+                for (uint32_t c = c0; c < c1; ++c) {
+                    ASSERT_TRUE(same_range(got[c - c0], rv::eq::sample_slices(rays[c - c0], dims)))
+                        << "camera " << n << " pixel " << c << ", " << w;
+                }
+            }
+        }
+#if defined(__SSE2__)
+        EXPECT_LT(left, rays_made / 100) << "camera " << n;
+#endif
+    }
 }
