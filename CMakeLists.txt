@@ -13,6 +13,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# The same bits on every processor: no a * b + c fused into one rounding unless the source asks
+# (GCC contracts by default where the instruction set has fused multiply-adds: -march=haswell,
+# AVX-512, arm64). A no-op for x86-64's baseline, which has none.
+add_compile_options(-ffp-contract=off)
+
 option(REVOLVER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(REVOLVER_BUILD_TESTS "Build the tests" ON)
 # The libFuzzer harnesses (tests/fuzz, docs/reliability.md): clang only, with the sanitizers.

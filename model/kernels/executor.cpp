@@ -2,10 +2,11 @@
 // The simulator's threads over oneTBB (executor.h).
 #include "kernels/executor.h"
 
+#include <algorithm>
+#include <atomic>
 #include <map>
 #include <mutex>
 
-#include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
@@ -58,12 +59,31 @@ executor::executor(unsigned threads, uint64_t parallel_samples)
 
 executor::~executor() = default;
 
+// The chunks of `grain` items go to whichever thread asks next (an atomic counter), one task
+// per thread. Not TBB's own splitting: that balances the load by stealing, and a thread that
+// runs on a stack TBB does not know cannot steal (its check of the stack's depth fails), which
+// is every SystemC process's coroutine stack. There the calling thread finished its half of a
+// row and waited idle for the other's (the platform's stages were 1.2 to 1.5 times slower than
+// the plain renderer's on 2 threads, and slower than on one). A task whose thread comes late
+// finds the chunks taken and returns. Each item is computed alone into its own place, so who
+// computes which changes no bit.
 void executor::run(size_t n, size_t grain, chunk_fn fn, const void* body) const
 {
+    const size_t g = grain == 0 ? 1 : grain;
+    const size_t chunks = (n + g - 1) / g;
+    const size_t tasks = std::min<size_t>(m_threads, chunks);
+    std::atomic<size_t> next{0};
     m_arena->a->execute([&] {
         tbb::parallel_for(
-            tbb::blocked_range<size_t>(0, n, grain),
-            [&](const tbb::blocked_range<size_t>& r) { fn(body, r.begin(), r.end()); });
+            size_t{0}, tasks,
+            [&](size_t) {
+                for (size_t c = next.fetch_add(1, std::memory_order_relaxed); c < chunks;
+                     c = next.fetch_add(1, std::memory_order_relaxed)) {
+                    const size_t lo = c * g;
+                    fn(body, lo, std::min(n, lo + g));
+                }
+            },
+            tbb::simple_partitioner());
     });
 }
 
