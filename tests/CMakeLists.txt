@@ -155,6 +155,7 @@ rv_add_test(model_kernels_test LABEL model SOURCES model/kernels_test.cpp)
 # (every mode the same bits fast and exhaustive, on 1 and 2 threads; early termination's bound).
 rv_add_test(model_acceleration_test LABEL model SOURCES model/acceleration_test.cpp)
 rv_add_test(model_brick_grid_test LABEL model SOURCES model/brick_grid_test.cpp)
+rv_add_test(model_executor_test LABEL model SOURCES model/executor_test.cpp)
 rv_add_test(model_clip_samples_test LABEL model SOURCES model/clip_samples_test.cpp)
 rv_add_test(model_raygen_geometry_test LABEL model SOURCES model/raygen_geometry_test.cpp)
 rv_add_test(model_slice_walk_test LABEL model SOURCES model/slice_walk_test.cpp)
