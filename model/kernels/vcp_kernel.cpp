@@ -114,6 +114,22 @@ void composite_compact(const vcp_config& c, vcp_scratch& scratch, ray_batch& bat
     batch.depth[r] = out.d;
 }
 
+// Every ray of the batch through the tree (spread over `exec`; `work`: the leaves to join).
+void composite_rays(const vcp_config& c, ray_batch& batch, const executor& exec, uint64_t work)
+{
+    exec.for_each(batch.rays.size(), k_rays_per_task, work, [&](size_t r0, size_t r1) {
+        vcp_scratch scratch;
+        for (size_t r = r0; r < r1; ++r) {
+            if (c.raytrace)
+                select_and_composite(scratch, batch, r);
+            else if (batch.compact)
+                composite_compact(c, scratch, batch, r);
+            else
+                composite_dense(c, scratch, batch, r);
+        }
+    });
+}
+
 } // namespace
 
 // Leaf j is the j-th slice of the principal axis in depth order, so the tree has as many leaves
@@ -127,17 +143,13 @@ void vcp_composite(const vcp_config& c, ray_batch& batch, const executor& exec)
     // The leaves to join: the kept ones of a compact batch, else every sample's.
     const uint64_t work = batch.compact && !c.raytrace ? batch_total(batch, &ray_record::leaf_count)
                                                        : batch.values.size();
-    exec.for_each(batch.rays.size(), k_rays_per_task, work, [&](size_t r0, size_t r1) {
-        vcp_scratch scratch;
-        for (size_t r = r0; r < r1; ++r) {
-            if (c.raytrace)
-                select_and_composite(scratch, batch, r);
-            else if (batch.compact)
-                composite_compact(c, scratch, batch, r);
-            else
-                composite_dense(c, scratch, batch, r);
-        }
-    });
+    if (batch.compact && !c.raytrace && work == 0 && c.fixed_bits == 0 && !c.depth) {
+        // No ray kept a leaf (a row of empty space): each is composite_compact's clear, set
+        // without a pass over the rays.
+        std::fill(batch.composited.begin(), batch.composited.end(), eq::clear_leaf);
+    } else {
+        composite_rays(c, batch, exec, work);
+    }
     if (c.raytrace) return;
     // The section's leaf is in front of everything behind it: one more node after the tree.
     for (size_t r = 0; r < batch.section_leaves.size(); ++r) {

@@ -171,8 +171,16 @@ void vmu_read(const vmu_config& c, const Banks& banks, bank_load& load, unsigned
     }
     // Reads a triple-storage node makes in one machine cycle: the bank capacity per cycle.
     const uint32_t capacity = c.continuous ? 4 : 1;
-    batch.section_values.assign(batch.rays.size(), 0.0f);
-    for (size_t r = 0; r < batch.rays.size(); ++r) {
+    // One pass over the rays for what the batch holds: equal-step rays (the what-if sampling),
+    // a cross-section's samples (section_values stays empty without one: the LUT and the tree
+    // then have nothing of it to look at).
+    bool any_equal_step = false, any_section = false;
+    for (const ray_record& ray : batch.rays) {
+        any_equal_step |= ray.slices.equal_step;
+        any_section |= ray.section;
+    }
+    batch.section_values.assign(any_section ? batch.rays.size() : 0, 0.0f);
+    for (size_t r = 0; any_section && r < batch.rays.size(); ++r) {
         const ray_record& ray = batch.rays[r];
         if (!ray.section) continue;
         // The section's point lies between slices: it reads the one or two slices around it.
@@ -187,8 +195,6 @@ void vmu_read(const vmu_config& c, const Banks& banks, bank_load& load, unsigned
         batch.gradients.resize(batch.values.size());
     else
         batch.gradients.clear();
-    bool any_equal_step = false;
-    for (const ray_record& ray : batch.rays) any_equal_step |= ray.slices.equal_step;
     if (!accounted && !any_equal_step) {
         batch.spans_valid = c.fast;
         if (c.fast) batch.spans.resize(batch.values.size());

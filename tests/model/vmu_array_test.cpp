@@ -197,7 +197,7 @@ TEST_F(VmuArray, DiscreteReadsTheCrossedVoxelOfEachSliceInDepthOrder)
     const rv::ray_batch& out = lut->batches()[0]->batch;
     EXPECT_EQ(out.values, (std::vector<float>{fv(1, 0, 0), fv(1, 0, 1), fv(1, 1, 0), fv(0, 1, 0)}));
     EXPECT_EQ(out.conflicts, 0u);
-    EXPECT_EQ(out.section_values, (std::vector<float>{0, 0})) << "no section on these rays";
+    EXPECT_TRUE(out.section_values.empty()) << "no section on these rays: no section value";
     // Latency: the node's LATENCY (1 cycle) of BEAM_CYCLE_PS, on top of what came in.
     EXPECT_EQ(lut->batches()[0]->delay, ns(7) + cycles(1));
     EXPECT_EQ(delay, ns(7) + cycles(1));
