@@ -3,7 +3,9 @@
 # phantom (sparse) and the all-zero volume (empty) at 64^3 .. 512^3, a 512 x 512 perspective
 # frame, on 1 and 2 threads: the frame's wall time (the median of `bench frame --runs 3`), the
 # computed share of the samples, and the peak memory of a whole `render` (GNU time's maximum
-# resident set). Prints a Markdown table. Needs a build (scripts/run-main.sh); about 2 minutes.
+# resident set). Prints a Markdown table; then the empty 256^3 frame against the sparse one, the
+# two scenes alternating in 5 rounds of 5 frames (the issue's 5 % target), on 1 and 2 threads.
+# Needs a build (scripts/run-main.sh); about 3 minutes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rv=./build/host/revolver
@@ -43,4 +45,27 @@ print(f"| {phantom} | {n}^3 | {threads} | {d['vp_seconds']:.3f} | "
 PY
         done
     done
+done
+# The empty frame against the sparse one, measured in one run: alternating, so that a change in
+# the machine's load affects both alike; the ratio of the medians of the rounds' medians.
+echo
+echo "| threads | empty 256^3 (s) | sparse 256^3 (s) | empty / sparse | rounds |"
+echo "|---|---|---|---|---|"
+for threads in 1 2; do
+    for _ in 1 2 3 4 5; do
+        for phantom in empty blobs-in-shell; do
+            json=$("$rv" bench frame "$work/$phantom-256.json" --runs 5 --threads "$threads" --json)
+            printf '%s %s\n' "$phantom" "$(tr -d '\n' <<< "$json")"
+        done
+    done | python3 -c '
+import json, statistics, sys
+times = {"empty": [], "blobs-in-shell": []}
+for line in sys.stdin:
+    name, _, text = line.strip().partition(" ")
+    times[name].append(json.loads(text)["vp_seconds"])
+e, s = times["empty"], times["blobs-in-shell"]
+rounds = " ".join(f"{100 * a / b:.1f} %" for a, b in zip(e, s))
+print(f"| {sys.argv[1]} | {statistics.median(e):.4f} | {statistics.median(s):.3f} | "
+      f"{100 * statistics.median(e) / statistics.median(s):.1f} % | {rounds} |")
+' "$threads"
 done

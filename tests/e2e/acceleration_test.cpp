@@ -255,6 +255,29 @@ TEST_P(Acceleration, TheSameBitsFastOrExhaustiveOnOneOrTwoThreads)
 INSTANTIATE_TEST_SUITE_P(EveryMode, Acceleration, testing::ValuesIn(configs()),
                          [](const testing::TestParamInfo<config>& i) { return i.param.name; });
 
+// One device renders every mode one after the other (its units, its acceleration and the row
+// batch its simulation keeps from frame to frame): each frame is the bits a fresh device
+// renders, whatever came before (a cross-section, cut planes, ray tracing, depth, fixed point).
+TEST(AccelerationState, EveryModeAfterTheOthersOnOneDeviceIsAFreshDevicesFrame)
+{
+    rv_vp_config vc;
+    rv_vp_config_default(&vc);
+    vc.threads = 2;
+    vc.parallel_samples = 0;
+    vp_device d(&vc);
+    const std::vector<config> all = configs();
+    ASSERT_GT(all.size(), 10u);
+    for (const config& c : all) {
+        check(rv_set_cut_planes(d.dev(), c.x.cuts.empty() ? nullptr : c.x.cuts.data(),
+                                static_cast<uint32_t>(c.x.cuts.size())),
+              "cuts");
+        check(rv_set_section(d.dev(), &c.x.section), "section");
+        if (c.x.raytrace) check(rv_set_raytrace(d.dev(), &c.x.rt), "raytrace");
+        const std::vector<float> after = render_vp(d, c.s);
+        expect_same_bits(on_vp(c, 2, false).rgba, after, c.name + ", after the modes before it");
+    }
+}
+
 TEST(AccelerationState, FollowsANewVolumeAndANewTable)
 {
     const config c{"", base_scene(), {}, true};

@@ -118,12 +118,13 @@ bool same_range(const rv::eq::slice_range& a, const rv::eq::slice_range& b)
 // eq::sample_slices_block against eq::sample_slices ray by ray: blocks of every size up to 64,
 // rays from one eye (a camera's row) and from anywhere, eyes inside and outside, non-cubic and
 // odd volumes, and the hard cases: components zero (a ray along a face) or -0, axis ties,
-// origins on faces, grazing rays, tiny components, rays pointing away.
+// origins on faces, grazing rays, tiny components, rays pointing away, no direction, an eye
+// 10^12 away.
 TEST(SliceRanges, ABlockAtOnceGivesEachRaysRange)
 {
     std::mt19937 rng(23);
     std::uniform_real_distribution<double> pos(-60.0, 120.0), dir(-1.0, 1.0), unit(0.0, 1.0);
-    std::uniform_int_distribution<int> pick(0, 15), side(1, 70);
+    std::uniform_int_distribution<int> pick(0, 17), side(1, 70);
     uint64_t compared = 0, sampled = 0;
     for (int b = 0; b < 3000; ++b) {
         const uint32_t dims[3] = {static_cast<uint32_t>(side(rng)),
@@ -155,6 +156,10 @@ TEST(SliceRanges, ABlockAtOnceGivesEachRaysRange)
             case 8: ray.direction = -ray.direction; break;
             case 9: // inside
                 ray.origin = {unit(rng) * dims[0], unit(rng) * dims[1], unit(rng) * dims[2]};
+                break;
+            case 10: ray.direction = {0.0, 0.0, 0.0}; break; // no direction at all
+            case 11: // far away (a huge eye distance), towards the volume
+                ray.origin = ray.origin + ray.direction * -1e12;
                 break;
             default: break;
             }
