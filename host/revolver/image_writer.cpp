@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 #include <ImfChannelList.h>
@@ -97,12 +98,77 @@ void check_exr_header(const std::string& path)
     }
 }
 
+// The header's attributes walked as the C++ reader walks them (Imf::Header::readFrom), each
+// claimed size checked against what is left of the file: the C++ reader allocates a string
+// attribute's claimed size before it reads it. The core (above) checks every attribute of a
+// known type against its size, but the C++ reader reads a channel list to its empty name,
+// whatever size it declares, and from there on the two can read the same bytes differently
+// (a fuzzed 1 KB file had it ask for 1.9 GB): a channel list must be exactly its size here.
+// A name is up to a NUL within 256 characters, as Xdr::read takes it.
+void check_attribute_sizes(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    in.seekg(0, std::ios::end);
+    const int64_t file_size = static_cast<int64_t>(in.tellg());
+    in.seekg(0);
+    auto fail = [](const std::string& why) { throw std::runtime_error(why); };
+    char magic_version[8];
+    if (!in.read(magic_version, 8)) fail("shorter than an EXR header");
+    const bool multipart = (static_cast<unsigned char>(magic_version[5]) & 0x10) != 0;
+    auto read_name = [&](std::string& name) {
+        name.clear();
+        for (int n = 0; n < 256; ++n) {
+            char c;
+            if (!in.get(c)) fail("a header that ends inside a name");
+            if (c == 0) return;
+            name.push_back(c);
+        }
+        fail("a header name without its NUL");
+    };
+    auto read_int = [&]() {
+        unsigned char b[4];
+        if (!in.read(reinterpret_cast<char*>(b), 4)) fail("a header cut short");
+        return static_cast<int32_t>(uint32_t{b[0]} | uint32_t{b[1]} << 8 | uint32_t{b[2]} << 16 |
+                                    uint32_t{b[3]} << 24);
+    };
+    for (;;) {
+        std::string name, type, channel;
+        int attributes = 0;
+        for (;; ++attributes) {
+            read_name(name);
+            if (name.empty()) break;
+            read_name(type);
+            const int32_t size = read_int();
+            const int64_t start = static_cast<int64_t>(in.tellg());
+            if (size < 0 || size > file_size - start) {
+                fail("its attribute '" + name + "' claims " + std::to_string(size) +
+                     " bytes, more than the " + std::to_string(file_size - start) +
+                     " left in the file");
+            }
+            if (type == "chlist") { // Imf::ChannelList: name, then 16 bytes, to an empty name
+                for (read_name(channel); !channel.empty(); read_name(channel)) {
+                    in.seekg(16, std::ios::cur);
+                }
+                if (static_cast<int64_t>(in.tellg()) - start != size) {
+                    fail("its channel list '" + name + "' is not the " + std::to_string(size) +
+                         " bytes it declares");
+                }
+            } else {
+                in.seekg(size, std::ios::cur);
+            }
+        }
+        // A single-part file has one header; a multi-part file's list ends with an empty one.
+        if (!multipart || attributes == 0) return;
+    }
+}
+
 } // namespace
 
 image read_exr(const std::string& path)
 {
     try {
         check_exr_header(path);
+        check_attribute_sizes(path);
         // OpenEXR's own check of the header's sizes, before it allocates for them (set once:
         // process-wide state, and the viewer reads from several threads).
         static const bool limited = [] {
